@@ -1,0 +1,71 @@
+"""``artiplan`` entry point: an explicit table of subcommands, one module each.
+
+Each subcommand module exposes ``add_parser(subparsers)``, which registers its options and
+sets ``func`` to a ``run(args) -> int``. Heavy imports stay inside ``run`` so that
+``artiplan --help`` stays fast and optional extras stay optional.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+from collections.abc import Sequence
+
+from artiplan import __version__
+from artiplan.errors import ArtiplanError
+
+#: Subcommand name -> module. Explicit, so nothing is discovered by scanning.
+COMMANDS: dict[str, str] = {
+}
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full argument parser, with every subcommand registered."""
+    parser = argparse.ArgumentParser(
+        prog="artiplan",
+        description="Plan robot manipulation of articulated objects with PDDL planners.",
+    )
+    parser.add_argument("--version", action="version", version=f"artiplan {__version__}")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for module_name in COMMANDS.values():
+        importlib.import_module(module_name).add_parser(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run the CLI; returns the process exit code (see the README's table)."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    if not getattr(args, "func", None):
+        parser.print_help(sys.stderr)
+        return 2
+    try:
+        code: int = args.func(args)
+    except ArtiplanError as exc:
+        print(f"artiplan: error: {exc}", file=sys.stderr)
+        return exc.exit_code
+    except KeyboardInterrupt:
+        print("artiplan: interrupted", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        return 141
+    except OSError as exc:
+        where = f"{exc.filename}: " if exc.filename else ""
+        print(f"artiplan: error: {where}{exc.strerror or exc}", file=sys.stderr)
+        return 2
+    except Exception as exc:
+        if os.environ.get("ARTIPLAN_DEBUG"):
+            raise
+        print(
+            f"artiplan: internal error: {type(exc).__name__}: {exc} "
+            "(set ARTIPLAN_DEBUG=1 for a traceback)",
+            file=sys.stderr,
+        )
+        return 70
+    return code
+
+
+if __name__ == "__main__":
+    sys.exit(main())
