@@ -1,0 +1,35 @@
+"""The planners artiplan knows, by name: an explicit table, imported lazily.
+
+Each entry maps a planner name to ``"module:factory"``; the factory takes keyword options
+(e.g. ``search=`` for the built-in planner) and returns a :class:`Planner`.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+from artiplan.engines.protocol import Planner
+from artiplan.errors import InputError
+
+#: Planner name -> "module:factory". Add one line per planner.
+PLANNERS: dict[str, str] = {
+}
+
+
+def planner_names() -> list[str]:
+    """Every registered planner name, in table order."""
+    return list(PLANNERS)
+
+
+def create(name: str, **options: Any) -> Planner:
+    """Instantiate planner ``name`` with ``options``; an unknown name is a clear error."""
+    try:
+        target = PLANNERS[name]
+    except KeyError:
+        known = ", ".join(PLANNERS) or "none"
+        raise InputError(f"unknown planner {name!r} (known: {known})") from None
+    module_name, _, factory_name = target.partition(":")
+    factory = getattr(importlib.import_module(module_name), factory_name)
+    planner: Planner = factory(**options)
+    return planner
