@@ -18,6 +18,7 @@ from artiplan.errors import ArtiplanError
 
 #: Subcommand name -> module. Explicit, so nothing is discovered by scanning.
 COMMANDS: dict[str, str] = {
+    "bench": "artiplan.cli.bench",
 }
 
 

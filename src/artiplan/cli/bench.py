@@ -1,0 +1,25 @@
+"""``artiplan bench NAME …``: one subcommand per benchmark, from an explicit table.
+
+Each benchmark module exposes ``add_arguments(parser)`` and ``run(args) -> int``.
+"""
+
+from __future__ import annotations
+
+import importlib
+from typing import Any
+
+#: Benchmark name -> (module, one-line help). Add one line per benchmark.
+BENCHMARKS: dict[str, tuple[str, str]] = {
+}
+
+
+def add_parser(subparsers: Any) -> None:
+    """Register ``bench`` and its benchmarks."""
+    parser = subparsers.add_parser("bench", help="run a benchmark and report ratios")
+    benches = parser.add_subparsers(dest="benchmark", metavar="BENCHMARK", required=True)
+    for name, (module_name, help_text) in BENCHMARKS.items():
+        sub = benches.add_parser(name, help=help_text)
+        module = importlib.import_module(module_name)
+        module.add_arguments(sub)
+        sub.set_defaults(func=module.run)
+
