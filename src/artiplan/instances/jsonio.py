@@ -1,0 +1,150 @@
+"""The instance file format: versioned JSON, configurations in absolute degrees.
+
+Layout (version 1)::
+
+    {"format": "artiplan-instance", "version": 1, "name": …, "model": "conditional",
+     "variant": "exact", "seed": 1, "step": 90,
+     "object": {"name": …, "lengths": [0.2, …], "base": [0.0, 0.0]},
+     "initial": {"orientations": [deg, …], "joint_angles": [deg, …]},
+     "goal": {…}}
+
+``orientations`` (absolute, l1…ln) is authoritative; ``joint_angles`` (relative) is there
+for people, and must agree with it when present.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from typing import Any
+
+from artiplan.errors import InputError
+from artiplan.formulations import Model, Variant
+from artiplan.instances.instance import Instance
+from artiplan.model import ArticulatedObject, Configuration, Grid
+
+FORMAT = "artiplan-instance"
+VERSION = 1
+_SCALAR_LIST = re.compile(r"\[\s*([-0-9.eE+,\s]*?)\s*\]")
+
+
+def _configuration(config: Configuration) -> dict[str, list[int]]:
+    return {"orientations": list(config.degrees()), "joint_angles": list(config.relative_degrees())}
+
+
+def instance_to_json(instance: Instance) -> str:
+    """Deterministic JSON text (fixed key order, two-space indent, final newline)."""
+    document: dict[str, Any] = {
+        "format": FORMAT,
+        "version": VERSION,
+        "name": instance.name,
+        "model": instance.model.value,
+        "variant": instance.variant.value,
+        "seed": instance.seed,
+        "step": instance.grid.step,
+        "object": {
+            "name": instance.obj.name,
+            "lengths": list(instance.obj.lengths),
+            "base": list(instance.obj.base),
+        },
+        "initial": _configuration(instance.initial),
+        "goal": _configuration(instance.goal),
+    }
+    text = json.dumps(document, indent=2)
+    # Lists of numbers on one line each, so that a configuration reads as a vector.
+    return _SCALAR_LIST.sub(_one_line, text) + "\n"
+
+
+def _one_line(match: re.Match[str]) -> str:
+    return "[" + ", ".join(item.strip() for item in match.group(1).split(",")) + "]"
+
+
+class _Reader:
+    """Field access that turns every schema problem into an InputError naming the file."""
+
+    def __init__(self, source: str) -> None:
+        self.source = source
+
+    def fail(self, message: str) -> InputError:
+        return InputError(message, file=self.source)
+
+    def get(self, table: Any, key: str, kind: type | tuple[type, ...], where: str) -> Any:
+        if not isinstance(table, dict):
+            raise self.fail(f"{where or 'document'} must be a JSON object")
+        if key not in table:
+            raise self.fail(f"missing field {where + '.' if where else ''}{key}")
+        value = table[key]
+        # bool is an int in Python; JSON true/false is never a number here.
+        if isinstance(value, bool) and bool not in (kind if isinstance(kind, tuple) else (kind,)):
+            raise self.fail(f"field {where + '.' if where else ''}{key} has the wrong type")
+        if not isinstance(value, kind):
+            raise self.fail(f"field {where + '.' if where else ''}{key} has the wrong type")
+        return value
+
+    def configuration(self, document: Any, key: str, grid: Grid) -> Configuration:
+        table = self.get(document, key, dict, "")
+        orientations = self.get(table, "orientations", list, key)
+        if not all(isinstance(d, int) and not isinstance(d, bool) for d in orientations):
+            raise self.fail(f"{key}.orientations must be whole degrees")
+        try:
+            config = Configuration.from_degrees(orientations, grid)
+        except InputError as exc:
+            raise self.fail(f"{key}.orientations: {exc.message}") from None
+        if "joint_angles" in table:
+            angles = table["joint_angles"]
+            if not isinstance(angles, list) or [
+                a % 360 if isinstance(a, int) and not isinstance(a, bool) else None for a in angles
+            ] != list(config.relative_degrees()):
+                raise self.fail(f"{key}.joint_angles disagree with {key}.orientations")
+        return config
+
+
+def instance_from_json(text: str, source: str = "<string>") -> Instance:
+    """Parse instance JSON; malformed text or fields raise InputError naming ``source``."""
+    try:
+        document = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise InputError(
+            f"malformed JSON: {exc.msg} (column {exc.colno})", file=source, line=exc.lineno
+        ) from None
+    read = _Reader(source)
+    if read.get(document, "format", str, "") != FORMAT:
+        raise read.fail(f"not an artiplan instance (format must be {FORMAT!r})")
+    version = read.get(document, "version", int, "")
+    if version != VERSION:
+        raise read.fail(f"unsupported instance version {version} (this artiplan reads {VERSION})")
+    try:
+        model = Model.parse(read.get(document, "model", str, ""))
+        variant = Variant.parse(read.get(document, "variant", str, ""))
+        grid = Grid(read.get(document, "step", int, ""))
+        obj_table = read.get(document, "object", dict, "")
+        lengths = read.get(obj_table, "lengths", list, "object")
+        base = read.get(obj_table, "base", list, "object")
+        if len(base) != 2 or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in base
+        ):
+            raise read.fail("object.base must be two numbers")
+        if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in lengths):
+            raise read.fail("object.lengths must be numbers")
+        obj = ArticulatedObject(
+            tuple(float(v) for v in lengths),
+            (float(base[0]), float(base[1])),
+            read.get(obj_table, "name", str, "object"),
+        )
+        seed = document.get("seed")
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int)):
+            raise read.fail("field seed must be an integer or null")
+        return Instance(
+            name=read.get(document, "name", str, ""),
+            obj=obj,
+            grid=grid,
+            initial=read.configuration(document, "initial", grid),
+            goal=read.configuration(document, "goal", grid),
+            model=model,
+            variant=variant,
+            seed=seed,
+        )
+    except InputError as exc:
+        if exc.file is not None:
+            raise
+        raise read.fail(exc.message) from None
