@@ -1,0 +1,85 @@
+"""Our parser against AI-Planning's ``pddl`` library: the same structure on the same files.
+
+``pddl`` is the well-kept reference; ours exists because it is several times faster (see
+``artiplan bench parser``). Where ``pddl`` rejects an input we accept, the case says why.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pddl
+import pytest
+from pddl.logic.base import And as PAnd
+
+from artiplan.pddl.parser import load_domain, load_problem
+from artiplan.pddl.samples import BASIC_DOMAIN, basic_problem
+from artiplan.pddl.syntax import OBJECT, And, Atom, Domain, Problem
+
+FIXTURES = Path(__file__).resolve().parents[2] / "fixtures" / "pddl"
+
+
+def _compare_domain(ours: Domain, path: Path) -> None:
+    ref = pddl.parse_domain(path)
+    assert ours.name == ref.name
+    assert ours.requirements == {str(r) for r in ref.requirements}
+    assert {p.name: p.arity for p in ours.predicates} == {
+        p.name: p.arity for p in ref.predicates
+    }
+    assert {t.name for t in ours.types} == set(ref.types)
+    assert {c.name for c in ours.constants} == {c.name for c in ref.constants}
+    ref_actions = {a.name: a for a in ref.actions}
+    assert {a.name for a in ours.actions} == set(ref_actions)
+    for action in ours.actions:
+        params = [(v.name.lstrip("?"), v.type) for v in action.parameters]
+        ref_params = [
+            (v.name, next(iter(v.type_tags)) if v.type_tags else OBJECT)
+            for v in ref_actions[action.name].parameters
+        ]
+        assert params == ref_params, action.name
+
+
+def _compare_problem(ours: Problem, path: Path) -> None:
+    ref = pddl.parse_problem(path)
+    assert ours.name == ref.name
+    assert ours.domain_name == ref.domain_name
+    assert {o.name for o in ours.objects} == {o.name for o in ref.objects}
+    # pddl keeps the initial state as a set, so duplicates collapse there.
+    assert {str(a) for a in ours.init} == {str(a) for a in ref.init}
+    if isinstance(ours.goal, And) and all(isinstance(g, Atom) for g in ours.goal.parts):
+        assert isinstance(ref.goal, PAnd)
+        assert {str(g) for g in ours.goal.parts} == {str(g) for g in ref.goal.operands}
+
+
+def test_teriyaki_domains_and_problems_match_pddl(teriyaki: Path) -> None:
+    for name in ("domain_m_0", "domain_m_25_B"):
+        path = teriyaki / "domains" / f"{name}.pddl"
+        _compare_domain(load_domain(path), path)
+    domain = load_domain(teriyaki / "domains" / "domain_m_0.pddl")
+    # pddl builds a Lark parser per call and takes ~0.1 s a problem: a sample of 20 suffices.
+    for path in sorted((teriyaki / "problems").glob("*.pddl"))[::10]:
+        _compare_problem(load_problem(path, domain), path)
+
+
+def _fixture_domains() -> list[Path]:
+    return sorted(FIXTURES.glob("*/domain.pddl"))
+
+
+@pytest.mark.parametrize("domain_path", _fixture_domains(), ids=lambda p: p.parent.name)
+def test_fixture_files_match_pddl(domain_path: Path) -> None:
+    domain = load_domain(domain_path)
+    _compare_domain(domain, domain_path)
+    problems = sorted(domain_path.parent.glob("p*.pddl"))
+    assert problems, "every fixture domain has a problem"
+    for path in problems:
+        _compare_problem(load_problem(path, domain), path)
+
+
+def test_generated_like_basic_problem_matches_pddl(tmp_path: Path) -> None:
+    (tmp_path / "domain.pddl").write_text(BASIC_DOMAIN)
+    (tmp_path / "problem.pddl").write_text(basic_problem(50, 30))
+    domain = load_domain(tmp_path / "domain.pddl")
+    _compare_domain(domain, tmp_path / "domain.pddl")
+    problem = load_problem(tmp_path / "problem.pddl", domain)
+    assert len(problem.init) == 12 + 3 * 50
+    _compare_problem(problem, tmp_path / "problem.pddl")
