@@ -10,6 +10,7 @@ from typing import Any
 
 #: Benchmark name -> (module, one-line help). Add one line per benchmark.
 BENCHMARKS: dict[str, tuple[str, str]] = {
+    "paper": ("artiplan.bench.paper", "the paper's experiments E1-E4: results, report, figures"),
 }
 
 

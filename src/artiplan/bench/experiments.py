@@ -1,0 +1,109 @@
+"""The paper's experiments (section 5) as lists of run keys, and their instances on disk.
+
+E1: basic model, j* 3..20 at 90°. E2: conditional model, same grid (Fig. 6). E3: both
+models, j* ∈ {5,10,15,20} × g* ∈ {90,60,30} (Fig. 7). E4 (quality) reuses the E1–E3 runs.
+Three seeds per cell. Every instance also gets one ``exact`` run for the optimum column.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from artiplan.bench.spec import RunKey, Task
+
+#: Planners of a full run, when registered: ours plus the paper's SIW and LPG.
+DEFAULT_PLANNERS = ("builtin", "exact", "fd-lama-first", "lpg", "bfws", "siw")
+QUICK_PLANNERS = ("builtin", "exact", "fd-lama-first")
+EXPERIMENTS = ("E1", "E2", "E3")
+
+
+@dataclass(frozen=True, slots=True)
+class PaperConfig:
+    """Which cells to run: the full paper grid by default, ``quick()`` for CI and demos."""
+
+    planners: tuple[str, ...] = DEFAULT_PLANNERS
+    sweep_joints: tuple[int, ...] = tuple(range(3, 21))
+    grid_joints: tuple[int, ...] = (5, 10, 15, 20)
+    grid_steps: tuple[int, ...] = (90, 60, 30)
+    seeds: tuple[int, ...] = (1, 2, 3)
+    timeout: float = 300.0
+    variant: str = "exact"
+    experiments: tuple[str, ...] = EXPERIMENTS
+
+    @classmethod
+    def quick(cls) -> PaperConfig:
+        """CI/demo size: small j*, one seed, a 20 s cutoff, three planners."""
+        return cls(planners=QUICK_PLANNERS, sweep_joints=(3, 4, 5, 6), grid_joints=(3, 5),
+                   grid_steps=(90, 60), seeds=(1,), timeout=20.0)
+
+
+def cells(config: PaperConfig) -> list[tuple[str, str, int, int]]:
+    """(experiment, model, joints, step) of every cell, in run order."""
+    result: list[tuple[str, str, int, int]] = []
+    if "E1" in config.experiments:
+        result += [("E1", "basic", j, 90) for j in config.sweep_joints]
+    if "E2" in config.experiments:
+        result += [("E2", "conditional", j, 90) for j in config.sweep_joints]
+    if "E3" in config.experiments:
+        result += [("E3", model, j, step) for model in ("conditional", "basic")
+                   for step in config.grid_steps for j in config.grid_joints]
+    return result
+
+
+def run_keys(config: PaperConfig) -> list[RunKey]:
+    """Every planner run of the configuration (seed-major so early results span cells)."""
+    return [RunKey(experiment, model, config.variant, joints, step, seed, planner)
+            for seed in config.seeds
+            for experiment, model, joints, step in cells(config)
+            for planner in config.planners]
+
+
+def optimum_key(key: RunKey) -> RunKey:
+    """The key of the exact-solver run that gives ``key``'s optimum column."""
+    return RunKey("optimum", key.model, key.variant, key.joints, key.step, key.seed, "exact")
+
+
+def instance_name(key: RunKey) -> str:
+    """Directory name of a run's instance under ``DIR/instances`` (contract 4's naming)."""
+    from artiplan.formulations import Model, Variant
+    from artiplan.instances import instance_name as contract_name
+
+    return contract_name(Model(key.model), Variant(key.variant), key.joints, key.step, key.seed)
+
+
+def prepare_instances(keys: Iterable[RunKey], directory: Path) -> dict[str, tuple[str, str]]:
+    """Generate (contract 4) and write each distinct instance; name → (domain, problem) text."""
+    from artiplan.formulations import Model, Variant
+    from artiplan.instances import generate_instance, write_instance_files
+
+    texts: dict[str, tuple[str, str]] = {}
+    for key in keys:
+        name = instance_name(key)
+        if name in texts:
+            continue
+        target = directory / name
+        if not (target / "problem.pddl").exists():
+            instance = generate_instance(Model(key.model), key.joints, key.step, key.seed,
+                                         variant=Variant(key.variant))
+            write_instance_files(instance, target)
+        texts[name] = ((target / "domain.pddl").read_text(encoding="utf-8"),
+                       (target / "problem.pddl").read_text(encoding="utf-8"))
+    return texts
+
+
+def tasks_for(
+    keys: Sequence[RunKey],
+    texts: dict[str, tuple[str, str]],
+    timeout: float,
+    optima: dict[str, int] | None = None,
+) -> list[Task]:
+    """Self-contained tasks for ``keys``, with the optimum filled in where known."""
+    result = []
+    for key in keys:
+        name = instance_name(key)
+        domain, problem = texts[name]
+        optimum = (optima or {}).get(name)
+        result.append(Task(key, domain, problem, timeout, optimum=optimum))
+    return result

@@ -1,0 +1,135 @@
+"""The paper's figures from results rows, with matplotlib's Agg backend (no display)."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from artiplan.bench.stats import Row, cells, supported_planners
+
+MARKERS = "osD^vP*Xh<>"
+
+
+def _pyplot() -> Any:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _save(figure: Any, path: Path) -> None:
+    """Write through a temporary sibling and a rename, so no half-written PNG is left."""
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as handle:
+            figure.savefig(handle, format="png", dpi=120)
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _runtime_axes(axes: Any, cutoff: float) -> None:
+    axes.set_yscale("log")
+    axes.axhline(cutoff, color="grey", linestyle="--", linewidth=1, label=f"cutoff {cutoff:g} s")
+    axes.set_ylabel("mean CPU time [s] (log scale)")
+    axes.grid(True, which="major", alpha=0.3)
+
+
+def _floor(value: float) -> float:
+    return max(value, 1e-3)  # a log axis cannot show 0 s
+
+
+def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
+    """Mean CPU time against j*, conditional model at 90°, one line per planner (Fig. 6)."""
+    plt = _pyplot()
+    mine = [r for r in rows if r["experiment"] == "E2"]
+    table = cells(mine, cutoff)
+    figure, axes = plt.subplots(figsize=(7.5, 4.8))
+    for index, planner in enumerate(supported_planners(mine, "conditional")):
+        points = sorted((j, c) for (p, _, j, _), c in table.items() if p == planner)
+        if not points:
+            continue
+        xs = [j for j, _ in points]
+        ys = [_floor(c.mean_cpu) for _, c in points]
+        marker = MARKERS[index % len(MARKERS)]
+        line = axes.plot(xs, ys, marker=marker, label=planner)[0]
+        timed_out = [(j, _floor(c.mean_cpu)) for j, c in points if c.unsolved]
+        if timed_out:  # hollow markers: some seeds charged at the cutoff
+            axes.plot(*zip(*timed_out, strict=True), linestyle="none", marker=marker,
+                      markersize=11, markerfacecolor="none", color=line.get_color())
+    _runtime_axes(axes, cutoff)
+    axes.set_xlabel("number of joints j*  (g* = 90°)")
+    axes.set_title("E2 (Fig. 6): conditional model, mean CPU time vs j*\n"
+                   "large hollow marker = some runs unsolved, counted at the cutoff",
+                   fontsize=10)
+    axes.legend(fontsize=9, loc="best")
+    figure.tight_layout()
+    _save(figure, path)
+    plt.close(figure)
+
+
+def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
+    """Mean CPU time against j* for each g*, conditional model, one panel per planner."""
+    plt = _pyplot()
+    mine = [r for r in rows if r["experiment"] == "E3" and r["model"] == "conditional"]
+    table = cells(mine, cutoff)
+    planners = supported_planners(mine, "conditional") or ["(none)"]
+    columns = min(3, len(planners))
+    lines = (len(planners) + columns - 1) // columns
+    figure, grid = plt.subplots(lines, columns, figsize=(4.6 * columns, 3.8 * lines),
+                                squeeze=False, sharey=True)
+    steps = sorted({s for (_, _, _, s) in table}, reverse=True)
+    for index, planner in enumerate(planners):
+        axes = grid[index // columns][index % columns]
+        for k, step in enumerate(steps):
+            points = sorted((j, c) for (p, _, j, s), c in table.items()
+                            if p == planner and s == step)
+            if points:
+                axes.plot([j for j, _ in points], [_floor(c.mean_cpu) for _, c in points],
+                          marker=MARKERS[k % len(MARKERS)], label=f"g* = {step}°")
+        _runtime_axes(axes, cutoff)
+        axes.set_title(planner)
+        axes.set_xlabel("number of joints j*")
+        axes.legend(fontsize=8, loc="best")
+    for index in range(len(planners), lines * columns):
+        grid[index // columns][index % columns].set_visible(False)
+    figure.suptitle("E3 (Fig. 7): conditional model, mean CPU time vs j* per granularity g*")
+    figure.tight_layout()
+    _save(figure, path)
+    plt.close(figure)
+
+
+def quality_plot(rows: Sequence[Row], cutoff: float, path: Path) -> None:
+    """Mean plan length against j* per planner, with the exact optimum, one panel per model."""
+    plt = _pyplot()
+    panels = [("basic", "E1"), ("conditional", "E2")]
+    figure, grid = plt.subplots(1, 2, figsize=(11, 4.5), squeeze=False)
+    for (model, experiment), axes in zip(panels, grid[0], strict=True):
+        mine = [r for r in rows if r["experiment"] == experiment]
+        table = cells(mine, cutoff)
+        optimum = sorted((j, c.mean_optimum) for (_, _, j, _), c in table.items()
+                         if c.mean_optimum is not None)
+        for index, planner in enumerate(supported_planners(mine, model)):
+            points = sorted((j, c.mean_length) for (p, _, j, _), c in table.items()
+                            if p == planner and c.mean_length is not None)
+            if points:
+                axes.plot(*zip(*points, strict=True), marker=MARKERS[index % len(MARKERS)],
+                          label=planner, alpha=0.85)
+        if optimum:
+            axes.plot(*zip(*dict(optimum).items(), strict=True), color="black",
+                      linestyle="--", linewidth=2, label="optimum (exact)")
+        axes.set_title(f"{experiment}: {model} model, g* = 90°")
+        axes.set_xlabel("number of joints j*")
+        axes.set_ylabel("mean plan length [actions]")
+        axes.grid(True, alpha=0.3)
+        axes.legend(fontsize=8, loc="upper left")
+    figure.suptitle("E4: plan quality, valid plans only")
+    figure.tight_layout()
+    _save(figure, path)
+    plt.close(figure)
