@@ -19,6 +19,8 @@ from artiplan.errors import ArtiplanError
 #: Subcommand name -> module. Explicit, so nothing is discovered by scanning.
 COMMANDS: dict[str, str] = {
     "bench": "artiplan.cli.bench",
+    "demo": "artiplan.cli.demo",
+    "generate": "artiplan.cli.generate",
 }
 
 

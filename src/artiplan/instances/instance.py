@@ -42,8 +42,7 @@ class Instance:
                 )
             if config.joints != self.obj.joints:
                 raise InputError(
-                    f"{label} configuration has {config.joints} links, "
-                    f"the object {self.obj.joints}"
+                    f"{label} configuration has {config.joints} links, the object {self.obj.joints}"
                 )
         bad_seed = isinstance(self.seed, bool) or not isinstance(self.seed, int)
         if self.seed is not None and bad_seed:
