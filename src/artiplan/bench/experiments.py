@@ -10,8 +10,12 @@ from __future__ import annotations
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from artiplan.bench.spec import RunKey, Task
+
+if TYPE_CHECKING:
+    from artiplan.instances import Instance
 
 #: Planners of a full run, when registered: ours plus the paper's SIW and LPG.
 DEFAULT_PLANNERS = ("builtin", "exact", "fd-lama-first", "lpg", "bfws", "siw")
@@ -76,21 +80,35 @@ def instance_name(key: RunKey) -> str:
 def prepare_instances(keys: Iterable[RunKey], directory: Path) -> dict[str, tuple[str, str]]:
     """Generate (contract 4) and write each distinct instance; name → (domain, problem) text."""
     from artiplan.formulations import Model, Variant
-    from artiplan.instances import generate_instance, write_instance_files
+    from artiplan.instances import generate_instance
 
-    texts: dict[str, tuple[str, str]] = {}
+    instances = {}
     for key in keys:
         name = instance_name(key)
-        if name in texts:
-            continue
-        target = directory / name
+        if name not in instances:
+            instances[name] = generate_instance(Model(key.model), key.joints, key.step,
+                                                key.seed, variant=Variant(key.variant))
+    return write_instances(instances.values(), directory)
+
+
+def write_instances(instances: Iterable[Instance], directory: Path) -> dict[str, tuple[str, str]]:
+    """Write each instance under ``directory`` (kept if already there); name → PDDL texts."""
+    from artiplan.instances import write_instance_files
+
+    texts: dict[str, tuple[str, str]] = {}
+    for instance in instances:
+        target = directory / instance.name
         if not (target / "problem.pddl").exists():
-            instance = generate_instance(Model(key.model), key.joints, key.step, key.seed,
-                                         variant=Variant(key.variant))
             write_instance_files(instance, target)
-        texts[name] = ((target / "domain.pddl").read_text(encoding="utf-8"),
-                       (target / "problem.pddl").read_text(encoding="utf-8"))
+        texts[instance.name] = ((target / "domain.pddl").read_text(encoding="utf-8"),
+                                (target / "problem.pddl").read_text(encoding="utf-8"))
     return texts
+
+
+def key_of(instance: Instance, experiment: str, planner: str) -> RunKey:
+    """The run key of ``planner`` on a generated instance."""
+    return RunKey(experiment, instance.model.value, instance.variant.value, instance.obj.joints,
+                  instance.grid.step, instance.seed if instance.seed is not None else 0, planner)
 
 
 def tasks_for(

@@ -16,11 +16,8 @@ from typing import Any
 from artiplan.bench.experiments import (
     EXPERIMENTS,
     PaperConfig,
-    instance_name,
-    optimum_key,
     prepare_instances,
     run_keys,
-    tasks_for,
 )
 from artiplan.errors import InputError
 
@@ -141,7 +138,7 @@ def config_from(args: argparse.Namespace) -> PaperConfig:
 def run(args: argparse.Namespace) -> int:
     """Run the sweep, then write ``report.md`` and the figures; returns the exit code."""
     from artiplan.bench import plots, report
-    from artiplan.bench.sweep import sweep
+    from artiplan.bench.sweep import sweep_with_optima
     from artiplan.fileio import atomic_write_text
 
     jobs = check_common(args)
@@ -151,15 +148,8 @@ def run(args: argparse.Namespace) -> int:
     (output / "instances").mkdir(exist_ok=True)
     keys = run_keys(config)
     texts = prepare_instances(keys, output / "instances")
-    optimum_keys = list(dict.fromkeys(optimum_key(k) for k in keys))
-    common = {"resume": args.resume, "jobs": jobs, "dask_address": args.dask,
-              "stream": sys.stderr}
-    optimum_rows = sweep(tasks_for(optimum_keys, texts, config.timeout), output / "optima.csv",
-                         label="optima", **common)
-    optima = {instance_name(optimum_key_of(row)): int(row["length"])
-              for row in optimum_rows if row["status"] == "solved" and row["length"]}
-    rows = sweep(tasks_for(keys, texts, config.timeout, optima), output / "results.csv",
-                 label="runs", **common)
+    rows = sweep_with_optima(keys, texts, output, config.timeout, resume=args.resume,
+                             jobs=jobs, dask_address=args.dask, stream=sys.stderr)
     settings = report.Settings(cutoff=config.timeout, variant=config.variant,
                                seeds=len(config.seeds),
                                jobs=f"dask {args.dask}" if args.dask else f"{jobs} local",
@@ -172,9 +162,3 @@ def run(args: argparse.Namespace) -> int:
           "fig7.png, quality.png", file=sys.stderr)
     return 0
 
-
-def optimum_key_of(row: dict[str, str]) -> Any:
-    """The run key of an optima.csv row."""
-    from artiplan.bench.spec import RunKey
-
-    return RunKey.from_row(row)

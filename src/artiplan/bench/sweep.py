@@ -4,12 +4,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
+from artiplan.bench.experiments import instance_name, optimum_key, tasks_for
 from artiplan.bench.journal import COLUMNS, Journal, done_keys
 from artiplan.bench.progress import Progress
 from artiplan.bench.runner import execute
-from artiplan.bench.spec import Task
+from artiplan.bench.spec import RunKey, Task
 from artiplan.bench.stats import is_solved
 
 Row = dict[str, str]
@@ -41,3 +42,21 @@ def sweep(
             rows.append(row)
             progress.advance(is_solved(row))
     return rows
+
+
+def sweep_with_optima(
+    keys: Sequence[RunKey],
+    texts: dict[str, tuple[str, str]],
+    output: Path,
+    timeout: float,
+    **common: Any,
+) -> list[Row]:
+    """Phase 1: one exact run per instance into ``optima.csv``; phase 2: every run of ``keys``
+    into ``results.csv``, with the optimum column filled in from phase 1."""
+    optimum_keys = list(dict.fromkeys(optimum_key(k) for k in keys))
+    optimum_rows = sweep(tasks_for(optimum_keys, texts, timeout), output / "optima.csv",
+                         label="optima", **common)
+    optima = {instance_name(RunKey.from_row(row)): int(row["length"])
+              for row in optimum_rows if row["status"] == "solved" and row["length"]}
+    return sweep(tasks_for(keys, texts, timeout, optima), output / "results.csv",
+                 label="runs", **common)

@@ -11,6 +11,8 @@ from typing import Any
 #: Benchmark name -> (module, one-line help). Add one line per benchmark.
 BENCHMARKS: dict[str, tuple[str, str]] = {
     "paper": ("artiplan.bench.paper", "the paper's experiments E1-E4: results, report, figures"),
+    "cap": ("artiplan.bench.cap", "the 3..14 links x 2..36 orientations capability grid"),
+    "teriyaki": ("artiplan.bench.teriyaki", "our planners on the authors' data set, vs Probe"),
 }
 
 
