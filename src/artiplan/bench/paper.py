@@ -70,23 +70,48 @@ def add_arguments(parser: Any) -> None:
                         help=f"subset of {','.join(EXPERIMENTS)}")
 
 
+def _unusable(name: str) -> str | None:
+    """Why planner ``name`` cannot run here (None if it can). Also imports it in the parent,
+    so that each forked run starts warm."""
+    from artiplan.engines.registry import create
+
+    planner = create(name)
+    availability = getattr(planner, "availability", None)
+    if callable(availability):
+        verdict = availability()
+        if not getattr(verdict, "usable", True):
+            return str(getattr(verdict, "reason", "not usable"))
+    return None
+
+
 def resolve_planners(requested: tuple[str, ...] | None, default: tuple[str, ...]) -> tuple[
         str, ...]:
-    """The planners to run: those requested (all must exist) or the registered defaults."""
+    """The planners to run: those requested (all must exist and be usable here), or the
+    defaults that are registered and usable (the others are named on stderr)."""
     from artiplan.engines.registry import planner_names
 
     known = planner_names()
     if requested is None:
-        chosen = tuple(p for p in default if p in known)
+        chosen = []
+        for name in default:
+            why = "not registered" if name not in known else _unusable(name)
+            if why is None:
+                chosen.append(name)
+            else:
+                print(f"artiplan bench: skipping planner {name}: {why}", file=sys.stderr)
         if not chosen:
-            raise InputError(f"none of the default planners is registered ({known})")
-        return chosen
+            raise InputError(f"none of the default planners can run ({', '.join(default)})")
+        return tuple(chosen)
     unknown = [p for p in requested if p not in known]
     if unknown:
         raise InputError(f"unknown planner(s) {', '.join(unknown)} "
                          f"(known: {', '.join(known) or 'none'})")
     if not requested:
         raise InputError("--planners is empty")
+    for name in requested:
+        why = _unusable(name)
+        if why is not None:
+            raise InputError(f"planner {name} cannot run here: {why}")
     return requested
 
 

@@ -34,11 +34,25 @@ def _save(figure: Any, path: Path) -> None:
         raise
 
 
+def _integer_x(axes: Any) -> None:
+    from matplotlib.ticker import MaxNLocator
+
+    axes.xaxis.set_major_locator(MaxNLocator(integer=True))
+
+
 def _runtime_axes(axes: Any, cutoff: float) -> None:
+    _integer_x(axes)
     axes.set_yscale("log")
     axes.axhline(cutoff, color="grey", linestyle="--", linewidth=1, label=f"cutoff {cutoff:g} s")
     axes.set_ylabel("mean CPU time [s] (log scale)")
     axes.grid(True, which="major", alpha=0.3)
+
+
+def _legend(axes: Any, **options: Any) -> None:
+    if axes.get_legend_handles_labels()[0]:
+        axes.legend(**options)
+    else:
+        axes.text(0.5, 0.5, "no runs", transform=axes.transAxes, ha="center", color="grey")
 
 
 def _floor(value: float) -> float:
@@ -68,7 +82,7 @@ def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
     axes.set_title("E2 (Fig. 6): conditional model, mean CPU time vs j*\n"
                    "large hollow marker = some runs unsolved, counted at the cutoff",
                    fontsize=10)
-    axes.legend(fontsize=9, loc="best")
+    _legend(axes, fontsize=9, loc="best")
     figure.tight_layout()
     _save(figure, path)
     plt.close(figure)
@@ -82,7 +96,7 @@ def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
     planners = supported_planners(mine, "conditional") or ["(none)"]
     columns = min(3, len(planners))
     lines = (len(planners) + columns - 1) // columns
-    figure, grid = plt.subplots(lines, columns, figsize=(4.6 * columns, 3.8 * lines),
+    figure, grid = plt.subplots(lines, columns, figsize=(max(7.0, 4.6 * columns), 3.8 * lines),
                                 squeeze=False, sharey=True)
     steps = sorted({s for (_, _, _, s) in table}, reverse=True)
     for index, planner in enumerate(planners):
@@ -96,10 +110,11 @@ def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
         _runtime_axes(axes, cutoff)
         axes.set_title(planner)
         axes.set_xlabel("number of joints j*")
-        axes.legend(fontsize=8, loc="best")
+        _legend(axes, fontsize=8, loc="best")
     for index in range(len(planners), lines * columns):
         grid[index // columns][index % columns].set_visible(False)
-    figure.suptitle("E3 (Fig. 7): conditional model, mean CPU time vs j* per granularity g*")
+    figure.suptitle("E3 (Fig. 7): conditional model,\nmean CPU time vs j* per granularity g*",
+                    fontsize=11)
     figure.tight_layout()
     _save(figure, path)
     plt.close(figure)
@@ -127,8 +142,9 @@ def quality_plot(rows: Sequence[Row], cutoff: float, path: Path) -> None:
         axes.set_title(f"{experiment}: {model} model, g* = 90°")
         axes.set_xlabel("number of joints j*")
         axes.set_ylabel("mean plan length [actions]")
+        _integer_x(axes)
         axes.grid(True, alpha=0.3)
-        axes.legend(fontsize=8, loc="upper left")
+        _legend(axes, fontsize=8, loc="upper left")
     figure.suptitle("E4: plan quality, valid plans only")
     figure.tight_layout()
     _save(figure, path)

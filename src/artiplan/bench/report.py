@@ -25,9 +25,11 @@ PAPER_E2 = ("“SIW is the most negatively affected, while Mp and Probe share a 
             "significantly worse than those of Mp and Probe. Furthermore, Probe has "
             "statistically better performance than Mp. None of the planner solved, within the "
             "300 CPU-time seconds cutoff, any instance with j* greater than 15.”")
-PAPER_E3 = ("“The *basic* model allows all the planners to generate solution plans … all "
-            "instances are solved in less than 1 CPU-time second. When considering the "
-            "*conditional* model, … Probe has the best scalability. SIW and Mp run out of time "
+PAPER_E3_BASIC = ("“As expected, also in this case, the *basic* model allows all the planners "
+                  "to generate solution plans. As in the previous case, all instances are "
+                  "solved in less than 1 CPU-time second.”")
+PAPER_E3 = ("“When considering the *conditional* model, the observed results show that Probe "
+            "has the best scalability. SIW and Mp run out of time "
             "also for small values of j*, when g* = 30 deg. … on instances with the same number "
             "of joints, the runtime can increase up to two orders of magnitude for different "
             "granularities in link orientations.”")
@@ -141,8 +143,8 @@ def _granularity_effect(rows: Sequence[Row], cutoff: float) -> list[str]:
                 ratios.append((max(times) / min(times), joints))
         if ratios:
             ratio, joints = max(ratios)
-            notes.append(f"- `{planner}`: granularity changes mean CPU time by up to "
-                         f"×{ratio:.0f} (at j* = {joints}; ×{ratio:.1f}).")
+            notes.append(f"- `{planner}`: at equal j*, granularity changes the mean CPU time "
+                         f"by up to ×{ratio:.1f} (j* = {joints}).")
     return notes
 
 
@@ -188,7 +190,7 @@ def render(rows: Sequence[Row], settings: Settings) -> str:
          "conditional", False, PAPER_E2),
         ("E3 — conditional model, j* × g* (Fig. 7, `fig7.png`)", "E3", "conditional", True,
          PAPER_E3),
-        ("E3 — basic model, j* × g*", "E3", "basic", True, PAPER_E3),
+        ("E3 — basic model, j* × g*", "E3", "basic", True, PAPER_E3_BASIC),
     ]
     for title, name, model, by_step, paper in sections:
         if not [r for r in e[name] if r["model"] == model]:

@@ -68,6 +68,8 @@ def _kill_group(process: multiprocessing.process.BaseProcess) -> None:
 def run_local(tasks: Sequence[Task], jobs: int) -> Iterator[Row]:
     """Run ``tasks`` on this machine, ``jobs`` at a time; yield rows as runs finish."""
     context = multiprocessing.get_context("fork")
+    with contextlib.suppress(ImportError):  # import once here so each forked run starts warm
+        importlib.import_module("artiplan.validate")
     pending = deque(tasks)
     running: dict[Connection, _Running] = {}
     try:

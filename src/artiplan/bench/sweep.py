@@ -53,7 +53,11 @@ def sweep_with_optima(
 ) -> list[Row]:
     """Phase 1: one exact run per instance into ``optima.csv``; phase 2: every run of ``keys``
     into ``results.csv``, with the optimum column filled in from phase 1."""
+    from artiplan.engines.registry import planner_names
+
     optimum_keys = list(dict.fromkeys(optimum_key(k) for k in keys))
+    if "exact" not in planner_names():  # no exact solver here: the optimum column stays empty
+        optimum_keys = []
     optimum_rows = sweep(tasks_for(optimum_keys, texts, timeout), output / "optima.csv",
                          label="optima", **common)
     optima = {instance_name(RunKey.from_row(row)): int(row["length"])
