@@ -21,6 +21,7 @@ COMMANDS: dict[str, str] = {
     "bench": "artiplan.cli.bench",
     "demo": "artiplan.cli.demo",
     "generate": "artiplan.cli.generate",
+    "validate": "artiplan.cli.validate",
 }
 
 

@@ -1,0 +1,88 @@
+"""Plan validation with VAL's semantics for sequential plans (contract 3).
+
+``validate`` runs the plan in a :class:`~artiplan.validate.semantics.Simulator` and reports
+the first step that fails (with the ground false conditions and what holds instead) or the
+unmet goals. Malformed input (PDDL, plan file) raises InputError subclasses instead.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from artiplan.pddl.checks import check_problem
+from artiplan.pddl.parser import load_domain, load_problem
+from artiplan.pddl.syntax import Domain, Problem
+from artiplan.plan import Plan
+from artiplan.validate.explain import FalseCondition, explain
+from artiplan.validate.planfile import load_plan, parse_plan
+from artiplan.validate.report import StepFailure, ValidationReport
+from artiplan.validate.semantics import InvalidStepError, Simulator
+
+
+def validate(
+    domain: Domain, problem: Problem, plan: Plan, simulator: Simulator | None = None
+) -> ValidationReport:
+    """Validate ``plan``; pass ``simulator`` to reuse one across many plans of one task."""
+    check_problem(domain, problem)
+    warnings = []
+    if problem.domain_name != domain.name:
+        warnings.append(
+            f"problem names domain '{problem.domain_name}' but the domain is '{domain.name}'"
+        )
+    sim = simulator if simulator is not None else Simulator(domain, problem)
+    sources = (domain.source, problem.source, "<plan>")
+    state = sim.initial_state()
+    for number, step in enumerate(plan.steps, 1):
+        try:
+            state = sim.successor(state, step)
+        except InvalidStepError as exc:
+            conditions: tuple[FalseCondition, ...] = ()
+            if exc.kind == "precondition":
+                action, env = sim.bind(step)
+                conditions = tuple(
+                    explain(action.precondition, env, sim.view(state), sim.world)
+                )
+            failure = StepFailure(number, step, exc.kind, exc.message, conditions)
+            return ValidationReport(
+                False, len(plan), number - 1, failure, warnings=tuple(warnings), sources=sources
+            )
+    if sim.goal_holds(state):
+        return ValidationReport(
+            True, len(plan), len(plan), warnings=tuple(warnings), sources=sources
+        )
+    unmet = tuple(explain(problem.goal, {}, sim.view(state), sim.world))
+    return ValidationReport(
+        False, len(plan), len(plan), unmet_goals=unmet, warnings=tuple(warnings), sources=sources
+    )
+
+
+def validate_files(
+    domain_path: str | Path, problem_path: str | Path, plan: str | Path | Plan
+) -> ValidationReport:
+    """Parse the files (InputError with file:line if malformed) and validate the plan."""
+    domain = load_domain(domain_path)
+    problem = load_problem(problem_path, domain)
+    plan_source = "<plan>"
+    if not isinstance(plan, Plan):
+        plan_source = str(plan)
+        plan = load_plan(plan)
+    report = validate(domain, problem, plan)
+    return ValidationReport(
+        report.valid,
+        report.plan_length,
+        report.steps_applied,
+        report.failure,
+        report.unmet_goals,
+        report.warnings,
+        (str(domain_path), str(problem_path), plan_source),
+    )
+
+
+__all__ = [
+    "Simulator",
+    "ValidationReport",
+    "load_plan",
+    "parse_plan",
+    "validate",
+    "validate_files",
+]

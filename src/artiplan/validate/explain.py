@@ -1,0 +1,121 @@
+"""Why a condition is false: the smallest false sub-formulas, ground, and what holds instead.
+
+Only run after a check failed, so it walks the syntax tree directly instead of the
+compiled closures.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+from artiplan.pddl.syntax import (
+    And,
+    Atom,
+    Constant,
+    Equals,
+    Exists,
+    ForAll,
+    Formula,
+    Imply,
+    Not,
+    Or,
+    Term,
+    Variable,
+)
+from artiplan.pddl.writer import format_formula
+from artiplan.validate.compiled import Binder, StateView, World, compile_formula, conjuncts
+from artiplan.validate.compiled import counterexample_generators as _falsifiers
+
+#: At most this many atoms are listed under "holds instead".
+MAX_INSTEAD = 6
+
+
+@dataclass(frozen=True, slots=True)
+class FalseCondition:
+    """One false sub-formula, ground: its text, its domain line, and related true atoms."""
+
+    condition: str
+    line: int
+    holds_instead: tuple[str, ...] = ()
+    binding: tuple[tuple[str, str], ...] = ()  # quantified variables that falsify it
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready form."""
+        return {
+            "condition": self.condition,
+            "line": self.line,
+            "holds_instead": list(self.holds_instead),
+            "binding": dict(self.binding),
+        }
+
+
+def _term(term: Term, env: Mapping[str, str]) -> Term:
+    if isinstance(term, Variable) and term.name in env:
+        return Constant(env[term.name])
+    return term
+
+
+def substitute(formula: Formula, env: Mapping[str, str]) -> Formula:
+    """``formula`` with the variables bound in ``env`` replaced by their objects."""
+    if isinstance(formula, Atom):
+        return Atom(formula.predicate, tuple(_term(t, env) for t in formula.args), formula.line)
+    if isinstance(formula, Equals):
+        return Equals(_term(formula.left, env), _term(formula.right, env), formula.line)
+    if isinstance(formula, Not):
+        return Not(substitute(formula.arg, env), formula.line)
+    if isinstance(formula, And):
+        return And(tuple(substitute(p, env) for p in formula.parts), formula.line)
+    if isinstance(formula, Or):
+        return Or(tuple(substitute(p, env) for p in formula.parts), formula.line)
+    if isinstance(formula, Imply):
+        return Imply(
+            substitute(formula.antecedent, env), substitute(formula.consequent, env), formula.line
+        )
+    inner = {k: v for k, v in env.items() if k not in {x.name for x in formula.variables}}
+    body = substitute(formula.body, inner)
+    if isinstance(formula, Exists):
+        return Exists(formula.variables, body, formula.line)
+    return ForAll(formula.variables, body, formula.line)
+
+
+def holds_instead(atom: tuple[str, ...], view: StateView) -> tuple[str, ...]:
+    """True atoms of the same predicate that differ from ``atom`` in exactly one argument."""
+    found = []
+    for fact in view.of_predicate(atom[0]):
+        differing = sum(a != b for a, b in zip(fact[1:], atom[1:], strict=True))
+        if differing == 1:
+            found.append("(" + " ".join(fact) + ")")
+    return tuple(sorted(found)[:MAX_INSTEAD])
+
+
+def explain(
+    formula: Formula, env: Mapping[str, str], view: StateView, world: World
+) -> list[FalseCondition]:
+    """The smallest false sub-formulas of ``formula``, which must be false under ``env``."""
+    if isinstance(formula, And):
+        found = []
+        for part in conjuncts(formula):
+            if not compile_formula(part, world)(view, dict(env)):
+                found += explain(part, env, view, world)
+        return found
+    if isinstance(formula, Imply):
+        return explain(formula.consequent, env, view, world)
+    if isinstance(formula, Atom):
+        ground = substitute(formula, env)
+        assert isinstance(ground, Atom)
+        key = (ground.predicate, *(t.name for t in ground.args))
+        return [FalseCondition(format_formula(ground), formula.line, holds_instead(key, view))]
+    if isinstance(formula, ForAll):
+        binder = Binder(formula.variables, _falsifiers(formula.body), world)
+        body = compile_formula(formula.body, world)
+        for binding in binder.bindings(view, dict(env)):
+            if not body(view, binding):
+                names = [v.name for v in formula.variables]
+                inner = explain(formula.body, binding, view, world)
+                pairs = tuple((n, binding[n]) for n in names)
+                return [
+                    FalseCondition(f.condition, f.line, f.holds_instead, pairs + f.binding)
+                    for f in inner
+                ]
+    return [FalseCondition(format_formula(substitute(formula, env)), formula.line)]

@@ -1,0 +1,207 @@
+"""VAL's semantics for sequential plans, over ground atoms: the :class:`Simulator`.
+
+A state is a frozenset of ground atoms ``("pred", "arg1", …)`` (closed world). Applying a
+ground action reads every condition — its precondition and the conditions of its
+conditional effects — in the state before the action, then removes the deletes and adds
+the adds, so an atom both deleted and added stays true (as in VAL, which applies the
+delete list first). Only the plan's own actions are grounded; quantifiers are evaluated
+by joins (see :mod:`artiplan.validate.compiled`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+from artiplan.errors import ArtiplanError
+from artiplan.pddl.syntax import (
+    OBJECT,
+    Action,
+    AndEffect,
+    Atom,
+    Domain,
+    Effect,
+    ForAllEffect,
+    Literal,
+    Problem,
+    When,
+)
+from artiplan.plan import PlanStep
+from artiplan.validate.compiled import (
+    Binder,
+    Collect,
+    Env,
+    GroundAtom,
+    StateView,
+    Test,
+    World,
+    compile_effect,
+    compile_formula,
+    generators_of,
+)
+
+State = frozenset[GroundAtom]
+
+
+class InvalidStepError(ArtiplanError):
+    """A plan step that cannot be applied: ``kind`` says why (see :data:`STEP_ERRORS`)."""
+
+    exit_code = 1
+
+    def __init__(self, message: str, *, step: PlanStep, kind: str) -> None:
+        super().__init__(message, line=step.line or None)
+        self.step = step
+        self.kind = kind
+
+
+#: The kinds of :class:`InvalidStepError`.
+STEP_ERRORS = ("unknown-action", "wrong-arity", "unknown-object", "type-mismatch", "precondition")
+
+
+@dataclass(frozen=True, slots=True)
+class _Schema:
+    action: Action
+    parameters: tuple[str, ...]
+    types: tuple[str, ...]
+    precondition: Test
+    effect: Collect
+    binder: Binder
+
+
+def _effect_predicates(effect: Effect) -> Iterator[str]:
+    if isinstance(effect, Literal):
+        yield effect.atom.predicate
+    elif isinstance(effect, AndEffect):
+        for part in effect.parts:
+            yield from _effect_predicates(part)
+    elif isinstance(effect, ForAllEffect):
+        yield from _effect_predicates(effect.body)
+    elif isinstance(effect, When):
+        yield from _effect_predicates(effect.effect)
+
+
+def _ground_init(atom: Atom) -> GroundAtom:
+    return (atom.predicate, *(t.name for t in atom.args))
+
+
+class Simulator:
+    """Initial state, goal test, applicability and successors of a (domain, problem) task."""
+
+    def __init__(self, domain: Domain, problem: Problem) -> None:
+        self.domain = domain
+        self.problem = problem
+        parents = domain.type_parents()
+        ancestors: dict[str, frozenset[str]] = {}
+        for name in parents:
+            chain, current = {name, OBJECT}, name
+            while parents.get(current, OBJECT) != current and current != OBJECT:
+                current = parents.get(current, OBJECT)
+                chain.add(current)
+            ancestors[name] = frozenset(chain)
+        #: Object name -> declared type; domain constants first, as VAL lists them.
+        self.objects: dict[str, str] = {}
+        for typed in (*domain.constants, *problem.objects):
+            self.objects.setdefault(typed.name, typed.type)
+        object_types = {
+            name: ancestors.get(kind, frozenset({kind, OBJECT}))
+            for name, kind in self.objects.items()
+        }
+        of_type: dict[str, list[str]] = {}
+        for name, kinds in object_types.items():
+            for kind in kinds:
+                of_type.setdefault(kind, []).append(name)
+        fluent = {p for a in domain.actions for p in _effect_predicates(a.effect)}
+        static = frozenset(p.name for p in domain.predicates) - fluent
+        self.world = World({k: tuple(v) for k, v in of_type.items()}, object_types, static)
+        self._init: State = frozenset(_ground_init(a) for a in problem.init)
+        self._static_view = StateView(frozenset(a for a in self._init if a[0] in static))
+        self._schemas = {a.name: self._compile(a) for a in domain.actions}
+        self._goal = compile_formula(problem.goal, self.world)
+
+    def _compile(self, action: Action) -> _Schema:
+        return _Schema(
+            action,
+            tuple(p.name for p in action.parameters),
+            tuple(p.type for p in action.parameters),
+            compile_formula(action.precondition, self.world),
+            compile_effect(action.effect, self.world),
+            Binder(action.parameters, generators_of(action.precondition), self.world),
+        )
+
+    def view(self, state: State) -> StateView:
+        """``state`` with lazily built indexes (static predicates share one index)."""
+        return StateView(state, self._static_view, self.world.static_predicates)
+
+    def initial_state(self) -> State:
+        """The problem's initial state."""
+        return self._init
+
+    def goal_holds(self, state: State) -> bool:
+        """Whether the goal formula is true in ``state``."""
+        return self._goal(self.view(state), {})
+
+    def bind(self, step: PlanStep) -> tuple[Action, Env]:
+        """The schema of ``step`` and its parameter binding; InvalidStepError if malformed."""
+        schema = self._schemas.get(step.action)
+        if schema is None:
+            raise InvalidStepError(
+                f"unknown action '{step.action}'", step=step, kind="unknown-action"
+            )
+        if len(step.args) != len(schema.parameters):
+            raise InvalidStepError(
+                f"action '{step.action}' takes {len(schema.parameters)} argument(s) but "
+                f"{step} gives {len(step.args)}",
+                step=step,
+                kind="wrong-arity",
+            )
+        types = self.world.object_types
+        for arg, param, kind in zip(step.args, schema.parameters, schema.types, strict=True):
+            found = types.get(arg)
+            if found is None:
+                raise InvalidStepError(f"unknown object '{arg}'", step=step, kind="unknown-object")
+            if kind not in found:
+                raise InvalidStepError(
+                    f"'{arg}' is a {self.objects[arg]}, but parameter {param} of "
+                    f"'{step.action}' needs a {kind}",
+                    step=step,
+                    kind="type-mismatch",
+                )
+        return schema.action, dict(zip(schema.parameters, step.args, strict=True))
+
+    def is_applicable(self, state: State, step: PlanStep) -> bool:
+        """Whether ``step``'s precondition holds in ``state`` (InvalidStepError if malformed)."""
+        action, env = self.bind(step)
+        return self._schemas[action.name].precondition(self.view(state), env)
+
+    def effects(self, state: State, step: PlanStep) -> tuple[set[GroundAtom], set[GroundAtom]]:
+        """The ground (adds, deletes) of ``step`` in ``state``, preconditions not checked."""
+        action, env = self.bind(step)
+        adds: set[GroundAtom] = set()
+        deletes: set[GroundAtom] = set()
+        self._schemas[action.name].effect(self.view(state), env, adds, deletes)
+        return adds, deletes
+
+    def successor(self, state: State, step: PlanStep) -> State:
+        """The state after ``step``; InvalidStepError (kind ``precondition``) if inapplicable."""
+        action, env = self.bind(step)
+        schema = self._schemas[action.name]
+        view = self.view(state)
+        if not schema.precondition(view, env):
+            raise InvalidStepError(
+                f"the precondition of {step} is false", step=step, kind="precondition"
+            )
+        adds: set[GroundAtom] = set()
+        deletes: set[GroundAtom] = set()
+        schema.effect(view, env, adds, deletes)
+        # Deletes first, then adds: an atom both deleted and added stays true.
+        return (state - deletes) | adds
+
+    def applicable(self, state: State) -> list[PlanStep]:
+        """Every applicable ground action in ``state`` (for small tasks and tests)."""
+        view = self.view(state)
+        result = []
+        for name, schema in self._schemas.items():
+            for env in schema.binder.bindings(view, {}):
+                if schema.precondition(view, env):
+                    result.append(PlanStep(name, tuple(env[p] for p in schema.parameters)))
+        return result
