@@ -8,11 +8,12 @@ l1 alone. Nothing else differs.
 
 from __future__ import annotations
 
+import pytest
 from formulation_checks import simulate, tasks
 from hypothesis import given, settings
 
 from artiplan.formulations import Model, Variant, decode_state, domain_pddl
-from artiplan.instances import Instance
+from artiplan.instances import Instance, generate_instance
 from artiplan.model import Configuration, Side
 
 
@@ -61,3 +62,30 @@ def test_basic_variants_differ_only_in_their_comments() -> None:
         ]
 
     assert code(Variant.PAPER) == code(Variant.EXACT)
+
+
+def _optimal_length(instance: Instance) -> int:
+    """Breadth-first search over the simulator's state space, goal by goal configuration."""
+    simulator, start = simulate(instance)
+    frontier, seen, depth = [start], {start}, 0
+    while frontier:
+        if any(simulator.goal_holds(state) for state in frontier):
+            return depth
+        next_frontier = []
+        for state in frontier:
+            for step in simulator.applicable(state):
+                successor = simulator.successor(state, step)
+                if successor not in seen:
+                    seen.add(successor)
+                    next_frontier.append(successor)
+        frontier, depth = next_frontier, depth + 1
+    raise AssertionError("goal unreachable")
+
+
+@pytest.mark.parametrize(("joints", "step", "seed"), [(3, 90, 1), (3, 90, 2), (2, 60, 3)])
+def test_optimal_lengths_agree_between_variants(joints: int, step: int, seed: int) -> None:
+    lengths = {
+        variant: _optimal_length(generate_instance(Model.CONDITIONAL, joints, step, seed, variant))
+        for variant in Variant
+    }
+    assert lengths[Variant.PAPER] == lengths[Variant.EXACT] > 0
