@@ -1,0 +1,37 @@
+"""Turning optimal shifts into ground PDDL actions, tracking the state for ``?a1``/``?a2``."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from artiplan.exact.chain import Chain, operator_links
+from artiplan.exact.moves import Shift
+from artiplan.plan import Plan, PlanStep
+
+
+def plan_steps(chain: Chain, moves: Sequence[Shift]) -> Plan:
+    """A plan applying ``moves`` in order from ``chain.initial`` (every order is valid).
+
+    ``?a1`` is the current angle of the operator's ``?joint`` (which, in the exact variant's
+    upstream turns, the operator does not change) and ``?a2`` its neighbour on the cycle.
+    """
+    size = chain.size
+    state = np.array(chain.initial, dtype=np.int64)
+    steps: list[PlanStep] = []
+    for move in moves:
+        shape = chain.increase if move.amount > 0 else chain.decrease
+        turning, held, joint = operator_links(chain, shape, move.first, move.last)
+        fixed = (chain.links[turning], chain.links[held], chain.joints[joint - 1])
+        start = int(state[joint - 1])
+        # The bound joint itself moves with the shift unless it lies outside first..last.
+        drift = shape.direction if move.first <= joint <= move.last else 0
+        offset = 1 if shape.following_is_next else -1
+        for t in range(abs(move.amount)):
+            a1 = (start + t * drift) % size
+            args = shape.arguments(*fixed, chain.angles[a1], chain.angles[(a1 + offset) % size])
+            steps.append(PlanStep(shape.name, args))
+        state[move.first - 1 : move.last] += shape.direction * abs(move.amount)
+        state %= size
+    return Plan(tuple(steps))
