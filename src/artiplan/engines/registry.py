@@ -14,6 +14,7 @@ from artiplan.errors import InputError
 
 #: Planner name -> "module:factory". Add one line per planner.
 PLANNERS: dict[str, str] = {
+    "exact": "artiplan.engines.exact:ExactPlanner",
 }
 
 
