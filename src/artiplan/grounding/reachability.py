@@ -1,0 +1,321 @@
+"""Relaxed reachability: a Datalog-style fixpoint over the normalized schemas.
+
+Every schema is a rule ``body atoms → binding``; every effect is a rule whose body is a
+projection of the schema's bindings onto the effect's OWN variables (a virtual atom) plus
+its condition atoms. Facts are processed one at a time from a queue; a new fact triggers
+the rules with a matching body atom, and the rest of the body is joined through
+per-predicate argument indexes against the facts processed so far, so that each binding
+is found exactly once and no Cartesian product of parameter domains is ever built.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+
+from artiplan.grounding.normalize import Conjunction, NormalAction, NormalTask
+from artiplan.pddl.syntax import Atom, Term, Variable
+
+Fact = tuple[str, ...]
+# An argument of a rule atom: (True, variable index) or (False, object name).
+_Arg = tuple[bool, int | str]
+
+
+@dataclass(slots=True)
+class _Step:
+    """Match one body atom; then check the filters whose variables are now all bound."""
+
+    predicate: str
+    args: tuple[_Arg, ...]
+    filters: tuple[tuple[str, tuple[_Arg, ...]], ...] = ()
+
+
+@dataclass(slots=True)
+class Rule:
+    """A body (atoms over numbered variables) and what a binding of it produces."""
+
+    kind: str  # "action" or "effect"
+    action: int
+    effect: int
+    variables: tuple[str, ...]
+    body: tuple[tuple[str, tuple[_Arg, ...]], ...]
+    filters: tuple[tuple[str, tuple[_Arg, ...]], ...]
+    plans: list[list[_Step]] = field(default_factory=list)
+
+
+def _arg(term: Term, index: dict[str, int]) -> _Arg:
+    return (True, index[term.name]) if isinstance(term, Variable) else (False, term.name)
+
+
+def _filters(
+    cond: Conjunction, index: dict[str, int], static: frozenset[str]
+) -> list[tuple[str, tuple[_Arg, ...]]]:
+    """Equality, inequality and static negated atoms, checked as soon as they are bound."""
+    result: list[tuple[str, tuple[_Arg, ...]]] = []
+    for left, right in cond.equal:
+        result.append(("=", (_arg(left, index), _arg(right, index))))
+    for left, right in cond.distinct:
+        result.append(("!=", (_arg(left, index), _arg(right, index))))
+    for atom in cond.negated:
+        if atom.predicate in static:
+            result.append(("!" + atom.predicate, tuple(_arg(t, index) for t in atom.args)))
+    return result
+
+
+def _vars_of(args: Sequence[_Arg]) -> set[int]:
+    return {int(v) for is_var, v in args if is_var}
+
+
+def _plan(rule: Rule, trigger: int) -> list[_Step]:
+    """Join order when body atom ``trigger`` is the new fact: most-bound atom first."""
+    bound = _vars_of(rule.body[trigger][1])
+    remaining = [i for i in range(len(rule.body)) if i != trigger]
+    pending = list(rule.filters)
+    order = [trigger]
+    while remaining:
+        best = max(
+            remaining,
+            key=lambda i: (
+                sum(1 for is_var, v in rule.body[i][1] if not is_var or int(v) in bound),
+                -len(_vars_of(rule.body[i][1]) - bound),
+                not rule.body[i][0].startswith("type:"),
+            ),
+        )
+        remaining.remove(best)
+        order.append(best)
+        bound |= _vars_of(rule.body[best][1])
+    steps: list[_Step] = []
+    bound = set()
+    for i in order:
+        pred, args = rule.body[i]
+        bound |= _vars_of(args)
+        ready = tuple(f for f in pending if _vars_of(f[1]) <= bound)
+        pending = [f for f in pending if f not in ready]
+        steps.append(_Step(pred, args, ready))
+    if pending:  # variables never bound by an atom: cannot happen (types bind them all)
+        steps[-1].filters = steps[-1].filters + tuple(pending)
+    return steps
+
+
+def build_rules(task: NormalTask) -> list[Rule]:
+    """One rule per schema and one per schema effect."""
+    static = frozenset(
+        p for p in {a[0] for a in task.init} if p not in task.fluent_predicates
+    )
+    rules: list[Rule] = []
+    for ai, action in enumerate(task.actions):
+        names = action.parameters + action.hidden
+        index = {n: i for i, n in enumerate(names)}
+        body = tuple(
+            (a.predicate, tuple(_arg(t, index) for t in a.args)) for a in action.precondition.atoms
+        )
+        rules.append(
+            Rule("action", ai, -1, names, body, tuple(_filters(action.precondition, index, static)))
+        )
+        for ei, effect in enumerate(action.effects):
+            used = effect_key_variables(action, ei)
+            all_vars = used + effect.variables
+            eindex = {n: i for i, n in enumerate(all_vars)}
+            virtual = (virtual_predicate(ai, ei), tuple((True, i) for i in range(len(used))))
+            ebody = (
+                virtual,
+                *(
+                    (a.predicate, tuple(_arg(t, eindex) for t in a.args))
+                    for a in effect.condition.atoms
+                ),
+            )
+            rules.append(
+                Rule(
+                    "effect", ai, ei, all_vars, ebody,
+                    tuple(_filters(effect.condition, eindex, static)),
+                )
+            )
+    for rule in rules:
+        rule.plans = [_plan(rule, i) for i in range(len(rule.body))]
+    return rules
+
+
+def virtual_predicate(action: int, effect: int) -> str:
+    """Name of the projection of schema ``action``'s bindings onto effect ``effect``."""
+    return f"@a{action}e{effect}"
+
+
+def effect_key_variables(action: NormalAction, effect_index: int) -> tuple[str, ...]:
+    """The schema parameters an effect mentions: its memoisation key."""
+    effect = action.effects[effect_index]
+    mentioned = effect.condition.variables()
+    for atom in (*effect.adds, *effect.deletes):
+        mentioned.update(t.name for t in atom.args if isinstance(t, Variable))
+    return tuple(n for n in action.parameters + action.hidden if n in mentioned)
+
+
+@dataclass(slots=True)
+class Reachability:
+    """Result of the fixpoint: reached facts and the bindings of every rule."""
+
+    facts: set[Fact]
+    action_bindings: list[list[tuple[str, ...]]]
+    effect_bindings: dict[tuple[int, int], dict[tuple[str, ...], list[tuple[str, ...]]]]
+
+
+def _check(kind: str, values: list[str], facts: set[Fact]) -> bool:
+    if kind == "=":
+        return values[0] == values[1]
+    if kind == "!=":
+        return values[0] != values[1]
+    return (kind[1:], *values) not in facts
+
+
+class _Explorer:
+    """The fixpoint's state: processed facts, their indexes, and the bindings found."""
+
+    def __init__(self, task: NormalTask, rules: list[Rule]) -> None:
+        self.task = task
+        self.init = set(task.init)
+        self.reached: set[Fact] = set(self.init)
+        self.queue: deque[Fact] = deque(sorted(self.init))
+        self.index: dict[tuple[str, int, str], list[Fact]] = {}
+        self.by_pred: dict[str, list[Fact]] = {}
+        self.action_bindings: list[list[tuple[str, ...]]] = [[] for _ in task.actions]
+        self.effect_bindings: dict[
+            tuple[int, int], dict[tuple[str, ...], list[tuple[str, ...]]]
+        ] = {}
+        self.keys = {
+            (ai, ei): effect_key_variables(a, ei)
+            for ai, a in enumerate(task.actions)
+            for ei in range(len(a.effects))
+        }
+        self.triggers: dict[str, list[tuple[Rule, int]]] = {}
+        for rule in rules:
+            for i, (pred, _) in enumerate(rule.body):
+                self.triggers.setdefault(pred, []).append((rule, i))
+
+    def add(self, fact: Fact) -> None:
+        if fact not in self.reached:
+            self.reached.add(fact)
+            self.queue.append(fact)
+
+    def join(self, steps: list[_Step], depth: int, binding: list[str | None]) -> Iterator[None]:
+        """Extend ``binding`` over ``steps[depth:]``; yields once per complete binding."""
+        if depth == len(steps):
+            yield None
+            return
+        step = steps[depth]
+        required: list[tuple[int, str]] = []
+        free: list[tuple[int, int]] = []
+        for pos, (is_var, v) in enumerate(step.args):
+            if not is_var:
+                required.append((pos, str(v)))
+            elif binding[int(v)] is not None:
+                required.append((pos, str(binding[int(v)])))
+            else:
+                free.append((pos, int(v)))
+        if required:
+            pos0, val0 = required[0]
+            candidates = self.index.get((step.predicate, pos0 + 1, val0), [])
+        else:
+            candidates = self.by_pred.get(step.predicate, [])
+        for fact in candidates:
+            if any(fact[p + 1] != val for p, val in required):
+                continue
+            assigned: list[int] = []
+            ok = True
+            for pos, var in free:
+                current = binding[var]
+                if current is None:
+                    binding[var] = fact[pos + 1]
+                    assigned.append(var)
+                elif current != fact[pos + 1]:
+                    ok = False
+                    break
+            if ok and step.filters:
+                ok = self.passes(step.filters, binding)
+            if ok:
+                yield from self.join(steps, depth + 1, binding)
+            for var in assigned:
+                binding[var] = None
+
+    def passes(
+        self, filters: tuple[tuple[str, tuple[_Arg, ...]], ...], binding: list[str | None]
+    ) -> bool:
+        for kind, fargs in filters:
+            values = [str(binding[int(v)]) if is_var else str(v) for is_var, v in fargs]
+            if not _check(kind, values, self.init):
+                return False
+        return True
+
+    def run(self) -> Reachability:
+        while self.queue:
+            fact = self.queue.popleft()
+            # The fact counts as processed before the join, so a rule using it twice works.
+            self.by_pred.setdefault(fact[0], []).append(fact)
+            for pos, value in enumerate(fact[1:], start=1):
+                self.index.setdefault((fact[0], pos, value), []).append(fact)
+            for rule, trigger in self.triggers.get(fact[0], ()):
+                self.trigger(rule, trigger, fact)
+        return Reachability(self.reached, self.action_bindings, self.effect_bindings)
+
+    def trigger(self, rule: Rule, trigger: int, fact: Fact) -> None:
+        steps = rule.plans[trigger]
+        binding: list[str | None] = [None] * len(rule.variables)
+        for (is_var, v), value in zip(steps[0].args, fact[1:], strict=True):
+            if not is_var:
+                if v != value:
+                    return
+            elif binding[int(v)] is None:
+                binding[int(v)] = value
+            elif binding[int(v)] != value:
+                return
+        if steps[0].filters and not self.passes(steps[0].filters, binding):
+            return
+        # A binding is found when its last-processed body fact is processed (every other
+        # body fact is in the indexes by then); a fact matching several body atoms only
+        # counts from the first of them.
+        for _ in self.join(steps, 1, binding):
+            values = tuple(str(b) for b in binding)
+            if _is_first_trigger(rule, trigger, values, fact):
+                self.fire(rule, values)
+
+    def fire(self, rule: Rule, values: tuple[str, ...]) -> None:
+        action = self.task.actions[rule.action]
+        if rule.kind == "action":
+            self.action_bindings[rule.action].append(values)
+            index = {n: i for i, n in enumerate(rule.variables)}
+            for ei in range(len(action.effects)):
+                key = self.keys[(rule.action, ei)]
+                self.add((virtual_predicate(rule.action, ei), *(values[index[n]] for n in key)))
+            return
+        effect = action.effects[rule.effect]
+        nkey = len(self.keys[(rule.action, rule.effect)])
+        self.effect_bindings.setdefault((rule.action, rule.effect), {}).setdefault(
+            values[:nkey], []
+        ).append(values[nkey:])
+        eindex = {n: i for i, n in enumerate(rule.variables)}
+        for atom in effect.adds:
+            self.add(_instantiate(atom, eindex, values))
+
+
+def explore(task: NormalTask, rules: list[Rule]) -> Reachability:
+    """Run the fixpoint from the initial facts."""
+    return _Explorer(task, rules).run()
+
+
+def _ground_atom(args: tuple[_Arg, ...], pred: str, values: tuple[str, ...]) -> Fact:
+    return (pred, *(values[int(v)] if is_var else str(v) for is_var, v in args))
+
+
+def _is_first_trigger(rule: Rule, trigger: int, values: tuple[str, ...], fact: Fact) -> bool:
+    """Count a binding once: only from the first body position its trigger fact matches."""
+    for i in range(trigger):
+        pred, args = rule.body[i]
+        if pred == fact[0] and _ground_atom(args, pred, values) == fact:
+            return False
+    return True
+
+
+def _instantiate(atom: Atom, index: dict[str, int], values: tuple[str, ...]) -> Fact:
+    return (
+        atom.predicate,
+        *(values[index[t.name]] if isinstance(t, Variable) else t.name for t in atom.args),
+    )

@@ -1,0 +1,165 @@
+"""The ground task: integer facts, states as ``int`` bitsets, operators as masks.
+
+Fact ``i`` is bit ``1 << i`` of a state. An operator has positive and negative precondition
+masks, unconditional add/delete masks and shared :class:`EffectGroup` objects holding its
+conditional effects, indexed by one condition fact each, so that applying an operator costs
+time in the number of relevant TRUE facts, not in the number of effects. Semantics are
+VAL's: every condition is read in the old state, deletes are applied before adds.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass, field
+
+
+@dataclass(frozen=True, slots=True)
+class CondEffect:
+    """``when pre ∧ ¬neg: add, delete`` (masks over facts)."""
+
+    pre: int
+    neg: int
+    add: int
+    delete: int
+
+
+@dataclass(frozen=True, slots=True)
+class EffectGroup:
+    """Conditional effects of one schema effect for one binding of its own variables.
+
+    ``triggers`` maps a single-bit fact mask to the effects whose condition contains that
+    fact; ``mask`` is the union of the trigger facts; ``always`` have no positive condition.
+    Ground operators that agree on the effect's variables share the same group object.
+    """
+
+    mask: int
+    triggers: Mapping[int, tuple[CondEffect, ...]]
+    always: tuple[CondEffect, ...] = ()
+
+    def __len__(self) -> int:
+        return sum(len(v) for v in self.triggers.values()) + len(self.always)
+
+    def effects(self) -> Iterator[CondEffect]:
+        """Every conditional effect of the group."""
+        for group in self.triggers.values():
+            yield from group
+        yield from self.always
+
+
+@dataclass(frozen=True, slots=True)
+class Operator:
+    """A ground operator; ``visible`` is False for compiled helper operators (goal)."""
+
+    name: str
+    args: tuple[str, ...]
+    pre: int
+    neg: int
+    add: int
+    delete: int
+    groups: tuple[EffectGroup, ...] = ()
+    visible: bool = True
+
+    def __str__(self) -> str:
+        return "(" + " ".join([self.name, *self.args]) + ")"
+
+    def applicable(self, state: int) -> bool:
+        """Whether the precondition holds in ``state``."""
+        return state & self.pre == self.pre and not state & self.neg
+
+    def apply(self, state: int) -> int:
+        """The successor of ``state`` (the operator must be applicable)."""
+        if not self.groups:
+            return (state & ~self.delete) | self.add
+        add, delete = self.add, self.delete
+        for group in self.groups:
+            hits = state & group.mask
+            triggers = group.triggers
+            while hits:
+                bit = hits & -hits
+                hits ^= bit
+                for eff in triggers[bit]:
+                    if state & eff.pre == eff.pre and not state & eff.neg:
+                        add |= eff.add
+                        delete |= eff.delete
+            for eff in group.always:
+                if state & eff.pre == eff.pre and not state & eff.neg:
+                    add |= eff.add
+                    delete |= eff.delete
+        return (state & ~delete) | add
+
+
+@dataclass(frozen=True, slots=True)
+class Task:
+    """A ground STRIPS task with negative preconditions and conditional effects."""
+
+    facts: tuple[tuple[str, ...], ...]
+    operators: tuple[Operator, ...]
+    init: int
+    goal: int
+    goal_neg: int = 0
+    stats: Mapping[str, float | int] = field(default_factory=dict)
+
+    def goal_reached(self, state: int) -> bool:
+        """Whether ``state`` satisfies the goal."""
+        return state & self.goal == self.goal and not state & self.goal_neg
+
+    def fact_name(self, index: int) -> str:
+        """``(pred arg …)`` for fact ``index``."""
+        return "(" + " ".join(self.facts[index]) + ")"
+
+    def state_atoms(self, state: int) -> frozenset[tuple[str, ...]]:
+        """The true fluent atoms of ``state``."""
+        return frozenset(self.facts[i] for i in bits(state))
+
+    def conditional_effect_count(self) -> int:
+        """Distinct conditional effects (shared groups counted once)."""
+        seen: dict[int, int] = {}
+        for op in self.operators:
+            for group in op.groups:
+                seen[id(group)] = len(group)
+        return sum(seen.values())
+
+
+def bits(mask: int) -> Iterator[int]:
+    """Indices of the set bits of ``mask``, lowest first."""
+    while mask:
+        low = mask & -mask
+        yield low.bit_length() - 1
+        mask ^= low
+
+
+class SuccessorGenerator:
+    """Applicable operators of a state, found through one indexed precondition fact each."""
+
+    def __init__(self, task: Task) -> None:
+        counts: dict[int, int] = {}
+        for op in task.operators:
+            for i in bits(op.pre):
+                counts[i] = counts.get(i, 0) + 1
+        by_fact: dict[int, list[Operator]] = {}
+        always: list[Operator] = []
+        for op in task.operators:
+            if op.pre:
+                # Index by the precondition fact fewest operators share: the most selective.
+                key = min(bits(op.pre), key=lambda i: (counts[i], i))
+                by_fact.setdefault(1 << key, []).append(op)
+            else:
+                always.append(op)
+        self._by_fact = {k: tuple(v) for k, v in by_fact.items()}
+        self._mask = 0
+        for k in self._by_fact:
+            self._mask |= k
+        self._always = tuple(always)
+
+    def applicable(self, state: int) -> list[Operator]:
+        """Every operator applicable in ``state``, in a fixed order."""
+        result = [op for op in self._always if not state & op.neg]
+        hits = state & self._mask
+        by_fact = self._by_fact
+        while hits:
+            bit = hits & -hits
+            hits ^= bit
+            for op in by_fact[bit]:
+                if state & op.pre == op.pre and not state & op.neg:
+                    result.append(op)
+        return result

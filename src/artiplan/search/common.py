@@ -1,0 +1,129 @@
+"""What every search engine shares: limits, the result, progress reports, plan extraction."""
+
+from __future__ import annotations
+
+import enum
+import resource
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+from artiplan.grounding.task import Operator, Task
+
+
+class SearchStatus(enum.Enum):
+    """How a search ended."""
+
+    SOLVED = "solved"
+    UNSOLVABLE = "unsolvable"
+    TIMEOUT = "timeout"
+    MEMOUT = "memout"
+
+
+@dataclass(frozen=True, slots=True)
+class SearchLimits:
+    """Time (seconds of wall clock from ``started``) and memory (MB of peak RSS) budgets."""
+
+    seconds: float | None = None
+    memory_mb: float | None = None
+    started: float = field(default_factory=time.perf_counter)
+
+
+@dataclass(frozen=True, slots=True)
+class SearchResult:
+    """A plan (operators, in order) or why there is none, with counters."""
+
+    status: SearchStatus
+    plan: tuple[Operator, ...] | None = None
+    expansions: int = 0
+    evaluations: int = 0
+    generated: int = 0
+    optimal: bool = False
+    stats: Mapping[str, float | int | str] = field(default_factory=dict)
+
+
+#: Progress callback: (engine name, counters such as expansions, h, g, seconds).
+Progress = Callable[[str, Mapping[str, float | int]], None]
+
+
+def no_progress(_engine: str, _counters: Mapping[str, float | int]) -> None:
+    """A progress callback that reports nothing."""
+
+
+def peak_memory_mb() -> float:
+    """Peak resident set size of this process, in MB."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def current_memory_mb() -> float:
+    """Current resident set size, in MB (from /proc; falls back to the peak)."""
+    try:
+        with open("/proc/self/statm", encoding="ascii") as handle:
+            pages = int(handle.read().split()[1])
+    except (OSError, ValueError, IndexError):
+        return peak_memory_mb()
+    return pages * resource.getpagesize() / (1024.0 * 1024.0)
+
+
+class Budget:
+    """Checks the limits every ``period`` calls and reports progress every ``report`` s."""
+
+    def __init__(
+        self, limits: SearchLimits, progress: Progress, engine: str, period: int = 256
+    ) -> None:
+        self.limits = limits
+        self.progress = progress
+        self.engine = engine
+        self.period = period
+        self._calls = 0
+        self._next_report = time.perf_counter() + 2.0
+
+    def elapsed(self) -> float:
+        """Seconds since the limits' start."""
+        return time.perf_counter() - self.limits.started
+
+    def exceeded(self, counters: Mapping[str, float | int] | None = None) -> SearchStatus | None:
+        """TIMEOUT or MEMOUT when a limit is exceeded (checked every ``period`` calls)."""
+        self._calls += 1
+        if self._calls % self.period:
+            return None
+        return self.check(counters)
+
+    def check(self, counters: Mapping[str, float | int] | None = None) -> SearchStatus | None:
+        """Check the limits now."""
+        now = time.perf_counter()
+        limits = self.limits
+        if limits.seconds is not None and now - limits.started > limits.seconds:
+            return SearchStatus.TIMEOUT
+        if limits.memory_mb is not None and current_memory_mb() > limits.memory_mb:
+            return SearchStatus.MEMOUT
+        if counters is not None and now >= self._next_report:
+            self._next_report = now + 2.0
+            self.progress(self.engine, {**counters, "seconds": round(now - limits.started, 2)})
+        return None
+
+
+def extract_plan(
+    parents: Mapping[int, tuple[int, Operator | None]], goal_state: int
+) -> tuple[Operator, ...]:
+    """Follow parent pointers from ``goal_state`` back to the initial state."""
+    steps: list[Operator] = []
+    state = goal_state
+    while True:
+        parent, op = parents[state]
+        if op is None:
+            break
+        steps.append(op)
+        state = parent
+    steps.reverse()
+    return tuple(steps)
+
+
+def plan_is_valid(task: Task, plan: tuple[Operator, ...]) -> bool:
+    """Replay ``plan`` on the ground task (a cheap internal check, not the validator)."""
+    state = task.init
+    for op in plan:
+        if not op.applicable(state):
+            return False
+        state = op.apply(state)
+    return task.goal_reached(state)

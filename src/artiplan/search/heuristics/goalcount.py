@@ -1,0 +1,31 @@
+"""The goal-count heuristic and the blind heuristic (0 on goals, 1 elsewhere)."""
+
+from __future__ import annotations
+
+from artiplan.grounding.task import Task
+
+
+class GoalCount:
+    """Number of goal literals not satisfied."""
+
+    name = "goalcount"
+
+    def __init__(self, task: Task) -> None:
+        self.goal = task.goal
+        self.goal_neg = task.goal_neg
+
+    def __call__(self, state: int) -> int | None:
+        return (self.goal & ~state).bit_count() + (self.goal_neg & state).bit_count()
+
+
+class Blind:
+    """Admissible and uninformed: 0 in goal states, 1 elsewhere."""
+
+    name = "blind"
+    admissible = True
+
+    def __init__(self, task: Task) -> None:
+        self.task = task
+
+    def __call__(self, state: int) -> int | None:
+        return 0 if self.task.goal_reached(state) else 1

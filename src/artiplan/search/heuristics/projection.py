@@ -1,0 +1,110 @@
+"""Sum of atomic projections: each SAS+ variable's distance to its goal value.
+
+The SAS+ variables come from :mod:`artiplan.grounding.invariants`. For each variable with a
+goal value the domain transition graph (every effect that changes its value, other
+conditions ignored) gives a goal distance per value; the heuristic is the sum over goal
+variables plus one per unsatisfied goal fact outside every variable. Under that sum the
+value of a state is LINEAR in its true facts, so a successor is evaluated from its
+parent's value and the facts that changed. Inadmissible when one operator changes several
+variables (the conditional model); exact when every operator changes one (the basic one).
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from artiplan.grounding.invariants import Variable, sas_variables
+from artiplan.grounding.task import Task, bits
+
+#: A weight meaning "this value can never reach the goal value": a dead end.
+DEAD = 1 << 40
+
+
+def _transitions(task: Task, var: Variable) -> dict[int, set[int]]:
+    """Predecessor lists of the variable's domain transition graph (fact -> sources)."""
+    preds: dict[int, set[int]] = {f: set() for f in var.facts}
+    mask = var.mask
+    seen_groups: set[int] = set()
+
+    def unit(pre: int, add: int) -> None:
+        new = add & mask
+        if not new:
+            return
+        target = new.bit_length() - 1
+        req = pre & mask
+        sources = list(bits(req)) if req else list(var.facts)
+        preds[target].update(s for s in sources if s != target)
+
+    for op in task.operators:
+        unit(op.pre, op.add)
+        for group in op.groups:
+            if id(group) in seen_groups:
+                continue
+            seen_groups.add(id(group))
+            for eff in group.effects():
+                unit(eff.pre, eff.add)
+    return preds
+
+
+class ProjectionSum:
+    """h(s) = Σ goal-variable DTG distances + unsatisfied goal facts outside variables."""
+
+    name = "projection"
+
+    def __init__(self, task: Task) -> None:
+        self.task = task
+        self.variables = sas_variables(task)
+        weight: dict[int, int] = {}
+        constant = 0
+        covered = 0
+        for var in self.variables:
+            covered |= var.mask
+            goal = task.goal & var.mask
+            if not goal:
+                continue
+            preds = _transitions(task, var)
+            target = goal.bit_length() - 1
+            distance = {target: 0}
+            queue = deque([target])
+            while queue:
+                f = queue.popleft()
+                for src in preds[f]:
+                    if src not in distance:
+                        distance[src] = distance[f] + 1
+                        queue.append(src)
+            for f in var.facts:
+                weight[1 << f] = distance.get(f, DEAD)
+        for f in bits(task.goal & ~covered):
+            weight[1 << f] = -1
+            constant += 1
+        self.weights = weight
+        self.relevant = 0
+        for bit in weight:
+            self.relevant |= bit
+        self.constant = constant
+        self.goal_variables = sum(1 for v in self.variables if task.goal & v.mask)
+
+    def __call__(self, state: int) -> int | None:
+        """The heuristic value, or None for a recognised dead end."""
+        value = self.constant
+        hits = state & self.relevant
+        weights = self.weights
+        while hits:
+            bit = hits & -hits
+            hits ^= bit
+            value += weights[bit]
+        return None if value >= DEAD else value
+
+    def incremental(self, parent: int, parent_value: int, child: int) -> int | None:
+        """The value of ``child`` from its parent's, in time linear in the changed facts."""
+        diff = (parent ^ child) & self.relevant
+        value = parent_value
+        weights = self.weights
+        while diff:
+            bit = diff & -diff
+            diff ^= bit
+            if child & bit:
+                value += weights[bit]
+            else:
+                value -= weights[bit]
+        return None if value >= DEAD else value
