@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import importlib.util
 import shutil
+import sys
 from pathlib import Path
 
 
@@ -51,4 +52,13 @@ def val_validate() -> Path | None:
 def gringo() -> Path | None:
     """Debian's ``gringo``, which LAPKT's grounder needs."""
     on_path = shutil.which("gringo")
+    return Path(on_path) if on_path else None
+
+
+def lapkt_command() -> Path | None:
+    """``lapkt_cmd.py``, the command-line front end PyPI ``lapkt`` installs beside Python."""
+    beside = Path(sys.executable).parent / "lapkt_cmd.py"
+    if beside.exists():
+        return beside
+    on_path = shutil.which("lapkt_cmd.py")
     return Path(on_path) if on_path else None

@@ -47,6 +47,14 @@ class PlanResult:
     optimal: bool = False
 
 
+@dataclass(frozen=True, slots=True)
+class Availability:
+    """Whether a planner can run on this machine, and if not why (binary missing, …)."""
+
+    usable: bool
+    reason: str = ""
+
+
 @runtime_checkable
 class Planner(Protocol):
     """A planner: built-in search, the exact solver, or an external binary."""
@@ -58,4 +66,13 @@ class Planner(Protocol):
 
     def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
         """Plan for the task given as PDDL files, within ``limits``; never raises on failure."""
+        ...
+
+
+@runtime_checkable
+class ReportsAvailability(Protocol):
+    """A planner that can tell whether it is usable here (external binaries can be missing)."""
+
+    def availability(self) -> Availability:
+        """Usable or not on this machine, with the reason."""
         ...

@@ -14,7 +14,15 @@ from artiplan.errors import InputError
 
 #: Planner name -> "module:factory". Add one line per planner.
 PLANNERS: dict[str, str] = {
+    "builtin": "artiplan.engines.builtin:BuiltinPlanner",
     "exact": "artiplan.engines.exact:ExactPlanner",
+    "fd-lama-first": "artiplan.engines.fd:lama_first",
+    "fd-lama": "artiplan.engines.fd:lama",
+    "fd": "artiplan.engines.fd:search",
+    "lpg": "artiplan.engines.lpg:create",
+    "bfws": "artiplan.engines.lapkt:bfws",
+    "siw": "artiplan.engines.lapkt:siw",
+    "command": "artiplan.engines.command:create",
 }
 
 

@@ -1,0 +1,174 @@
+"""Fast Downward, through the driver bundled in PyPI ``up-fast-downward``.
+
+Aliases ``lama-first`` and ``lama`` (anytime: the last plan file ``sas_plan.N`` is the
+best) and a free ``--search`` string. Exit codes follow the driver's ``returncodes.py``.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from artiplan.engines import binaries
+from artiplan.engines.external import (
+    Finished,
+    failure,
+    log_reason,
+    plan_result,
+    planner_options,
+    run_in_scratch,
+)
+from artiplan.engines.process import limit_status
+from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
+from artiplan.errors import InputError
+
+#: The driver's exit codes (driver/returncodes.py) mapped to a status when no plan exists.
+#: 12 is an incomplete search that gave up: no proof that no plan exists, so not UNSOLVABLE.
+EXIT_STATUS: dict[int, tuple[Status, str]] = {
+    10: (Status.UNSOLVABLE, "translator proved the task unsolvable"),
+    11: (Status.UNSOLVABLE, "search proved the task unsolvable"),
+    12: (Status.ERROR, "incomplete search ended without a plan"),
+    13: (Status.UNSOLVABLE, "no plan within the cost bound"),
+    20: (Status.MEMOUT, "translator out of memory"),
+    21: (Status.TIMEOUT, "translator out of time"),
+    22: (Status.MEMOUT, "search out of memory"),
+    23: (Status.TIMEOUT, "search out of time"),
+    24: (Status.MEMOUT, "search out of memory and time"),
+    30: (Status.ERROR, "translator critical error"),
+    31: (Status.ERROR, "translator input error"),
+    32: (Status.ERROR, "search critical error"),
+    33: (Status.ERROR, "search input error"),
+    34: (Status.UNSUPPORTED, "search configuration does not support this task"),
+    35: (Status.ERROR, "driver critical error"),
+    36: (Status.ERROR, "driver input error"),
+    37: (Status.UNSUPPORTED, "driver: unsupported"),
+}
+#: Exit codes with which a plan may have been written (plan found, then a limit hit).
+PLAN_CODES = frozenset({0, 1, 2, 3})
+
+ALIASES = ("lama-first", "lama")
+
+
+class FastDownward:
+    """Fast Downward with an alias (``lama-first``, ``lama``) or a ``--search`` string."""
+
+    def __init__(
+        self,
+        *,
+        alias: str | None = None,
+        search: str | None = None,
+        name: str | None = None,
+        log_dir: Path | None = None,
+    ) -> None:
+        if alias is not None and search is not None:
+            raise InputError("Fast Downward takes an alias or a --search string, not both")
+        if alias is not None and alias not in ALIASES:
+            raise InputError(f"unknown Fast Downward alias {alias!r} (known: {', '.join(ALIASES)})")
+        self.alias = alias
+        self.search = search
+        self._name = name or (f"fd-{alias}" if alias else "fd")
+        self.log_dir = log_dir
+
+    @property
+    def name(self) -> str:
+        """``fd-lama-first``, ``fd-lama`` or ``fd``."""
+        return self._name
+
+    @property
+    def anytime(self) -> bool:
+        """Whether the configuration writes a sequence of improving plans."""
+        return self.alias == "lama"
+
+    def availability(self) -> Availability:
+        """Usable iff the driver of ``up-fast-downward`` is installed."""
+        if binaries.fast_downward_driver() is None:
+            return Availability(False, "PyPI package up-fast-downward is not installed")
+        if self.alias is None and not self.search:
+            return Availability(True, "Fast Downward driver found; give a --search string")
+        return Availability(True, "Fast Downward driver from up-fast-downward")
+
+    def command(self, domain: Path, problem: Path, scratch: Path) -> list[str]:
+        """The driver's command line; plans go to ``scratch/sas_plan[.N]``."""
+        driver = binaries.fast_downward_driver()
+        if driver is None:
+            raise InputError("Fast Downward is not installed (PyPI up-fast-downward)")
+        argv = [sys.executable, str(driver), "--plan-file", str(scratch / "sas_plan")]
+        if self.alias is not None:
+            argv += ["--alias", self.alias, str(domain), str(problem)]
+        else:
+            argv += [str(domain), str(problem), "--search", str(self.search)]
+        return argv
+
+    def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
+        """Run the driver, map its exit code, and return the (last) plan, validated."""
+        availability = self.availability()
+        if not availability.usable:
+            return PlanResult(Status.UNSUPPORTED, self.name, message=availability.reason)
+        if self.alias is None and not (self.search or "").strip():
+            return PlanResult(
+                Status.ERROR, self.name, message="planner fd needs a --search string (--fd-search)"
+            )
+        domain, problem = domain.resolve(), problem.resolve()
+        run = run_in_scratch(
+            self.name,
+            lambda scratch: self.command(domain, problem, scratch),
+            lambda scratch: scratch.glob("sas_plan*"),
+            limits,
+            self.log_dir,
+        )
+        if isinstance(run, PlanResult):
+            return run
+        return self._result(run, domain, problem, limits)
+
+    def _result(self, run: Finished, domain: Path, problem: Path, limits: Limits) -> PlanResult:
+        outcome = run.outcome
+        code = outcome.returncode
+        stopped = limit_status(outcome, limits)
+        if run.plan_texts and (code in PLAN_CODES or (self.anytime and stopped is not None)):
+            note = ""
+            if code != 0 or stopped is not None:
+                note = "anytime search stopped by a limit; the last plan is kept"
+            return plan_result(
+                self.name,
+                outcome,
+                (domain, problem),
+                (run.plan_texts[-1], run.plan_files[-1].name),
+                note,
+                plans_found=len(run.plan_texts),
+            )
+        if stopped is not None:
+            return failure(self.name, stopped, outcome, f"{stopped.value} (limits {limits})")
+        if code in EXIT_STATUS:
+            status, what = EXIT_STATUS[code]
+            return failure(self.name, status, outcome, f"{what} (exit {code})")
+        if code == 0:
+            return failure(self.name, Status.ERROR, outcome, "exit 0 but no plan file written")
+        reason = log_reason(outcome, "no output")
+        if code < 0:
+            return failure(self.name, Status.ERROR, outcome, f"killed by signal {-code}: {reason}")
+        return failure(self.name, Status.ERROR, outcome, f"exit {code}: {reason}")
+
+
+def lama_first(**options: object) -> FastDownward:
+    """``fd-lama-first``: LAMA's first iteration (greedy, FF + landmarks)."""
+    return FastDownward(alias="lama-first", log_dir=_log_dir(options, "fd-lama-first"))
+
+
+def lama(**options: object) -> FastDownward:
+    """``fd-lama``: anytime LAMA; the best (last) plan is returned."""
+    return FastDownward(alias="lama", log_dir=_log_dir(options, "fd-lama"))
+
+
+def search(**options: object) -> FastDownward:
+    """``fd``: Fast Downward with ``search=`` a free ``--search`` string (checked at solve)."""
+    chosen = planner_options(options, "fd", ("search", "log_dir"))
+    text = chosen.get("search")
+    return FastDownward(
+        search=str(text) if text is not None else None,
+        log_dir=Path(str(chosen["log_dir"])) if "log_dir" in chosen else None,
+    )
+
+
+def _log_dir(options: dict[str, object], planner: str) -> Path | None:
+    chosen = planner_options(options, planner, ("log_dir",))
+    return Path(str(chosen["log_dir"])) if "log_dir" in chosen else None

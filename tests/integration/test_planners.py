@@ -1,0 +1,172 @@
+"""The real external planners (Fast Downward, LPG, LAPKT) on small generated instances."""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+import psutil
+import pytest
+
+from artiplan.engines.protocol import Limits, PlanResult, Status
+from artiplan.engines.registry import create
+from artiplan.formulations import Model
+from artiplan.instances import generate_instance, write_instance_files
+from artiplan.validate import validate_files
+
+pytestmark = pytest.mark.integration
+
+FIXTURES = Path(__file__).resolve().parent.parent / "fixtures" / "pddl"
+LIMITS = Limits(cpu_seconds=60, wall_seconds=120)
+
+
+def _task(root: Path, model: Model, joints: int, step: int, seed: int) -> tuple[Path, Path]:
+    directory = root / f"{model.value}-{joints}-{step}-{seed}"
+    if not directory.exists():
+        directory.mkdir()
+        write_instance_files(generate_instance(model, joints, step, seed), directory)
+    return directory / "domain.pddl", directory / "problem.pddl"
+
+
+@pytest.fixture(scope="module")
+def basic_task(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    return _task(tmp_path_factory.mktemp("basic"), Model.BASIC, 3, 90, 7)
+
+
+@pytest.fixture(scope="module")
+def conditional_task(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path]:
+    return _task(tmp_path_factory.mktemp("conditional"), Model.CONDITIONAL, 3, 90, 7)
+
+
+def _assert_solved(result: PlanResult, domain: Path, problem: Path) -> None:
+    assert result.status is Status.SOLVED, result.message
+    assert result.plan is not None and len(result.plan) > 0
+    # Independent re-check of what the adapter already validated.
+    assert validate_files(domain, problem, result.plan).valid
+    assert result.cpu_seconds > 0
+    assert result.wall_seconds > 0
+    assert result.peak_memory_mb > 0
+    assert result.log_path is not None
+    first = result.log_path.read_text().splitlines()[0]
+    assert first.startswith("$ ") and str(domain) in first
+
+
+@pytest.mark.parametrize(
+    ("name", "options"),
+    [
+        ("fd-lama-first", {}),
+        ("fd-lama", {}),
+        ("fd", {"search": "astar(blind())"}),
+        ("lpg", {}),
+        ("bfws", {}),
+        ("siw", {}),
+    ],
+)
+def test_planner_solves_basic_instance(
+    name: str, options: dict[str, str], basic_task: tuple[Path, Path]
+) -> None:
+    domain, problem = basic_task
+    _assert_solved(create(name, **options).solve(domain, problem, LIMITS), domain, problem)
+
+
+@pytest.mark.parametrize("name", ["fd-lama-first", "bfws"])
+def test_planner_solves_conditional_instance(
+    name: str, conditional_task: tuple[Path, Path]
+) -> None:
+    domain, problem = conditional_task
+    _assert_solved(create(name).solve(domain, problem, LIMITS), domain, problem)
+
+
+def test_optimal_fd_search_finds_a_plan_no_longer_than_lama(
+    basic_task: tuple[Path, Path],
+) -> None:
+    domain, problem = basic_task
+    optimal = create("fd", search="astar(blind())").solve(domain, problem, LIMITS)
+    greedy = create("fd-lama-first").solve(domain, problem, LIMITS)
+    assert optimal.plan is not None and greedy.plan is not None
+    assert len(optimal.plan) <= len(greedy.plan)
+
+
+def test_lpg_refuses_conditional_effects(conditional_task: tuple[Path, Path]) -> None:
+    result = create("lpg").solve(*conditional_task, LIMITS)
+    assert result.status is Status.UNSUPPORTED
+    assert "conditional effects" in result.message
+    assert result.plan is None
+
+
+@pytest.mark.parametrize("name", ["fd-lama-first", "lpg", "bfws", "siw"])
+def test_unreachable_goal_is_unsolvable(name: str) -> None:
+    domain = FIXTURES / "arm-basic" / "domain.pddl"
+    result = create(name).solve(domain, FIXTURES / "arm-basic" / "unsolvable.pddl", LIMITS)
+    assert result.status is Status.UNSOLVABLE, result.message
+    assert result.plan is None
+
+
+@pytest.mark.parametrize("name", ["bfws", "siw"])
+def test_lapkt_empty_plan_for_unmet_goals_is_not_success(name: str) -> None:
+    # LAPKT exits 0 with an empty plan file here: the goal asks j1 for two angles at once.
+    domain = FIXTURES / "arm-basic" / "domain.pddl"
+    result = create(name).solve(domain, FIXTURES / "arm-basic" / "mutex-goal.pddl", LIMITS)
+    assert result.status is Status.ERROR
+    assert "empty plan" in result.message
+    assert "\n" not in result.message
+
+
+@contextmanager
+def _descendant_watch() -> Iterator[dict[psutil.Process, str]]:
+    """Collect every descendant of this process (and its name) seen while the block runs."""
+    seen: dict[psutil.Process, str] = {}
+    stop = threading.Event()
+
+    def watch() -> None:
+        me = psutil.Process()
+        while not stop.is_set():
+            try:
+                for child in me.children(recursive=True):
+                    if child not in seen:
+                        seen[child] = child.name()
+            except psutil.Error:
+                pass
+            stop.wait(0.02)
+
+    thread = threading.Thread(target=watch, daemon=True)
+    thread.start()
+    try:
+        yield seen
+    finally:
+        stop.set()
+        thread.join()
+
+
+def _survivors(processes: dict[psutil.Process, str]) -> list[psutil.Process]:
+    alive = []
+    for proc in processes:
+        try:
+            if proc.is_running() and proc.status() != psutil.STATUS_ZOMBIE:
+                alive.append(proc)
+        except psutil.NoSuchProcess:
+            continue
+    return alive
+
+
+def test_fast_downward_killed_on_wall_timeout_leaves_no_process(tmp_path: Path) -> None:
+    # Blind search on 24 orientations of 6 joints (24^6 states) outlasts a 2 s wall limit.
+    domain, problem = _task(tmp_path, Model.BASIC, 6, 15, 3)
+    limits = Limits(cpu_seconds=60, wall_seconds=2.0)
+    with _descendant_watch() as seen:
+        result = create("fd", search="astar(blind())").solve(domain, problem, limits)
+    assert result.status is Status.TIMEOUT
+    assert 2.0 <= result.wall_seconds < 10.0
+    # The driver, and its search child: the kill reached a grandchild.
+    assert "downward" in seen.values(), seen
+    assert _survivors(seen) == []
+
+
+def test_fast_downward_cpu_limit_is_timeout(tmp_path: Path) -> None:
+    domain, problem = _task(tmp_path, Model.BASIC, 6, 15, 3)
+    limits = Limits(cpu_seconds=1, wall_seconds=30)
+    result = create("fd", search="astar(blind())").solve(domain, problem, limits)
+    assert result.status is Status.TIMEOUT
+    assert 0.9 <= result.cpu_seconds <= result.wall_seconds * (psutil.cpu_count() or 1) + 0.1
