@@ -21,6 +21,7 @@ COMMANDS: dict[str, str] = {
     "bench": "artiplan.cli.bench",
     "demo": "artiplan.cli.demo",
     "generate": "artiplan.cli.generate",
+    "planners": "artiplan.cli.planners",
     "validate": "artiplan.cli.validate",
 }
 

@@ -1,0 +1,55 @@
+"""``artiplan planners`` and the availability it reports."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from artiplan.cli.main import main
+from artiplan.engines.availability import planner_availability
+from artiplan.engines.registry import PLANNERS, create
+from artiplan.errors import InputError
+
+
+def test_planners_lists_every_registered_planner(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["planners", "--json"]) == 0
+    table = json.loads(capsys.readouterr().out)
+    assert list(table) == list(PLANNERS)
+    # make test's setup installs these, so here they must be usable.
+    for name in ("fd-lama-first", "fd-lama", "lpg", "bfws", "siw"):
+        assert table[name]["usable"], (name, table[name]["reason"])
+    assert not table["command"]["usable"]
+    assert "--planner-cmd" in table["command"]["reason"]
+
+
+def test_planners_text_table(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["planners"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0].split()[:2] == ["planner", "usable"]
+    assert {line.split()[0] for line in lines[1:]} == set(PLANNERS)
+
+
+def test_command_with_missing_program_says_why() -> None:
+    planner = create("command", cmd="no-such-planner-xyz {domain} {problem}")
+    availability = planner.availability()  # type: ignore[attr-defined]
+    assert not availability.usable
+    assert "no-such-planner-xyz" in availability.reason
+    assert planner_availability("fd").usable
+
+
+EXTERNAL = ["fd-lama-first", "fd-lama", "fd", "lpg", "bfws", "siw", "command"]
+
+
+@pytest.mark.parametrize("name", EXTERNAL)
+def test_factories_take_the_solve_cli_options(name: str) -> None:
+    # `artiplan solve` forwards cmd=, plan_glob=, search= to every planner; unset is None.
+    planner = create(name, cmd=None, plan_glob=None, search=None)
+    assert planner.name == name
+
+
+def test_factories_reject_foreign_options() -> None:
+    with pytest.raises(InputError):
+        create("fd-lama-first", search="astar(blind())")
+    with pytest.raises(InputError):
+        create("lpg", cmd="probe {domain}")
