@@ -80,13 +80,21 @@ def substitute(formula: Formula, env: Mapping[str, str]) -> Formula:
 
 
 def holds_instead(atom: tuple[str, ...], view: StateView) -> tuple[str, ...]:
-    """True atoms of the same predicate that differ from ``atom`` in exactly one argument."""
-    found = []
+    """True atoms of the same predicate that differ from ``atom`` in exactly one argument.
+
+    Of the argument positions, the one with the fewest such atoms wins (ties: all of them):
+    for a false ``(angle-joint d90 j2)`` that is j2's actual angle, not every joint at d90.
+    """
+    groups: dict[int, list[str]] = {}
     for fact in view.of_predicate(atom[0]):
-        differing = sum(a != b for a, b in zip(fact[1:], atom[1:], strict=True))
-        if differing == 1:
-            found.append("(" + " ".join(fact) + ")")
-    return tuple(sorted(found)[:MAX_INSTEAD])
+        differing = [i for i, (a, b) in enumerate(zip(fact, atom, strict=True)) if a != b]
+        if len(differing) == 1:
+            groups.setdefault(differing[0], []).append("(" + " ".join(fact) + ")")
+    if not groups:
+        return ()
+    fewest = min(len(g) for g in groups.values())
+    found = sorted(a for g in groups.values() if len(g) == fewest for a in g)
+    return tuple(found[:MAX_INSTEAD])
 
 
 def explain(
@@ -109,13 +117,18 @@ def explain(
     if isinstance(formula, ForAll):
         binder = Binder(formula.variables, _falsifiers(formula.body), world)
         body = compile_formula(formula.body, world)
-        for binding in binder.bindings(view, dict(env)):
-            if not body(view, binding):
-                names = [v.name for v in formula.variables]
-                inner = explain(formula.body, binding, view, world)
-                pairs = tuple((n, binding[n]) for n in names)
-                return [
-                    FalseCondition(f.condition, f.line, f.holds_instead, pairs + f.binding)
-                    for f in inner
-                ]
+        names = [v.name for v in formula.variables]
+        # The first counterexample in name order, so that reports are reproducible.
+        falsifying = sorted(
+            tuple(b[n] for n in names)
+            for b in binder.bindings(view, dict(env))
+            if not body(view, b)
+        )
+        if falsifying:
+            pairs = tuple(zip(names, falsifying[0], strict=True))
+            inner = explain(formula.body, {**env, **dict(pairs)}, view, world)
+            return [
+                FalseCondition(f.condition, f.line, f.holds_instead, pairs + f.binding)
+                for f in inner
+            ]
     return [FalseCondition(format_formula(substitute(formula, env)), formula.line)]

@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pddl
 import pytest
+from pddl.exceptions import PDDLMissingRequirementError
 from pddl.logic.base import And as PAnd
 
 from artiplan.pddl.parser import load_domain, load_problem
@@ -26,7 +27,11 @@ def _compare_domain(ours: Domain, path: Path) -> None:
     assert {p.name: p.arity for p in ours.predicates} == {
         p.name: p.arity for p in ref.predicates
     }
-    assert {t.name for t in ours.types} == set(ref.types)
+    # pddl lists only declared types; we also list a parent named only after '-'.
+    ours_parents = {t.name: t.type for t in ours.types}
+    assert {name: ours_parents[name] for name in ref.types} == {
+        name: str(parent) if parent else OBJECT for name, parent in ref.types.items()
+    }
     assert {c.name for c in ours.constants} == {c.name for c in ref.constants}
     ref_actions = {a.name: a for a in ref.actions}
     assert {a.name for a in ours.actions} == set(ref_actions)
@@ -43,12 +48,13 @@ def _compare_problem(ours: Problem, path: Path) -> None:
     ref = pddl.parse_problem(path)
     assert ours.name == ref.name
     assert ours.domain_name == ref.domain_name
-    assert {o.name for o in ours.objects} == {o.name for o in ref.objects}
+    # pddl keeps names' case; PDDL is case-insensitive and we lower-case.
+    assert {o.name for o in ours.objects} == {o.name.lower() for o in ref.objects}
     # pddl keeps the initial state as a set, so duplicates collapse there.
-    assert {str(a) for a in ours.init} == {str(a) for a in ref.init}
+    assert {str(a) for a in ours.init} == {str(a).lower() for a in ref.init}
     if isinstance(ours.goal, And) and all(isinstance(g, Atom) for g in ours.goal.parts):
         assert isinstance(ref.goal, PAnd)
-        assert {str(g) for g in ours.goal.parts} == {str(g) for g in ref.goal.operands}
+        assert {str(g) for g in ours.goal.parts} == {str(g).lower() for g in ref.goal.operands}
 
 
 def test_teriyaki_domains_and_problems_match_pddl(teriyaki: Path) -> None:
@@ -65,14 +71,29 @@ def _fixture_domains() -> list[Path]:
     return sorted(FIXTURES.glob("*/domain.pddl"))
 
 
+#: Fixtures pddl 0.5 rejects although they are valid PDDL, and why.
+PDDL_REJECTS = {
+    # A goal with exists/forall: pddl checks it against the problem's own requirements
+    # (none here) and does not take :adl from the domain, as VAL and FD do.
+    "lights-adl": PDDLMissingRequirementError,
+}
+
+
 @pytest.mark.parametrize("domain_path", _fixture_domains(), ids=lambda p: p.parent.name)
 def test_fixture_files_match_pddl(domain_path: Path) -> None:
     domain = load_domain(domain_path)
     _compare_domain(domain, domain_path)
     problems = sorted(domain_path.parent.glob("p*.pddl"))
     assert problems, "every fixture domain has a problem"
+    rejection = PDDL_REJECTS.get(domain_path.parent.name)
     for path in problems:
-        _compare_problem(load_problem(path, domain), path)
+        problem = load_problem(path, domain)
+        if rejection is not None:
+            with pytest.raises(rejection):
+                pddl.parse_problem(path)
+            assert problem.init, "ours reads it"
+        else:
+            _compare_problem(problem, path)
 
 
 def test_generated_like_basic_problem_matches_pddl(tmp_path: Path) -> None:
