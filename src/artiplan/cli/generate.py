@@ -30,7 +30,7 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("model", nargs="?", help="basic or conditional")
     parser.add_argument("--joints", metavar="N", help="number of joints (= links), at least 1")
     parser.add_argument("--step", metavar="DEG", help="angle step δ in degrees; divides 360")
-    parser.add_argument("--seed", metavar="S", default="1", help="random seed (default 1)")
+    parser.add_argument("--seed", metavar="S", help="random seed (default 1)")
     parser.add_argument("--variant", metavar="V", help="paper or exact (default exact; see README)")
     parser.add_argument("--suite", metavar="NAME", help="paper or cap: a whole grid of tasks")
     parser.add_argument(
@@ -70,13 +70,15 @@ def run(args: argparse.Namespace) -> int:
     if args.suite is not None:
         if args.suite not in SUITES:
             raise InputError(f"unknown suite {args.suite!r} (known: {', '.join(SUITES)})")
-        if args.joints is not None or args.step is not None:
-            raise InputError("--joints and --step do not apply to --suite")
+        if args.joints is not None or args.step is not None or args.seed is not None:
+            raise InputError("--joints, --step and --seed do not apply to --suite")
         make = paper_suite if args.suite == "paper" else cap_suite
         paths = write_suite(make(variant or Variant.EXACT), args.output)
         print(f"wrote {len(paths)} instances of suite {args.suite} under {args.output}")
         return 0
     if args.source is not None:
+        if args.joints is not None or args.step is not None or args.seed is not None:
+            raise InputError("--joints, --step and --seed do not apply to --from")
         instance = load_instance(args.source)
         if variant is not None and variant is not instance.variant:
             # Keep generated names truthful: conditional-paper-… becomes conditional-exact-….
@@ -91,7 +93,7 @@ def run(args: argparse.Namespace) -> int:
             model,
             _integer(args.joints, "--joints"),
             _integer(args.step, "--step"),
-            _integer(args.seed, "--seed"),
+            _integer(args.seed if args.seed is not None else "1", "--seed"),
             variant or Variant.EXACT,
         )
     directory = write_instance_files(instance, args.output)

@@ -84,10 +84,11 @@ def _bad_input_cases(tmp_path: Path) -> list[list[str]]:
         ["generate", "basic", "--joints", "x", "--step", "90", "-o", out],
         ["generate", "--suite", "huge", "-o", out],
         ["generate", "basic", "--suite", "paper", "-o", out],
+        ["generate", "--suite", "paper", "--seed", "4", "-o", out],
     ]
 
 
-@pytest.mark.parametrize("case", range(9))
+@pytest.mark.parametrize("case", range(10))
 def test_bad_input(tmp_path: Path, capsys: pytest.CaptureFixture[str], case: int) -> None:
     argv = _bad_input_cases(tmp_path)[case]
     before = _files(tmp_path)
