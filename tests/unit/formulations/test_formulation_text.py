@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import pytest
 
 from artiplan.formulations import (
@@ -113,3 +116,16 @@ def test_same_input_same_bytes() -> None:
     b = generate_instance(Model.CONDITIONAL, 6, 30, seed=9)
     assert problem_pddl(a) == problem_pddl(b)
     assert problem_pddl(a) != problem_pddl(generate_instance(Model.CONDITIONAL, 6, 30, seed=10))
+
+
+def test_paper_affected_facts_match_the_authors_data_set(teriyaki: Path) -> None:
+    # The authors' problems name links link1…link4 and joints joint1…joint3, joint_k joining
+    # link_k and link_{k+1}: their link_k is our l_{k-1} (link1 = the reference link l0).
+    text = (teriyaki / "problems" / "p00001.pddl").read_text().lower()
+    theirs = {
+        ("affected", f"j{js}", f"l{int(link) - 1}", f"j{joint}")
+        for js, link, joint in re.findall(r"\(affected joint(\d+) link(\d+) joint(\d+)\)", text)
+    }
+    assert len(theirs) == 6
+    ours = generate_instance(Model.CONDITIONAL, 3, 15, seed=1, variant=Variant.PAPER)
+    assert set(affected_atoms(ours)) == theirs
