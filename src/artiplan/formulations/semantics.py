@@ -30,7 +30,10 @@ class Rotation:
     direction: int
 
 
-def _spec(spec: TaskSpec | tuple[Model, Variant, ArticulatedObject, Grid]) -> TaskSpec:
+SpecLike = TaskSpec | tuple[Model, Variant, ArticulatedObject, Grid]
+
+
+def _spec(spec: SpecLike) -> TaskSpec:
     if isinstance(spec, tuple):
         return Encoding(*spec)
     return spec
@@ -42,10 +45,7 @@ def _index(name: str, prefix: str, what: str) -> int:
     return int(name[1:])
 
 
-def decode_state(
-    spec: TaskSpec | tuple[Model, Variant, ArticulatedObject, Grid],
-    atoms: Iterable[tuple[str, ...]],
-) -> Configuration:
+def decode_state(spec: SpecLike, atoms: Iterable[tuple[str, ...]]) -> Configuration:
     """The configuration a PDDL state encodes; atoms other than ``angle-joint`` are ignored.
 
     ``spec`` is an instance, an :class:`Encoding`, or a ``(model, variant, obj, grid)``
@@ -73,9 +73,7 @@ def decode_state(
     return Configuration(tuple(ordered), grid)
 
 
-def physical_rotation(
-    spec: TaskSpec | tuple[Model, Variant, ArticulatedObject, Grid], step: PlanStep
-) -> Rotation:
+def physical_rotation(spec: SpecLike, step: PlanStep) -> Rotation:
     """The manipulation the robot performs for plan step ``step`` (see the module docstring).
 
     The answer is the same for both variants: they differ in what the PDDL effect claims,
@@ -97,12 +95,13 @@ def physical_rotation(
     return Rotation(joint, Side.UPSTREAM, direction)
 
 
-def encode_step(spec: TaskSpec, configuration: Configuration, rotation: Rotation) -> PlanStep:
+def encode_step(spec: SpecLike, configuration: Configuration, rotation: Rotation) -> PlanStep:
     """The ground action that performs ``rotation`` from ``configuration``.
 
     ``?link1`` is the turning link and ``?link2`` the held one (in the basic model, l_i and
     l_{i-1}); ``?a1``/``?a2`` are the current and next ``angle-joint`` value of ``?joint``.
     """
+    spec = _spec(spec)
     i, grid = rotation.joint, configuration.grid
     if spec.model is Model.BASIC and rotation.side is Side.UPSTREAM:
         raise InputError("the basic model turns only the downstream side of a joint")
@@ -126,8 +125,9 @@ def encode_step(spec: TaskSpec, configuration: Configuration, rotation: Rotation
 
 
 def successor_configuration(
-    spec: TaskSpec, configuration: Configuration, step: PlanStep
+    spec: SpecLike, configuration: Configuration, step: PlanStep
 ) -> Configuration:
     """The physical configuration after ``step`` (the robot meaning, for either variant)."""
+    spec = _spec(spec)
     rotation = physical_rotation(spec, step)
     return configuration.rotated(spec.obj, rotation.joint, rotation.side, rotation.direction)
