@@ -1,0 +1,105 @@
+"""The knowledge base: the robot's current symbolic scene, and problem generation from it.
+
+As in ROSPlan, the planning problem is not kept: every time the loop plans, the problem is
+regenerated from what the knowledge base currently believes (an :class:`Instance` written
+as PDDL through :mod:`artiplan.formulations`). Expected effects of a step come from the
+validator's simulator on that same PDDL, so the monitor checks the model's real semantics.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+from artiplan.engines.protocol import Limits, Planner, PlanResult
+from artiplan.errors import InternalError
+from artiplan.formulations import (
+    Model,
+    Variant,
+    decode_state,
+    domain_pddl,
+    initial_atoms,
+    problem_pddl,
+    successor_configuration,
+)
+from artiplan.instances import Instance
+from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.plan import PlanStep
+
+
+@dataclass(slots=True)
+class KnowledgeBase:
+    """The current belief (a grid configuration) and the goal, in one formulation."""
+
+    obj: ArticulatedObject
+    grid: Grid
+    model: Model
+    goal: Configuration
+    belief: Configuration
+    variant: Variant = Variant.EXACT
+    generation: int = field(default=0)  # how many problems have been generated
+    _simulator: Any = field(default=None, repr=False)  # built once: the objects never change
+
+    def instance(self) -> Instance:
+        """The planning task from the current belief to the goal (regenerated each call)."""
+        self.generation += 1
+        return Instance(
+            name=f"robot-{self.model.value}-{self.generation:03d}",
+            obj=self.obj,
+            grid=self.grid,
+            initial=self.belief,
+            goal=self.goal,
+            model=self.model,
+            variant=self.variant,
+        )
+
+    def plan(self, planner: Planner, limits: Limits) -> tuple[Instance, PlanResult]:
+        """Generate the problem from the belief, write its PDDL and call ``planner``."""
+        instance = self.instance()
+        with tempfile.TemporaryDirectory(prefix="artiplan-kb-") as tmp:
+            domain, problem = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+            domain.write_text(domain_pddl(self.model, self.variant), encoding="utf-8")
+            problem.write_text(problem_pddl(instance), encoding="utf-8")
+            result = planner.solve(domain, problem, limits)
+        return instance, replace(result, log_path=None)
+
+    def expected(self, step: PlanStep) -> Configuration:
+        """The configuration ``step`` should produce from the belief (PDDL semantics).
+
+        The validator's simulator applies the step to the belief's PDDL state (raising if
+        it is not applicable); for the exact variant this must agree with the physical
+        rotation.
+        """
+        instance = Instance(
+            "robot-expected",
+            self.obj,
+            self.grid,
+            self.belief,
+            self.goal,
+            self.model,
+            self.variant,
+        )
+        if self._simulator is None:
+            from artiplan.pddl.parser import parse_domain, parse_problem
+            from artiplan.validate.semantics import Simulator
+
+            self._simulator = Simulator(
+                parse_domain(domain_pddl(self.model, self.variant), "<kb domain>"),
+                parse_problem(problem_pddl(instance), "<kb problem>"),
+            )
+        atoms = self._simulator.successor(initial_atoms(instance), step)
+        expected = decode_state(instance, atoms)
+        physical = successor_configuration(instance, self.belief, step)
+        if self.variant is Variant.EXACT and expected != physical:
+            raise InternalError(
+                f"{step}: PDDL effect {expected.degrees()} differs from the physical "
+                f"rotation {physical.degrees()}"
+            )
+        return expected
+
+    @property
+    def at_goal(self) -> bool:
+        """Whether the belief is the goal configuration."""
+        return self.belief == self.goal

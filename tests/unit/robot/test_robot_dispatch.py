@@ -1,0 +1,73 @@
+"""The dispatcher: which link is held and which turns, the primitive sequence, arm choice."""
+
+from __future__ import annotations
+
+from artiplan.formulations import Encoding, Model, Variant
+from artiplan.model import ArticulatedObject, Grid, Side
+from artiplan.plan import PlanStep
+from artiplan.robot.dispatch import Kind, choose_arms, manipulation_of, primitives
+from artiplan.robot.scene import Workspace
+
+OBJ = ArticulatedObject.uniform(4, 0.2)
+GRID = Grid(90)
+
+
+def _spec(model: Model) -> Encoding:
+    return Encoding(model, Variant.EXACT, OBJ, GRID)
+
+
+def test_basic_step_holds_upstream_and_turns_downstream_whatever_the_binding() -> None:
+    for args in (("l3", "l2", "j3", "d0", "d90"), ("l2", "l3", "j3", "d0", "d90")):
+        m = manipulation_of(_spec(Model.BASIC), PlanStep("increase-angle", args))
+        assert (m.joint, m.side, m.direction, m.turned, m.held) == (
+            3,
+            Side.DOWNSTREAM,
+            1,
+            3,
+            2,
+        )
+
+
+def test_j1_needs_no_hold_the_table_keeps_l0_still() -> None:
+    m = manipulation_of(
+        _spec(Model.BASIC), PlanStep("decrease-angle", ("l1", "l0", "j1", "d90", "d0"))
+    )
+    assert m.held is None and m.turned == 1 and m.direction == -1
+    sequence = primitives(
+        m, choose_arms(m, [(-0.3, 0), (0, 0), (0.2, 0), (0.4, 0)], Workspace()), 90
+    )
+    assert [p.kind for p in sequence] == [Kind.GRASP, Kind.ROTATE, Kind.RELEASE]
+    assert sequence[1].degrees == -90.0
+
+
+def test_conditional_upstream_turn_holds_the_downstream_link() -> None:
+    step = PlanStep("increase-angle", ("l2", "l3", "j3", "d0", "d90"))
+    m = manipulation_of(_spec(Model.CONDITIONAL), step)
+    assert (m.side, m.turned, m.held) == (Side.UPSTREAM, 2, 3)
+    arms = choose_arms(m, [(-0.6, 0), (-0.4, 0), (0.0, 0), (0.3, 0)], Workspace())
+    assert arms is not None
+    sequence = primitives(m, arms, 90)
+    assert [(p.kind, p.link) for p in sequence] == [
+        (Kind.HOLD, 3),
+        (Kind.GRASP, 2),
+        (Kind.ROTATE, 2),
+        (Kind.RELEASE, 2),
+        (Kind.RELEASE, 3),
+    ]
+    # l2 is on the left of l3: the left arm turns it, the right arm holds l3.
+    assert (arms.turn, arms.hold) == ("left", "right")
+    assert sequence[2].joint == 3
+
+
+def test_arm_choice_follows_reach() -> None:
+    m = manipulation_of(
+        _spec(Model.CONDITIONAL), PlanStep("increase-angle", ("l4", "l3", "j4", "d0", "d90"))
+    )
+    workspace = Workspace(half_width=1.0, band=0.4)  # shared band |x| <= 0.2
+    # l3 far left (left arm only), l4 in the band: left holds, right turns.
+    arms = choose_arms(m, [(0, 0), (0, 0), (-0.5, 0), (0.1, 0)], workspace)
+    assert arms is not None and (arms.turn, arms.hold) == ("right", "left")
+    # both far right: one arm cannot hold and turn at once.
+    assert choose_arms(m, [(0, 0), (0, 0), (0.5, 0), (0.7, 0)], workspace) is None
+    # a failed left gripper leaves no pair at all.
+    assert choose_arms(m, [(0, 0), (0, 0), (0.0, 0), (0.1, 0)], workspace, ["right"]) is None

@@ -1,0 +1,117 @@
+"""The robot loop end to end with the real exact planner: slips replan, traces record
+everything, runs are deterministic, faults and blocked motions abort with a reason."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import pytest
+
+from artiplan.engines import registry
+from artiplan.engines.protocol import Planner
+from artiplan.formulations import Model
+from artiplan.model import Configuration, Grid
+from artiplan.robot.execute import Faults
+from artiplan.robot.loop import RunConfig, run_loop
+from artiplan.robot.scene import JointKind, Preset, preset
+
+SEVEN = preset("seven-stiff")
+
+
+@pytest.fixture(scope="module")
+def planner() -> Planner:
+    return registry.create("exact")
+
+
+def _strip_times(events: object) -> object:
+    if isinstance(events, dict):
+        return {k: _strip_times(v) for k, v in events.items() if k != "wall_seconds"}
+    if isinstance(events, list):
+        return [_strip_times(v) for v in events]
+    return events
+
+
+@pytest.mark.parametrize("model", list(Model))
+def test_injected_slip_is_detected_replanned_and_the_goal_reached(
+    model: Model, planner: Planner
+) -> None:
+    config = RunConfig(SEVEN, model=model, noise_deg=2, seed=3, faults=Faults(forced_slips=(1,)))
+    result = run_loop(config, planner)
+    assert result.success and result.believed_goal
+    assert result.replans >= 1
+    events = result.trace["events"]
+    assert isinstance(events, list)
+    first = next(e for e in events if e["event"] == "action")
+    assert first["outcome"] == "slipped" and first["match"] is False
+    assert first["observed_deg"] != first["expected_deg"]
+    replan = next(e for e in events if e["event"] == "replan")
+    assert "slipped" in replan["reason"]
+    assert sum(e["event"] == "plan" for e in events) == result.replans + 1
+    assert result.final_error_deg < 45.0
+
+
+def test_trace_records_primitives_perception_and_states(planner: Planner) -> None:
+    result = run_loop(RunConfig(SEVEN, noise_deg=1, seed=2), planner)
+    trace = result.trace
+    assert trace["format"] == "artiplan-trace"
+    assert trace["config"]["planner"] == "exact"
+    actions = [e for e in trace["events"] if e["event"] == "action"]
+    assert len(actions) == result.actions > 0
+    for action in actions:
+        kinds = [p["kind"] for p in action["primitives"]]
+        if action["outcome"] == "done":
+            assert kinds[-3:-1] == ["rotate", "release"] or kinds[-2:] == ["rotate", "release"]
+            assert kinds.count("grasp") == 1 and "rotate" in kinds
+        for key in ("expected_deg", "observed_deg", "true_deg", "perception", "arms"):
+            assert key in action
+    summary = trace["summary"]
+    assert summary["actions"] == result.actions
+    assert summary["final_error_deg"] == round(result.final_error_deg, 2)
+    # frames: the initial picture, one per primitive (rotations several), the final one
+    primitives = sum(len(a["primitives"]) for a in actions)
+    assert len(result.frames) >= primitives + 2
+
+
+def test_same_seed_same_run_different_seed_different_task(planner: Planner) -> None:
+    config = RunConfig(SEVEN, noise_deg=4, seed=5, faults=Faults(slip=0.3))
+    a, b = run_loop(config, planner), run_loop(config, planner)
+    assert _strip_times(a.trace) == _strip_times(b.trace)
+    c = run_loop(replace(config, seed=6), planner)
+    assert (
+        c.trace["initial_deg"] != a.trace["initial_deg"]
+        or c.trace["goal_deg"] != a.trace["goal_deg"]
+    )
+
+
+def test_replans_are_bounded(planner: Planner) -> None:
+    config = RunConfig(SEVEN, seed=1, max_replans=2, faults=Faults(slip=1.0))
+    result = run_loop(config, planner)
+    assert not result.success
+    assert result.replans == 2
+    assert "replan limit" in result.reason
+
+
+def test_failing_gripper_is_taken_out_of_service(planner: Planner) -> None:
+    result = run_loop(RunConfig(SEVEN, seed=2, faults=Faults(failing_gripper="left")), planner)
+    events = result.trace["events"]
+    failed = [e for e in events if e.get("outcome") == "gripper-failed"]
+    assert failed
+    later = events[events.index(failed[0]) + 1 :]
+    used = {p["arm"] for e in later if e["event"] == "action" for p in e["primitives"]}
+    assert "left" not in used
+    # one arm cannot hold and turn at once: the loop stops with a reason, not a crash
+    assert not result.success and result.reason.startswith("blocked")
+
+
+def test_motion_into_self_contact_is_refused(planner: Planner) -> None:
+    four = Preset("four", 4, 0.2, JointKind.STIFF)
+    grid = Grid(90)
+    # l4 points west; the goal turns it south, onto j1: the end pose touches l1.
+    initial = Configuration.from_degrees((0, 90, 180, 180), grid)
+    goal = Configuration.from_degrees((0, 90, 180, 270), grid)
+    config = RunConfig(four, noise_deg=0, seed=1, initial=initial, goal=goal)
+    result = run_loop(config, planner)
+    assert result.actions == 0 and not result.success
+    blocked = [e for e in result.trace["events"] if e["event"] == "blocked"]
+    assert blocked and "self-intersection" in blocked[0]["refusals"][0]["refused"]
+    assert result.reason.startswith("blocked")

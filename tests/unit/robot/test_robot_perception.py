@@ -1,0 +1,87 @@
+"""Perception statistics: the basic model's error grows along the chain, the conditional
+model's stays bounded by σ; dropout, ambiguity and discretisation."""
+
+from __future__ import annotations
+
+import random
+import statistics
+
+import pytest
+
+from artiplan.errors import InputError
+from artiplan.formulations import Model
+from artiplan.model import Configuration, Grid
+from artiplan.robot.perception import Perception
+from artiplan.robot.scene import Pose, angle_error, preset
+
+SIGMA = 3.0
+
+
+def _errors(model: Model, samples: int = 400) -> list[float]:
+    """Standard deviation of the robot-frame orientation error of every link."""
+    obj = preset("seven-stiff").object()
+    grid = Grid(90)
+    pose = Pose.of(obj, Configuration.from_degrees((0, 90, 90, 0, 0, 270, 0), grid))
+    perception = Perception(model, grid, sigma=SIGMA, looks=1)  # one look: no averaging
+    rng = random.Random(7)
+    per_link: list[list[float]] = [[] for _ in range(obj.joints)]
+    for _ in range(samples):
+        percept = perception.observe(pose, rng, (0.0,) * obj.joints)
+        pairs = zip(percept.orientations, pose.orientations, strict=True)
+        for i, (estimate, true) in enumerate(pairs):
+            signed = (estimate - true + 180.0) % 360.0 - 180.0
+            per_link[i].append(signed)
+    return [statistics.pstdev(errors) for errors in per_link]
+
+
+def test_basic_orientation_error_grows_along_the_chain() -> None:
+    spread = _errors(Model.BASIC)
+    # l_i sums i relative readings: σ√i (√7 ≈ 2.65 times l1's error at l7).
+    assert spread[-1] > 2.0 * spread[0]
+    assert spread[-1] == pytest.approx(SIGMA * 7**0.5, rel=0.15)
+    assert spread[3] > spread[1] > spread[0] * 0.95
+
+
+def test_conditional_orientation_error_is_bounded_by_sigma() -> None:
+    spread = _errors(Model.CONDITIONAL)
+    for value in spread:
+        assert value == pytest.approx(SIGMA, rel=0.15)
+
+
+def test_noise_free_perception_discretises_exactly_in_both_models() -> None:
+    obj = preset("three-loose").object()
+    grid = Grid(90)
+    config = Configuration.from_degrees((90, 180, 90), grid)
+    for model in Model:
+        percept = Perception(model, grid).observe(Pose.of(obj, config), random.Random(1), None)
+        assert percept.configuration == config
+        assert not any(percept.ambiguous)
+
+
+def test_reading_near_a_bin_boundary_is_ambiguous() -> None:
+    obj = preset("three-loose").object()
+    grid = Grid(90)
+    pose = Pose(obj.base, (44.0, 0.0, 0.0))  # 1° from the 45° boundary
+    percept = Perception(Model.CONDITIONAL, grid, margin_deg=5.0, looks=1).observe(
+        pose, random.Random(1), None
+    )
+    assert percept.ambiguous == (True, False, False)
+    assert percept.configuration.orientations[0] == 0
+
+
+def test_missing_tag_keeps_the_previous_estimate_and_is_marked_stale() -> None:
+    obj = preset("seven-stiff").object()
+    grid = Grid(90)
+    pose = Pose.of(obj, Configuration((1,) * 7, grid))
+    fallback = tuple(float(v) for v in range(7))
+    perception = Perception(Model.CONDITIONAL, grid, dropout=0.6, looks=1)
+    percept = perception.observe(pose, random.Random(3), fallback)
+    assert any(percept.stale)
+    for i, stale in enumerate(percept.stale):
+        expected = fallback[i] if stale else 90.0
+        assert angle_error(percept.readings[i], expected) < 1e-9
+
+
+def test_negative_noise_is_an_input_error() -> None:
+    with pytest.raises(InputError, match="noise"):
+        Perception(Model.BASIC, Grid(90), sigma=-1.0)
