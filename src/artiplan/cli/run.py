@@ -1,0 +1,199 @@
+"""``artiplan run``: the robot loop on a simulated dual-arm robot, or robustness trials.
+
+One run writes ``trace.json``, ``execution.gif`` and ``final.png`` into the output
+directory (all or nothing) and prints a one-line summary. With ``--trials N`` both models
+run N seeded tasks per noise level of ``--noise a,b,…``, and ``robustness.png`` (with
+``robustness.csv``) plots success rate and final error against σ.
+"""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from artiplan.errors import InputError
+
+#: Planners preferred for trials, fastest first (the exact solver plans in microseconds).
+TRIAL_PLANNERS = ("exact", "builtin")
+
+
+def add_parser(subparsers: Any) -> None:
+    """Register ``run``."""
+    parser = subparsers.add_parser(
+        "run",
+        help="run the perceive-plan-dispatch-monitor loop on a simulated dual-arm robot",
+        description=(
+            "Execute a plan on a simulated articulated object with noisy perception and "
+            "injected faults, replanning on mismatch. Nothing is written if anything fails."
+        ),
+    )
+    add_run_options(parser)
+    parser.add_argument(
+        "--trials", metavar="N", help="robustness trials: N tasks per model and noise level"
+    )
+    parser.add_argument("-o", "--output", metavar="DIR", default="artiplan-run")
+    parser.set_defaults(func=run)
+
+
+def add_run_options(parser: argparse.ArgumentParser) -> None:
+    """Options shared with ``demo``; numbers are read as text and checked in :func:`config`."""
+    parser.add_argument("--preset", default="seven-stiff", help="seven-stiff or three-loose")
+    parser.add_argument("--joints", metavar="N", help="links (default: the preset's)")
+    parser.add_argument("--step", metavar="DEG", default="90", help="angle step δ (default 90)")
+    parser.add_argument("--model", default="conditional", help="conditional or basic")
+    parser.add_argument(
+        "--noise", metavar="SIGMA", default="2", help="perception noise σ in degrees (default 2)"
+    )
+    parser.add_argument("--slip", metavar="P", default="0.05", help="grasp-slip probability")
+    parser.add_argument("--dropout", metavar="P", default="0", help="tag dropout probability")
+    parser.add_argument("--actuation", metavar="DEG", default="1", help="actuation error σ")
+    parser.add_argument("--failing-gripper", metavar="ARM", help="left or right: never closes")
+    parser.add_argument("--max-replans", metavar="K", default="5", help="abort after K replans")
+    parser.add_argument("--seed", metavar="S", default="1", help="random seed (default 1)")
+    parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
+
+
+def number(text: str, option: str, *, whole: bool = False, lo: float = 0.0) -> float:
+    """``text`` as a number ≥ ``lo``; anything else is a one-line :class:`InputError`."""
+    try:
+        value = float(int(text)) if whole else float(text)
+    except ValueError:
+        kind = "a whole number" if whole else "a number"
+        raise InputError(f"{option} must be {kind}, got {text!r}") from None
+    if not value >= lo:  # also rejects nan
+        raise InputError(f"{option} must be ≥ {lo:g}, got {text}")
+    return value
+
+
+def noise_levels(text: str) -> list[float]:
+    """``--noise`` as a comma-separated list of σ values, each ≥ 0."""
+    return [number(part.strip(), "--noise") for part in text.split(",") if part.strip()] or [
+        number(text, "--noise")
+    ]
+
+
+def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...] = ()) -> Any:
+    """The :class:`RunConfig` the options describe (validated before anything is written)."""
+    from dataclasses import replace
+
+    from artiplan.formulations import Model
+    from artiplan.robot.execute import Faults
+    from artiplan.robot.loop import RunConfig
+    from artiplan.robot.scene import preset
+
+    chosen = preset(args.preset)
+    if args.joints is not None:
+        joints = int(number(args.joints, "--joints", whole=True, lo=1))
+        if joints != chosen.joints:
+            chosen = replace(chosen, joints=joints, name=f"{joints}-link-{chosen.kind.value}")
+    step = int(number(args.step, "--step", whole=True, lo=1))
+    from artiplan.model import Grid
+
+    Grid(step)  # a step that does not divide 360 is an InputError here
+    slip = number(args.slip, "--slip")
+    if slip > 1:
+        raise InputError(f"--slip must be a probability in [0, 1], got {args.slip}")
+    dropout = number(args.dropout, "--dropout")
+    if dropout >= 1:
+        raise InputError(f"--dropout must be a probability in [0, 1), got {args.dropout}")
+    faults = Faults(
+        actuation_deg=number(args.actuation, "--actuation"),
+        slip=slip,
+        forced_slips=forced_slips,
+        failing_gripper=args.failing_gripper,
+    )
+    return RunConfig(
+        preset=chosen,
+        step=step,
+        model=Model.parse(args.model),
+        noise_deg=noise,
+        dropout=dropout,
+        faults=faults,
+        seed=int(number(args.seed, "--seed", whole=True)),
+        max_replans=int(number(args.max_replans, "--max-replans", whole=True)),
+    )
+
+
+def write_run(result: Any, workspace: Any, directory: Any) -> None:
+    """``trace.json``, ``execution.gif`` and ``final.png`` of one run into ``directory``."""
+    import json
+
+    from artiplan.render.animation import execution_gif
+    from artiplan.render.pictures import outcome_png
+    from artiplan.robot.loop import centred_pose
+
+    (directory / "trace.json").write_text(
+        json.dumps(result.trace, indent=1, ensure_ascii=False) + "\n", encoding="utf-8"
+    )
+    execution_gif(result.obj, result.frames, result.goal, workspace, directory / "execution.gif")
+    verdict = "goal reached" if result.success else f"failed: {result.reason}"
+    outcome_png(
+        result.obj,
+        centred_pose(result.obj, result.initial),
+        result.goal,
+        result.final,
+        workspace=workspace,
+        path=directory / "final.png",
+        title=f"{result.obj.name}: {verdict}; final error {result.final_error_deg:.1f}°",
+    )
+
+
+def summary(result: Any) -> str:
+    """The one-line summary printed after a run."""
+    state = "yes" if result.success else f"no ({result.reason})"
+    return (
+        f"success: {state}; actions: {result.actions}; replans: {result.replans}; "
+        f"final error: {result.final_error_deg:.1f}°"
+    )
+
+
+def _trials(args: argparse.Namespace) -> int:
+    from artiplan.engines import registry
+    from artiplan.fileio import staged_directory
+    from artiplan.render.robustness import robustness_png
+    from artiplan.robot.trials import run_trials
+
+    trials = int(number(args.trials, "--trials", whole=True, lo=1))
+    noises = noise_levels(args.noise)
+    base = config(args, noises[0])
+    name = next((p for p in TRIAL_PLANNERS if p in registry.PLANNERS), args.planner)
+    planner = registry.create(name)
+    rows = run_trials(base, planner, noises, trials)
+    with staged_directory(args.output) as stage:
+        lines = [",".join(rows[0].to_dict())]
+        lines += [",".join(str(v) for v in row.to_dict().values()) for row in rows]
+        (stage / "robustness.csv").write_text("\n".join(lines) + "\n", encoding="utf-8")
+        title = (
+            f"{base.preset.name} ({base.preset.joints} links), δ = {base.step}°, "
+            f"slip {base.faults.slip:g}, {trials} tasks per point, planner: {planner.name}"
+        )
+        robustness_png(rows, stage / "robustness.png", title)
+    for row in rows:
+        d = row.to_dict()
+        print(
+            f"{d['model']:>11} σ={d['noise_deg']:<4g} success {100 * row.success_rate:5.1f}%  "
+            f"median error {d['median_error_deg']:6.2f}°  mean replans {d['mean_replans']}"
+        )
+    print(f"{args.output}/: robustness.png robustness.csv (planner {planner.name})")
+    return 0
+
+
+def run(args: argparse.Namespace) -> int:
+    """One run (or ``--trials``); prints the summary."""
+    if args.trials is not None:
+        return _trials(args)
+    from artiplan.engines import registry
+    from artiplan.fileio import staged_directory
+    from artiplan.robot.loop import run_loop
+
+    noises = noise_levels(args.noise)
+    if len(noises) != 1:
+        raise InputError("--noise takes one value unless --trials is given")
+    cfg = config(args, noises[0])
+    planner = registry.create(args.planner)
+    result = run_loop(cfg, planner)
+    with staged_directory(args.output) as stage:
+        write_run(result, cfg.workspace, stage)
+    print(summary(result))
+    print(f"{args.output}/: trace.json execution.gif final.png")
+    return 0 if result.success else 1
