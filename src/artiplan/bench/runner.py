@@ -30,7 +30,7 @@ Row = dict[str, str]
 
 def hard_deadline(task: Task) -> float:
     """Wall seconds after which the runner kills a run the planner failed to stop."""
-    return task.cpu_seconds * 2.0 + 30.0
+    return task.cpu_seconds * 4.0 + 60.0
 
 
 def _die_with_parent() -> None:
@@ -115,7 +115,7 @@ def run_dask(tasks: Sequence[Task], address: str) -> Iterator[Row]:
     # Through Any: distributed's annotations are partial and mypy --strict rejects them.
     distributed: Any = importlib.import_module("distributed")
 
-    with distributed.Client(address, set_as_default=False) as client:
+    with distributed.Client(address, set_as_default=False) as client, client.as_current():
         futures = {client.submit(run_task, task, pure=False): task for task in tasks}
         for future in distributed.as_completed(futures):
             task = futures[future]

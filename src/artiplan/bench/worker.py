@@ -35,10 +35,11 @@ def _peak_rss_mb() -> float:
 
 
 def limits_for(task: Task) -> Limits:
-    """The planner's limits: the CPU cutoff, plus a generous wall guard against hangs."""
+    """The planner's limits: the CPU cutoff, plus a wall guard against hangs that leaves room
+    for a loaded machine (the cutoff is CPU time, as in the paper)."""
     return Limits(
         cpu_seconds=task.cpu_seconds,
-        wall_seconds=task.cpu_seconds * 1.5 + 5.0,
+        wall_seconds=task.cpu_seconds * 3.0 + 10.0,
         memory_mb=task.memory_mb,
     )
 
