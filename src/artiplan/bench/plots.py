@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import os
+import statistics
 import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from artiplan.bench.stats import Row, cells, supported_planners
+from artiplan.bench.stats import Row, cells, is_solved, supported_planners
 
 MARKERS = "osD^vP*Xh<>"
 
@@ -108,6 +109,8 @@ def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
                 axes.plot([j for j, _ in points], [_floor(c.mean_cpu) for _, c in points],
                           marker=MARKERS[k % len(MARKERS)], label=f"g* = {step}°")
         _runtime_axes(axes, cutoff)
+        if index % columns:
+            axes.set_ylabel("")
         axes.set_title(planner)
         axes.set_xlabel("number of joints j*")
         _legend(axes, fontsize=8, loc="best")
@@ -121,31 +124,36 @@ def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
 
 
 def quality_plot(rows: Sequence[Row], cutoff: float, path: Path) -> None:
-    """Mean plan length against j* per planner, with the exact optimum, one panel per model."""
+    """Mean plan length / exact optimum against j* per planner, one panel per model (E4)."""
+    del cutoff  # quality uses solved runs only
     plt = _pyplot()
     panels = [("basic", "E1"), ("conditional", "E2")]
-    figure, grid = plt.subplots(1, 2, figsize=(11, 4.5), squeeze=False)
+    figure, grid = plt.subplots(1, 2, figsize=(11, 4.6), squeeze=False)
     for (model, experiment), axes in zip(panels, grid[0], strict=True):
         mine = [r for r in rows if r["experiment"] == experiment]
-        table = cells(mine, cutoff)
-        optimum = sorted((j, c.mean_optimum) for (_, _, j, _), c in table.items()
-                         if c.mean_optimum is not None)
-        for index, planner in enumerate(supported_planners(mine, model)):
-            points = sorted((j, c.mean_length) for (p, _, j, _), c in table.items()
-                            if p == planner and c.mean_length is not None)
-            if points:
-                axes.plot(*zip(*points, strict=True), marker=MARKERS[index % len(MARKERS)],
-                          label=planner, alpha=0.85)
-        if optimum:
-            axes.plot(*zip(*dict(optimum).items(), strict=True), color="black",
-                      linestyle="--", linewidth=2, label="optimum (exact)")
+        planners = [p for p in supported_planners(mine, model) if p != "exact"]
+        for index, planner in enumerate(planners):
+            ratios: dict[int, list[float]] = {}
+            for r in mine:
+                if (r["planner"] == planner and is_solved(r) and r["length"]
+                        and r["optimum"] and int(r["optimum"]) > 0):
+                    ratios.setdefault(int(r["joints"]), []).append(
+                        int(r["length"]) / int(r["optimum"]))
+            if ratios:
+                # Dodge planners sideways so that equal values stay visible.
+                offset = (index - (len(planners) - 1) / 2) * 0.12
+                xs = sorted(ratios)
+                axes.plot([x + offset for x in xs], [statistics.fmean(ratios[x]) for x in xs],
+                          marker=MARKERS[index % len(MARKERS)], label=planner, alpha=0.85)
+        axes.axhline(1.0, color="black", linestyle="--", linewidth=1.5,
+                     label="optimum (exact solver)")
         axes.set_title(f"{experiment}: {model} model, g* = 90°")
         axes.set_xlabel("number of joints j*")
-        axes.set_ylabel("mean plan length [actions]")
+        axes.set_ylabel("mean plan length / optimal length")
         _integer_x(axes)
         axes.grid(True, alpha=0.3)
         _legend(axes, fontsize=8, loc="upper left")
-    figure.suptitle("E4: plan quality, valid plans only")
+    figure.suptitle("E4: plan quality (valid plans only; 1.0 = optimal)")
     figure.tight_layout()
     _save(figure, path)
     plt.close(figure)
