@@ -1,123 +1,103 @@
-"""``artiplan demo`` (interim): the paper's 7-link object at 90°, both formulations, solved.
+"""``artiplan demo``: the robot loop on the paper's 7-link object at 90°, end to end.
 
-Writes ``artiplan-demo/<instance>/{domain,problem}.pddl``, ``instance.json`` and, when Fast
-Downward is installed, ``plan.ipc`` found by lama-first; then checks that the plan's
-physical rotations turn the initial configuration into the goal.
+The built-in planner plans from the perceived scene (each plan validated), the dual-arm
+robot executes it with perception noise and one injected grasp slip, the monitor sees the
+mismatch and replans, and the run reaches the goal. ``artiplan-demo/`` receives
+``execution.gif``, ``final.png``, ``trace.json``, and the first task's ``domain.pddl``,
+``problem.pddl`` and ``plan.ipc`` (all or nothing).
 """
 
 from __future__ import annotations
 
 import argparse
-import subprocess
-import sys
-import tempfile
 import time
-from pathlib import Path
 from typing import Any
 
-from artiplan.errors import InputError
-
-JOINTS, STEP, SEED = 7, 90, 1
+#: The demo task: seven 20 cm links with stiff joints, 90° steps, the conditional model;
+#: seed 28 draws a 7-step task, and the slip is injected on the 2nd action.
+PRESET, STEP, SEED, NOISE_DEG, SLIP_ON_ACTION = "seven-stiff", 90, 28, 2.0, 2
 
 
 def add_parser(subparsers: Any) -> None:
     """Register ``demo``."""
     parser = subparsers.add_parser(
-        "demo", help="generate and solve the paper's 7-link object in both formulations"
+        "demo",
+        help="the robot loop on the 7-link object: plan, execute with a slip, replan, reach",
     )
     parser.add_argument("-o", "--output", default="artiplan-demo", metavar="DIR")
-    parser.add_argument(
-        "--timeout",
-        type=float,
-        default=120.0,
-        metavar="S",
-        help="wall-clock limit per planner run (default 120)",
-    )
+    parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
     parser.set_defaults(func=run)
 
 
-def _solve(domain: Path, problem: Path, timeout: float) -> tuple[str | None, str]:
-    """Plan text from lama-first (or None) and a one-line note on how it ran."""
-    from artiplan.engines import registry
+def _first_task(result: Any) -> tuple[Any, list[str]]:
+    """The instance and plan of the loop's first planning call, rebuilt from the trace."""
+    from artiplan.formulations import Model, Variant
+    from artiplan.instances import Instance
+    from artiplan.model import Configuration, Grid
 
-    if "fd-lama-first" in registry.PLANNERS:
-        from artiplan.engines.protocol import Limits, Status
-
-        result = registry.create("fd-lama-first").solve(
-            domain, problem, Limits(cpu_seconds=timeout, wall_seconds=timeout)
-        )
-        if result.status is Status.SOLVED and result.plan is not None:
-            return result.plan.to_ipc(), f"fd-lama-first adapter, {result.wall_seconds:.2f} s"
-        return None, f"fd-lama-first: {result.status.value} {result.message}".strip()
-    return _solve_with_driver(domain, problem, timeout)
-
-
-def _solve_with_driver(domain: Path, problem: Path, timeout: float) -> tuple[str | None, str]:
-    from artiplan.engines.binaries import fast_downward_driver
-
-    driver = fast_downward_driver()
-    if driver is None:
-        return None, "Fast Downward not installed (pip install up-fast-downward)"
-    with tempfile.TemporaryDirectory(prefix="artiplan-demo-") as tmp:
-        command = [
-            sys.executable,
-            str(driver),
-            "--alias",
-            "lama-first",
-            str(domain.resolve()),
-            str(problem.resolve()),
-        ]
-        start = time.perf_counter()
-        try:
-            subprocess.run(command, cwd=tmp, capture_output=True, timeout=timeout, check=False)
-        except subprocess.TimeoutExpired:
-            return None, f"lama-first timed out after {timeout:g} s"
-        plan_file = Path(tmp) / "sas_plan"
-        if not plan_file.exists():
-            return None, "lama-first found no plan"
-        return plan_file.read_text(), f"lama-first, {time.perf_counter() - start:.2f} s"
-
-
-def _steps(plan_text: str) -> list[Any]:
-    from artiplan.plan import PlanStep
-
-    steps = []
-    for raw in plan_text.splitlines():
-        line = raw.split(";", 1)[0].strip().lower()
-        if line.startswith("(") and line.endswith(")"):
-            name, *args = line[1:-1].split()
-            steps.append(PlanStep(name, tuple(args)))
-    return steps
+    plan = next(e for e in result.trace["events"] if e["event"] == "plan")
+    grid = Grid(STEP)
+    instance = Instance(
+        name=plan["problem"],
+        obj=result.obj,
+        grid=grid,
+        initial=Configuration.from_degrees(plan["initial_deg"], grid),
+        goal=result.goal,
+        model=Model(result.trace["config"]["model"]),
+        variant=Variant.EXACT,
+    )
+    return instance, list(plan.get("steps", []))
 
 
 def run(args: argparse.Namespace) -> int:
-    """Generate, solve and check; prints what it wrote."""
-    from artiplan.fileio import atomic_write_text
-    from artiplan.formulations import Model, successor_configuration
-    from artiplan.instances import generate_instance, write_instance_files
+    """Run the demo; prints the plan, every action and the summary."""
+    from artiplan.cli.run import summary, write_run
+    from artiplan.engines import registry
+    from artiplan.fileio import staged_directory
+    from artiplan.formulations import Model, domain_pddl, problem_pddl
+    from artiplan.robot.execute import Faults
+    from artiplan.robot.loop import RunConfig, run_loop
+    from artiplan.robot.scene import preset
 
-    if args.timeout <= 0:
-        raise InputError(f"--timeout must be positive, got {args.timeout:g}")
-    out = Path(args.output)
-    instances = [generate_instance(model, JOINTS, STEP, SEED) for model in Model]
-    if not out.exists():
-        out.mkdir()
-    for instance in instances:
-        directory = write_instance_files(instance, out / instance.name)
-        print(f"{directory}/: domain.pddl problem.pddl instance.json")
-        print(f"  initial (deg): {list(instance.initial.degrees())}")
-        print(f"  goal    (deg): {list(instance.goal.degrees())}")
-        plan_text, note = _solve(
-            directory / "domain.pddl", directory / "problem.pddl", args.timeout
+    start = time.perf_counter()
+    config = RunConfig(
+        preset(PRESET),
+        step=STEP,
+        model=Model.CONDITIONAL,
+        noise_deg=NOISE_DEG,
+        faults=Faults(slip=0.0, forced_slips=(SLIP_ON_ACTION,)),
+        seed=SEED,
+        validate_plans=True,
+    )
+    planner = registry.create(args.planner)
+    result = run_loop(config, planner)
+    instance, steps = _first_task(result)
+    with staged_directory(args.output) as stage:
+        write_run(result, config.workspace, stage)
+        (stage / "domain.pddl").write_text(
+            domain_pddl(instance.model, instance.variant), encoding="utf-8"
         )
-        if plan_text is None:
-            print(f"  no plan: {note}")
-            continue
-        atomic_write_text(directory / "plan.ipc", plan_text)
-        config = instance.initial
-        steps = _steps(plan_text)
-        for step in steps:
-            config = successor_configuration(instance, config, step)
-        reached = "reach" if config == instance.goal else "do NOT reach"
-        print(f"  plan.ipc: {len(steps)} steps ({note}); the robot's rotations {reached} the goal")
-    return 0
+        (stage / "problem.pddl").write_text(problem_pddl(instance), encoding="utf-8")
+        (stage / "plan.ipc").write_text("\n".join(steps) + "\n", encoding="utf-8")
+    print(
+        f"object: {PRESET} ({result.obj.joints} × {result.obj.lengths[0] * 100:.0f} cm links), "
+        f"δ = {STEP}°, conditional model, perception σ = {NOISE_DEG:g}°, "
+        f"slip injected on action {SLIP_ON_ACTION}"
+    )
+    print(f"initial (deg): {list(result.initial.degrees())}")
+    print(f"goal    (deg): {list(result.goal.degrees())}")
+    for event in result.trace["events"]:
+        kind = event["event"]
+        if kind == "plan":
+            valid = "validated" if event.get("valid") else "NOT validated"
+            print(f"plan ({event['planner']}, {len(event.get('steps', []))} steps, {valid})")
+        elif kind == "action":
+            verdict = "as expected" if event["match"] else "MISMATCH"
+            print(f"  {event['number']:2d}. {event['manipulation']}: {event['outcome']}, {verdict}")
+        elif kind == "replan":
+            print(f"  replan {event['number']}: {event['reason']}")
+    print(summary(result))
+    wall = time.perf_counter() - start
+    print(f"{args.output}/: execution.gif final.png trace.json domain.pddl problem.pddl plan.ipc")
+    print(f"demo wall time: {wall:.1f} s")
+    return 0 if result.success and result.replans >= 1 else 1
