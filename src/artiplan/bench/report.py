@@ -158,7 +158,7 @@ def _quality_table(rows: Sequence[Row], model: str) -> list[str]:
     if not body:
         return ["(no valid plans)"]
     return _table(["planner", "valid plans", "mean length", "vs optimum",
-                   "vs shortest plan of any planner"], body)
+                   "vs shortest heuristic plan"], body)
 
 
 def _invalid(rows: Sequence[Row]) -> list[str]:
@@ -181,7 +181,10 @@ def render(rows: Sequence[Row], settings: Settings) -> str:
         STAND_INS,
         "",
         "Cells: mean CPU s over the seeds, then † unsolved/runs, then · mean plan length of "
-        "the solved runs. `optimum` is the exact solver's plan length.",
+        "the solved runs. Unsolved means timeout, memout, error (e.g. SIW's incomplete search "
+        "giving up) or a plan the validator rejects. `optimum` is the exact solver's plan "
+        "length; *vs shortest heuristic plan* compares with the shortest plan any other "
+        "non-optimal planner found on the same instance, as the paper does.",
         "",
     ]
     sections = [

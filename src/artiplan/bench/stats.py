@@ -150,14 +150,18 @@ class Quality:
     plans: int
     mean_length: float | None
     over_optimum: float | None  # mean of length / optimum − 1
-    over_best: float | None  # mean of length / shortest plan of any planner − 1
+    over_best: float | None  # mean of length / shortest non-optimal planner's plan − 1
 
 
-def quality(rows: Sequence[Row], model: str) -> dict[str, Quality]:
-    """Per planner on ``model``: lengths against the optimum and against the best planner."""
+def quality(rows: Sequence[Row], model: str, optimal: Sequence[str] = ("exact",)
+            ) -> dict[str, Quality]:
+    """Per planner on ``model``: lengths against the optimum and against the shortest plan of
+    the other, non-optimal planners on the same instance (the paper's comparison)."""
     mine = [r for r in rows if r["model"] == model and is_solved(r) and r["length"]]
     shortest: dict[tuple[str, ...], int] = {}
     for r in mine:
+        if r["planner"] in optimal:
+            continue
         k = (r["experiment"], r["variant"], r["joints"], r["step"], r["seed"])
         shortest[k] = min(shortest.get(k, 1 << 30), int(r["length"]))
     result: dict[str, Quality] = {}
@@ -168,7 +172,8 @@ def quality(rows: Sequence[Row], model: str) -> dict[str, Quality]:
                       if r["optimum"] and int(r["optimum"]) > 0]
         vs_best = []
         for r in own:
-            best = shortest[(r["experiment"], r["variant"], r["joints"], r["step"], r["seed"])]
+            best = shortest.get((r["experiment"], r["variant"], r["joints"], r["step"], r["seed"]),
+                                0)
             if best > 0:
                 vs_best.append(int(r["length"]) / best - 1)
         result[planner] = Quality(len(own), _mean(lengths), _mean(vs_optimum), _mean(vs_best))

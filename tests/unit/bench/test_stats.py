@@ -72,3 +72,12 @@ def test_quality_against_optimum_and_best_planner() -> None:
     assert q["long"].over_optimum == 0.5
     assert q["long"].over_best == 0.5
     assert q["short"].over_best == 0.0
+
+
+def test_the_optimal_planner_is_not_the_heuristic_reference() -> None:
+    rows = [_row("exact", 1, 1.0, length=4), _row("short", 1, 1.0, length=5),
+            _row("long", 1, 1.0, length=10)]
+    q = quality(rows, "conditional")
+    assert q["short"].over_best == 0.0
+    assert q["long"].over_best == 1.0
+    assert q["exact"].over_optimum == 0.0
