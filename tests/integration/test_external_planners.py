@@ -170,3 +170,21 @@ def test_fast_downward_cpu_limit_is_timeout(tmp_path: Path) -> None:
     result = create("fd", search="astar(blind())").solve(domain, problem, limits)
     assert result.status is Status.TIMEOUT
     assert 0.9 <= result.cpu_seconds <= result.wall_seconds * (psutil.cpu_count() or 1) + 0.1
+
+
+def test_lama_returns_its_last_and_best_plan(tmp_path: Path) -> None:
+    domain, problem = _task(tmp_path, Model.CONDITIONAL, 4, 30, 3)
+    lama = create("fd-lama").solve(domain, problem, LIMITS)
+    first = create("fd-lama-first").solve(domain, problem, LIMITS)
+    _assert_solved(lama, domain, problem)
+    assert int(lama.stats["plans_found"]) >= 2
+    assert lama.plan is not None and first.plan is not None
+    assert len(lama.plan) <= len(first.plan)
+
+
+def test_lama_stopped_by_the_wall_limit_keeps_its_plan(tmp_path: Path) -> None:
+    # LAMA finds a plan for 6 joints at 15° fast, then keeps improving until it is killed.
+    domain, problem = _task(tmp_path, Model.BASIC, 6, 15, 3)
+    result = create("fd-lama").solve(domain, problem, Limits(cpu_seconds=60, wall_seconds=4))
+    _assert_solved(result, domain, problem)
+    assert "last plan" in result.message
