@@ -13,6 +13,8 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "paper": ("artiplan.bench.paper", "the paper's experiments E1-E4: results, report, figures"),
     "cap": ("artiplan.bench.cap", "the 3..14 links x 2..36 orientations capability grid"),
     "teriyaki": ("artiplan.bench.teriyaki", "our planners on the authors' data set, vs Probe"),
+    "exact": ("artiplan.bench.exact", "the exact solver's DP at up to 5000 joints, vs plain Python"),
+    "validator": ("artiplan.bench.validator", "our validator vs VAL, our parser vs pddl"),
 }
 
 

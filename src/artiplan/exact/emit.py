@@ -20,18 +20,23 @@ def plan_steps(chain: Chain, moves: Sequence[Shift]) -> Plan:
     size = chain.size
     state = np.array(chain.initial, dtype=np.int64)
     steps: list[PlanStep] = []
+    angles = chain.angles
     for move in moves:
         shape = chain.increase if move.amount > 0 else chain.decrease
         turning, held, joint = operator_links(chain, shape, move.first, move.last)
-        fixed = (chain.links[turning], chain.links[held], chain.joints[joint - 1])
+        template = shape.arguments(
+            chain.links[turning], chain.links[held], chain.joints[joint - 1], "", ""
+        )
         start = int(state[joint - 1])
         # The bound joint itself moves with the shift unless it lies outside first..last.
         drift = shape.direction if move.first <= joint <= move.last else 0
         offset = 1 if shape.following_is_next else -1
+        current, following = shape.current, shape.following
         for t in range(abs(move.amount)):
             a1 = (start + t * drift) % size
-            args = shape.arguments(*fixed, chain.angles[a1], chain.angles[(a1 + offset) % size])
-            steps.append(PlanStep(shape.name, args))
+            args = list(template)
+            args[current], args[following] = angles[a1], angles[(a1 + offset) % size]
+            steps.append(PlanStep(shape.name, tuple(args)))
         state[move.first - 1 : move.last] += shape.direction * abs(move.amount)
         state %= size
     return Plan(tuple(steps))

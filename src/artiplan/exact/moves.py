@@ -46,10 +46,12 @@ So every operator carries a unit between two nodes of a graph with two hubs ``A 
     L(d) = min_R [ cd(e_1 − R) + F_n(R) ],   F_n(R) = min_{Σ ρ_k ≡ R} Σ_{k=2}^{n} f_k(ρ_k),
     f_k(ρ) = cd(ρ) + cd(e_k + ρ).
 
-``F`` is a cyclic min-plus convolution: ``F_1 = [0, ∞, …]``, ``F_k(R) = min_ρ F_{k−1}(R − ρ)
-+ f_k(ρ)``. Each step enumerates all ``g × g`` pairs, so the recursion is exact, not a
-bound: ``O(n g²)`` time. Remembering the arg-min ``ρ`` of each step and walking back from
-the best ``R`` yields the counts, i.e. an optimal plan.
+``F_n`` is the cyclic min-plus convolution ``f_2 ⊕ … ⊕ f_n`` with ``(a ⊕ b)(R) = min_ρ
+a(ρ) + b(R − ρ)``. Each ``⊕`` enumerates all ``g × g`` pairs, so ``F_n`` is computed
+exactly, not bounded; as ``⊕`` is associative and commutative we reduce the tables in a
+balanced binary tree (``O(n g²)`` work in ``O(log n)`` vectorised steps). Remembering the
+arg-min of every ``⊕`` and splitting the best ``R`` back down the tree gives each
+``ρ_k``, hence the counts, i.e. an optimal plan.
 
 *Free entries* (a link without a goal angle). Dropping the constraint on ``d_k`` leaves
 only ``e_k + e_{k+1}`` constrained: nodes ``k`` and ``k+1`` merge. After merging, inner
@@ -74,6 +76,9 @@ IntArray = npt.NDArray[np.int64]
 #: Larger than any plan length the recursion can meet (n · g ≪ 2^40).
 _INFINITY = 1 << 40
 
+#: Entries per temporary min-plus table (bounds memory on large batches).
+_CHUNK = 1 << 22
+
 
 @dataclass(frozen=True, slots=True)
 class Shift:
@@ -97,6 +102,12 @@ def _signed(value: int, size: int) -> int:
     """The smallest-magnitude integer congruent to ``value`` (ties go up)."""
     r = value % size
     return r if r <= size - r else r - size
+
+
+def _signed_array(values: IntArray, size: int) -> IntArray:
+    r = values % size
+    result: IntArray = np.where(r <= size - r, r, r - size)
+    return result
 
 
 def _check(initial: Sequence[int], goal: Sequence[int | None], size: int) -> None:
@@ -127,32 +138,60 @@ def _cd(values: IntArray, size: int) -> IntArray:
     return result
 
 
-def _hub_recursion(
-    hub: IntArray, inner: IntArray, size: int, keep_choices: bool
-) -> tuple[IntArray, list[IntArray]]:
-    """Row-wise ``min_R cd(hub − R) + F(R)`` over the inner imbalances of each row.
+def _pair_up(tables: IntArray, size: int, infinity: int) -> IntArray:
+    """Min-plus convolve tables ``2t`` and ``2t+1`` of every row.
 
-    ``hub`` has shape ``(B,)``, ``inner`` ``(B, m)``. Returns the per-row totals ``(B, g)``
-    (indexed by ``R``) and, if asked, each step's arg-min ``ρ`` table ``(B, g)``.
+    ``tables`` has shape ``(B, 2p, g)``. Returns the ``(B, p, g)`` convolutions ``C(R) =
+    min_ρ left(ρ) + right(R − ρ)``; :func:`_split` recovers an arg-min where needed.
     """
-    rows = hub.shape[0]
+    rows, width, _ = tables.shape
+    rho = np.arange(size)
+    left, right = tables[:, 0::2], tables[:, 1::2]
+    # right(R − ρ) as a strided view, no gather: with u(x) = right(−x) doubled, row
+    # r = g−1−R of the sliding windows over u[1:] is u(ρ − R) = right(R − ρ) for ρ = 0…g−1.
+    mirrored = right[:, :, (-rho) % size]
+    doubled = np.concatenate([mirrored, mirrored], axis=2)[:, :, 1:]
+    windows = np.lib.stride_tricks.sliding_window_view(doubled, size, axis=2)  # (B, p, r, ρ)
+    combined = np.empty_like(left)
+    step = max(1, _CHUNK // (rows * size * size))  # bound the (B, p, g, g) temporary
+    for start in range(0, width // 2, step):
+        part = slice(start, start + step)
+        combined[:, part] = (left[:, part, None, :] + windows[:, part]).min(axis=3)[:, :, ::-1]
+    np.minimum(combined, infinity, out=combined)
+    return combined
+
+
+def _split(tables: IntArray, residues: IntArray, size: int) -> IntArray:
+    """Undo one :func:`_pair_up` of row 0: the best ``(left ρ, right R − ρ)`` per residue."""
+    left, right = tables[0, 0::2], tables[0, 1::2]
+    pairs = np.arange(residues.size)[:, None]
+    rho = np.arange(size)[None, :]
+    taken = (left[pairs[:, 0]] + right[pairs, (residues[:, None] - rho) % size]).argmin(axis=1)
+    return np.stack([taken, (residues - taken) % size], axis=1).reshape(-1)
+
+
+def _hub_recursion(hub: IntArray, inner: IntArray, size: int) -> tuple[IntArray, list[IntArray]]:
+    """Row-wise ``cd(hub − R) + F(R)`` for every ``R``, and each level's input tables.
+
+    ``hub`` has shape ``(B,)``, ``inner`` ``(B, m)``. ``F`` is the min-plus convolution of
+    the inner nodes' ``f_k`` (commutative and associative), reduced pairwise in a balanced
+    tree so that the work stays ``O(m g²)`` in ``O(log m)`` array operations.
+    """
+    rows, count = inner.shape
+    # Any finite total is at most (m + 1) g; int32 halves the memory traffic when it fits.
+    small = (count + 1) * size < 1 << 28
+    dtype, infinity = (np.int32, 1 << 29) if small else (np.int64, _INFINITY)
     rho = np.arange(size, dtype=np.int64)
-    before = (rho[:, None] - rho[None, :]) % size  # before[R, ρ] = R − ρ
-    cost_rho = _cd(rho, size)[None, :]
-    best = np.full((rows, size), _INFINITY, dtype=np.int64)
-    best[:, 0] = 0
-    choices: list[IntArray] = []
-    for k in range(inner.shape[1]):
-        step = cost_rho + _cd(inner[:, k : k + 1] + rho[None, :], size)  # f_k(ρ), (B, g)
-        table = best[:, before] + step[:, None, :]  # (B, R, ρ)
-        if keep_choices:
-            choice = table.argmin(axis=2)
-            choices.append(choice)
-            best = np.take_along_axis(table, choice[:, :, None], axis=2)[:, :, 0]
-        else:
-            best = table.min(axis=2)
-    totals: IntArray = best + _cd(hub[:, None] - rho[None, :], size)
-    return totals, choices
+    width = 1 << max(0, (count - 1).bit_length()) if count else 1
+    tables = np.full((rows, width, size), infinity, dtype=dtype)
+    tables[:, :, 0] = 0  # padding: the identity of min-plus convolution
+    tables[:, :count] = _cd(rho, size) + _cd(inner[:, :, None] + rho, size)  # f_k(ρ)
+    levels: list[IntArray] = []
+    while tables.shape[1] > 1:
+        levels.append(tables)
+        tables = _pair_up(tables, size, infinity)
+    totals: IntArray = tables[:, 0].astype(np.int64) + _cd(hub[:, None] - rho[None, :], size)
+    return totals, levels
 
 
 def conditional_lengths(differences: npt.ArrayLike, size: int, chunk: int = 8192) -> IntArray:
@@ -168,7 +207,7 @@ def conditional_lengths(differences: npt.ArrayLike, size: int, chunk: int = 8192
     out = np.empty(d.shape[0], dtype=np.int64)
     for start in range(0, d.shape[0], chunk):
         part = slice(start, start + chunk)
-        totals, _ = _hub_recursion(e[part, 0], e[part, 1:], size, keep_choices=False)
+        totals, _ = _hub_recursion(e[part, 0], e[part, 1:], size)
         out[part] = totals.min(axis=1)
     return out
 
@@ -201,20 +240,22 @@ def conditional_shifts(
     if hub < 0:
         return []
     imbalances = np.array([[e for _, e in inner]], dtype=np.int64).reshape(1, len(inner))
-    totals, choices = _hub_recursion(np.array([hub]), imbalances, size, keep_choices=True)
-    residue = int(totals[0].argmin())
-    moves: list[Shift] = []
-    total_flow = residue
-    for (node, imbalance), choice in zip(reversed(inner), reversed(choices), strict=True):
-        rho = int(choice[0, residue])
-        residue = (residue - rho) % size
-        if amount := _signed(rho, size):
-            moves.append(Shift(1, node - 1, amount))  # P_{node-1}
-        if amount := _signed(imbalance + rho, size):
-            moves.append(Shift(node, n, amount))  # S_node
+    totals, levels = _hub_recursion(np.array([hub]), imbalances, size)
+    total_flow = int(totals[0].argmin())
+    residues = np.array([total_flow], dtype=np.int64)
+    for tables in reversed(levels):  # split each table's residue between its two halves
+        residues = _split(tables, residues, size)
+    nodes = np.array([node for node, _ in inner], dtype=np.int64)
+    rho = residues[: nodes.size]
+    prefix = _signed_array(rho, size)  # on P_{node-1}
+    suffix = _signed_array(np.array([e for _, e in inner], dtype=np.int64) + rho, size)  # S_node
+    at = nodes.tolist()
+    moves = [
+        *(Shift(1, node - 1, a) for node, a in zip(at, prefix.tolist(), strict=True) if a),
+        *(Shift(node, n, a) for node, a in zip(at, suffix.tolist(), strict=True) if a),
+    ]
     if amount := _signed(hub - total_flow, size):
         moves.append(Shift(1, n, amount))  # S_1, the hub-to-hub edge
-    moves.reverse()
     return moves
 
 

@@ -1,0 +1,224 @@
+"""``artiplan bench exact``: the exact solver's speed, against same-run peers.
+
+For each size (j* joints, δ degrees) it times, as medians of repeats on one random task:
+the numpy dynamic programme with plan reconstruction (the solver's path), the same
+recursion in plain Python (the peer: ratio = Python / numpy), the basic model, and writing
+the ground plan. A BFS over the whole group of a small size is the second peer, and the
+full file-to-validated-plan path of the ``exact`` planner is reported for two tasks.
+"""
+
+from __future__ import annotations
+
+import random
+import statistics
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from pathlib import Path
+from typing import Any
+
+DEFAULT_SIZES = "10x90,100x30,1000x10,1000x5,5000x10"
+
+
+def add_arguments(parser: Any) -> None:
+    """Register the options of ``bench exact``."""
+    parser.add_argument(
+        "--sizes",
+        default=DEFAULT_SIZES,
+        help=f"comma-separated JOINTSxSTEP sizes (default {DEFAULT_SIZES})",
+    )
+    parser.add_argument("--repeats", type=int, default=15, help="timed repeats per size")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the random tasks")
+    parser.add_argument("--out", type=Path, default=None, help="also write the report here")
+    parser.add_argument(
+        "--no-files",
+        action="store_true",
+        help="skip the file-to-validated-plan runs of the exact planner",
+    )
+
+
+def _sizes(text: str) -> list[tuple[int, int]]:
+    from artiplan.errors import InputError
+
+    sizes = []
+    for item in text.split(","):
+        joints, _, step = item.strip().partition("x")
+        if not (joints.isdigit() and step.isdigit()) or int(joints) < 1 or int(step) < 1:
+            raise InputError(f"--sizes: {item!r} is not JOINTSxSTEP, e.g. 1000x10")
+        if 360 % int(step):
+            raise InputError(f"--sizes: step {step} does not divide 360")
+        sizes.append((int(joints), int(step)))
+    return sizes
+
+
+def _median(function: Callable[[], object], repeats: int) -> tuple[float, float]:
+    """Median wall and CPU seconds of ``function`` (CPU is fairer on a busy machine)."""
+    walls, cpus = [], []
+    for _ in range(max(1, repeats)):
+        wall, cpu = time.perf_counter(), time.process_time()
+        function()
+        cpus.append(time.process_time() - cpu)
+        walls.append(time.perf_counter() - wall)
+    return statistics.median(walls), statistics.median(cpus)
+
+
+def python_length(initial: Sequence[int], goal: Sequence[int], size: int) -> int:
+    """The conditional optimum by the same recursion in plain Python (the timing peer)."""
+    d = [(b - a) % size for a, b in zip(initial, goal, strict=True)]
+    e = [d[0]] + [d[k] - d[k - 1] for k in range(1, len(d))]
+
+    def cd(r: int) -> int:
+        r %= size
+        return min(r, size - r)
+
+    best = [0] + [1 << 40] * (size - 1)
+    for ek in e[1:]:
+        f = [cd(r) + cd(ek + r) for r in range(size)]
+        best = [min(best[(big - r) % size] + f[r] for r in range(size)) for big in range(size)]
+    return min(best[big] + cd(e[0] - big) for big in range(size))
+
+
+def _size_row(joints: int, step: int, repeats: int, rng: random.Random) -> list[str]:
+    from artiplan.exact import instance_chain
+    from artiplan.exact.emit import plan_steps
+    from artiplan.exact.moves import basic_shifts, conditional_length, conditional_shifts
+    from artiplan.formulations import Model
+    from artiplan.instances import generate_instance
+
+    size = 360 // step
+    instance = generate_instance(Model.CONDITIONAL, joints, step, rng.randrange(10**9))
+    start, goal = instance.initial.orientations, instance.goal.orientations
+    numpy_wall, numpy_cpu = _median(lambda: conditional_shifts(start, goal, size), repeats)
+    peer_repeats = max(1, min(repeats, int(2e6 // (joints * size * size))))
+    python_wall, python_cpu = _median(lambda: python_length(start, goal, size), peer_repeats)
+    length = conditional_length(start, goal, size)
+    if python_length(start, goal, size) != length:
+        raise AssertionError("the plain-Python peer disagrees with the solver")
+    basic_wall, _ = _median(lambda: basic_shifts(start, goal, size), repeats)
+    chain = instance_chain(instance)
+    moves = conditional_shifts(start, goal, size)
+    emit_wall, _ = _median(lambda: plan_steps(chain, moves), repeats)
+    return [
+        f"{joints}",
+        f"{step}°",
+        f"{size}",
+        f"{length}",
+        f"{numpy_wall * 1e3:.2f}",
+        f"{numpy_cpu * 1e3:.2f}",
+        f"{python_cpu * 1e3:.1f}",
+        f"{python_cpu / max(numpy_cpu, 1e-9):.1f}× ({python_wall / numpy_wall:.1f}× wall)",
+        f"{basic_wall * 1e3:.2f}",
+        f"{emit_wall * 1e3:.2f}",
+    ]
+
+
+def _bfs_row(rng: random.Random, repeats: int) -> list[str]:
+    import itertools
+
+    import numpy as np
+
+    from artiplan.exact.moves import conditional_shifts
+
+    joints, size = 5, 12
+    digits = np.array(list(itertools.product(range(size), repeat=joints)), dtype=np.int64)
+    weights = size ** np.arange(joints - 1, -1, -1)
+    vectors = [[int(k >= i) for k in range(joints)] for i in range(joints)]
+    vectors += [[int(k < m) for k in range(joints)] for m in range(1, joints)]
+    tables = [((digits + s * np.array(v)) % size) @ weights for v in vectors for s in (1, -1)]
+
+    def bfs() -> Any:
+        dist = np.full(size**joints, -1)
+        dist[0], frontier, depth = 0, np.array([0]), 0
+        while frontier.size:
+            depth += 1
+            reached = np.unique(np.concatenate([t[frontier] for t in tables]))
+            reached = reached[dist[reached] < 0]
+            dist[reached], frontier = depth, reached
+        return dist
+
+    bfs_s, _ = _median(bfs, max(1, repeats // 5))
+    start = [rng.randrange(size) for _ in range(joints)]
+    goal = [rng.randrange(size) for _ in range(joints)]
+    dp_s, _ = _median(lambda: conditional_shifts(start, goal, size), repeats)
+    return [
+        f"{joints}",
+        f"{size}",
+        f"{bfs_s * 1e3:.1f}",
+        f"{dp_s * 1e3:.3f}",
+        f"{bfs_s / dp_s:.0f}×",
+    ]
+
+
+def _file_rows(rng: random.Random) -> list[list[str]]:
+    from artiplan.engines.exact import ExactPlanner
+    from artiplan.engines.protocol import Limits
+    from artiplan.formulations import Model
+    from artiplan.instances import generate_instance, write_instance_files
+
+    rows = []
+    with tempfile.TemporaryDirectory(prefix="artiplan-bench-exact-") as tmp:
+        for model, joints, step in [(Model.BASIC, 1000, 10), (Model.CONDITIONAL, 100, 10)]:
+            instance = generate_instance(model, joints, step, rng.randrange(10**9))
+            folder = write_instance_files(instance, Path(tmp) / model.value)
+            result = ExactPlanner().solve(folder / "domain.pddl", folder / "problem.pddl", Limits())
+            stats = result.stats
+            rows.append(
+                [
+                    model.value,
+                    f"{joints}",
+                    f"{step}°",
+                    result.status.value,
+                    f"{stats.get('plan_length', '-')}",
+                    f"{float(stats.get('parse_seconds', 0)):.2f}",
+                    f"{float(stats.get('solve_seconds', 0)) * 1e3:.1f}",
+                    f"{float(stats.get('validate_seconds', 0)):.2f}",
+                ]
+            )
+    return rows
+
+
+def _table(header: list[str], rows: list[list[str]]) -> list[str]:
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    return lines + ["| " + " | ".join(row) + " |" for row in rows]
+
+
+def run(args: Any) -> int:
+    """Time the exact solver at each size and print a Markdown report."""
+    from artiplan.fileio import atomic_write_text
+
+    sizes = _sizes(args.sizes)
+    rng = random.Random(args.seed)
+    out = [
+        "# Exact solver benchmark",
+        "",
+        f"Medians of {args.repeats} repeats (the plain-Python peer: fewer on large sizes), "
+        "one random conditional task per size, milliseconds.",
+        "",
+    ]
+    out += _table(
+        [
+            "j*",
+            "δ",
+            "g",
+            "optimum",
+            "DP wall",
+            "DP CPU",
+            "plain-Python CPU",
+            "peer ratio (CPU)",
+            "basic wall",
+            "emit plan wall",
+        ],
+        [_size_row(j, s, args.repeats, rng) for j, s in sizes],
+    )
+    out += ["", "Peer: BFS over the whole group (all 12^5 goals at once) vs one DP call.", ""]
+    out += _table(["j*", "g", "BFS ms", "DP ms", "ratio"], [_bfs_row(rng, args.repeats)])
+    if not args.no_files:
+        out += ["", "The `exact` planner from files (parse s, solve ms, validate s):", ""]
+        out += _table(
+            ["model", "j*", "δ", "status", "length", "parse", "solve", "validate"], _file_rows(rng)
+        )
+    text = "\n".join(out) + "\n"
+    if args.out is not None:
+        atomic_write_text(args.out, text)
+    print(text, end="")
+    return 0
