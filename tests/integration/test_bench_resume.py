@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import os
 import signal
@@ -42,9 +43,13 @@ def test_kill_midway_then_resume_gives_the_complete_set_once(tmp_path: Path) -> 
             time.sleep(0.05)
         assert _data_lines(results) >= 3
     finally:
-        os.killpg(process.pid, signal.SIGKILL)  # the whole session, planners included
+        process.send_signal(signal.SIGKILL)  # kill -9 of the sweep itself, as a user would
         process.wait()
     killed_at = _data_lines(results)
+    time.sleep(0.5)
+    assert _data_lines(results) == killed_at, "runs of a killed sweep were still journaled"
+    with contextlib.suppress(ProcessLookupError):  # stragglers of the session, if any
+        os.killpg(process.pid, signal.SIGKILL)
     assert killed_at < 16, "the sweep finished before the kill: make it longer"
     completed = subprocess.run(_command(out, "--resume"), cwd=REPO, capture_output=True,
                                text=True, timeout=300, check=False)
