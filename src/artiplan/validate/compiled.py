@@ -208,7 +208,9 @@ class Binder:
 
     def bindings(self, view: StateView, env: Env) -> Iterator[Env]:
         """Candidate bindings, each a new dict extending ``env``."""
-        yield from self._join(0, view, dict(env))
+        # A quantified variable shadows an outer one of the same name.
+        outer = {k: v for k, v in env.items() if k not in self._names}
+        yield from self._join(0, view, outer)
 
     def _join(self, i: int, view: StateView, env: Env) -> Iterator[Env]:
         if i == len(self._joins):

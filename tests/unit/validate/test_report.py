@@ -112,3 +112,15 @@ def test_cli_json(capsys: pytest.CaptureFixture[str]) -> None:
     assert data["valid"] is False
     assert data["failure"]["number"] == 1
     assert data["failure"]["false_conditions"][0]["condition"] == "(here kitchen)"
+
+
+def test_domain_name_mismatch_is_a_warning_not_an_error() -> None:
+    domain = load_domain(DEPOT / "domain.pddl")
+    text = (DEPOT / "p01.pddl").read_text().replace("(:domain depot-typed)", "(:domain other)")
+    from artiplan.pddl.parser import parse_problem
+
+    problem = parse_problem(text, "p01.pddl", domain)
+    report = validate(domain, problem, parse_plan((DEPOT / "p01.plan").read_text()))
+    assert report.valid
+    assert report.warnings == ("problem names domain 'other' but the domain is 'depot-typed'",)
+    assert report.to_text().startswith("warning: ")

@@ -122,3 +122,19 @@ def test_applicable_lists_every_ground_action(sim: Simulator) -> None:
     grabs = {s for s in found if s.action == "grab"}
     assert grabs == {step("grab", "r1", "b1"), step("grab", "r1", "b2")}
     assert len({s for s in found if s.action == "chain"}) == 3
+
+
+def test_quantified_variable_shadows_a_parameter() -> None:
+    domain = parse_domain("""(define (domain shadow) (:requirements :adl)
+      (:predicates (p ?x) (done))
+      (:action a :parameters (?x)
+        :precondition (and (p ?x) (exists (?x) (not (p ?x))))
+        :effect (forall (?x) (when (p ?x) (done)))))""")
+    problem = parse_problem(
+        "(define (problem s) (:domain shadow) (:objects o1 o2) (:init (p o1)) (:goal (done)))",
+        domain=domain,
+    )
+    sim = Simulator(domain, problem)
+    after = sim.successor(sim.initial_state(), step("a", "o1"))
+    assert ("done",) in after
+    assert not sim.is_applicable(sim.initial_state() | {("p", "o2")}, step("a", "o1"))
