@@ -47,3 +47,18 @@ def test_a_missing_file_is_an_error_not_an_exception(tmp_path: Path) -> None:
     result = create("exact").solve(tmp_path / "nope.pddl", tmp_path / "nope2.pddl", Limits())
     assert result.status is Status.ERROR
     assert "nope.pddl" in result.message
+
+
+def test_contradictory_goal_is_unsolvable_and_bad_pddl_an_error(tmp_path: Path) -> None:
+    instance = generate_instance(Model.BASIC, 2, 90, seed=1)
+    folder = write_instance_files(instance, tmp_path / "task")
+    problem = folder / "problem.pddl"
+    text = problem.read_text()
+    problem.write_text(
+        text.replace("(:goal (and", "(:goal (and (angle-joint d0 j1) (angle-joint d90 j1)")
+    )
+    result = create("exact").solve(folder / "domain.pddl", problem, Limits())
+    assert result.status is Status.UNSOLVABLE and "two different angles" in result.message
+    problem.write_text(text.replace("(:init", "(:init (", 1))
+    broken = create("exact").solve(folder / "domain.pddl", problem, Limits())
+    assert broken.status is Status.ERROR and "problem.pddl:" in broken.message
