@@ -6,9 +6,13 @@ min(r mod g, g − r mod g)`` is the circular distance of a residue from 0. A *s
 ``[a..b] += c`` adds ``c`` to entries ``a … b`` and stands for ``|c|`` ground operators,
 ``increase`` if ``c > 0`` and ``decrease`` otherwise.
 
-**Both models are abelian.** Every ground operator adds ``+1`` or ``−1`` (mod g) to a fixed
-set of entries, whatever the state, and its precondition (``?a1`` is the current angle of
-``?joint``, ``?a2`` its neighbour on the cycle) can always be met by binding ``?a1``/``?a2``.
+**Both models are abelian.** Every reachable state gives each joint exactly one angle (the
+initial state does, and each update deletes the old angle and adds its neighbour), so the
+cascade's ``when`` fires exactly once per affected joint and every ground operator adds
+``+1`` or ``−1`` (mod g) to a fixed set of entries, whatever the state. Its precondition
+(``?a1`` the current angle of ``?joint``, ``?a2`` its neighbour on the cycle; the static
+``connected``/inequality parts hold or fail independently of the state) is met in every
+state by binding ``?a1``/``?a2`` to the current values.
 So a plan's effect is ``Σ_t c_t v_t`` over the distinct transformations ``v_t`` with
 integer net counts ``c_t`` (increases minus decreases), in any order, and its length is at
 least ``Σ_t |c_t|``; conversely every such ``c`` is a plan of exactly that length.
@@ -49,9 +53,9 @@ So every operator carries a unit between two nodes of a graph with two hubs ``A 
 ``F_n`` is the cyclic min-plus convolution ``f_2 ⊕ … ⊕ f_n`` with ``(a ⊕ b)(R) = min_ρ
 a(ρ) + b(R − ρ)``. Each ``⊕`` enumerates all ``g × g`` pairs, so ``F_n`` is computed
 exactly, not bounded; as ``⊕`` is associative and commutative we reduce the tables in a
-balanced binary tree (``O(n g²)`` work in ``O(log n)`` vectorised steps). Remembering the
-arg-min of every ``⊕`` and splitting the best ``R`` back down the tree gives each
-``ρ_k``, hence the counts, i.e. an optimal plan.
+balanced binary tree (``O(n g²)`` work in ``O(log n)`` vectorised steps). Splitting the
+best ``R`` back down the tree (an arg-min of each ``⊕`` at the residue it must produce)
+gives each ``ρ_k``, hence all counts ``s``, ``p``: an optimal plan.
 
 *Free entries* (a link without a goal angle). Dropping the constraint on ``d_k`` leaves
 only ``e_k + e_{k+1}`` constrained: nodes ``k`` and ``k+1`` merge. After merging, inner
