@@ -123,10 +123,16 @@ def _observed_runtime(rows: Sequence[Row], model: str, cutoff: float) -> list[st
         solved = [r for r in own if is_solved(r)]
         largest = max((int(r["joints"]) for r in solved), default=None)
         slowest = max((float(r["cpu"]) for r in solved), default=0.0)
+        guarded = sum(1 for r in own
+                      if r["status"] == "timeout" and float(r["cpu"]) < 0.95 * cutoff)
+        failed = sum(1 for r in own if r["status"] in ("error", "unsolvable", "memout"))
         notes.append(f"- `{planner}`: {len(solved)}/{len(own)} solved, largest j* solved "
                      f"{largest if largest is not None else '–'}, slowest solved run "
                      f"{slowest:.2f} s, mean charged CPU "
-                     f"{statistics.fmean(charged_cpu(r, cutoff) for r in own):.2f} s.")
+                     f"{statistics.fmean(charged_cpu(r, cutoff) for r in own):.2f} s"
+                     + (f"; {failed} gave up (error/memout)" if failed else "")
+                     + (f"; {guarded} timeouts by the wall guard before the CPU cutoff "
+                        "(loaded machine)" if guarded else "") + ".")
     return notes
 
 
@@ -137,8 +143,9 @@ def _granularity_effect(rows: Sequence[Row], cutoff: float) -> list[str]:
     for planner in supported_planners(mine, "conditional"):
         ratios = []
         for joints in sorted({j for (p, _, j, _) in table if p == planner}):
+            # Only fully solved cells: a ratio against the cutoff measures nothing.
             times = [c.mean_cpu for (p, _, j, _), c in table.items()
-                     if p == planner and j == joints]
+                     if p == planner and j == joints and c.unsolved == 0]
             if len(times) > 1 and min(times) > 0:
                 ratios.append((max(times) / min(times), joints))
         if ratios:

@@ -30,7 +30,7 @@ Row = dict[str, str]
 
 def hard_deadline(task: Task) -> float:
     """Wall seconds after which the runner kills a run the planner failed to stop."""
-    return task.cpu_seconds * 4.0 + 60.0
+    return task.cpu_seconds * 8.0 + 60.0
 
 
 def _die_with_parent() -> None:

@@ -39,7 +39,7 @@ def limits_for(task: Task) -> Limits:
     for a loaded machine (the cutoff is CPU time, as in the paper)."""
     return Limits(
         cpu_seconds=task.cpu_seconds,
-        wall_seconds=task.cpu_seconds * 3.0 + 10.0,
+        wall_seconds=task.cpu_seconds * 6.0 + 30.0,
         memory_mb=task.memory_mb,
     )
 
@@ -47,6 +47,10 @@ def limits_for(task: Task) -> Limits:
 def row_of(task: Task, result: PlanResult, valid: str, memory: float) -> dict[str, str]:
     """The CSV row of a finished run."""
     length = len(result.plan) if result.plan is not None else None
+    message = " ".join(result.message.split())
+    if result.status is Status.TIMEOUT and result.cpu_seconds < 0.95 * task.cpu_seconds:
+        # Stopped by the wall guard on a loaded machine: say so, the CPU cutoff was not hit.
+        message = f"wall guard before the CPU cutoff; {message}"
     row = task.key.as_row()
     row.update(
         status=result.status.value,
@@ -56,7 +60,7 @@ def row_of(task: Task, result: PlanResult, valid: str, memory: float) -> dict[st
         length="" if length is None else str(length),
         optimum="" if task.optimum is None else str(task.optimum),
         valid=valid,
-        message=" ".join(result.message.split())[:200],
+        message=message[:200],
     )
     row.update(dict(task.extra))
     return row
