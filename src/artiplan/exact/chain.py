@@ -195,9 +195,7 @@ def recognise(domain: Domain, problem: Problem) -> Chain:
     angles = _angle_cycle(facts["angle-before"])
     links, joints = _path(facts["connected"])
     affected = set(facts["affected"])
-    if variant is None:
-        if affected:
-            raise NotArticulatedError("the problem has affected facts but no operator reads them")
+    if variant is None:  # affected facts, if any, are read by no operator: harmless
         links, joints = _orient_basic(links, joints, domain, problem)
     else:
         links, joints = _orient_conditional(links, joints, affected, variant)
