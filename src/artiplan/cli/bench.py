@@ -15,6 +15,7 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "teriyaki": ("artiplan.bench.teriyaki", "our planners on the authors' data set, vs Probe"),
     "exact": ("artiplan.bench.exact", "the exact solver's DP at up to 5000 joints, vs plain Python"),
     "validator": ("artiplan.bench.validator", "our validator vs VAL, our parser vs pddl"),
+    "planners": ("artiplan.bench.planner_ratios", "every usable planner, ratios to one, same run"),
 }
 
 
