@@ -115,7 +115,7 @@ def _peak_rss_mb(pid: int | str) -> float:
     return 0.0
 
 
-def _sample(root: psutil.Process | None, pgid: int) -> tuple[float, float, list[psutil.Process]]:
+def _sample(root: psutil.Process | None) -> tuple[float, float, list[psutil.Process]]:
     """CPU seconds, largest peak RSS (MB) and the live descendants of the group's main process.
 
     Each live process counts its own time plus that of the children it has reaped; a
@@ -129,10 +129,9 @@ def _sample(root: psutil.Process | None, pgid: int) -> tuple[float, float, list[
         descendants = root.children(recursive=True)
     except psutil.Error:
         return cpu, rss, []
+    # A descendant that left the group (setsid) is still the planner's: it counts too.
     for proc in [root, *descendants]:
         try:
-            if proc is not root and os.getpgid(proc.pid) != pgid:
-                continue
             times = proc.cpu_times()
             cpu += times.user + times.system + times.children_user + times.children_system
             rss = max(rss, _peak_rss_mb(proc.pid))
@@ -194,7 +193,7 @@ class _Monitor:
             if info is not None and info.si_pid == self.pid:
                 return
             elapsed = time.monotonic() - self.start
-            cpu, rss, descendants = _sample(self.root, self.pgid)
+            cpu, rss, descendants = _sample(self.root)
             self.cpu = max(self.cpu, cpu)
             self.peak_mb = max(self.peak_mb, rss)
             for child in descendants:
