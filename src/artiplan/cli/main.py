@@ -22,6 +22,7 @@ COMMANDS: dict[str, str] = {
     "demo": "artiplan.cli.demo",
     "generate": "artiplan.cli.generate",
     "planners": "artiplan.cli.planners",
+    "ros": "artiplan.cli.ros",
     "run": "artiplan.cli.run",
     "validate": "artiplan.cli.validate",
 }
