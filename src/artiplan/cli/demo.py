@@ -86,7 +86,8 @@ def run(args: argparse.Namespace) -> int:
     )
     print(f"initial (deg): {list(result.initial.degrees())}")
     print(f"goal    (deg): {list(result.goal.degrees())}")
-    for event in result.trace["events"]:
+    events: list[dict[str, Any]] = result.trace["events"]  # type: ignore[assignment]
+    for event in events:
         kind = event["event"]
         if kind == "plan":
             valid = "validated" if event.get("valid") else "NOT validated"
