@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import pytest
 
 from artiplan.cli.main import main
 from artiplan.engines.availability import planner_availability
+from artiplan.engines.protocol import Limits, Status
 from artiplan.engines.registry import PLANNERS, create
 from artiplan.errors import InputError
 
@@ -53,3 +55,10 @@ def test_factories_reject_foreign_options() -> None:
         create("fd-lama-first", search="astar(blind())")
     with pytest.raises(InputError):
         create("lpg", cmd="probe {domain}")
+
+
+def test_fd_without_search_string_is_an_error_not_a_crash() -> None:
+    fixtures = Path(__file__).resolve().parents[2] / "fixtures" / "pddl" / "arm-basic"
+    result = create("fd").solve(fixtures / "domain.pddl", fixtures / "p01.pddl", Limits())
+    assert result.status is Status.ERROR
+    assert "--search" in result.message
