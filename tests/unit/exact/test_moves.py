@@ -8,6 +8,7 @@ comparing it with the DP on all g^n differences is exhaustive for that size.
 
 from __future__ import annotations
 
+import functools
 import itertools
 import random
 
@@ -51,6 +52,15 @@ def paper_generators(n: int) -> list[tuple[int, ...]]:
     return result
 
 
+@functools.cache
+def distances(n: int, g: int, variant: str) -> npt.NDArray[np.int64]:
+    """BFS distances for one size and transformation set, computed once per test session."""
+    if variant == "basic":
+        return bfs_distances(n, g, [tuple(int(k == i) for k in range(n)) for i in range(n)])
+    gens = exact_generators(n) if variant == "exact" else paper_generators(n)
+    return bfs_distances(n, g, gens)
+
+
 def bfs_distances(n: int, g: int, generators: list[tuple[int, ...]]) -> npt.NDArray[np.int64]:
     """Distance from 0 to every state (indexed in mixed radix, first joint most significant)."""
     digits = np.array(list(itertools.product(range(g), repeat=n)), dtype=np.int64)
@@ -85,17 +95,13 @@ def test_the_two_variants_have_the_same_transformations() -> None:
 @pytest.mark.parametrize("variant", ["exact", "paper"])
 def test_conditional_dp_equals_bfs_on_every_pair(variant: str) -> None:
     for n, g in SIZES:
-        gens = exact_generators(n) if variant == "exact" else paper_generators(n)
-        dist = bfs_distances(n, g, gens)
+        dist = distances(n, g, variant)
         assert (conditional_lengths(all_states(n, g), g) == dist).all(), (n, g)
 
 
 def test_basic_dp_equals_bfs_on_every_pair() -> None:
     for n, g in SIZES:
-        if g**n > 40_000:
-            continue
-        units = [tuple(int(k == i) for k in range(n)) for i in range(n)]
-        dist = bfs_distances(n, g, units)
+        dist = distances(n, g, "basic")
         lengths = [basic_length((0,) * n, tuple(int(x) for x in d), g) for d in all_states(n, g)]
         assert (np.array(lengths) == dist).all(), (n, g)
 
@@ -107,9 +113,7 @@ def _index(diff: list[int], g: int) -> int:
 def test_reconstructed_moves_reach_the_goal_in_the_optimal_number() -> None:
     rng = random.Random(20261214)
     for n, g in SIZES:
-        if g**n > 60_000:
-            continue
-        dist = bfs_distances(n, g, exact_generators(n))
+        dist = distances(n, g, "exact")
         for _ in range(40):
             initial = [rng.randrange(g) for _ in range(n)]
             goal = [rng.randrange(g) for _ in range(n)]
@@ -124,7 +128,7 @@ def test_reconstructed_moves_reach_the_goal_in_the_optimal_number() -> None:
 def test_free_links_take_the_best_goal_completion() -> None:
     rng = random.Random(7)
     for n, g in [(3, 5), (4, 6), (5, 4), (4, 12)]:
-        dist = bfs_distances(n, g, exact_generators(n))
+        dist = distances(n, g, "paper")
         states = all_states(n, g)
         for _ in range(60):
             initial = [rng.randrange(g) for _ in range(n)]
