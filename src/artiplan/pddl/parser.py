@@ -295,7 +295,7 @@ def parse_problem(text: str, source: str = "<string>", domain: Domain | None = N
 
 def _read_text(path: str | Path) -> str:
     try:
-        return Path(path).read_text(encoding="utf-8")
+        return Path(path).read_text(encoding="utf-8-sig")  # tolerate a BOM
     except FileNotFoundError:
         raise InputError("no such file", file=str(path)) from None
     except IsADirectoryError:

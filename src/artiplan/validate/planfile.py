@@ -68,7 +68,7 @@ def parse_plan(text: str, source: str = "<string>") -> Plan:
 def load_plan(path: str | Path) -> Plan:
     """Read and parse a plan file."""
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        text = Path(path).read_text(encoding="utf-8-sig")  # tolerate a BOM
     except FileNotFoundError:
         raise InputError("no such file", file=str(path)) from None
     except IsADirectoryError:
