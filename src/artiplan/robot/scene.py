@@ -83,7 +83,7 @@ class Workspace:
     """
 
     half_width: float = 1.0
-    band: float = 1.2
+    band: float = 1.6
 
     @property
     def arms(self) -> tuple[Arm, Arm]:
