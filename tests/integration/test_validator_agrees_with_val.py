@@ -139,8 +139,12 @@ def mutations(plan: Plan, objects: list[str], rng: random.Random) -> dict[str, P
 
 @pytest.mark.parametrize("model", list(Model), ids=lambda m: m.value)
 @pytest.mark.parametrize("variant", list(Variant), ids=lambda v: v.value)
-def test_generated_instances(model: Model, variant: Variant, tmp_path: Path) -> None:
-    instance = generate_instance(model, 3, 90, seed=7, variant=variant)
+@pytest.mark.parametrize("size", [(3, 90, 7), (4, 60, 3)], ids=["3x90", "4x60"])
+def test_generated_instances(
+    model: Model, variant: Variant, size: tuple[int, int, int], tmp_path: Path
+) -> None:
+    joints, step, seed = size
+    instance = generate_instance(model, joints, step, seed=seed, variant=variant)
     folder = write_instance_files(instance, tmp_path / "task")
     domain_path, problem_path = folder / "domain.pddl", folder / "problem.pddl"
     plans = {"fd": fd_plan(domain_path, problem_path, tmp_path)}
