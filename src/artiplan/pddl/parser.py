@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from artiplan.errors import InputError, PDDLSemanticError, UnsupportedError
+from artiplan.errors import InputError, UnsupportedError
 from artiplan.pddl.checks import check_problem
 from artiplan.pddl.formulas import (
     Scope,
@@ -318,7 +318,6 @@ def load_problem(path: str | Path, domain: Domain | None = None) -> Problem:
 
 __all__ = [
     "SUPPORTED_REQUIREMENTS",
-    "PDDLSemanticError",
     "check_problem",
     "load_domain",
     "load_problem",

@@ -64,8 +64,9 @@ def format_effect(effect: Effect) -> str:
         return "(" + " ".join(["and", *(format_effect(p) for p in effect.parts)]) + ")"
     if isinstance(effect, ForAllEffect):
         return f"(forall ({format_typed(effect.variables)}) {format_effect(effect.body)})"
-    assert isinstance(effect, When)  # the Effect union has no other member
-    return f"(when {format_formula(effect.condition)} {format_effect(effect.effect)})"
+    if isinstance(effect, When):
+        return f"(when {format_formula(effect.condition)} {format_effect(effect.effect)})"
+    raise TypeError(f"not an effect: {effect!r}")
 
 
 def _requirements(requirements: frozenset[str]) -> list[str]:

@@ -153,7 +153,8 @@ def compile_formula(formula: Formula, world: World) -> Test:
         binder = Binder(formula.variables, generators_of(formula.body), world)
         body = compile_formula(formula.body, world)
         return lambda view, env: any(body(view, b) for b in binder.bindings(view, env))
-    assert isinstance(formula, ForAll)  # the Formula union has no other member
+    if not isinstance(formula, ForAll):
+        raise TypeError(f"not a formula: {formula!r}")
     binder = Binder(formula.variables, counterexample_generators(formula.body), world)
     body = compile_formula(formula.body, world)
     return lambda view, env: all(body(view, b) for b in binder.bindings(view, env))

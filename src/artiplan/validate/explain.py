@@ -110,10 +110,10 @@ def explain(
     if isinstance(formula, Imply):
         return explain(formula.consequent, env, view, world)
     if isinstance(formula, Atom):
-        ground = substitute(formula, env)
-        assert isinstance(ground, Atom)
-        key = (ground.predicate, *(t.name for t in ground.args))
-        return [FalseCondition(format_formula(ground), formula.line, holds_instead(key, view))]
+        args = tuple(env[t.name] if isinstance(t, Variable) else t.name for t in formula.args)
+        key = (formula.predicate, *args)
+        text = "(" + " ".join(key) + ")"
+        return [FalseCondition(text, formula.line, holds_instead(key, view))]
     if isinstance(formula, ForAll):
         binder = Binder(formula.variables, _falsifiers(formula.body), world)
         body = compile_formula(formula.body, world)
