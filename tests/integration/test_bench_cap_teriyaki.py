@@ -34,9 +34,12 @@ def test_cap_corner(tmp_path: Path) -> None:
 def test_teriyaki_with_probe_lengths(tmp_path: Path, teriyaki: Path) -> None:
     out = tmp_path / "teriyaki"
     assert main(["bench", "teriyaki", "-o", str(out), "--data", str(teriyaki), "--limit", "3",
-                 "--planners", "fd-lama-first", "--timeout", "30", "--jobs", "2"]) == 0
+                 "--planners", "builtin,fd-lama-first", "--timeout", "30", "--jobs", "2"]) == 0
     rows = _rows(out / "results.csv")
     assert {r["problem"] for r in rows} == {"p00001", "p00002", "p00003"}
+    assert len(rows) == 6
+    # The built-in planner handles the authors' gripper domain; FD may reject its syntax.
+    assert all(r["status"] == "solved" for r in rows if r["planner"] == "builtin")
     for row in rows:
         probe = teriyaki / "plans" / "probe-nomacro" / f"{row['problem']}.plan"
         assert (row["probe_length"] != "") == probe.exists()

@@ -9,6 +9,7 @@ from __future__ import annotations
 import argparse
 import statistics
 import sys
+from collections import Counter
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -51,8 +52,9 @@ def render(rows: Sequence[Row], cutoff: float) -> str:
     probe_solved = sum(1 for length in problems.values() if length)
     out += [f"Probe (from the data set): {probe_solved}/{len(problems)} solved.", "",
             "| planner | solved | mean CPU s | median CPU s | mean length | Probe's mean length "
-            "(same problems) | length / Probe's | solved where Probe failed | invalid |",
-            "|---|---|---|---|---|---|---|---|---|"]
+            "(same problems) | length / Probe's | solved where Probe failed | invalid | "
+            "most common failure |",
+            "|---|---|---|---|---|---|---|---|---|---|"]
     for planner in dict.fromkeys(r["planner"] for r in rows):
         own = [r for r in rows if r["planner"] == planner]
         solved = [r for r in own if is_solved(r)]
@@ -64,11 +66,15 @@ def render(rows: Sequence[Row], cutoff: float) -> str:
         probe = statistics.fmean(int(r["probe_length"]) for r in both) if both else None
         rescued = sum(1 for r in solved if not r["probe_length"])
         invalid = sum(1 for r in own if r["valid"] == "false")
+        failures = Counter(f"{r['status']}: {r['message'][:60]}" for r in own if not is_solved(r))
+        common = failures.most_common(1)[0][0] if failures else "–"
+        common = common.replace("|", "/")
         out.append(f"| {planner} | {len(solved)}/{len(own)} | {statistics.fmean(times):.2f} | "
                    f"{statistics.median(times):.2f} | "
                    f"{'–' if mine is None else f'{mine:.1f}'} | "
                    f"{'–' if probe is None else f'{probe:.1f}'} | "
-                   f"{'–' if ratio is None else f'{ratio:.2f}'} | {rescued} | {invalid} |")
+                   f"{'–' if ratio is None else f'{ratio:.2f}'} | {rescued} | {invalid} | "
+                   f"{common} |")
     return "\n".join(out) + "\n"
 
 
