@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import dataclasses
 import random
+import resource
 import statistics
 import tempfile
 import time
@@ -32,13 +33,25 @@ def add_arguments(parser: Any) -> None:
     parser.add_argument("--out", type=Path, default=None, help="also write the report here")
 
 
-def _median(function: Callable[[], object], repeats: int) -> float:
-    times = []
+def _median(function: Callable[[], object], repeats: int) -> tuple[float, float]:
+    """Median wall and CPU seconds of ``function``, CPU including child processes (VAL)."""
+    walls, cpus = [], []
     for _ in range(max(1, repeats)):
-        start = time.perf_counter()
+        start, cpu = time.perf_counter(), _cpu()
         function()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
+        cpus.append(_cpu() - cpu)
+        walls.append(time.perf_counter() - start)
+    return statistics.median(walls), statistics.median(cpus)
+
+
+def _ratio(theirs: float, ours: float) -> float:
+    return theirs / max(ours, 1e-9)
+
+
+def _cpu() -> float:
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
 def write_task(directory: Path, joints: int, step: int, length: int, seed: int) -> Path:
@@ -85,15 +98,15 @@ def run(args: Any) -> int:
         val = run_val(*files)
         if not report.valid or val.verdict is not Verdict.VALID:
             raise InputError(f"the benchmark plan should be valid (VAL: {val.verdict.value})")
-        ours = _median(lambda: validate_files(*files), args.repeats)
-        theirs = statistics.median(
-            [val.seconds] + [run_val(*files).seconds for _ in range(args.val_repeats - 1)]
-        )
+        ours, ours_cpu = _median(lambda: validate_files(*files), args.repeats)
+        theirs, theirs_cpu = _median(lambda: run_val(*files), args.val_repeats)
     lines += [
-        f"  ours (parse + validate): {ours * 1000:8.1f} ms  (median of {args.repeats}; "
-        f"target <= 200 ms)",
-        f"  VAL Validate -v:         {theirs * 1000:8.1f} ms  (median of {args.val_repeats})",
-        f"  ratio VAL / ours:        {theirs / ours:8.1f}x",
+        "                           wall ms    CPU ms  (medians)",
+        f"  ours (parse + validate): {ours * 1000:8.1f}  {ours_cpu * 1000:8.1f}"
+        f"  ({args.repeats} runs; target <= 200 ms)",
+        f"  VAL Validate -v:         {theirs * 1000:8.1f}  {theirs_cpu * 1000:8.1f}"
+        f"  ({args.val_repeats} runs)",
+        f"  ratio VAL / ours:        {theirs / ours:8.1f}x {_ratio(theirs_cpu, ours_cpu):8.1f}x",
     ]
     if not args.no_pddl:
         lines += _parser_lines(args.repeats)
@@ -115,11 +128,11 @@ def _parser_lines(repeats: int) -> list[str]:
     with tempfile.TemporaryDirectory(prefix="artiplan-bench-parser-") as tmp:
         path = Path(tmp) / "problem.pddl"
         path.write_text(text)
-        ours = _median(lambda: parse_problem(text, "problem.pddl", domain), repeats)
-        theirs = _median(lambda: pddl.parse_problem(path), max(1, repeats // 2))
+        ours, ours_cpu = _median(lambda: parse_problem(text, "problem.pddl", domain), repeats)
+        theirs, theirs_cpu = _median(lambda: pddl.parse_problem(path), max(1, repeats // 2))
     return [
         "parser benchmark: a 1000-joint basic problem (4004 atoms)",
-        f"  ours parse_problem:      {ours * 1000:8.1f} ms",
-        f"  pddl.parse_problem:      {theirs * 1000:8.1f} ms",
-        f"  ratio pddl / ours:       {theirs / ours:8.1f}x",
+        f"  ours parse_problem:      {ours * 1000:8.1f}  {ours_cpu * 1000:8.1f}",
+        f"  pddl.parse_problem:      {theirs * 1000:8.1f}  {theirs_cpu * 1000:8.1f}",
+        f"  ratio pddl / ours:       {theirs / ours:8.1f}x {_ratio(theirs_cpu, ours_cpu):8.1f}x",
     ]
