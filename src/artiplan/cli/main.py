@@ -24,6 +24,7 @@ COMMANDS: dict[str, str] = {
     "planners": "artiplan.cli.planners",
     "ros": "artiplan.cli.ros",
     "run": "artiplan.cli.run",
+    "solve": "artiplan.cli.solve",
     "validate": "artiplan.cli.validate",
 }
 

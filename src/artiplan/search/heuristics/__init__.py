@@ -22,6 +22,12 @@ def _projection(task: Task) -> Heuristic:
     return ProjectionSum(task)
 
 
+def _projection_max(task: Task) -> Heuristic:
+    from artiplan.search.heuristics.projection import ProjectionMax
+
+    return ProjectionMax(task)
+
+
 def _relaxed(kind: str) -> Callable[[Task], Heuristic]:
     def build(task: Task) -> Heuristic:
         from artiplan.search.heuristics import relaxed
@@ -50,6 +56,7 @@ def _blind(task: Task) -> Heuristic:
 #: Heuristic name -> factory from a task. Explicit; add one line per heuristic.
 HEURISTICS: dict[str, Callable[[Task], Heuristic]] = {
     "projection": _projection,
+    "pmax": _projection_max,
     "hmax": _relaxed("hmax"),
     "hadd": _relaxed("hadd"),
     "hff": _relaxed("hff"),

@@ -108,3 +108,33 @@ class ProjectionSum:
             else:
                 value -= weights[bit]
         return None if value >= DEAD else value
+
+
+class ProjectionMax:
+    """Admissible: the largest goal distance of one variable (or 1 for a missing goal fact).
+
+    Each variable's distance in its domain transition graph is a lower bound on the plan
+    length, so their maximum is too; h_max with far fewer operations per state.
+    """
+
+    name = "pmax"
+    admissible = True
+
+    def __init__(self, task: Task) -> None:
+        self.sum = ProjectionSum(task)
+        self.task = task
+
+    def __call__(self, state: int) -> int | None:
+        best = 0
+        hits = state & self.sum.relevant
+        weights = self.sum.weights
+        while hits:
+            bit = hits & -hits
+            hits ^= bit
+            w = weights[bit]
+            if w >= DEAD:
+                return None
+            best = max(best, w)
+        if best == 0 and not self.task.goal_reached(state):
+            best = 1
+        return best

@@ -1,0 +1,162 @@
+"""``artiplan solve DOMAIN PROBLEM`` or ``artiplan solve INSTANCE.json``: plan and print it.
+
+The plan goes to stdout in IPC form, ending with ``; cost = N (unit cost)`` and
+``(optimal)`` when the planner proved it; the statistics (grounded facts and operators,
+expansions, time, peak memory) go to stderr as ``;`` comment lines, so stdout is a plan
+file. ``--json`` prints one JSON object instead. Progress of a long search is on stderr.
+
+Exit codes: 0 solved, 2 bad input or unsupported requirement, 3 unsolvable, 4 time limit,
+5 memory limit, 70 internal error (for instance a plan the validator rejects).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+#: PlanResult status value -> exit code (documented in the README's ``## Solving``).
+EXIT_CODES = {"solved": 0, "unsupported": 2, "unsolvable": 3, "timeout": 4, "memout": 5}
+
+
+def add_parser(subparsers: Any) -> None:
+    """Register ``solve``."""
+    parser = subparsers.add_parser(
+        "solve",
+        help="solve a PDDL task (or an instance.json) and print the validated plan",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument("task", nargs="+", metavar="FILE", help="DOMAIN PROBLEM, or INSTANCE.json")
+    parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
+    parser.add_argument(
+        "--search", help="builtin search: gbfs (default), anytime, astar, astar-hmax, gbfs-ff"
+    )
+    parser.add_argument("--heuristic", help="builtin heuristic override (e.g. hff, hadd, pmax)")
+    parser.add_argument("--timeout", type=float, default=300.0, help="seconds (default 300)")
+    parser.add_argument("--memory", type=int, help="memory limit in MB")
+    parser.add_argument("-o", "--output", help="also write the plan to this file (atomically)")
+    parser.add_argument("--json", action="store_true", help="print status, plan and stats as JSON")
+    parser.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+    parser.add_argument("--planner-cmd", help="command template (planner 'command')")
+    parser.add_argument("--plan-glob", help="where the external planner writes its plan(s)")
+    parser.add_argument("--fd-search", help="Fast Downward search string (planner 'fd')")
+    parser.set_defaults(func=run)
+
+
+def _progress(engine: str, counters: Mapping[str, float | int]) -> None:
+    text = " ".join(f"{k}={v}" for k, v in counters.items())
+    print(f"artiplan: {engine}: {text}", file=sys.stderr, flush=True)
+
+
+def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
+    options: dict[str, Any] = {}
+    if args.planner == "builtin":
+        if args.search:
+            options["search"] = args.search
+        if args.heuristic:
+            options["heuristic"] = args.heuristic
+        if not args.quiet:
+            options["progress"] = _progress
+    else:
+        from artiplan.errors import InputError
+
+        if args.search or args.heuristic:
+            raise InputError("--search and --heuristic apply to the builtin planner only")
+        for name in ("planner_cmd", "plan_glob", "fd_search"):
+            value = getattr(args, name)
+            if value is not None:
+                options[name] = value
+    return options
+
+
+def _stats_lines(result: Any) -> list[str]:
+    lines = [
+        f"; planner: {result.planner}",
+        f"; status: {result.status.value}",
+        f"; wall time: {result.wall_seconds:.3f} s",
+        f"; cpu time: {result.cpu_seconds:.3f} s",
+        f"; peak memory: {result.peak_memory_mb:.1f} MB",
+    ]
+    names = {
+        "facts": "grounded facts",
+        "operators": "grounded operators",
+        "conditional_effects": "conditional effects",
+        "ground_seconds": "grounding time (s)",
+        "expansions": "expansions",
+        "evaluations": "evaluations",
+    }
+    for key, label in names.items():
+        if key in result.stats:
+            lines.append(f"; {label}: {result.stats[key]}")
+    return lines
+
+
+def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
+    from artiplan.engines import registry
+    from artiplan.engines.builtin import BuiltinPlanner
+    from artiplan.engines.protocol import Limits, Status
+    from artiplan.errors import InternalError
+    from artiplan.fileio import atomic_write_text
+    from artiplan.pddl.parser import load_domain, load_problem
+
+    # Parse first, so bad input is one `file:line: cause` line (exit 2) for every planner.
+    started, cpu_started = time.perf_counter(), time.process_time()
+    parsed_domain = load_domain(domain)
+    parsed_problem = load_problem(problem, parsed_domain)
+    planner = registry.create(args.planner, **_planner_options(args))
+    limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.timeout, memory_mb=args.memory)
+    if isinstance(planner, BuiltinPlanner):
+        result = planner.solve_parsed(parsed_domain, parsed_problem, limits, started, cpu_started)
+    else:
+        result = planner.solve(domain, problem, limits)
+    if result.status is Status.ERROR:
+        raise InternalError(f"planner {result.planner} failed: {result.message}")
+    plan_text = ""
+    if result.status is Status.SOLVED and result.plan is not None:
+        cost = f"; cost = {len(result.plan)} (unit cost)" + (" (optimal)" if result.optimal else "")
+        plan_text = result.plan.to_ipc(comment=cost)
+        if args.output:
+            atomic_write_text(args.output, plan_text)
+    if args.json:
+        payload = {
+            "status": result.status.value,
+            "planner": result.planner,
+            "optimal": result.optimal,
+            "plan": [str(s) for s in result.plan] if result.plan is not None else None,
+            "cost": len(result.plan) if result.plan is not None else None,
+            "wall_seconds": round(result.wall_seconds, 4),
+            "cpu_seconds": round(result.cpu_seconds, 4),
+            "peak_memory_mb": round(result.peak_memory_mb, 1),
+            "message": result.message,
+            "stats": dict(result.stats),
+        }
+        sys.stdout.write(json.dumps(payload, indent=2) + "\n")
+    else:
+        sys.stdout.write(plan_text)
+        sys.stderr.write("\n".join(_stats_lines(result)) + "\n")
+    if result.status is not Status.SOLVED:
+        message = result.message or result.status.value
+        print(f"artiplan: {result.status.value}: {message}", file=sys.stderr)
+    return EXIT_CODES.get(result.status.value, 70)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Solve the task given as two PDDL files or an instance file."""
+    from artiplan.errors import InputError
+
+    if len(args.task) == 2:
+        return _solve(args, Path(args.task[0]), Path(args.task[1]))
+    if len(args.task) != 1:
+        raise InputError("give DOMAIN PROBLEM, or one INSTANCE.json")
+    from artiplan.instances import load_instance, write_instance_files
+
+    instance = load_instance(args.task[0])
+    with tempfile.TemporaryDirectory(prefix="artiplan-solve-") as tmp:
+        directory = write_instance_files(instance, Path(tmp) / "task")
+        return _solve(args, directory / "domain.pddl", directory / "problem.pddl")

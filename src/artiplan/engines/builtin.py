@@ -1,0 +1,180 @@
+"""The built-in planner: parse → normalize → ground → search → validate, in pure Python.
+
+``BuiltinPlanner(search=NAME)`` picks an engine from :data:`SEARCHES` (each with its default
+heuristic, overridable with ``heuristic=``). Every plan is checked by the validator before
+it is returned; a plan the validator rejects is a bug and raises InternalError.
+"""
+
+from __future__ import annotations
+
+import importlib
+import time
+from collections.abc import Mapping
+from pathlib import Path
+
+from artiplan.engines.protocol import Limits, PlanResult, Status
+from artiplan.errors import ArtiplanError, InputError, InternalError, UnsolvableError
+from artiplan.plan import Plan, PlanStep
+from artiplan.search.common import (
+    Progress,
+    SearchLimits,
+    SearchStatus,
+    no_progress,
+    peak_memory_mb,
+)
+
+#: Search name -> (engine module, default heuristic, one-line description).
+SEARCHES: dict[str, tuple[str, str, str]] = {
+    "gbfs": ("artiplan.search.gbfs", "projection", "greedy best-first, sum of projections"),
+    "anytime": (
+        "artiplan.search.anytime",
+        "projection",
+        "greedy first plan, then restarting weighted A* and an h_max proof until the limit",
+    ),
+    "astar": ("artiplan.search.astar", "pmax", "optimal A*, max of atomic projections"),
+    "astar-hmax": ("artiplan.search.astar", "hmax", "optimal A* with h_max (conditional effects)"),
+    "gbfs-ff": ("artiplan.search.gbfs", "hff", "greedy best-first with h_FF"),
+}
+
+_STATUS = {
+    SearchStatus.SOLVED: Status.SOLVED,
+    SearchStatus.UNSOLVABLE: Status.UNSOLVABLE,
+    SearchStatus.TIMEOUT: Status.TIMEOUT,
+    SearchStatus.MEMOUT: Status.MEMOUT,
+}
+
+
+class BuiltinPlanner:
+    """Pure-Python planner implementing the :class:`~artiplan.engines.protocol.Planner` protocol."""
+
+    def __init__(
+        self,
+        search: str = "gbfs",
+        heuristic: str | None = None,
+        progress: Progress | None = None,
+        **_ignored: object,
+    ) -> None:
+        if search not in SEARCHES:
+            known = ", ".join(SEARCHES)
+            raise InputError(f"unknown search {search!r} for the builtin planner (known: {known})")
+        from artiplan.search.heuristics import HEURISTICS
+
+        self.search = search
+        self.heuristic = heuristic or SEARCHES[search][1]
+        if self.heuristic not in HEURISTICS:
+            known = ", ".join(HEURISTICS)
+            raise InputError(f"unknown heuristic {self.heuristic!r} (known: {known})")
+        self.progress = progress or no_progress
+
+    @property
+    def name(self) -> str:
+        """``builtin`` or ``builtin-<search>``."""
+        return "builtin" if self.search == "gbfs" else f"builtin-{self.search}"
+
+    def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
+        """Plan within ``limits``; failures become a status, an invalid plan raises."""
+        from artiplan.pddl.parser import load_domain, load_problem
+
+        started = time.perf_counter()
+        cpu_started = time.process_time()
+        try:
+            parsed_domain = load_domain(domain)
+            parsed_problem = load_problem(problem, parsed_domain)
+        except ArtiplanError as exc:
+            status = Status.UNSUPPORTED if "nsupported" in type(exc).__name__ else Status.ERROR
+            return self._result(status, started, cpu_started, message=str(exc))
+        return self.solve_parsed(parsed_domain, parsed_problem, limits, started, cpu_started)
+
+    def solve_parsed(
+        self,
+        domain: object,
+        problem: object,
+        limits: Limits,
+        started: float | None = None,
+        cpu_started: float | None = None,
+    ) -> PlanResult:
+        """Plan for an already parsed task (same contract as :meth:`solve`)."""
+        from artiplan.grounding.ground import ground
+        from artiplan.pddl.syntax import Domain, Problem
+        from artiplan.search.heuristics import HEURISTICS
+
+        assert isinstance(domain, Domain) and isinstance(problem, Problem)
+        started = time.perf_counter() if started is None else started
+        cpu_started = time.process_time() if cpu_started is None else cpu_started
+        seconds = [s for s in (limits.cpu_seconds, limits.wall_seconds) if s is not None]
+        search_limits = SearchLimits(
+            seconds=min(seconds) if seconds else None,
+            memory_mb=limits.memory_mb,
+            started=started,
+        )
+        stats: dict[str, float | int | str] = {"search": self.search, "heuristic": self.heuristic}
+        try:
+            task = ground(domain, problem)
+            stats.update(task.stats)
+            engine = importlib.import_module(SEARCHES[self.search][0])
+            heuristic = HEURISTICS[self.heuristic](task)
+            result = engine.search(task, heuristic, search_limits, self.progress)
+        except UnsolvableError as exc:
+            return self._result(
+                Status.UNSOLVABLE, started, cpu_started, message=str(exc), stats=stats
+            )
+        except MemoryError:
+            return self._result(
+                Status.MEMOUT, started, cpu_started, message="out of memory", stats=stats
+            )
+        stats.update(
+            expansions=result.expansions,
+            evaluations=result.evaluations,
+            generated=result.generated,
+            **result.stats,
+        )
+        status = _STATUS[result.status]
+        if status is not Status.SOLVED or result.plan is None:
+            message = {
+                Status.UNSOLVABLE: "search space exhausted: the task has no plan",
+                Status.TIMEOUT: "time limit reached",
+                Status.MEMOUT: "memory limit reached",
+            }.get(status, "")
+            return self._result(status, started, cpu_started, message=message, stats=stats)
+        plan = Plan(tuple(PlanStep(op.name, op.args) for op in result.plan if op.visible))
+        _check(domain, problem, plan)
+        stats["plan_length"] = len(plan)
+        return self._result(
+            Status.SOLVED, started, cpu_started, stats=stats, plan=plan, optimal=result.optimal
+        )
+
+    def _result(
+        self,
+        status: Status,
+        started: float,
+        cpu_started: float,
+        *,
+        message: str = "",
+        stats: Mapping[str, float | int | str] | None = None,
+        plan: Plan | None = None,
+        optimal: bool = False,
+    ) -> PlanResult:
+        return PlanResult(
+            status=status,
+            planner=self.name,
+            plan=plan,
+            cpu_seconds=time.process_time() - cpu_started,
+            wall_seconds=time.perf_counter() - started,
+            peak_memory_mb=peak_memory_mb(),
+            message=message,
+            stats=dict(stats or {}),
+            optimal=optimal,
+        )
+
+
+def _check(domain: object, problem: object, plan: Plan) -> None:
+    """Validate ``plan`` with the project's validator; a rejected plan is a bug."""
+    from artiplan.pddl.syntax import Domain, Problem
+    from artiplan.validate import validate
+
+    assert isinstance(domain, Domain) and isinstance(problem, Problem)
+    report = validate(domain, problem, plan)
+    if not report.valid:
+        raise InternalError(
+            "the builtin planner produced a plan the validator rejects:\n" + report.to_text()
+        )
