@@ -1,7 +1,7 @@
 """``artiplan solve DOMAIN PROBLEM`` or ``artiplan solve INSTANCE.json``: plan and print it.
 
-The plan goes to stdout in IPC form, ending with ``; cost = N (unit cost)`` and
-``(optimal)`` when the planner proved it; the statistics (grounded facts and operators,
+The plan goes to stdout in IPC form, ending with ``; cost = N (unit cost)``, or
+``; cost = N (optimal)`` when the planner proved it; the statistics (grounded facts and operators,
 expansions, time, peak memory) go to stderr as ``;`` comment lines, so stdout is a plan
 file. ``--json`` prints one JSON object instead. Progress of a long search is on stderr.
 
@@ -119,7 +119,8 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
         raise InternalError(f"planner {result.planner} failed: {result.message}")
     plan_text = ""
     if result.status is Status.SOLVED and result.plan is not None:
-        cost = f"; cost = {len(result.plan)} (unit cost)" + (" (optimal)" if result.optimal else "")
+        kind = "optimal" if result.optimal else "unit cost"  # issue 3: `; cost = N (optimal)`
+        cost = f"; cost = {len(result.plan)} ({kind})"
         plan_text = result.plan.to_ipc(comment=cost)
         if args.output:
             atomic_write_text(args.output, plan_text)
