@@ -9,7 +9,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from artiplan.bench.stats import Row, cells, is_solved, supported_planners
+from artiplan.bench.stats import Cell, Row, cells, is_solved, supported_planners
 
 MARKERS = "osD^vP*Xh<>"
 
@@ -60,6 +60,15 @@ def _floor(value: float) -> float:
     return max(value, 1e-3)  # a log axis cannot show 0 s
 
 
+def _mark_unsolved(axes: Any, points: Sequence[tuple[int, Cell]], marker: str,
+                   color: Any) -> None:
+    """Large hollow markers on cells where some seeds were charged at the cutoff."""
+    unsolved = [(j, _floor(c.mean_cpu)) for j, c in points if c.unsolved]
+    if unsolved:
+        axes.plot(*zip(*unsolved, strict=True), linestyle="none", marker=marker,
+                  markersize=11, markerfacecolor="none", color=color)
+
+
 def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
     """Mean CPU time against j*, conditional model at 90°, one line per planner (Fig. 6)."""
     plt = _pyplot()
@@ -74,10 +83,7 @@ def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
         ys = [_floor(c.mean_cpu) for _, c in points]
         marker = MARKERS[index % len(MARKERS)]
         line = axes.plot(xs, ys, marker=marker, label=planner)[0]
-        timed_out = [(j, _floor(c.mean_cpu)) for j, c in points if c.unsolved]
-        if timed_out:  # hollow markers: some seeds charged at the cutoff
-            axes.plot(*zip(*timed_out, strict=True), linestyle="none", marker=marker,
-                      markersize=11, markerfacecolor="none", color=line.get_color())
+        _mark_unsolved(axes, points, marker, line.get_color())
     _runtime_axes(axes, cutoff)
     axes.set_xlabel("number of joints j*  (g* = 90°)")
     axes.set_title("E2 (Fig. 6): conditional model, mean CPU time vs j*\n"
@@ -106,9 +112,12 @@ def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
             points = sorted((j, c) for (p, _, j, s), c in table.items()
                             if p == planner and s == step)
             if points:
-                axes.plot([j for j, _ in points], [_floor(c.mean_cpu) for _, c in points],
-                          marker=MARKERS[k % len(MARKERS)], label=f"g* = {step}°")
+                marker = MARKERS[k % len(MARKERS)]
+                line = axes.plot([j for j, _ in points], [_floor(c.mean_cpu) for _, c in points],
+                                 marker=marker, label=f"g* = {step}°")[0]
+                _mark_unsolved(axes, points, marker, line.get_color())
         _runtime_axes(axes, cutoff)
+        axes.set_xticks(sorted({j for (p, _, j, _) in table if p == planner}) or [0])
         if index % columns:
             axes.set_ylabel("")
         axes.set_title(planner)
@@ -116,8 +125,9 @@ def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
         _legend(axes, fontsize=8, loc="best")
     for index in range(len(planners), lines * columns):
         grid[index // columns][index % columns].set_visible(False)
-    figure.suptitle("E3 (Fig. 7): conditional model,\nmean CPU time vs j* per granularity g*",
-                    fontsize=11)
+    figure.suptitle("E3 (Fig. 7): conditional model, mean CPU time vs j* per granularity g*\n"
+                    "large hollow marker = some runs unsolved, counted at the cutoff",
+                    fontsize=10)
     figure.tight_layout()
     _save(figure, path)
     plt.close(figure)
