@@ -12,7 +12,14 @@ from pathlib import Path
 import pytest
 
 from artiplan.errors import NotArticulatedError, UnsolvableError
-from artiplan.exact import instance_chain, optimal_length, recognise, solve_exact, solve_instance
+from artiplan.exact import (
+    instance_chain,
+    optimal_length,
+    optimal_moves,
+    recognise,
+    solve_exact,
+    solve_instance,
+)
 from artiplan.formulations import Model, Variant, domain_pddl, problem_pddl
 from artiplan.instances import generate_instance
 from artiplan.pddl.parser import parse_domain, parse_problem
@@ -60,6 +67,12 @@ def test_dp_equals_bfs_over_the_simulator_state_space(
                 dist[following] = dist[state] + 1
                 queue.append(following)
     assert len(dist) == (360 // step) ** joints  # the whole group is reachable
+    chain = recognise(domain, problem)
+    for state, distance in dist.items():  # every goal, through the chain's own indices
+        values = {j: a for a, j in angles_of(state)}
+        goal = tuple(chain.angles.index(values[j]) for j in chain.joints)
+        moves = optimal_moves(dataclasses.replace(chain, goal=goal))
+        assert sum(abs(m.amount) for m in moves) == distance
     rng = random.Random(joints)
     for state in rng.sample(sorted(dist, key=sorted), 12):
         task = with_goal(problem, angles_of(state))
