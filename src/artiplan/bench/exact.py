@@ -97,7 +97,7 @@ def _size_row(joints: int, step: int, repeats: int, rng: random.Random) -> list[
     basic_wall, _ = _median(lambda: basic_shifts(start, goal, size), repeats)
     chain = instance_chain(instance)
     moves = conditional_shifts(start, goal, size)
-    emit_wall, _ = _median(lambda: plan_steps(chain, moves), repeats)
+    emit_wall, emit_cpu = _median(lambda: plan_steps(chain, moves), repeats)
     return [
         f"{joints}",
         f"{step}°",
@@ -109,6 +109,7 @@ def _size_row(joints: int, step: int, repeats: int, rng: random.Random) -> list[
         f"{python_cpu / max(numpy_cpu, 1e-9):.1f}× ({python_wall / numpy_wall:.1f}× wall)",
         f"{basic_wall * 1e3:.2f}",
         f"{emit_wall * 1e3:.2f}",
+        f"{(numpy_cpu + emit_cpu) * 1e3:.1f}",
     ]
 
 
@@ -207,6 +208,7 @@ def run(args: Any) -> int:
             "peer ratio (CPU)",
             "basic wall",
             "emit plan wall",
+            "DP + plan CPU",
         ],
         [_size_row(j, s, args.repeats, rng) for j, s in sizes],
     )
