@@ -52,8 +52,10 @@ class _Checker:
                 g_add = add & mask
                 g_del = delete & mask & ~add
                 req = pre & mask
+                if req & (req - 1):
+                    continue  # requires two facts of the group: never fires (induction)
                 if g_add & ~pre:  # something new becomes true
-                    if g_add & (g_add - 1) or not req or req & (req - 1) or not req & delete:
+                    if g_add & (g_add - 1) or not req or not req & delete:
                         self.bad.add(g)
                         continue
                     previous = required.setdefault((g, req), g_add)

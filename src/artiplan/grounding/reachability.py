@@ -245,7 +245,11 @@ class _Explorer:
                 return False
         return True
 
-    def run(self) -> Reachability:
+    def run(self, rules: list[Rule]) -> Reachability:
+        for rule in rules:
+            # A rule without body atoms (no parameters, no positive precondition) fires once.
+            if not rule.body and self.passes(rule.filters, []):
+                self.fire(rule, ())
         while self.queue:
             fact = self.queue.popleft()
             # The fact counts as processed before the join, so a rule using it twice works.
@@ -298,7 +302,7 @@ class _Explorer:
 
 def explore(task: NormalTask, rules: list[Rule]) -> Reachability:
     """Run the fixpoint from the initial facts."""
-    return _Explorer(task, rules).run()
+    return _Explorer(task, rules).run(rules)
 
 
 def _ground_atom(args: tuple[_Arg, ...], pred: str, values: tuple[str, ...]) -> Fact:
