@@ -31,26 +31,24 @@ def validate(
         )
     sim = simulator if simulator is not None else Simulator(domain, problem)
     sources = (domain.source, problem.source, "<plan>")
-    state = sim.initial_state()
+    execution = sim.execution()
     for number, step in enumerate(plan.steps, 1):
         try:
-            state = sim.successor(state, step)
+            execution.apply(step)
         except InvalidStepError as exc:
             conditions: tuple[FalseCondition, ...] = ()
             if exc.kind == "precondition":
                 action, env = sim.bind(step)
-                conditions = tuple(
-                    explain(action.precondition, env, sim.view(state), sim.world)
-                )
+                conditions = tuple(explain(action.precondition, env, execution.view(), sim.world))
             failure = StepFailure(number, step, exc.kind, exc.message, conditions)
             return ValidationReport(
                 False, len(plan), number - 1, failure, warnings=tuple(warnings), sources=sources
             )
-    if sim.goal_holds(state):
+    if execution.goal_holds():
         return ValidationReport(
             True, len(plan), len(plan), warnings=tuple(warnings), sources=sources
         )
-    unmet = tuple(explain(problem.goal, {}, sim.view(state), sim.world))
+    unmet = tuple(explain(problem.goal, {}, execution.view(), sim.world))
     return ValidationReport(
         False, len(plan), len(plan), unmet_goals=unmet, warnings=tuple(warnings), sources=sources
     )

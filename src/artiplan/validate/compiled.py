@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Callable, Iterator, Mapping, Sequence
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 from artiplan.pddl.syntax import (
@@ -41,19 +42,22 @@ Env = dict[str, str]
 class StateView:
     """A state with per-(predicate, position, value) indexes, built lazily for joins."""
 
-    __slots__ = ("_by_pred", "_index", "_static", "_static_preds", "atoms")
+    __slots__ = ("_by_pred", "_fluent", "_index", "_static", "_static_preds", "atoms")
 
     def __init__(
         self,
-        atoms: frozenset[GroundAtom],
+        atoms: AbstractSet[GroundAtom],
         static: StateView | None = None,
         static_preds: frozenset[str] = frozenset(),
+        fluent: Mapping[str, AbstractSet[GroundAtom]] | None = None,
     ) -> None:
         self.atoms = atoms
         # Static predicates hold the same atoms in every state: their indexes live in one
         # shared view built once, not rebuilt for each state.
         self._static = static
         self._static_preds = static_preds
+        # An executing plan keeps its fluent atoms by predicate, so no view scans the state.
+        self._fluent = fluent
         self._by_pred: dict[str, list[GroundAtom]] | None = None
         self._index: dict[tuple[str, int], dict[str, list[GroundAtom]]] = {}
 
@@ -61,6 +65,13 @@ class StateView:
         """Every atom of ``pred`` in the state."""
         if self._static is not None and pred in self._static_preds:
             return self._static.of_predicate(pred)
+        if self._fluent is not None:
+            if self._by_pred is None:
+                self._by_pred = {}
+            found = self._by_pred.get(pred)
+            if found is None:
+                found = self._by_pred[pred] = list(self._fluent.get(pred, ()))
+            return found
         if self._by_pred is None:
             by_pred: dict[str, list[GroundAtom]] = {}
             for atom in self.atoms:
@@ -176,6 +187,15 @@ def counterexample_generators(body: Formula) -> list[Atom]:
     return []
 
 
+@dataclass(frozen=True, slots=True)
+class _Level:
+    """One join of a :class:`Binder`: positions known beforehand, positions it binds."""
+
+    predicate: str
+    fixed: tuple[tuple[int, str | None, str | None], ...]  # (position, constant, variable)
+    binds: tuple[tuple[int, str, str, bool], ...]  # (position, variable, type, first use)
+
+
 class Binder:
     """Enumerates bindings of quantified variables: joins over generator atoms, then types.
 
@@ -203,9 +223,24 @@ class Binder:
             useful.remove(best)
             ordered.append(best)
             bound |= {t.name for t in best.args if t.name in names}
-        self._joins = tuple(ordered)
         self._rest = tuple(v for v in variables if v.name not in bound)
         self._names = names
+        self._plan = tuple(self._level(atom, ordered[:k], names) for k, atom in enumerate(ordered))
+
+    def _level(self, atom: Atom, earlier: list[Atom], names: set[str]) -> _Level:
+        """Which positions of ``atom`` are known before it is joined, and which it binds."""
+        known = {t.name for a in earlier for t in a.args if t.name in names}
+        fixed: list[tuple[int, str | None, str | None]] = []
+        binds: list[tuple[int, str, str, bool]] = []
+        for pos, term in enumerate(atom.args, 1):
+            if isinstance(term, Constant):
+                fixed.append((pos, term.name, None))
+            elif term.name not in names or term.name in known:
+                fixed.append((pos, None, term.name))
+            else:
+                first = all(var != term.name for _, var, _, _ in binds)
+                binds.append((pos, term.name, self._types[term.name], first))
+        return _Level(atom.predicate, tuple(fixed), tuple(binds))
 
     def bindings(self, view: StateView, env: Env) -> Iterator[Env]:
         """Candidate bindings, each a new dict extending ``env``."""
@@ -214,45 +249,31 @@ class Binder:
         yield from self._join(0, view, outer)
 
     def _join(self, i: int, view: StateView, env: Env) -> Iterator[Env]:
-        if i == len(self._joins):
+        if i == len(self._plan):
             yield from self._products(view, env)
             return
-        atom = self._joins[i]
-        names = self._names
-        pattern: list[tuple[int, str | None, str | None]] = []  # (position, fixed, var)
-        for pos, term in enumerate(atom.args, 1):
-            if isinstance(term, Constant):
-                pattern.append((pos, term.name, None))
-            elif term.name not in names or term.name in env:
-                pattern.append((pos, env[term.name], None))
-            else:
-                pattern.append((pos, None, term.name))
-        fixed = [(pos, value) for pos, value, _ in pattern if value is not None]
+        level = self._plan[i]
+        fixed = [(pos, env[var] if var else const) for pos, const, var in level.fixed]
         if fixed:
-            pos0, value0 = fixed[0]
-            candidates = view.matching(atom.predicate, pos0, value0)
+            candidates = view.matching(level.predicate, fixed[0][0], str(fixed[0][1]))
+            rest = fixed[1:]
         else:
-            candidates = view.of_predicate(atom.predicate)
+            candidates = view.of_predicate(level.predicate)
+            rest = []
         types = self.world.object_types
         for fact in candidates:
-            if any(fact[pos] != value for pos, value in fixed):
+            if rest and any(fact[pos] != value for pos, value in rest):
                 continue
             extended = dict(env)
-            ok = True
-            for pos, _, var in pattern:
-                if var is None:
-                    continue
+            for pos, var, kind, first in level.binds:
                 value = fact[pos]
-                previous = extended.get(var)
-                if previous is None:
-                    if self._types[var] not in types.get(value, ()):
-                        ok = False
+                if first:
+                    if kind not in types.get(value, ()):
                         break
                     extended[var] = value
-                elif previous != value:
-                    ok = False
+                elif extended[var] != value:
                     break
-            if ok:
+            else:
                 yield from self._join(i + 1, view, extended)
 
     def _products(self, view: StateView, env: Env) -> Iterator[Env]:

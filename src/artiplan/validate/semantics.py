@@ -114,7 +114,8 @@ class Simulator:
         static = frozenset(p.name for p in domain.predicates) - fluent
         self.world = World({k: tuple(v) for k, v in of_type.items()}, object_types, static)
         self._init: State = frozenset(_ground_init(a) for a in problem.init)
-        self._static_view = StateView(frozenset(a for a in self._init if a[0] in static))
+        #: The static atoms, indexed once for all states.
+        self.static_view = StateView(frozenset(a for a in self._init if a[0] in static))
         self._schemas = {a.name: self._compile(a) for a in domain.actions}
         self._goal = compile_formula(problem.goal, self.world)
 
@@ -130,7 +131,7 @@ class Simulator:
 
     def view(self, state: State) -> StateView:
         """``state`` with lazily built indexes (static predicates share one index)."""
-        return StateView(state, self._static_view, self.world.static_predicates)
+        return StateView(state, self.static_view, self.world.static_predicates)
 
     def initial_state(self) -> State:
         """The problem's initial state."""
@@ -139,6 +140,10 @@ class Simulator:
     def goal_holds(self, state: State) -> bool:
         """Whether the goal formula is true in ``state``."""
         return self._goal(self.view(state), {})
+
+    def goal_test(self, view: StateView) -> bool:
+        """Whether the goal formula is true in an indexed state."""
+        return self._goal(view, {})
 
     def bind(self, step: PlanStep) -> tuple[Action, Env]:
         """The schema of ``step`` and its parameter binding; InvalidStepError if malformed."""
@@ -196,6 +201,24 @@ class Simulator:
         # Deletes first, then adds: an atom both deleted and added stays true.
         return (state - deletes) | adds
 
+    def execution(self) -> Execution:
+        """A plan execution from the initial state that updates one state in place."""
+        return Execution(self)
+
+    def apply_in_place(self, execution: Execution, step: PlanStep) -> None:
+        """Apply ``step`` to ``execution`` (InvalidStepError, state unchanged, if it fails)."""
+        action, env = self.bind(step)
+        schema = self._schemas[action.name]
+        view = execution.view()
+        if not schema.precondition(view, env):
+            raise InvalidStepError(
+                f"the precondition of {step} is false", step=step, kind="precondition"
+            )
+        adds: set[GroundAtom] = set()
+        deletes: set[GroundAtom] = set()
+        schema.effect(view, env, adds, deletes)
+        execution.update(adds, deletes)
+
     def applicable(self, state: State) -> list[PlanStep]:
         """Every applicable ground action in ``state`` (for small tasks and tests)."""
         view = self.view(state)
@@ -205,3 +228,47 @@ class Simulator:
                 if schema.precondition(view, env):
                     result.append(PlanStep(name, tuple(env[p] for p in schema.parameters)))
         return result
+
+
+class Execution:
+    """One mutable state that a plan runs in: O(effects) per step instead of O(state).
+
+    ``validate`` uses it; the frozenset API of :class:`Simulator` stays for search and tests.
+    """
+
+    def __init__(self, simulator: Simulator) -> None:
+        self._simulator = simulator
+        static = simulator.world.static_predicates
+        self.atoms: set[GroundAtom] = set(simulator.initial_state())
+        self._fluent: dict[str, set[GroundAtom]] = {}
+        for atom in self.atoms:
+            if atom[0] not in static:
+                self._fluent.setdefault(atom[0], set()).add(atom)
+
+    def view(self) -> StateView:
+        """The current state with lazily built indexes."""
+        sim = self._simulator
+        return StateView(self.atoms, sim.static_view, sim.world.static_predicates, self._fluent)
+
+    def update(self, adds: set[GroundAtom], deletes: set[GroundAtom]) -> None:
+        """Remove ``deletes``, then add ``adds`` (an atom in both stays true)."""
+        self.atoms -= deletes
+        for atom in deletes:
+            group = self._fluent.get(atom[0])
+            if group is not None:
+                group.discard(atom)
+        self.atoms |= adds
+        for atom in adds:
+            self._fluent.setdefault(atom[0], set()).add(atom)
+
+    def apply(self, step: PlanStep) -> None:
+        """Apply ``step``; InvalidStepError (and no change) if it is malformed or inapplicable."""
+        self._simulator.apply_in_place(self, step)
+
+    def goal_holds(self) -> bool:
+        """Whether the goal holds in the current state."""
+        return self._simulator.goal_test(self.view())
+
+    def state(self) -> State:
+        """A frozen copy of the current state."""
+        return frozenset(self.atoms)
