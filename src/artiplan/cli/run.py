@@ -47,7 +47,10 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--slip", metavar="P", default="0.05", help="grasp-slip probability")
     parser.add_argument("--dropout", metavar="P", default="0", help="tag dropout probability")
     parser.add_argument("--actuation", metavar="DEG", default="1", help="actuation error σ")
-    parser.add_argument("--failing-gripper", metavar="ARM", help="left or right: never closes")
+    parser.add_argument("--failing-gripper", metavar="ARM", help="left or right: stops closing")
+    parser.add_argument(
+        "--gripper-fails-at", metavar="K", default="1", help="from action K on (default 1)"
+    )
     parser.add_argument("--max-replans", metavar="K", default="5", help="abort after K replans")
     parser.add_argument("--seed", metavar="S", default="1", help="random seed (default 1)")
     parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
@@ -101,6 +104,7 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         slip=slip,
         forced_slips=forced_slips,
         failing_gripper=args.failing_gripper,
+        gripper_fails_at=int(number(args.gripper_fails_at, "--gripper-fails-at", whole=True, lo=1)),
     )
     return RunConfig(
         preset=chosen,
