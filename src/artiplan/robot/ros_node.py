@@ -87,6 +87,10 @@ def make_node(config: NodeConfig) -> Any:
             self.current: tuple[int, PlanStep, Configuration] | None = None
             self.next_id = 1
             self.replans = 0
+            # Feedback is judged on poses perceived after the action: feedback that arrives
+            # before any new poses waits for them.
+            self.fresh_poses = False
+            self.waiting_feedback: Any = None
             self.create_subscription(PoseArray, f"{TOPIC}/link_poses", self._on_poses, 10)
             self.create_subscription(String, f"{TOPIC}/action_feedback", self._on_feedback, 10)
             self.dispatch_pub = self.create_publisher(String, f"{TOPIC}/action_dispatch", 10)
@@ -101,6 +105,10 @@ def make_node(config: NodeConfig) -> Any:
                 return
             self.yaws = [yaw_degrees(p.orientation.z, p.orientation.w) for p in msg.poses]
             self.midpoints = [(p.position.x, p.position.y) for p in msg.poses]
+            self.fresh_poses = True
+            if self.waiting_feedback is not None:
+                feedback, self.waiting_feedback = self.waiting_feedback, None
+                self._on_feedback(feedback)
 
         def _perceived(self) -> Configuration:
             if self.yaws is None:
@@ -152,6 +160,7 @@ def make_node(config: NodeConfig) -> Any:
             arms = choose_arms(m, self.midpoints, Workspace())
             sequence = primitives(m, arms, config.grid.step) if arms is not None else []
             self.current = (self.next_id, step, expected)
+            self.fresh_poses = False
             message = {
                 "id": self.next_id,
                 "step": str(step),
@@ -169,6 +178,9 @@ def make_node(config: NodeConfig) -> Any:
         def _on_feedback(self, msg: Any) -> None:
             feedback = json.loads(msg.data)
             if self.current is None or feedback.get("id") != self.current[0] or self.kb is None:
+                return
+            if not self.fresh_poses:
+                self.waiting_feedback = msg
                 return
             _, _, expected = self.current
             perceived = self._perceived()
