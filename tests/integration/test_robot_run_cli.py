@@ -46,6 +46,7 @@ def test_trials_plot_both_models(tmp_path: Path, capsys: pytest.CaptureFixture[s
         (["--slip", "2"], "--slip must be a probability"),
         (["--trials", "3", "--noise", "1,-2"], "--noise must be ≥ 0"),
         (["--model", "relative"], "unknown model"),
+        (["--planner", "nope"], "unknown planner 'nope'"),
     ],
 )
 def test_bad_arguments_one_line_no_files(

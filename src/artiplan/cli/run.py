@@ -53,7 +53,9 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--max-replans", metavar="K", default="5", help="abort after K replans")
     parser.add_argument("--seed", metavar="S", default="1", help="random seed (default 1)")
-    parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
+    parser.add_argument(
+        "--planner", help="registered planner (default: builtin; for --trials: exact, the fastest)"
+    )
 
 
 def number(text: str, option: str, *, whole: bool = False, lo: float = 0.0) -> float:
@@ -124,7 +126,6 @@ def write_run(result: Any, workspace: Any, directory: Any) -> None:
 
     from artiplan.render.animation import execution_gif
     from artiplan.render.pictures import outcome_png
-    from artiplan.robot.loop import centred_pose
 
     (directory / "trace.json").write_text(
         json.dumps(result.trace, indent=1, ensure_ascii=False) + "\n", encoding="utf-8"
@@ -133,7 +134,7 @@ def write_run(result: Any, workspace: Any, directory: Any) -> None:
     verdict = "goal reached" if result.success else f"failed: {result.reason}"
     outcome_png(
         result.obj,
-        centred_pose(result.obj, result.initial),
+        result.start,
         result.goal,
         result.final,
         workspace=workspace,
@@ -160,7 +161,7 @@ def _trials(args: argparse.Namespace) -> int:
     trials = int(number(args.trials, "--trials", whole=True, lo=1))
     noises = noise_levels(args.noise)
     base = config(args, noises[0])
-    name = next((p for p in TRIAL_PLANNERS if p in registry.PLANNERS), args.planner)
+    name = args.planner or next((p for p in TRIAL_PLANNERS if p in registry.PLANNERS), "builtin")
     planner = registry.create(name)
     rows = run_trials(base, planner, noises, trials)
     with staged_directory(args.output) as stage:
@@ -194,7 +195,7 @@ def run(args: argparse.Namespace) -> int:
     if len(noises) != 1:
         raise InputError("--noise takes one value unless --trials is given")
     cfg = config(args, noises[0])
-    planner = registry.create(args.planner)
+    planner = registry.create(args.planner or "builtin")
     result = run_loop(cfg, planner)
     with staged_directory(args.output) as stage:
         write_run(result, cfg.workspace, stage)

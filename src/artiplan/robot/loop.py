@@ -13,12 +13,11 @@ once when the same belief is blocked twice.
 from __future__ import annotations
 
 import random
-import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from artiplan.engines.protocol import Limits, Planner, Status
-from artiplan.errors import InputError, InternalError
+from artiplan.errors import InternalError
 from artiplan.formulations import Encoding, Model, Rotation, Variant, encode_step, physical_rotation
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.plan import PlanStep
@@ -30,12 +29,11 @@ from artiplan.robot.dispatch import (
     primitives,
 )
 from artiplan.robot.execute import Executor, Faults, Frame
-from artiplan.robot.geometry import self_contact, sweep_contact
+from artiplan.robot.geometry import sweep_contact
 from artiplan.robot.knowledge import KnowledgeBase
 from artiplan.robot.perception import Percept, Perception, belief_readings
 from artiplan.robot.scene import Pose, Preset, Workspace, final_error
-
-_TASK_DRAWS = 1000
+from artiplan.robot.tasks import centred_pose, lying_task
 
 
 @dataclass(frozen=True, slots=True)
@@ -72,49 +70,10 @@ class RunResult:
     obj: ArticulatedObject
     initial: Configuration
     goal: Configuration
+    start: Pose
     final: Pose
     trace: dict[str, object]
     frames: list[Frame]
-
-
-_BENDS = (0, 1, -1)
-
-
-def _free(obj: ArticulatedObject, config: Configuration) -> bool:
-    return self_contact(obj, Pose.of(obj, config)) is None
-
-
-def lying_task(
-    obj: ArticulatedObject, grid: Grid, rng: random.Random
-) -> tuple[Configuration, Configuration]:
-    """A random task for an object lying spread out on the table, as in the paper's pictures.
-
-    Initial: ``l1`` points anywhere, each joint is straight (60 %) or bent by one step
-    either way (20 % each). Goal: ``l1`` turned by one step (a third of the time) and every
-    joint bent by at most one more step, never past one step either way, so that no plan
-    needs to fold a joint back onto its neighbour.
-    Both are free of self-contact (redrawn otherwise).
-    """
-    for _ in range(_TASK_DRAWS):
-        start = [rng.randrange(grid.size)]
-        start += [rng.choices(_BENDS, weights=(3, 1, 1))[0] for _ in range(obj.joints - 1)]
-        end = [start[0] + rng.choices(_BENDS, weights=(4, 1, 1))[0]]
-        end += [max(-1, min(1, a + rng.choice(_BENDS))) for a in start[1:]]
-        initial = Configuration.from_relative(start, grid)
-        goal = Configuration.from_relative(end, grid)
-        if goal != initial and _free(obj, initial) and _free(obj, goal):
-            return initial, goal
-    raise InputError(f"no self-avoiding task found for {obj.joints} links")
-
-
-def centred_pose(obj: ArticulatedObject, config: Configuration) -> Pose:
-    """The exact pose of ``config`` placed so that the chain's extent is centred at x = 0
-    in front of the robot, where both arms reach."""
-    pose = Pose.of(obj, config)
-    xs = [x for x, _ in pose.points(obj)]
-    ys = [y for _, y in pose.points(obj)]
-    shift_x, shift_y = -(min(xs) + max(xs)) / 2, -(min(ys) + max(ys)) / 2
-    return Pose((pose.base[0] + shift_x, pose.base[1] + shift_y), pose.orientations)
 
 
 def _degrees(values: tuple[float, ...]) -> list[float]:
@@ -156,7 +115,7 @@ class RobotLoop:
         self.arms = ["left", "right"]
         self.actions = 0
         self.replans = 0
-        self.pose = Pose((0.0, 0.0), ())
+        self.pose = self.start = Pose((0.0, 0.0), ())  # set when the run starts
         self.percept: Percept
 
     # -- planning -------------------------------------------------------------------
@@ -290,7 +249,7 @@ class RobotLoop:
         config, obj, grid = self.config, self.obj, self.grid
         initial, goal = lying_task(obj, grid, self.rng)
         initial, goal = config.initial or initial, config.goal or goal
-        self.pose = centred_pose(obj, initial)
+        self.pose = self.start = centred_pose(obj, initial)
         if config.record_frames:
             self.frames.append(Frame(self.pose, "initial configuration"))
         self.percept = self.perception.observe(self.pose, self.rng, None)
@@ -353,6 +312,7 @@ class RobotLoop:
             obj=self.obj,
             initial=initial,
             goal=goal,
+            start=self.start,
             final=pose,
             trace=self._trace(initial, goal, summary),
             frames=self.frames,
@@ -403,10 +363,3 @@ class RobotLoop:
 def run_loop(config: RunConfig, planner: Planner) -> RunResult:
     """Run the robot loop once (see :class:`RobotLoop`)."""
     return RobotLoop(config, planner).run()
-
-
-def timed_run(config: RunConfig, planner: Planner) -> tuple[RunResult, float]:
-    """:func:`run_loop` and its wall time in seconds."""
-    start = time.perf_counter()
-    result = run_loop(config, planner)
-    return result, time.perf_counter() - start

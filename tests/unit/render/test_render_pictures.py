@@ -14,7 +14,7 @@ from artiplan.render.animation import execution_gif
 from artiplan.render.pictures import configuration_png, outcome_png
 from artiplan.render.robustness import robustness_png
 from artiplan.robot.execute import Faults
-from artiplan.robot.loop import RunConfig, centred_pose, run_loop
+from artiplan.robot.loop import RunConfig, run_loop
 from artiplan.robot.scene import Workspace, preset
 from artiplan.robot.trials import TrialRow
 
@@ -30,7 +30,7 @@ def test_execution_gif_and_final_png(tmp_path: Path) -> None:
     png = tmp_path / "final.png"
     outcome_png(
         result.obj,
-        centred_pose(result.obj, result.initial),
+        result.start,
         result.goal,
         result.final,
         workspace=Workspace(),
@@ -46,7 +46,7 @@ def test_configuration_png(tmp_path: Path) -> None:
     config = RunConfig(preset("seven-stiff"), seed=1, record_frames=False)
     result = run_loop(config, registry.create("exact"))
     path = tmp_path / "object.png"
-    configuration_png(obj, centred_pose(obj, result.initial), Workspace(), path)
+    configuration_png(obj, result.start, Workspace(), path)
     assert path.stat().st_size > 5000
 
 

@@ -1,0 +1,51 @@
+"""Tasks for the simulated robot: an object lying spread out on the table, and a goal a
+few bends away, placed where both arms reach."""
+
+from __future__ import annotations
+
+import random
+
+from artiplan.errors import InputError
+from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.robot.geometry import self_contact
+from artiplan.robot.scene import Pose
+
+_TASK_DRAWS = 1000
+_BENDS = (0, 1, -1)
+
+
+def _free(obj: ArticulatedObject, config: Configuration) -> bool:
+    return self_contact(obj, Pose.of(obj, config)) is None
+
+
+def lying_task(
+    obj: ArticulatedObject, grid: Grid, rng: random.Random
+) -> tuple[Configuration, Configuration]:
+    """A random task for an object lying spread out on the table, as in the paper's pictures.
+
+    Initial: ``l1`` points anywhere, each joint is straight (60 %) or bent by one step
+    either way (20 % each). Goal: ``l1`` turned by one step (a third of the time) and every
+    joint bent by at most one more step, never past one step either way, so that no plan
+    needs to fold a joint back onto its neighbour.
+    Both are free of self-contact (redrawn otherwise).
+    """
+    for _ in range(_TASK_DRAWS):
+        start = [rng.randrange(grid.size)]
+        start += [rng.choices(_BENDS, weights=(3, 1, 1))[0] for _ in range(obj.joints - 1)]
+        end = [start[0] + rng.choices(_BENDS, weights=(4, 1, 1))[0]]
+        end += [max(-1, min(1, a + rng.choice(_BENDS))) for a in start[1:]]
+        initial = Configuration.from_relative(start, grid)
+        goal = Configuration.from_relative(end, grid)
+        if goal != initial and _free(obj, initial) and _free(obj, goal):
+            return initial, goal
+    raise InputError(f"no self-avoiding task found for {obj.joints} links")
+
+
+def centred_pose(obj: ArticulatedObject, config: Configuration) -> Pose:
+    """The exact pose of ``config`` placed so that the chain's extent is centred at x = 0
+    in front of the robot, where both arms reach."""
+    pose = Pose.of(obj, config)
+    xs = [x for x, _ in pose.points(obj)]
+    ys = [y for _, y in pose.points(obj)]
+    shift_x, shift_y = -(min(xs) + max(xs)) / 2, -(min(ys) + max(ys)) / 2
+    return Pose((pose.base[0] + shift_x, pose.base[1] + shift_y), pose.orientations)
