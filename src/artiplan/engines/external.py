@@ -38,15 +38,23 @@ def natural_key(path: Path) -> tuple[object, ...]:
     return tuple(int(part) if part.isdigit() else part for part in re.split(r"(\d+)", path.name))
 
 
+#: Long option names (as the CLI spells them) -> the factories' keyword names.
+OPTION_ALIASES = {"planner_cmd": "cmd", "fd_search": "search"}
+
+
 def planner_options(
     options: dict[str, object], planner: str, allowed: Sequence[str]
 ) -> dict[str, object]:
     """The options a factory takes: ``None`` values dropped, unknown names an InputError.
 
-    The ``solve`` CLI forwards ``cmd=``, ``plan_glob=`` and ``search=`` to every planner,
-    unset ones as ``None``.
+    The ``solve`` CLI forwards ``--planner-cmd``, ``--plan-glob`` and ``--fd-search``; both
+    the short names (``cmd=``, ``plan_glob=``, ``search=``) and the option names
+    (``planner_cmd=``, ``fd_search=``) are accepted, unset ones may come as ``None``.
     """
-    chosen = {key: value for key, value in options.items() if value is not None}
+    chosen: dict[str, object] = {}
+    for key, value in options.items():
+        if value is not None:
+            chosen[OPTION_ALIASES.get(key, key)] = value
     unknown = sorted(set(chosen) - set(allowed))
     if unknown:
         known = ", ".join(allowed) or "none"

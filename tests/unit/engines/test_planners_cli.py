@@ -62,3 +62,21 @@ def test_fd_without_search_string_is_an_error_not_a_crash() -> None:
     result = create("fd").solve(fixtures / "domain.pddl", fixtures / "p01.pddl", Limits())
     assert result.status is Status.ERROR
     assert "--search" in result.message
+
+
+def test_factories_take_the_cli_option_names_too() -> None:
+    # `artiplan solve` forwards --planner-cmd / --fd-search as planner_cmd= / fd_search=.
+    assert create("fd", fd_search="astar(blind())").search == "astar(blind())"  # type: ignore[attr-defined]
+    command = create("command", planner_cmd="probe -o {plan}", plan_glob="{plan}.*")
+    assert command.words == ("probe", "-o", "{plan}")  # type: ignore[attr-defined]
+
+
+def test_solve_cli_runs_a_command_planner(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    fixtures = Path(__file__).resolve().parents[2] / "fixtures" / "pddl" / "arm-basic"
+    plan = tmp_path / "known.plan"
+    plan.write_text("(increase-angle l1 l0 j1 d0 d90)\n(decrease-angle l2 l1 j2 d0 d270)\n")
+    argv = ["solve", "--planner", "command", "--planner-cmd", f"cp {plan} {{plan}}", "--quiet"]
+    assert main([*argv, str(fixtures / "domain.pddl"), str(fixtures / "p01.pddl")]) == 0
+    assert "(increase-angle l1 l0 j1 d0 d90)" in capsys.readouterr().out
