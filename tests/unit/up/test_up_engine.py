@@ -132,3 +132,16 @@ def test_up_problem_through_an_artiplan_planner_maps_back_to_up_actions() -> Non
     assert solution.up_plan is not None
     assert len(solution.up_plan.actions) == len(solution.result.plan or ())
     _check_with_up(problem, solution.up_plan)
+
+
+def test_default_engine_is_the_builtin_planner() -> None:
+    problem = arm_problem(goal=(2, 3))
+    with ups.OneshotPlanner(name="artiplan") as planner:
+        assert planner.name == "artiplan"
+        result = planner.solve(problem)
+    assert result.status is UPStatus.SOLVED_SATISFICING
+    _check_with_up(problem, result.plan)
+    unsolvable = arm_problem()
+    angle = unsolvable.fluent("angle-joint")
+    unsolvable.add_goal(angle(unsolvable.object("d180"), unsolvable.object("j1")))
+    assert solve_up_problem(unsolvable).status is Status.UNSOLVABLE
