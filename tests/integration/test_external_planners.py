@@ -188,3 +188,13 @@ def test_lama_stopped_by_the_wall_limit_keeps_its_plan(tmp_path: Path) -> None:
     result = create("fd-lama").solve(domain, problem, Limits(cpu_seconds=60, wall_seconds=4))
     _assert_solved(result, domain, problem)
     assert "last plan" in result.message
+
+
+def test_fast_downward_says_why_it_refuses(conditional_task: tuple[Path, Path]) -> None:
+    bad = create("fd", search="astar(nonsense())").solve(*conditional_task, LIMITS)
+    assert bad.status is Status.ERROR
+    assert "nonsense" in bad.message and "\n" not in bad.message
+    # LM-cut has no conditional effects: FD's exit 34 is UNSUPPORTED, with FD's own words.
+    lmcut = create("fd", search="astar(lmcut())").solve(*conditional_task, LIMITS)
+    assert lmcut.status is Status.UNSUPPORTED
+    assert "conditional effects" in lmcut.message

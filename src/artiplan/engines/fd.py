@@ -6,6 +6,7 @@ best) and a free ``--search`` string. Exit codes follow the driver's ``returncod
 
 from __future__ import annotations
 
+import re
 import sys
 from pathlib import Path
 
@@ -18,7 +19,7 @@ from artiplan.engines.external import (
     planner_options,
     run_in_scratch,
 )
-from artiplan.engines.process import limit_status
+from artiplan.engines.process import RunOutcome, limit_status
 from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
 from artiplan.errors import InputError
 
@@ -47,6 +48,23 @@ EXIT_STATUS: dict[int, tuple[Status, str]] = {
 PLAN_CODES = frozenset({0, 1, 2, 3})
 
 ALIASES = ("lama-first", "lama")
+#: Words of the lines in which Fast Downward's components say what went wrong.
+_REASON = re.compile(
+    r"no feature|error|not support|unsupported|expected|unknown|could not|invalid", re.I
+)
+#: Driver bookkeeping lines, never the reason.
+_NOISE = ("INFO", "[t=", "Peak memory", "Remove intermediate", "Driver aborting", "Terminating")
+
+
+def fd_reason(outcome: RunOutcome) -> str:
+    """The first line of the log that says what went wrong (else its last line)."""
+    lines = [line.strip() for line in outcome.log_text().splitlines()[1:]]
+    useful = [line for line in lines if line and not line.startswith(_NOISE)]
+    useful = [line for line in useful if "exit code:" not in line]
+    for line in useful:
+        if _REASON.search(line):
+            return line[:200]
+    return useful[-1][:200] if useful else "no output"
 
 
 class FastDownward:
@@ -124,7 +142,9 @@ class FastDownward:
         outcome = run.outcome
         code = outcome.returncode
         stopped = limit_status(outcome, limits)
-        if run.plan_texts and (code in PLAN_CODES or (self.anytime and stopped is not None)):
+        # Numbered plan files (sas_plan.N) come from an anytime search, also a --search one.
+        anytime = self.anytime or any(path.name != "sas_plan" for path in run.plan_files)
+        if run.plan_texts and (code in PLAN_CODES or (anytime and stopped is not None)):
             note = ""
             if code != 0 or stopped is not None:
                 note = "anytime search stopped by a limit; the last plan is kept"
@@ -140,6 +160,8 @@ class FastDownward:
             return failure(self.name, stopped, outcome, f"{stopped.value} (limits {limits})")
         if code in EXIT_STATUS:
             status, what = EXIT_STATUS[code]
+            if status in (Status.ERROR, Status.UNSUPPORTED):
+                what = f"{what}: {fd_reason(outcome)}"
             return failure(self.name, status, outcome, f"{what} (exit {code})")
         if code == 0:
             return failure(self.name, Status.ERROR, outcome, "exit 0 but no plan file written")
