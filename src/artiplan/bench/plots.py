@@ -60,6 +60,12 @@ def _floor(value: float) -> float:
     return max(value, 1e-3)  # a log axis cannot show 0 s
 
 
+def _style(rows: Sequence[Row], planner: str) -> tuple[str, str]:
+    """The same colour and marker for a planner in every figure of a run."""
+    index = list(dict.fromkeys(r["planner"] for r in rows)).index(planner)
+    return f"C{index % 10}", MARKERS[index % len(MARKERS)]
+
+
 def _mark_unsolved(axes: Any, points: Sequence[tuple[int, Cell]], marker: str,
                    color: Any) -> None:
     """Large hollow markers on cells where some seeds were charged at the cutoff."""
@@ -75,15 +81,15 @@ def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
     mine = [r for r in rows if r["experiment"] == "E2"]
     table = cells(mine, cutoff)
     figure, axes = plt.subplots(figsize=(7.5, 4.8))
-    for index, planner in enumerate(supported_planners(mine, "conditional")):
+    for planner in supported_planners(mine, "conditional"):
         points = sorted((j, c) for (p, _, j, _), c in table.items() if p == planner)
         if not points:
             continue
         xs = [j for j, _ in points]
         ys = [_floor(c.mean_cpu) for _, c in points]
-        marker = MARKERS[index % len(MARKERS)]
-        line = axes.plot(xs, ys, marker=marker, label=planner)[0]
-        _mark_unsolved(axes, points, marker, line.get_color())
+        color, marker = _style(rows, planner)
+        axes.plot(xs, ys, marker=marker, color=color, label=planner)
+        _mark_unsolved(axes, points, marker, color)
     _runtime_axes(axes, cutoff)
     axes.set_xlabel("number of joints j*  (g* = 90°)")
     axes.set_title("E2 (Fig. 6): conditional model, mean CPU time vs j*\n"
@@ -153,8 +159,9 @@ def quality_plot(rows: Sequence[Row], cutoff: float, path: Path) -> None:
                 # Dodge planners sideways so that equal values stay visible.
                 offset = (index - (len(planners) - 1) / 2) * 0.12
                 xs = sorted(ratios)
+                color, marker = _style(rows, planner)
                 axes.plot([x + offset for x in xs], [statistics.fmean(ratios[x]) for x in xs],
-                          marker=MARKERS[index % len(MARKERS)], label=planner, alpha=0.85)
+                          marker=marker, color=color, label=planner, alpha=0.85)
         axes.axhline(1.0, color="black", linestyle="--", linewidth=1.5,
                      label="optimum (exact solver)")
         axes.set_title(f"{experiment}: {model} model, g* = 90°")
