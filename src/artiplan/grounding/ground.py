@@ -161,12 +161,10 @@ def _index_group(effects: set[CondEffect]) -> EffectGroup:
     always: list[CondEffect] = []
     for eff in sorted(effects, key=lambda e: (e.pre, e.neg, e.add, e.delete)):
         if eff.pre:
-            triggers.setdefault(eff.pre & -eff.pre, []).append(eff)
+            triggers.setdefault((eff.pre & -eff.pre).bit_length() - 1, []).append(eff)
         else:
             always.append(eff)
-    mask = 0
-    for bit in triggers:
-        mask |= bit
+    mask = sum(1 << i for i in triggers)
     return EffectGroup(mask, {k: tuple(v) for k, v in triggers.items()}, tuple(always))
 
 

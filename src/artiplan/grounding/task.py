@@ -27,8 +27,8 @@ class CondEffect:
 class EffectGroup:
     """Conditional effects of one schema effect for one binding of its own variables.
 
-    ``triggers`` maps a single-bit fact mask to the effects whose condition contains that
-    fact; ``mask`` is the union of the trigger facts; ``always`` have no positive condition.
+    ``triggers`` maps a fact index to the effects whose condition contains that fact;
+    ``mask`` is the union of the trigger facts; ``always`` have no positive condition.
     Ground operators that agree on the effect's variables share the same group object.
     """
 
@@ -77,7 +77,7 @@ class Operator:
             while hits:
                 bit = hits & -hits
                 hits ^= bit
-                for eff in triggers[bit]:
+                for eff in triggers[bit.bit_length() - 1]:
                     if state & eff.pre == eff.pre and not state & eff.neg:
                         add |= eff.add
                         delete |= eff.delete
@@ -142,14 +142,23 @@ class SuccessorGenerator:
             if op.pre:
                 # Index by the precondition fact fewest operators share: the most selective.
                 key = min(bits(op.pre), key=lambda i: (counts[i], i))
-                by_fact.setdefault(1 << key, []).append(op)
+                by_fact.setdefault(key, []).append(op)
             else:
                 always.append(op)
         self._by_fact = {k: tuple(v) for k, v in by_fact.items()}
-        self._mask = 0
-        for k in self._by_fact:
-            self._mask |= k
+        self._mask = sum(1 << k for k in self._by_fact)
         self._always = tuple(always)
+
+    def applicable_through(self, state: int, facts: int) -> Iterator[Operator]:
+        """Applicable operators indexed by a true fact in ``facts``, lazily, lowest fact first."""
+        hits = state & facts & self._mask
+        by_fact = self._by_fact
+        while hits:
+            bit = hits & -hits
+            hits ^= bit
+            for op in by_fact[bit.bit_length() - 1]:
+                if state & op.pre == op.pre and not state & op.neg:
+                    yield op
 
     def applicable(self, state: int) -> list[Operator]:
         """Every operator applicable in ``state``, in a fixed order."""
@@ -159,7 +168,7 @@ class SuccessorGenerator:
         while hits:
             bit = hits & -hits
             hits ^= bit
-            for op in by_fact[bit]:
+            for op in by_fact[bit.bit_length() - 1]:
                 if state & op.pre == op.pre and not state & op.neg:
                     result.append(op)
         return result

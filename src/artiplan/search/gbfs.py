@@ -11,6 +11,7 @@ README's ``## Solving``). Successors are evaluated incrementally when the heuris
 from __future__ import annotations
 
 import heapq
+from collections.abc import Iterable
 
 from artiplan.grounding.task import Operator, SuccessorGenerator, Task
 from artiplan.search.common import (
@@ -30,8 +31,11 @@ def search(
     task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
 ) -> SearchResult:
     """Find a plan greedily; UNSOLVABLE when the reachable space is exhausted."""
-    budget = Budget(limits, progress, "gbfs")
     generator = SuccessorGenerator(task)
+    preferred = getattr(heuristic, "preferred_mask", None)
+    if preferred is not None and len(generator.applicable(task.init)) > LAZY_BRANCHING:
+        return _lazy_search(task, heuristic, limits, progress, (generator, preferred))
+    budget = Budget(limits, progress, "gbfs")
     incremental = getattr(heuristic, "incremental", None)
     init = task.init
     h0 = heuristic(init)
@@ -79,6 +83,84 @@ def search(
             seen_facts[hc] = seen | child
             heapq.heappush(by_h, (hc, g + 1, order, child, hc))
             heapq.heappush(by_novelty, (width * (1 << 40) + hc, g + 1, order, child, hc))
+            order += 1
+    return SearchResult(
+        SearchStatus.UNSOLVABLE, expansions=expansions, evaluations=evaluations,
+        generated=generated,
+    )
+
+
+#: Above this many applicable operators in the initial state, expand lazily (see below).
+LAZY_BRANCHING = 400
+
+
+def _lazy_search(
+    task: Task,
+    heuristic: Heuristic,
+    limits: SearchLimits,
+    progress: Progress,
+    lazy: tuple[SuccessorGenerator, int],
+) -> SearchResult:
+    """GBFS for huge branching factors: commit to the first improving preferred successor.
+
+    A state is first expanded lazily: the applicable operators enabled by its true facts in
+    ``preferred`` (values of unsatisfied goal variables) are tried one at a time, and the
+    first successor with a lower h is queued together with a marker of its parent; only if
+    the marker is popped (the committed branch did not pay off) is the parent expanded in
+    full. With one variable per operator (the basic model) every improving step is optimal.
+    """
+    budget = Budget(limits, progress, "gbfs-lazy")
+    generator, preferred = lazy
+    incremental = getattr(heuristic, "incremental", None)
+    init = task.init
+    h0 = heuristic(init)
+    if h0 is None:
+        return SearchResult(SearchStatus.UNSOLVABLE, evaluations=1)
+    if task.goal_reached(init):
+        return SearchResult(SearchStatus.SOLVED, (), evaluations=1)
+    parents: dict[int, tuple[int, Operator | None]] = {init: (init, None)}
+    heap: list[tuple[int, int, int, int, int, bool]] = [(h0, 0, 0, init, h0, False)]
+    tried: set[int] = set()
+    full: set[int] = set()
+    order = 1
+    expansions = evaluations = generated = 0
+    while heap:
+        _, g, _, state, h, complete = heapq.heappop(heap)
+        if state in full or (not complete and state in tried):
+            continue
+        expansions += 1
+        status = budget.exceeded({"expansions": expansions, "h": h, "open": len(heap)})
+        if status is not None:
+            return SearchResult(status, expansions=expansions, evaluations=evaluations)
+        if not complete:
+            tried.add(state)
+            ops: Iterable[Operator] = generator.applicable_through(state, preferred)
+        else:
+            full.add(state)
+            ops = generator.applicable(state)
+        improved = False
+        for op in ops:
+            child = op.apply(state)
+            generated += 1
+            if child in parents:
+                continue
+            hc = incremental(state, h, child) if incremental else heuristic(child)
+            evaluations += 1
+            if hc is None or (not complete and hc >= h):
+                continue
+            parents[child] = (state, op)
+            if task.goal_reached(child):
+                plan = extract_plan(parents, child)
+                return SearchResult(SearchStatus.SOLVED, plan, expansions, evaluations, generated)
+            heapq.heappush(heap, (hc, g + 1, order, child, hc, False))
+            order += 1
+            if not complete:
+                improved = True
+                break
+        if not complete:
+            # Resume this state in full later, or now if no preferred step improved.
+            key = h if improved else -1
+            heapq.heappush(heap, (key, g, order, state, h, True))
             order += 1
     return SearchResult(
         SearchStatus.UNSOLVABLE, expansions=expansions, evaluations=evaluations,

@@ -20,21 +20,25 @@ from artiplan.grounding.task import Task, bits
 DEAD = 1 << 40
 
 
-def _transitions(task: Task, var: Variable) -> dict[int, set[int]]:
-    """Predecessor lists of the variable's domain transition graph (fact -> sources)."""
-    preds: dict[int, set[int]] = {f: set() for f in var.facts}
-    mask = var.mask
-    seen_groups: set[int] = set()
+def _transitions(task: Task, variables: list[Variable]) -> list[dict[int, set[int]]]:
+    """Predecessor lists of every variable's domain transition graph (fact -> sources).
+
+    One pass over the operators and the shared effect groups for all variables.
+    """
+    preds: list[dict[int, set[int]]] = [{f: set() for f in v.facts} for v in variables]
+    var_of = {f: i for i, v in enumerate(variables) for f in v.facts}
+    watched = 0
+    for v in variables:
+        watched |= v.mask
 
     def unit(pre: int, add: int) -> None:
-        new = add & mask
-        if not new:
-            return
-        target = new.bit_length() - 1
-        req = pre & mask
-        sources = list(bits(req)) if req else list(var.facts)
-        preds[target].update(s for s in sources if s != target)
+        for target in bits(add & watched):
+            i = var_of[target]
+            req = pre & variables[i].mask
+            sources = list(bits(req)) if req else list(variables[i].facts)
+            preds[i][target].update(s for s in sources if s != target)
 
+    seen_groups: set[int] = set()
     for op in task.operators:
         unit(op.pre, op.add)
         for group in op.groups:
@@ -57,13 +61,11 @@ class ProjectionSum:
         weight: dict[int, int] = {}
         constant = 0
         covered = 0
+        goal_vars = [v for v in self.variables if task.goal & v.mask]
         for var in self.variables:
             covered |= var.mask
-            goal = task.goal & var.mask
-            if not goal:
-                continue
-            preds = _transitions(task, var)
-            target = goal.bit_length() - 1
+        for var, preds in zip(goal_vars, _transitions(task, goal_vars), strict=True):
+            target = (task.goal & var.mask).bit_length() - 1
             distance = {target: 0}
             queue = deque([target])
             while queue:
@@ -79,8 +81,13 @@ class ProjectionSum:
             constant += 1
         self.weights = weight
         self.relevant = 0
-        for bit in weight:
+        #: True facts of this mask are values of goal variables away from their goal value:
+        #: the operators they enable are the candidates for improving steps.
+        self.preferred_mask = 0
+        for bit, w in weight.items():
             self.relevant |= bit
+            if w > 0:
+                self.preferred_mask |= bit
         self.constant = constant
         self.goal_variables = sum(1 for v in self.variables if task.goal & v.mask)
 
