@@ -60,8 +60,10 @@ def render(rows: Sequence[Row], cutoff: float) -> str:
         solved = [r for r in own if is_solved(r)]
         both = [r for r in solved if r["probe_length"] and r["length"]]
         times = [charged_cpu(r, cutoff) for r in own]
-        ratio = (statistics.fmean(int(r["length"]) / int(r["probe_length"]) for r in both)
-                 if both else None)
+        # An empty plan (goal true initially, e.g. p00042) has no length ratio.
+        ratios = [int(r["length"]) / int(r["probe_length"]) for r in both
+                  if int(r["probe_length"]) > 0]
+        ratio = statistics.fmean(ratios) if ratios else None
         mine = statistics.fmean(int(r["length"]) for r in both) if both else None
         probe = statistics.fmean(int(r["probe_length"]) for r in both) if both else None
         rescued = sum(1 for r in solved if not r["probe_length"])
