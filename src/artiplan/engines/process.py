@@ -21,6 +21,7 @@ import contextlib
 import math
 import os
 import resource
+import select
 import signal
 import subprocess
 import time
@@ -37,6 +38,8 @@ TERMINATE_GRACE = 0.5
 #: CPU seconds the group may run past its budget before the monitor kills it; the per-process
 #: RLIMIT_CPU fires first for a single busy process, so the planner can report its own timeout.
 CPU_GRACE = 1.0
+#: Longest pause between two samples of the group (CPU total, peak memory, descendants).
+SAMPLE_INTERVAL = 0.05
 #: Wall limit used when a run has a CPU limit but no wall limit: a sleeping planner uses no CPU
 #: and would otherwise never stop.
 DEFAULT_WALL_FACTOR = 2.0
@@ -183,6 +186,11 @@ class _Monitor:
             self.root: psutil.Process | None = psutil.Process(pid)
         except psutil.Error:
             self.root = None
+        # A pidfd turns readable when the process exits: no polling latency at the end.
+        try:
+            self.pidfd: int | None = os.pidfd_open(pid)
+        except (AttributeError, OSError):
+            self.pidfd = None
 
     def watch(self) -> None:
         """Return when the main process has exited, or after killing the group on a limit."""
@@ -205,8 +213,21 @@ class _Monitor:
             if self.wall_timeout or self.cpu_timeout:
                 _kill_group(self.pgid, list(self.seen.values()))
                 return
-            time.sleep(pause)
-            pause = min(0.05, pause * 2)
+            self._wait_for_exit(pause)
+            pause = min(SAMPLE_INTERVAL, pause * 2)
+
+    def _wait_for_exit(self, seconds: float) -> None:
+        """Sleep up to ``seconds``, waking at once when the main process exits (pidfd)."""
+        if self.pidfd is None:
+            time.sleep(seconds)
+            return
+        select.select([self.pidfd], [], [], seconds)
+
+    def close(self) -> None:
+        """Release the pidfd."""
+        if self.pidfd is not None:
+            os.close(self.pidfd)
+            self.pidfd = None
 
     def kill_all(self) -> None:
         """SIGKILL whatever is left of the group, and every descendant ever seen."""
@@ -254,6 +275,7 @@ def run_limited(
     try:
         monitor.watch()
     finally:
+        monitor.close()
         # Whatever happened (a normal exit, a timeout, KeyboardInterrupt), nothing the run
         # started survives it: leftovers of a finished main process are killed outright.
         monitor.kill_all()
