@@ -198,3 +198,17 @@ def test_fast_downward_says_why_it_refuses(conditional_task: tuple[Path, Path]) 
     lmcut = create("fd", search="astar(lmcut())").solve(*conditional_task, LIMITS)
     assert lmcut.status is Status.UNSUPPORTED
     assert "conditional effects" in lmcut.message
+
+
+def test_task_outside_our_fragment_is_checked_by_val(tmp_path: Path) -> None:
+    # Action costs are outside artiplan's PDDL fragment: VAL is the referee there.
+    domain = FIXTURES / "arm-costs" / "domain.pddl"
+    problem = FIXTURES / "arm-costs" / "p01.pddl"
+    solved = create("fd-lama-first").solve(domain, problem, LIMITS)
+    assert solved.status is Status.SOLVED, solved.message
+    assert solved.plan is not None and len(solved.plan) == 2
+    short = tmp_path / "short.plan"
+    short.write_text("(increase-angle l1 l0 j1 d0 d90)\n")  # j2 never moves
+    wrong = create("command", cmd=f"cp {short} {{plan}}").solve(domain, problem, LIMITS)
+    assert wrong.status is Status.ERROR
+    assert "invalid plan (VAL)" in wrong.message

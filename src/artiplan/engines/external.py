@@ -10,16 +10,20 @@ from __future__ import annotations
 import os
 import re
 import shutil
+import subprocess
 import tempfile
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from artiplan.engines import binaries
 from artiplan.engines.process import RunOutcome, last_line, run_limited
 from artiplan.engines.protocol import Limits, PlanResult, Status
-from artiplan.errors import ArtiplanError, InputError
+from artiplan.errors import ArtiplanError, InputError, UnsupportedError
 from artiplan.plan import Plan
 
+#: Seconds VAL may take to check one plan of a task outside artiplan's fragment.
+VAL_TIMEOUT = 120
 #: Where planner logs go unless a planner is given ``log_dir=``; logs outlive the run.
 DEFAULT_LOG_DIR = Path(tempfile.gettempdir()) / "artiplan-logs"
 
@@ -136,18 +140,50 @@ def check_plan(domain: Path, problem: Path, text: str, source: str) -> Plan:
     """Parse a plan in the planner's own format and validate it; raise with a one-line reason.
 
     Raises :class:`ArtiplanError` (PlanFileError for garbage, InternalError for an invalid
-    plan).
+    plan). A task outside artiplan's PDDL fragment (e.g. action costs) is checked by VAL.
     """
     from artiplan.errors import InternalError
     from artiplan.validate import validate_files
     from artiplan.validate.planfile import parse_plan
 
     plan = parse_plan(text, source=source)
-    report = validate_files(domain, problem, plan)
+    try:
+        report = validate_files(domain, problem, plan)
+    except UnsupportedError as exc:
+        val_check(domain, problem, plan, exc)
+        return plan
     if not report.valid:
         first = report.to_text().strip().splitlines()
         raise InternalError(f"invalid plan: {first[0] if first else 'rejected by the validator'}")
     return plan
+
+
+def val_check(domain: Path, problem: Path, plan: Plan, why: UnsupportedError) -> None:
+    """Validate with VAL's ``Validate``; raise InternalError unless it says "Plan valid"."""
+    from artiplan.errors import InternalError
+
+    validate = binaries.val_validate()
+    if validate is None:
+        raise InternalError(f"cannot validate the plan: {why} (and VAL is not installed)")
+    with tempfile.TemporaryDirectory(prefix="artiplan-val-") as scratch:
+        plan_file = Path(scratch) / "plan"
+        plan_file.write_text(plan.to_ipc(), encoding="utf-8")
+        try:
+            done = subprocess.run(
+                [str(validate), str(domain), str(problem), str(plan_file)],
+                capture_output=True,
+                text=True,
+                timeout=VAL_TIMEOUT,
+                check=False,
+            )
+        except subprocess.TimeoutExpired:
+            raise InternalError(f"cannot validate: VAL took over {VAL_TIMEOUT} s") from None
+    if done.returncode != 0 or "Plan valid" not in done.stdout:
+        reason = next(
+            (line.strip() for line in done.stdout.splitlines() if "invalid" in line.lower()),
+            f"VAL exit {done.returncode}",
+        )
+        raise InternalError(f"invalid plan (VAL): {reason}")
 
 
 def plan_result(
