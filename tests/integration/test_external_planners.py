@@ -212,3 +212,14 @@ def test_task_outside_our_fragment_is_checked_by_val(tmp_path: Path) -> None:
     wrong = create("command", cmd=f"cp {short} {{plan}}").solve(domain, problem, LIMITS)
     assert wrong.status is Status.ERROR
     assert "invalid plan (VAL)" in wrong.message
+
+
+def test_fast_downward_runs_on_reformatted_pddl_when_its_translator_refuses() -> None:
+    # `?j -joint` (as in the authors' TERIYAKI domains) is read by artiplan, not by FD.
+    domain = FIXTURES / "arm-glued-type" / "domain.pddl"
+    problem = FIXTURES / "arm-glued-type" / "p01.pddl"
+    result = create("fd-lama-first").solve(domain, problem, LIMITS)
+    assert result.status is Status.SOLVED, result.message
+    assert result.plan is not None and validate_files(domain, problem, result.plan).valid
+    assert result.stats["reformatted"] == 1
+    assert "re-formatting" in result.message

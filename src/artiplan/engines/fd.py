@@ -6,8 +6,10 @@ best) and a free ``--search`` string. Exit codes follow the driver's ``returncod
 
 from __future__ import annotations
 
+import dataclasses
 import re
 import sys
+import tempfile
 from pathlib import Path
 
 from artiplan.engines import binaries
@@ -21,7 +23,7 @@ from artiplan.engines.external import (
 )
 from artiplan.engines.process import RunOutcome, limit_status
 from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
-from artiplan.errors import InputError
+from artiplan.errors import ArtiplanError, InputError
 
 #: The driver's exit codes (driver/returncodes.py) mapped to a status when no plan exists.
 #: 12 is an incomplete search that gave up: no proof that no plan exists, so not UNSOLVABLE.
@@ -44,6 +46,8 @@ EXIT_STATUS: dict[int, tuple[Status, str]] = {
     36: (Status.ERROR, "driver input error"),
     37: (Status.UNSUPPORTED, "driver: unsupported"),
 }
+#: The translator could not read the PDDL text.
+TRANSLATE_INPUT_ERROR = 31
 #: Exit codes with which a plan may have been written (plan found, then a limit hit).
 PLAN_CODES = frozenset({0, 1, 2, 3})
 
@@ -127,16 +131,51 @@ class FastDownward:
                 Status.ERROR, self.name, message="planner fd needs a --search string (--fd-search)"
             )
         domain, problem = domain.resolve(), problem.resolve()
+        result = self._run((domain, problem), (domain, problem), limits)
+        if result.stats.get("returncode") != TRANSLATE_INPUT_ERROR:
+            return result
+        return self._retry_reformatted(domain, problem, limits, result)
+
+    def _run(self, files: tuple[Path, Path], task: tuple[Path, Path], limits: Limits) -> PlanResult:
+        """Run FD on ``files``; its plan is validated against ``task`` (the user's files)."""
         run = run_in_scratch(
             self.name,
-            lambda scratch: self.command(domain, problem, scratch),
+            lambda scratch: self.command(files[0], files[1], scratch),
             lambda scratch: scratch.glob("sas_plan*"),
             limits,
             self.log_dir,
         )
         if isinstance(run, PlanResult):
             return run
-        return self._result(run, domain, problem, limits)
+        return self._result(run, task[0], task[1], limits)
+
+    def _retry_reformatted(
+        self, domain: Path, problem: Path, limits: Limits, first: PlanResult
+    ) -> PlanResult:
+        """FD's translator rejected the text (the authors' ``?j -joint``, say): if artiplan's
+        parser reads it, run FD once more on the same task written by artiplan's writer."""
+        from artiplan.pddl.parser import load_domain, load_problem
+        from artiplan.pddl.writer import format_domain, format_problem
+
+        try:
+            parsed = load_domain(domain)
+            task = load_problem(problem, parsed)
+        except ArtiplanError:
+            return first
+        with tempfile.TemporaryDirectory(prefix="artiplan-fd-reformat-") as scratch:
+            files = (Path(scratch) / "domain.pddl", Path(scratch) / "problem.pddl")
+            files[0].write_text(format_domain(parsed), encoding="utf-8")
+            files[1].write_text(format_problem(task), encoding="utf-8")
+            retry = self._run(files, (domain, problem), limits)
+        note = "FD's translator rejected the PDDL text; ran on artiplan's re-formatting of it"
+        return dataclasses.replace(
+            retry,
+            cpu_seconds=first.cpu_seconds + retry.cpu_seconds,
+            wall_seconds=first.wall_seconds + retry.wall_seconds,
+            peak_memory_mb=max(first.peak_memory_mb, retry.peak_memory_mb),
+            message=f"{note}; {retry.message}" if retry.message else note,
+            stats={**retry.stats, "reformatted": 1},
+        )
 
     def _result(self, run: Finished, domain: Path, problem: Path, limits: Limits) -> PlanResult:
         outcome = run.outcome
