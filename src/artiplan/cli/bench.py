@@ -13,8 +13,12 @@ BENCHMARKS: dict[str, tuple[str, str]] = {
     "paper": ("artiplan.bench.paper", "the paper's experiments E1-E4: results, report, figures"),
     "cap": ("artiplan.bench.cap", "the 3..14 links x 2..36 orientations capability grid"),
     "teriyaki": ("artiplan.bench.teriyaki", "our planners on the authors' data set, vs Probe"),
-    "exact": ("artiplan.bench.exact", "the exact solver's DP at up to 5000 joints, vs plain Python"),
+    "exact": (
+        "artiplan.bench.exact",
+        "the exact solver's DP at up to 5000 joints, vs plain Python",
+    ),
     "validator": ("artiplan.bench.validator", "our validator vs VAL, our parser vs pddl"),
+    "planner": ("artiplan.bench.planner", "builtin planner vs FD lama-first: grids, grounding"),
     "planners": ("artiplan.bench.planner_ratios", "every usable planner, ratios to one, same run"),
 }
 
@@ -28,4 +32,3 @@ def add_parser(subparsers: Any) -> None:
         module = importlib.import_module(module_name)
         module.add_arguments(sub)
         sub.set_defaults(func=module.run)
-

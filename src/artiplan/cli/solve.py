@@ -35,7 +35,7 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("task", nargs="+", metavar="FILE", help="DOMAIN PROBLEM, or INSTANCE.json")
     parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
     parser.add_argument(
-        "--search", help="builtin search: gbfs (default), anytime, astar, astar-hmax, gbfs-ff"
+        "--search", help="builtin search: default, gbfs, anytime, astar, astar-hmax, gbfs-ff"
     )
     parser.add_argument("--heuristic", help="builtin heuristic override (e.g. hff, hadd, pmax)")
     parser.add_argument("--timeout", type=float, default=300.0, help="seconds (default 300)")

@@ -25,7 +25,12 @@ from artiplan.search.common import (
 
 #: Search name -> (engine module, default heuristic, one-line description).
 SEARCHES: dict[str, tuple[str, str, str]] = {
-    "gbfs": ("artiplan.search.gbfs", "projection", "greedy best-first, sum of projections"),
+    "default": (
+        "artiplan.search.satisficing",
+        "projection",
+        "best-first (g + 3h | novelty), then a short bounded weighted-A* improvement",
+    ),
+    "gbfs": ("artiplan.search.gbfs", "projection", "best-first (g + 3h | novelty) only"),
     "anytime": (
         "artiplan.search.anytime",
         "projection",
@@ -49,7 +54,7 @@ class BuiltinPlanner:
 
     def __init__(
         self,
-        search: str = "gbfs",
+        search: str = "default",
         heuristic: str | None = None,
         progress: Progress | None = None,
         **_ignored: object,
@@ -69,7 +74,7 @@ class BuiltinPlanner:
     @property
     def name(self) -> str:
         """``builtin`` or ``builtin-<search>``."""
-        return "builtin" if self.search == "gbfs" else f"builtin-{self.search}"
+        return "builtin" if self.search == "default" else f"builtin-{self.search}"
 
     def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
         """Plan within ``limits``; failures become a status, an invalid plan raises."""
