@@ -156,16 +156,26 @@ class _Builder:
 
 
 def _index_group(effects: set[CondEffect]) -> EffectGroup:
-    """Index each effect by the lowest fact of its positive condition."""
+    """Merge single-fact conditions; index the rest by the lowest fact of their condition."""
+    simple: dict[int, tuple[int, int]] = {}
     triggers: dict[int, list[CondEffect]] = {}
     always: list[CondEffect] = []
     for eff in sorted(effects, key=lambda e: (e.pre, e.neg, e.add, e.delete)):
-        if eff.pre:
-            triggers.setdefault((eff.pre & -eff.pre).bit_length() - 1, []).append(eff)
+        low = eff.pre & -eff.pre
+        if eff.pre and eff.pre == low and not eff.neg:
+            a, d = simple.get(low.bit_length() - 1, (0, 0))
+            simple[low.bit_length() - 1] = (a | eff.add, d | eff.delete)
+        elif eff.pre:
+            triggers.setdefault(low.bit_length() - 1, []).append(eff)
         else:
             always.append(eff)
-    mask = sum(1 << i for i in triggers)
-    return EffectGroup(mask, {k: tuple(v) for k, v in triggers.items()}, tuple(always))
+    return EffectGroup(
+        sum(1 << i for i in triggers),
+        {k: tuple(v) for k, v in triggers.items()},
+        tuple(always),
+        sum(1 << i for i in simple),
+        simple,
+    )
 
 
 def _goal_masks(task: NormalTask, builder: _Builder) -> tuple[int, int]:

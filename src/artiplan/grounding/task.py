@@ -27,20 +27,27 @@ class CondEffect:
 class EffectGroup:
     """Conditional effects of one schema effect for one binding of its own variables.
 
-    ``triggers`` maps a fact index to the effects whose condition contains that fact;
-    ``mask`` is the union of the trigger facts; ``always`` have no positive condition.
-    Ground operators that agree on the effect's variables share the same group object.
+    ``simple`` maps a fact index to the merged (add, delete) of the effects whose whole
+    condition is that one fact (the common case: ``angle-joint ?a3 ?js`` once statics are
+    folded); ``triggers`` maps a fact index to the other effects whose condition contains
+    it; ``always`` have no positive condition. The masks are the unions of the keys. Ground
+    operators that agree on the effect's variables share the same group object.
     """
 
     mask: int
     triggers: Mapping[int, tuple[CondEffect, ...]]
     always: tuple[CondEffect, ...] = ()
+    simple_mask: int = 0
+    simple: Mapping[int, tuple[int, int]] = field(default_factory=dict)
 
     def __len__(self) -> int:
-        return sum(len(v) for v in self.triggers.values()) + len(self.always)
+        general = sum(len(v) for v in self.triggers.values())
+        return general + len(self.simple) + len(self.always)
 
     def effects(self) -> Iterator[CondEffect]:
-        """Every conditional effect of the group."""
+        """Every conditional effect of the group (each simple fact's effects merged)."""
+        for index, (add, delete) in self.simple.items():
+            yield CondEffect(1 << index, 0, add, delete)
         for group in self.triggers.values():
             yield from group
         yield from self.always
@@ -72,6 +79,14 @@ class Operator:
             return (state & ~self.delete) | self.add
         add, delete = self.add, self.delete
         for group in self.groups:
+            hits = state & group.simple_mask
+            simple = group.simple
+            while hits:
+                bit = hits & -hits
+                hits ^= bit
+                a, d = simple[bit.bit_length() - 1]
+                add |= a
+                delete |= d
             hits = state & group.mask
             triggers = group.triggers
             while hits:

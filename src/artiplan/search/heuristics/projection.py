@@ -4,9 +4,9 @@ The SAS+ variables come from :mod:`artiplan.grounding.invariants`. For each vari
 goal value the domain transition graph (every effect that changes its value, other
 conditions ignored) gives a goal distance per value; the heuristic is the sum over goal
 variables plus one per unsatisfied goal fact outside every variable. Under that sum the
-value of a state is LINEAR in its true facts, so a successor is evaluated from its
-parent's value and the facts that changed. Inadmissible when one operator changes several
-variables (the conditional model); exact when every operator changes one (the basic one).
+value of a state is LINEAR in its true facts: one evaluation is a few big-int ANDs and
+popcounts. Inadmissible when one operator changes several variables (the conditional
+model); exact when every operator changes one (the basic one).
 """
 
 from __future__ import annotations
@@ -75,46 +75,41 @@ class ProjectionSum:
                         distance[src] = distance[f] + 1
                         queue.append(src)
             for f in var.facts:
-                weight[1 << f] = distance.get(f, DEAD)
+                weight[f] = distance.get(f, DEAD)
         for f in bits(task.goal & ~covered):
-            weight[1 << f] = -1
+            weight[f] = -1
             constant += 1
-        self.weights = weight
+        #: Weight of each fact index (0 for facts that do not count).
+        self.weights = [weight.get(i, 0) for i in range(len(task.facts))]
         self.relevant = 0
         #: True facts of this mask are values of goal variables away from their goal value:
         #: the operators they enable are the candidates for improving steps.
         self.preferred_mask = 0
-        for bit, w in weight.items():
-            self.relevant |= bit
+        for f, w in weight.items():
+            self.relevant |= 1 << f
             if w > 0:
-                self.preferred_mask |= bit
+                self.preferred_mask |= 1 << f
         self.constant = constant
         self.goal_variables = sum(1 for v in self.variables if task.goal & v.mask)
 
+        # The value is linear in the true facts: Σ_k 2^k · |state ∩ plane_k| over the binary
+        # digits of the weights, so one evaluation is a few big-int ANDs and popcounts.
+        self.dead_mask = sum(1 << f for f, w in weight.items() if w >= DEAD)
+        self.negative_mask = sum(1 << f for f, w in weight.items() if w < 0)
+        top = max((w for w in weight.values() if 0 < w < DEAD), default=0)
+        self.planes = [
+            (1 << k, sum(1 << f for f, w in weight.items() if 0 < w < DEAD and w >> k & 1))
+            for k in range(top.bit_length())
+        ]
+
     def __call__(self, state: int) -> int | None:
         """The heuristic value, or None for a recognised dead end."""
-        value = self.constant
-        hits = state & self.relevant
-        weights = self.weights
-        while hits:
-            bit = hits & -hits
-            hits ^= bit
-            value += weights[bit]
-        return None if value >= DEAD else value
-
-    def incremental(self, parent: int, parent_value: int, child: int) -> int | None:
-        """The value of ``child`` from its parent's, in time linear in the changed facts."""
-        diff = (parent ^ child) & self.relevant
-        value = parent_value
-        weights = self.weights
-        while diff:
-            bit = diff & -diff
-            diff ^= bit
-            if child & bit:
-                value += weights[bit]
-            else:
-                value -= weights[bit]
-        return None if value >= DEAD else value
+        if state & self.dead_mask:
+            return None
+        value = self.constant - (state & self.negative_mask).bit_count()
+        for scale, plane in self.planes:
+            value += scale * (state & plane).bit_count()
+        return value
 
 
 class ProjectionMax:
@@ -138,7 +133,7 @@ class ProjectionMax:
         while hits:
             bit = hits & -hits
             hits ^= bit
-            w = weights[bit]
+            w = weights[bit.bit_length() - 1]
             if w >= DEAD:
                 return None
             best = max(best, w)
