@@ -202,8 +202,9 @@ def test_fast_downward_says_why_it_refuses(conditional_task: tuple[Path, Path]) 
 
 def test_task_outside_our_fragment_is_checked_by_val(tmp_path: Path) -> None:
     # Action costs are outside artiplan's PDDL fragment: VAL is the referee there.
-    domain = FIXTURES / "arm-costs" / "domain.pddl"
-    problem = FIXTURES / "arm-costs" / "p01.pddl"
+    # (Kept out of tests/fixtures/pddl, whose every task artiplan's parser must read.)
+    outside = FIXTURES.parent / "pddl-outside-fragment" / "arm-costs"
+    domain, problem = outside / "domain.pddl", outside / "p01.pddl"
     solved = create("fd-lama-first").solve(domain, problem, LIMITS)
     assert solved.status is Status.SOLVED, solved.message
     assert solved.plan is not None and len(solved.plan) == 2
