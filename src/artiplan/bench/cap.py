@@ -84,7 +84,8 @@ def run(args: argparse.Namespace) -> int:
     texts = write_instances(instances, output / "instances")
     keys = [key_of(i, "cap", p) for i in instances for p in planners]
     rows = sweep_with_optima(keys, texts, output, timeout, resume=args.resume, jobs=jobs,
-                             dask_address=args.dask, stream=sys.stderr)
+                             dask_address=args.dask, stream=sys.stderr,
+                             retry_errors=args.retry_errors)
     atomic_write_text(output / "report.md", render(rows, timeout))
     print(f"wrote {output / 'results.csv'} ({len(rows)} runs) and report.md", file=sys.stderr)
     return 0

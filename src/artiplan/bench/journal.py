@@ -9,12 +9,13 @@ from __future__ import annotations
 import csv
 import io
 import os
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from types import TracebackType
 
 from artiplan.bench.spec import RunKey
 from artiplan.errors import InputError
+from artiplan.fileio import atomic_write_text
 
 #: The columns of every results file, in order (the issue's list, then a diagnostic).
 COLUMNS: tuple[str, ...] = (
@@ -58,9 +59,22 @@ class Journal:
         self.columns = tuple(columns)
         self._handle: io.TextIOWrapper | None = None
 
-    def open(self, *, resume: bool) -> list[dict[str, str]]:
-        """Open for appending; returns the rows kept (none unless ``resume``)."""
+    def open(
+        self, *, resume: bool, drop: Callable[[dict[str, str]], bool] | None = None
+    ) -> list[dict[str, str]]:
+        """Open for appending; returns the rows kept (none unless ``resume``).
+
+        With ``drop``, resumed rows it selects are removed (the file is rewritten atomically)
+        so that their runs can be done again without duplicate keys.
+        """
         kept = read_rows(self.path, self.columns) if resume else []
+        if resume and drop is not None and any(drop(row) for row in kept):
+            kept = [row for row in kept if not drop(row)]
+            buffer = io.StringIO()
+            writer = csv.writer(buffer, lineterminator="\n")
+            writer.writerow(self.columns)
+            writer.writerows([row.get(c, "") for c in self.columns] for row in kept)
+            atomic_write_text(self.path, buffer.getvalue())
         if resume and self.path.exists():
             self._truncate_torn_tail()
             self._handle = open(self.path, "a", encoding="utf-8", newline="")  # noqa: SIM115

@@ -51,6 +51,8 @@ def add_common_arguments(parser: Any, default_dir: str) -> None:
                         help="run on a Dask cluster, e.g. tcp://host:8786")
     parser.add_argument("--resume", action="store_true",
                         help="keep finished runs in DIR/results.csv and run only the rest")
+    parser.add_argument("--retry-errors", action="store_true",
+                        help="with --resume, also re-run the runs that ended in error")
 
 
 def add_arguments(parser: Any) -> None:
@@ -119,6 +121,8 @@ def check_common(args: argparse.Namespace) -> int:
     """Validate the shared options before anything is written; returns the job count."""
     if args.timeout is not None and args.timeout <= 0:
         raise InputError(f"--timeout must be positive, got {args.timeout:g}")
+    if args.retry_errors and not args.resume:
+        raise InputError("--retry-errors needs --resume")
     jobs: int = args.jobs if args.jobs is not None else (os.cpu_count() or 1)
     if jobs < 1:
         raise InputError(f"--jobs must be at least 1, got {jobs}")
@@ -174,7 +178,8 @@ def run(args: argparse.Namespace) -> int:
     keys = run_keys(config)
     texts = prepare_instances(keys, output / "instances")
     rows = sweep_with_optima(keys, texts, output, config.timeout, resume=args.resume,
-                             jobs=jobs, dask_address=args.dask, stream=sys.stderr)
+                             jobs=jobs, dask_address=args.dask, stream=sys.stderr,
+                             retry_errors=args.retry_errors)
     settings = report.Settings(cutoff=config.timeout, variant=config.variant,
                                seeds=len(config.seeds),
                                jobs=f"dask {args.dask}" if args.dask else f"{jobs} local",

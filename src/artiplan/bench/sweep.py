@@ -26,14 +26,17 @@ def sweep(
     stream: TextIO,
     label: str,
     columns: Sequence[str] = COLUMNS,
+    retry_errors: bool = False,
 ) -> list[Row]:
     """Run every task whose key is not yet in ``path``; return all rows of the journal.
 
     Each finished run is appended and fsynced at once. Keys already journaled are skipped,
-    so a resumed sweep never duplicates a run.
+    so a resumed sweep never duplicates a run; ``retry_errors`` also re-runs those that
+    ended in ``error`` (a crash, a broken binary), replacing their rows.
     """
     with Journal(path, columns) as journal:
-        rows = journal.open(resume=resume)
+        rows = journal.open(resume=resume,
+                            drop=(lambda row: row["status"] == "error") if retry_errors else None)
         done = done_keys(rows)
         todo = [task for task in tasks if task.key not in done]
         progress = Progress(len(todo), stream, label)

@@ -115,7 +115,7 @@ def run(args: argparse.Namespace) -> int:
     output.mkdir(exist_ok=True)
     rows = sweep(tasks, output / "results.csv", resume=args.resume, jobs=jobs,
                  dask_address=args.dask, stream=sys.stderr, label="runs",
-                 columns=TERIYAKI_COLUMNS)
+                 columns=TERIYAKI_COLUMNS, retry_errors=args.retry_errors)
     atomic_write_text(output / "report.md", render(rows, timeout))
     print(f"wrote {output / 'results.csv'} ({len(rows)} runs) and report.md", file=sys.stderr)
     return 0

@@ -62,3 +62,19 @@ def test_a_foreign_csv_is_refused(tmp_path: Path) -> None:
     path.write_text("a,b,c\n1,2,3\n", encoding="utf-8")
     with pytest.raises(InputError, match="not a results file"):
         read_rows(path)
+
+
+def test_resume_can_drop_errored_rows_for_a_retry(tmp_path: Path) -> None:
+    path = tmp_path / "results.csv"
+    failed = _row(2)
+    failed["status"] = "error"
+    with Journal(path) as journal:
+        journal.open(resume=False)
+        journal.append(_row(1))
+        journal.append(failed)
+    with Journal(path) as journal:
+        kept = journal.open(resume=True, drop=lambda row: row["status"] == "error")
+        assert [r["seed"] for r in kept] == ["1"]
+        journal.append(_row(2))
+    rows = read_rows(path)
+    assert [(r["seed"], r["status"]) for r in rows] == [("1", "solved"), ("2", "solved")]
