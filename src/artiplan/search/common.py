@@ -66,10 +66,10 @@ def current_memory_mb() -> float:
 
 
 class Budget:
-    """Checks the limits every ``period`` calls and reports progress every ``report`` s."""
+    """Checks the clock on every call, memory every ``period`` calls, and reports progress."""
 
     def __init__(
-        self, limits: SearchLimits, progress: Progress, engine: str, period: int = 256
+        self, limits: SearchLimits, progress: Progress, engine: str, period: int = 64
     ) -> None:
         self.limits = limits
         self.progress = progress
@@ -77,13 +77,19 @@ class Budget:
         self.period = period
         self._calls = 0
         self._next_report = time.perf_counter() + 2.0
+        self._deadline = (
+            limits.started + limits.seconds if limits.seconds is not None else float("inf")
+        )
 
     def elapsed(self) -> float:
         """Seconds since the limits' start."""
         return time.perf_counter() - self.limits.started
 
     def exceeded(self, counters: Mapping[str, float | int] | None = None) -> SearchStatus | None:
-        """TIMEOUT or MEMOUT when a limit is exceeded (checked every ``period`` calls)."""
+        """TIMEOUT or MEMOUT when a limit is exceeded (memory read every ``period`` calls)."""
+        now = time.perf_counter()
+        if now > self._deadline:
+            return SearchStatus.TIMEOUT
         self._calls += 1
         if self._calls % self.period:
             return None
@@ -93,7 +99,7 @@ class Budget:
         """Check the limits now."""
         now = time.perf_counter()
         limits = self.limits
-        if limits.seconds is not None and now - limits.started > limits.seconds:
+        if now > self._deadline:
             return SearchStatus.TIMEOUT
         if limits.memory_mb is not None and current_memory_mb() > limits.memory_mb:
             return SearchStatus.MEMOUT
