@@ -11,9 +11,16 @@ import importlib
 import time
 from collections.abc import Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from artiplan.engines.protocol import Limits, PlanResult, Status
-from artiplan.errors import ArtiplanError, InputError, InternalError, UnsolvableError
+from artiplan.errors import (
+    ArtiplanError,
+    InputError,
+    InternalError,
+    UnsolvableError,
+    UnsupportedError,
+)
 from artiplan.plan import Plan, PlanStep
 from artiplan.search.common import (
     Progress,
@@ -40,6 +47,9 @@ SEARCHES: dict[str, tuple[str, str, str]] = {
     "astar-hmax": ("artiplan.search.astar", "hmax", "optimal A* with h_max (conditional effects)"),
     "gbfs-ff": ("artiplan.search.gbfs", "hff", "greedy best-first with h_FF"),
 }
+
+if TYPE_CHECKING:
+    from artiplan.pddl.syntax import Domain, Problem
 
 _STATUS = {
     SearchStatus.SOLVED: Status.SOLVED,
@@ -86,24 +96,22 @@ class BuiltinPlanner:
             parsed_domain = load_domain(domain)
             parsed_problem = load_problem(problem, parsed_domain)
         except ArtiplanError as exc:
-            status = Status.UNSUPPORTED if "nsupported" in type(exc).__name__ else Status.ERROR
+            status = Status.UNSUPPORTED if isinstance(exc, UnsupportedError) else Status.ERROR
             return self._result(status, started, cpu_started, message=str(exc))
         return self.solve_parsed(parsed_domain, parsed_problem, limits, started, cpu_started)
 
     def solve_parsed(
         self,
-        domain: object,
-        problem: object,
+        domain: Domain,
+        problem: Problem,
         limits: Limits,
         started: float | None = None,
         cpu_started: float | None = None,
     ) -> PlanResult:
         """Plan for an already parsed task (same contract as :meth:`solve`)."""
         from artiplan.grounding.ground import ground
-        from artiplan.pddl.syntax import Domain, Problem
         from artiplan.search.heuristics import HEURISTICS
 
-        assert isinstance(domain, Domain) and isinstance(problem, Problem)
         started = time.perf_counter() if started is None else started
         cpu_started = time.process_time() if cpu_started is None else cpu_started
         seconds = [s for s in (limits.cpu_seconds, limits.wall_seconds) if s is not None]
@@ -172,12 +180,10 @@ class BuiltinPlanner:
         )
 
 
-def _check(domain: object, problem: object, plan: Plan) -> None:
+def _check(domain: Domain, problem: Problem, plan: Plan) -> None:
     """Validate ``plan`` with the project's validator; a rejected plan is a bug."""
-    from artiplan.pddl.syntax import Domain, Problem
     from artiplan.validate import validate
 
-    assert isinstance(domain, Domain) and isinstance(problem, Problem)
     report = validate(domain, problem, plan)
     if not report.valid:
         raise InternalError(
