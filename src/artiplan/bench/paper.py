@@ -131,6 +131,10 @@ def check_common(args: argparse.Namespace) -> int:
         raise InputError("output path exists and is not a directory", file=str(output))
     if not output.parent.exists():
         raise InputError("parent directory does not exist", file=str(output))
+    if args.dask:
+        from artiplan.bench.runner import check_dask
+
+        check_dask(args.dask)
     return jobs
 
 

@@ -126,6 +126,21 @@ def run_dask(tasks: Sequence[Task], address: str) -> Iterator[Row]:
             yield row
 
 
+def check_dask(address: str, timeout: float = 10.0) -> None:
+    """Fail early, before any output is written, if no Dask scheduler answers at ``address``."""
+    from artiplan.errors import InputError
+
+    try:
+        distributed: Any = importlib.import_module("distributed")
+    except ImportError:
+        raise InputError("--dask needs the dask extra (pip install 'artiplan[dask]')") from None
+    try:
+        with distributed.Client(address, timeout=timeout, set_as_default=False):
+            pass
+    except (OSError, ValueError) as exc:
+        raise InputError(f"no Dask scheduler at {address}: {exc}") from None
+
+
 def execute(tasks: Sequence[Task], jobs: int, dask_address: str | None = None) -> Iterator[Row]:
     """Run ``tasks`` locally or, given an address, on Dask."""
     if not tasks:
