@@ -1,0 +1,1 @@
+"""PDDL: the immutable syntax tree, a fast parser with line numbers, and a writer."""
