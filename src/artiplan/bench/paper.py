@@ -184,6 +184,9 @@ def run(args: argparse.Namespace) -> int:
     rows = sweep_with_optima(keys, texts, output, config.timeout, resume=args.resume,
                              jobs=jobs, dask_address=args.dask, stream=sys.stderr,
                              retry_errors=args.retry_errors)
+    # Tables and colours follow the planners' order on the command line, not run order.
+    order = {planner: index for index, planner in enumerate(config.planners)}
+    rows = sorted(rows, key=lambda row: order.get(row["planner"], len(order)))
     settings = report.Settings(cutoff=config.timeout, variant=config.variant,
                                seeds=len(config.seeds),
                                jobs=f"dask {args.dask}" if args.dask else f"{jobs} local",
