@@ -80,7 +80,7 @@ def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
     plt = _pyplot()
     mine = [r for r in rows if r["experiment"] == "E2"]
     table = cells(mine, cutoff)
-    figure, axes = plt.subplots(figsize=(7.5, 4.8))
+    figure, axes = plt.subplots(figsize=(9.0, 4.8))
     for planner in supported_planners(mine, "conditional"):
         points = sorted((j, c) for (p, _, j, _), c in table.items() if p == planner)
         if not points:
@@ -95,7 +95,7 @@ def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
     axes.set_title("E2 (Fig. 6): conditional model, mean CPU time vs j*\n"
                    "large hollow marker = some runs unsolved, counted at the cutoff",
                    fontsize=10)
-    _legend(axes, fontsize=9, loc="best")
+    _legend(axes, fontsize=9, loc="center left", bbox_to_anchor=(1.01, 0.5))  # off the data
     figure.tight_layout()
     _save(figure, path)
     plt.close(figure)
