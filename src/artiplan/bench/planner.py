@@ -5,14 +5,16 @@ both variants; ``cap`` = 3..14 links × {2,4,6,8,9,12,18,36} orientations, exact
 Each instance runs the builtin planner (``artiplan solve --json`` in a fresh process, so
 time and peak memory are its own) and then FD lama-first on the same files, interleaved so
 both see the same load. The report gives coverage, the median of the per-instance time
-ratios builtin/FD (instances both solved), mean plan length / the exact optimum, and peak
-memory; plus grounding time for 20 joints × 36 orientations and the basic model with 1000
-joints at 30°. ``--quick`` runs a small subset of every part.
+ratios builtin/FD (instances both solved; wall and CPU, both whole processes), mean plan
+length / the exact optimum, and peak memory; plus grounding time for 20 joints × 36
+orientations and the basic model with 1000 joints at 30°. ``--quick`` runs a small subset
+of every part.
 """
 
 from __future__ import annotations
 
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -48,6 +50,7 @@ class Run:
     seconds: float
     length: int | None
     memory_mb: float
+    cpu: float = 0.0
 
 
 def _builtin(domain: Path, problem: Path, search: str, timeout: float) -> Run:
@@ -66,6 +69,7 @@ def _builtin(domain: Path, problem: Path, search: str, timeout: float) -> Run:
         "--quiet",
     ]
     started = time.perf_counter()
+    cpu_before = _children_cpu()
     try:
         done = subprocess.run(
             argv, capture_output=True, text=True, timeout=timeout + 60, check=False
@@ -73,12 +77,19 @@ def _builtin(domain: Path, problem: Path, search: str, timeout: float) -> Run:
     except subprocess.TimeoutExpired:
         return Run(False, timeout, None, 0.0)
     seconds = time.perf_counter() - started
+    cpu = _children_cpu() - cpu_before
     try:
         payload = json.loads(done.stdout)
     except json.JSONDecodeError:
         return Run(False, seconds, None, 0.0)
     solved = payload["status"] == "solved"
-    return Run(solved, seconds, payload["cost"], float(payload["peak_memory_mb"]))
+    return Run(solved, seconds, payload["cost"], float(payload["peak_memory_mb"]), cpu)
+
+
+def _children_cpu() -> float:
+    """CPU seconds (user + system) of the waited-for children, whole process included."""
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def _fd(domain: Path, problem: Path, timeout: float) -> Run:
@@ -92,7 +103,7 @@ def _fd(domain: Path, problem: Path, timeout: float) -> Run:
     seconds = time.perf_counter() - started
     solved = result.status is Status.SOLVED and result.plan is not None
     length = len(result.plan) if result.plan is not None else None
-    return Run(solved, seconds, length, result.peak_memory_mb)
+    return Run(solved, seconds, length, result.peak_memory_mb, result.cpu_seconds)
 
 
 def _grid(args: Any, name: str, cells: list[tuple[int, int]], variants: list[str]) -> list[str]:
@@ -154,12 +165,15 @@ def _summary(name: str, variants: list[str], rows: list[tuple[int, Run, Run | No
             f"{_quality([(o, t) for o, _, t in rows])} | "
             f"{max((t.memory_mb for _, _, t in rows if t), default=0):.0f} |"
         )
-        ratios = [r.seconds / t.seconds for _, r, t in rows if r.solved and t and t.solved]
-        if ratios:
+        both = [(r, t) for _, r, t in rows if r.solved and t and t.solved]
+        if both:
+            wall = statistics.median(r.seconds / t.seconds for r, t in both)
+            cpu = statistics.median(r.cpu / t.cpu for r, t in both if t.cpu > 0)
             lines += [
                 "",
-                f"Median time ratio builtin / FD (per instance, both solved, n={len(ratios)}): "
-                f"{statistics.median(ratios):.3f}",
+                f"Median time ratio builtin / FD (per instance, both solved, n={len(both)}): "
+                f"wall {wall:.3f}, CPU {cpu:.3f} (whole processes: interpreter start, "
+                "parse, ground, search, validate)",
             ]
     return [*lines, ""]
 
