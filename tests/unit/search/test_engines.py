@@ -88,3 +88,26 @@ def test_action_elimination_keeps_plans_valid_and_drops_detours() -> None:
     shorter = eliminate_actions(task, detour)
     assert plan_is_valid(task, shorter)
     assert len(shorter) <= len(plan)
+
+
+NEGATIVE_GOAL = """
+(define (domain ng) (:requirements :strips :negative-preconditions)
+  (:predicates (p ?x) (q))
+  (:action clear :parameters (?x) :precondition (p ?x) :effect (and (not (p ?x)) (q))))
+"""
+NEGATIVE_GOAL_P = """
+(define (problem ngp) (:domain ng) (:objects a b c) (:init (p a) (p b))
+  (:goal (and (not (p a)) (not (p b)) (q))))
+"""
+
+
+@pytest.mark.parametrize(("engine", "heuristic"), [(gbfs, "projection"), (astar, "pmax")])
+def test_negative_goal_literals(engine: object, heuristic: str) -> None:
+    domain = parse_domain(NEGATIVE_GOAL)
+    task = ground(domain, parse_problem(NEGATIVE_GOAL_P, domain=domain))
+    h = HEURISTICS[heuristic](task)
+    assert h(task.init) == 2 if heuristic == "projection" else h(task.init) == 1
+    search = engine.search  # type: ignore[attr-defined]
+    result = search(task, h, SearchLimits(10), no_progress)
+    assert result.plan is not None and len(result.plan) == 2
+    assert plan_is_valid(task, result.plan)

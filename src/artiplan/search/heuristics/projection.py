@@ -3,7 +3,7 @@
 The SAS+ variables come from :mod:`artiplan.grounding.invariants`. For each variable with a
 goal value the domain transition graph (every effect that changes its value, other
 conditions ignored) gives a goal distance per value; the heuristic is the sum over goal
-variables plus one per unsatisfied goal fact outside every variable. Under that sum the
+variables plus one per unsatisfied goal literal outside every goal variable. Under that sum the
 value of a state is LINEAR in its true facts: one evaluation is a few big-int ANDs and
 popcounts. Inadmissible when one operator changes several variables (the conditional
 model); exact when every operator changes one (the basic one).
@@ -79,6 +79,9 @@ class ProjectionSum:
         for f in bits(task.goal & ~covered):
             weight[f] = -1
             constant += 1
+        for f in bits(task.goal_neg):  # a true fact the goal wants false costs at least 1
+            if weight.get(f, 0) == 0:
+                weight[f] = 1
         #: Weight of each fact index (0 for facts that do not count).
         self.weights = [weight.get(i, 0) for i in range(len(task.facts))]
         self.relevant = 0
