@@ -106,7 +106,8 @@ def test_negative_goal_literals(engine: object, heuristic: str) -> None:
     domain = parse_domain(NEGATIVE_GOAL)
     task = ground(domain, parse_problem(NEGATIVE_GOAL_P, domain=domain))
     h = HEURISTICS[heuristic](task)
-    assert h(task.init) == 2 if heuristic == "projection" else h(task.init) == 1
+    # Two true facts the goal wants false, and (q) missing: 3 for the sum, 1 for the max.
+    assert h(task.init) == (3 if heuristic == "projection" else 1)
     search = engine.search  # type: ignore[attr-defined]
     result = search(task, h, SearchLimits(10), no_progress)
     assert result.plan is not None and len(result.plan) == 2
