@@ -110,6 +110,7 @@ class BuiltinPlanner:
     ) -> PlanResult:
         """Plan for an already parsed task (same contract as :meth:`solve`)."""
         from artiplan.grounding.ground import ground
+        from artiplan.grounding.reachability import GroundingTimeout
         from artiplan.search.heuristics import HEURISTICS
 
         started = time.perf_counter() if started is None else started
@@ -122,7 +123,8 @@ class BuiltinPlanner:
         )
         stats: dict[str, float | int | str] = {"search": self.search, "heuristic": self.heuristic}
         try:
-            task = ground(domain, problem)
+            deadline = None if search_limits.seconds is None else started + search_limits.seconds
+            task = ground(domain, problem, deadline)
             stats.update(task.stats)
             engine = importlib.import_module(SEARCHES[self.search][0])
             heuristic = HEURISTICS[self.heuristic](task)
@@ -130,6 +132,11 @@ class BuiltinPlanner:
         except UnsolvableError as exc:
             return self._result(
                 Status.UNSOLVABLE, started, cpu_started, message=str(exc), stats=stats
+            )
+        except GroundingTimeout:
+            return self._result(
+                Status.TIMEOUT, started, cpu_started, message="time limit reached while grounding",
+                stats=stats,
             )
         except MemoryError:
             return self._result(

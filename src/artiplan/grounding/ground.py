@@ -204,12 +204,15 @@ def _goal_masks(task: NormalTask, builder: _Builder) -> tuple[int, int]:
     return goal, neg
 
 
-def ground(domain: Domain, problem: Problem) -> Task:
-    """Normalize and ground a parsed task; raises UnsolvableError if the goal is unreachable."""
+def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> Task:
+    """Normalize and ground a parsed task; raises UnsolvableError if the goal is unreachable.
+
+    ``deadline`` (a ``time.perf_counter()`` value) stops the fixpoint with GroundingTimeout.
+    """
     started = time.perf_counter()
     normal, _compiled = _with_goal_action(normalize(domain, problem))
     normalized = time.perf_counter()
-    reach = explore(normal, build_rules(normal))
+    reach = explore(normal, build_rules(normal), deadline)
     explored = time.perf_counter()
     builder = _Builder(normal, reach)
     operators = builder.operators()

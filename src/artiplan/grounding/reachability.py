@@ -10,6 +10,7 @@ is found exactly once and no Cartesian product of parameter domains is ever buil
 
 from __future__ import annotations
 
+import time
 from collections import deque
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
@@ -150,6 +151,10 @@ def effect_key_variables(action: NormalAction, effect_index: int) -> tuple[str, 
     return tuple(n for n in action.parameters + action.hidden if n in mentioned)
 
 
+class GroundingTimeout(Exception):
+    """The fixpoint passed its deadline (the caller reports a TIMEOUT status)."""
+
+
 @dataclass(slots=True)
 class Reachability:
     """Result of the fixpoint: reached facts and the bindings of every rule."""
@@ -245,12 +250,16 @@ class _Explorer:
                 return False
         return True
 
-    def run(self, rules: list[Rule]) -> Reachability:
+    def run(self, rules: list[Rule], deadline: float | None = None) -> Reachability:
         for rule in rules:
             # A rule without body atoms (no parameters, no positive precondition) fires once.
             if not rule.body and self.passes(rule.filters, []):
                 self.fire(rule, ())
+        processed = 0
         while self.queue:
+            processed += 1
+            if deadline is not None and not processed % 512 and time.perf_counter() > deadline:
+                raise GroundingTimeout
             fact = self.queue.popleft()
             # The fact counts as processed before the join, so a rule using it twice works.
             self.by_pred.setdefault(fact[0], []).append(fact)
@@ -300,9 +309,9 @@ class _Explorer:
             self.add(_instantiate(atom, eindex, values))
 
 
-def explore(task: NormalTask, rules: list[Rule]) -> Reachability:
-    """Run the fixpoint from the initial facts."""
-    return _Explorer(task, rules).run(rules)
+def explore(task: NormalTask, rules: list[Rule], deadline: float | None = None) -> Reachability:
+    """Run the fixpoint from the initial facts; GroundingTimeout past ``deadline``."""
+    return _Explorer(task, rules).run(rules, deadline)
 
 
 def _ground_atom(args: tuple[_Arg, ...], pred: str, values: tuple[str, ...]) -> Fact:

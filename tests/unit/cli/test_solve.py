@@ -91,3 +91,11 @@ def test_unsupported_requirement_is_one_line(
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1
     assert ":durative-actions" in err[0] and f"{domain}:3" in err[0]
+
+
+def test_timeout_while_grounding(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    instance = generate_instance(Model.BASIC, 400, 30, 1, Variant.EXACT)
+    directory = write_instance_files(instance, tmp_path / "big")
+    argv = ["solve", str(directory / "domain.pddl"), str(directory / "problem.pddl")]
+    assert main([*argv, "--timeout", "0.01", "--quiet"]) == 4
+    assert "while grounding" in capsys.readouterr().err
