@@ -19,8 +19,9 @@ from dataclasses import dataclass, field
 from artiplan.engines.protocol import Limits, Planner, Status
 from artiplan.errors import InternalError
 from artiplan.formulations import Encoding, Model, Rotation, Variant, encode_step, physical_rotation
+from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
-from artiplan.plan import PlanStep
+from artiplan.plan import Plan, PlanStep
 from artiplan.robot.dispatch import (
     ArmChoice,
     Manipulation,
@@ -137,15 +138,15 @@ class RobotLoop:
             event["valid"] = self._validate(instance, result.plan)
         return [physical_rotation(self.spec, step) for step in result.plan]
 
-    def _validate(self, instance: object, plan: object) -> bool:
+    def _validate(self, instance: Instance, plan: Plan) -> bool:
         from artiplan.formulations import domain_pddl, problem_pddl
         from artiplan.pddl.parser import parse_domain, parse_problem
         from artiplan.validate import validate
 
         report = validate(
             parse_domain(domain_pddl(self.spec.model, self.spec.variant), "<domain>"),
-            parse_problem(problem_pddl(instance), "<problem>"),  # type: ignore[arg-type]
-            plan,  # type: ignore[arg-type]
+            parse_problem(problem_pddl(instance), "<problem>"),
+            plan,
         )
         if not report.valid:
             raise InternalError(f"the planner's plan does not validate: {report.to_text()}")
