@@ -67,7 +67,6 @@ class BuiltinPlanner:
         search: str = "default",
         heuristic: str | None = None,
         progress: Progress | None = None,
-        **_ignored: object,
     ) -> None:
         if search not in SEARCHES:
             known = ", ".join(SEARCHES)

@@ -40,5 +40,10 @@ def create(name: str, **options: Any) -> Planner:
         raise InputError(f"unknown planner {name!r} (known: {known})") from None
     module_name, _, factory_name = target.partition(":")
     factory = getattr(importlib.import_module(module_name), factory_name)
-    planner: Planner = factory(**options)
+    try:
+        planner: Planner = factory(**options)
+    except TypeError as exc:
+        # An option the planner does not take: the user's mistake, said in one line.
+        given = ", ".join(sorted(options)) or "none"
+        raise InputError(f"planner {name!r} does not take these options ({given}): {exc}") from None
     return planner
