@@ -188,16 +188,7 @@ class Simulator:
 
     def successor(self, state: State, step: PlanStep) -> State:
         """The state after ``step``; InvalidStepError (kind ``precondition``) if inapplicable."""
-        action, env = self.bind(step)
-        schema = self._schemas[action.name]
-        view = self.view(state)
-        if not schema.precondition(view, env):
-            raise InvalidStepError(
-                f"the precondition of {step} is false", step=step, kind="precondition"
-            )
-        adds: set[GroundAtom] = set()
-        deletes: set[GroundAtom] = set()
-        schema.effect(view, env, adds, deletes)
+        adds, deletes = self._step_effects(step, self.view(state))
         # Deletes first, then adds: an atom both deleted and added stays true.
         return (state - deletes) | adds
 
@@ -207,9 +198,15 @@ class Simulator:
 
     def apply_in_place(self, execution: Execution, step: PlanStep) -> None:
         """Apply ``step`` to ``execution`` (InvalidStepError, state unchanged, if it fails)."""
+        adds, deletes = self._step_effects(step, execution.view())
+        execution.update(adds, deletes)
+
+    def _step_effects(
+        self, step: PlanStep, view: StateView
+    ) -> tuple[set[GroundAtom], set[GroundAtom]]:
+        """Adds and deletes of ``step``, every condition read in ``view`` (the old state)."""
         action, env = self.bind(step)
         schema = self._schemas[action.name]
-        view = execution.view()
         if not schema.precondition(view, env):
             raise InvalidStepError(
                 f"the precondition of {step} is false", step=step, kind="precondition"
@@ -217,7 +214,7 @@ class Simulator:
         adds: set[GroundAtom] = set()
         deletes: set[GroundAtom] = set()
         schema.effect(view, env, adds, deletes)
-        execution.update(adds, deletes)
+        return adds, deletes
 
     def applicable(self, state: State) -> list[PlanStep]:
         """Every applicable ground action in ``state`` (for small tasks and tests)."""
