@@ -15,6 +15,7 @@ from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 
 from artiplan.errors import UnsupportedError
+from artiplan.pddl.substitution import substitute, substitute_effect
 from artiplan.pddl.syntax import (
     OBJECT,
     And,
@@ -164,35 +165,6 @@ class _Normalizer:
         raise UnsupportedError(f"unsupported formula {formula!r}", file=self.source)
 
 
-def substitute(formula: Formula, mapping: Mapping[str, Term]) -> Formula:
-    """``formula`` with variables replaced by ``mapping`` (quantified ones are shadowed)."""
-
-    def term(t: Term) -> Term:
-        return mapping.get(t.name, t) if isinstance(t, Variable) else t
-
-    if isinstance(formula, Atom):
-        return Atom(formula.predicate, tuple(term(a) for a in formula.args), formula.line)
-    if isinstance(formula, Equals):
-        return Equals(term(formula.left), term(formula.right), formula.line)
-    if isinstance(formula, Not):
-        return Not(substitute(formula.arg, mapping), formula.line)
-    if isinstance(formula, And):
-        return And(tuple(substitute(p, mapping) for p in formula.parts), formula.line)
-    if isinstance(formula, Or):
-        return Or(tuple(substitute(p, mapping) for p in formula.parts), formula.line)
-    if isinstance(formula, Imply):
-        return Imply(
-            substitute(formula.antecedent, mapping),
-            substitute(formula.consequent, mapping),
-            formula.line,
-        )
-    inner = {k: v for k, v in mapping.items() if k not in {n.name for n in formula.variables}}
-    body = substitute(formula.body, inner)
-    if isinstance(formula, Exists):
-        return Exists(formula.variables, body, formula.line)
-    return ForAll(formula.variables, body, formula.line)
-
-
 def _conjunction(
     variables: Sequence[TypedName], literals: Sequence[Formula]
 ) -> Conjunction | None:
@@ -242,23 +214,6 @@ def _flatten_effect(
         yield from _flatten_effect(norm, effect.effect, variables, (*condition, effect.condition))
     else:  # pragma: no cover - the syntax tree has no other effect kinds
         raise UnsupportedError(f"unsupported effect {effect!r}", file=norm.source)
-
-
-def substitute_effect(effect: Effect, mapping: Mapping[str, Term]) -> Effect:
-    """``effect`` with variables replaced by ``mapping``."""
-    if isinstance(effect, Literal):
-        atom = substitute(effect.atom, mapping)
-        assert isinstance(atom, Atom)
-        return Literal(atom, effect.negated, effect.line)
-    if isinstance(effect, AndEffect):
-        return AndEffect(tuple(substitute_effect(p, mapping) for p in effect.parts), effect.line)
-    if isinstance(effect, ForAllEffect):
-        inner = {k: v for k, v in mapping.items() if k not in {n.name for n in effect.variables}}
-        return ForAllEffect(effect.variables, substitute_effect(effect.body, inner), effect.line)
-    return When(
-        substitute(effect.condition, mapping), substitute_effect(effect.effect, mapping),
-        effect.line,
-    )
 
 
 def _normal_effects(norm: _Normalizer, effect: Effect) -> tuple[NormalEffect, ...]:

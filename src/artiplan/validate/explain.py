@@ -9,18 +9,14 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass
 
+from artiplan.pddl.substitution import substitute as substitute_terms
 from artiplan.pddl.syntax import (
     And,
     Atom,
     Constant,
-    Equals,
-    Exists,
     ForAll,
     Formula,
     Imply,
-    Not,
-    Or,
-    Term,
     Variable,
 )
 from artiplan.pddl.writer import format_formula
@@ -50,33 +46,9 @@ class FalseCondition:
         }
 
 
-def _term(term: Term, env: Mapping[str, str]) -> Term:
-    if isinstance(term, Variable) and term.name in env:
-        return Constant(env[term.name])
-    return term
-
-
 def substitute(formula: Formula, env: Mapping[str, str]) -> Formula:
     """``formula`` with the variables bound in ``env`` replaced by their objects."""
-    if isinstance(formula, Atom):
-        return Atom(formula.predicate, tuple(_term(t, env) for t in formula.args), formula.line)
-    if isinstance(formula, Equals):
-        return Equals(_term(formula.left, env), _term(formula.right, env), formula.line)
-    if isinstance(formula, Not):
-        return Not(substitute(formula.arg, env), formula.line)
-    if isinstance(formula, And):
-        return And(tuple(substitute(p, env) for p in formula.parts), formula.line)
-    if isinstance(formula, Or):
-        return Or(tuple(substitute(p, env) for p in formula.parts), formula.line)
-    if isinstance(formula, Imply):
-        return Imply(
-            substitute(formula.antecedent, env), substitute(formula.consequent, env), formula.line
-        )
-    inner = {k: v for k, v in env.items() if k not in {x.name for x in formula.variables}}
-    body = substitute(formula.body, inner)
-    if isinstance(formula, Exists):
-        return Exists(formula.variables, body, formula.line)
-    return ForAll(formula.variables, body, formula.line)
+    return substitute_terms(formula, {name: Constant(obj) for name, obj in env.items()})
 
 
 def holds_instead(atom: tuple[str, ...], view: StateView) -> tuple[str, ...]:
