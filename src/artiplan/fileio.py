@@ -12,6 +12,26 @@ from pathlib import Path
 from artiplan.errors import InputError
 
 
+def read_text(
+    path: str | os.PathLike[str], what: str, undecodable: type[InputError] = InputError
+) -> str:
+    """The UTF-8 text of ``path`` (a BOM tolerated); every failure is an InputError naming it.
+
+    ``what`` names the expected kind of file in messages; ``undecodable`` is the error raised
+    for bytes that are not UTF-8.
+    """
+    try:
+        return Path(path).read_text(encoding="utf-8-sig")
+    except FileNotFoundError:
+        raise InputError("no such file", file=str(path)) from None
+    except IsADirectoryError:
+        raise InputError(f"is a directory, not a {what}", file=str(path)) from None
+    except UnicodeDecodeError as exc:
+        raise undecodable(f"not UTF-8 text ({exc.reason})", file=str(path)) from None
+    except OSError as exc:
+        raise InputError(f"cannot read: {exc.strerror}", file=str(path)) from None
+
+
 def atomic_write_text(path: str | os.PathLike[str], text: str) -> None:
     """Write ``text`` to ``path`` through a temporary sibling and a rename."""
     target = Path(path)

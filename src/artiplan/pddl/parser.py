@@ -14,7 +14,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from artiplan.errors import InputError, UnsupportedError
+from artiplan.errors import UnsupportedError
+from artiplan.fileio import read_text
 from artiplan.pddl.checks import check_problem
 from artiplan.pddl.formulas import (
     Scope,
@@ -293,27 +294,14 @@ def parse_problem(text: str, source: str = "<string>", domain: Domain | None = N
     return problem
 
 
-def _read_text(path: str | Path) -> str:
-    try:
-        return Path(path).read_text(encoding="utf-8-sig")  # tolerate a BOM
-    except FileNotFoundError:
-        raise InputError("no such file", file=str(path)) from None
-    except IsADirectoryError:
-        raise InputError("is a directory, not a PDDL file", file=str(path)) from None
-    except UnicodeDecodeError as exc:
-        raise InputError(f"not UTF-8 text ({exc.reason})", file=str(path)) from None
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", file=str(path)) from None
-
-
 def load_domain(path: str | Path) -> Domain:
     """Read and parse a domain file (errors name the file and line)."""
-    return parse_domain(_read_text(path), str(path))
+    return parse_domain(read_text(path, "PDDL file"), str(path))
 
 
 def load_problem(path: str | Path, domain: Domain | None = None) -> Problem:
     """Read and parse a problem file, checked against ``domain`` when given."""
-    return parse_problem(_read_text(path), str(path), domain)
+    return parse_problem(read_text(path, "PDDL file"), str(path), domain)
 
 
 __all__ = [

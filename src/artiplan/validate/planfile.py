@@ -14,7 +14,8 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from artiplan.errors import InputError, PlanFileError
+from artiplan.errors import PlanFileError
+from artiplan.fileio import read_text
 from artiplan.plan import Plan, PlanStep
 
 _NUMBER = r"\d+(?:\.\d*)?|\.\d+"
@@ -67,14 +68,5 @@ def parse_plan(text: str, source: str = "<string>") -> Plan:
 
 def load_plan(path: str | Path) -> Plan:
     """Read and parse a plan file."""
-    try:
-        text = Path(path).read_text(encoding="utf-8-sig")  # tolerate a BOM
-    except FileNotFoundError:
-        raise InputError("no such file", file=str(path)) from None
-    except IsADirectoryError:
-        raise InputError("is a directory, not a plan file", file=str(path)) from None
-    except UnicodeDecodeError as exc:
-        raise PlanFileError(f"not UTF-8 text ({exc.reason})", file=str(path)) from None
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", file=str(path)) from None
+    text = read_text(path, "plan file", PlanFileError)
     return parse_plan(text, str(path))
