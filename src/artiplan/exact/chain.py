@@ -8,13 +8,15 @@ Anything that is not such a chain raises :class:`NotArticulatedError` with the r
 
 from __future__ import annotations
 
+import functools
 from collections import defaultdict
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
 from artiplan.errors import NotArticulatedError, UnsolvableError
 from artiplan.exact.operators import OperatorShape, read_operator
-from artiplan.formulations import Model, Variant
+from artiplan.formulations import Model, Variant, formulation
+from artiplan.formulations.conditional import affected_facts
 from artiplan.pddl.syntax import OBJECT, And, Atom, Constant, Domain, Formula, Problem
 
 #: The predicates the chain is read from; an operator changes only ``angle-joint``.
@@ -95,14 +97,7 @@ def _path(connected: list[Fact]) -> tuple[list[str], list[str]]:
 
 def expected_affected(links: list[str], joints: list[str], variant: Variant) -> set[Fact]:
     """The ``affected`` facts of the paper or exact variant for a chain in this order."""
-    facts: set[Fact] = set()
-    n = len(joints)
-    for i in range(1, n + 1):
-        if variant is Variant.EXACT:
-            facts.add(("affected", joints[i - 1], links[i], joints[i - 1]))
-        facts |= {("affected", joints[k - 1], links[i], joints[i - 1]) for k in range(i + 1, n + 1)}
-        facts |= {("affected", joints[k - 1], links[i - 1], joints[i - 1]) for k in range(1, i)}
-    return facts
+    return affected_facts(links, joints, variant)
 
 
 def _orient_conditional(
@@ -145,15 +140,7 @@ def operator_links(
 
     Links are indexed ``0 … n`` (``0`` = ``l0``), joints ``1 … n``.
     """
-    n = len(chain.joints)
-    if chain.model is Model.BASIC:
-        options = [(first, first - 1, first), (first - 1, first, first)]
-    elif last == n:
-        options = [(first, first - 1, first)]  # turn l_first about j_first
-    elif chain.variant is Variant.EXACT:
-        options = [(last, last + 1, last + 1)]  # turn l_m about j_{m+1}
-    else:
-        options = [(last - 1, last, last)]  # paper: l_{m-1} about j_m moves [1..m]
+    options = _bindings(chain.model, chain.variant, len(chain.joints))[(first, last)]
     for turning, held, joint in options:
         if (
             chain.links[turning] not in shape.forbidden
@@ -166,18 +153,22 @@ def operator_links(
     )
 
 
+@functools.lru_cache(maxsize=32)
+def _bindings(
+    model: Model, variant: Variant | None, joints: int
+) -> dict[tuple[int, int], list[tuple[int, int, int]]]:
+    """The formulation's ground operators by the shift they make, preferred first."""
+    # The basic model's variants share one domain: either gives the same moves.
+    moves = formulation(model, variant or Variant.EXACT).moves(joints)
+    options: dict[tuple[int, int], list[tuple[int, int, int]]] = {}
+    for m in moves:
+        options.setdefault((m.first, m.last), []).append((m.turning, m.held, m.joint))
+    return options
+
+
 def _check_bindings(chain: Chain) -> None:
-    n = len(chain.joints)
-    shifts = (
-        [(i, i) for i in range(1, n + 1)]
-        if chain.model is Model.BASIC
-        else [
-            *((i, n) for i in range(1, n + 1)),
-            *((1, m) for m in range(1, n)),
-        ]
-    )
     for shape in (chain.increase, chain.decrease):
-        for first, last in shifts:
+        for first, last in _bindings(chain.model, chain.variant, len(chain.joints)):
             operator_links(chain, shape, first, last)
 
 

@@ -1,11 +1,28 @@
-"""The paper's two PDDL formulations (basic, conditional) in two variants (paper, exact).
+"""The paper's PDDL formulations as objects (README, "Formulations").
 
-Domain and problem text come from :func:`domain_pddl` and :func:`problem_pddl`; states
-decode to configurations with :func:`decode_state`; :func:`physical_rotation` says what a
-plan step makes the robot do.
+:data:`FORMULATIONS` maps each :class:`Model` to its :class:`Formulation` (basic, conditional),
+made in a :class:`Variant` (paper, exact). A formulation builds the domain and problem
+trees, and says what states and steps mean: :meth:`~Formulation.decode_state`,
+:meth:`~Formulation.physical_rotation`, :meth:`~Formulation.encode_step`, and the
+:class:`AngleFrame` of its values (the robot's reading frame). The functions below ask the
+formulation of a task: :func:`domain_pddl`, :func:`problem_pddl`, :func:`decode_state`, ….
 """
 
-from artiplan.formulations.domains import domain_pddl
+from artiplan.formulations.api import (
+    affected_atoms,
+    angle_atoms,
+    decode_state,
+    domain_pddl,
+    encode_step,
+    goal_atoms,
+    initial_atoms,
+    physical_rotation,
+    problem_pddl,
+    static_atoms,
+    successor_configuration,
+)
+from artiplan.formulations.formulation import ACTIONS, Formulation, GroundAtom, Move, Rotation
+from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.kinds import (
     Encoding,
     Model,
@@ -14,27 +31,17 @@ from artiplan.formulations.kinds import (
     Variant,
     domain_name,
 )
-from artiplan.formulations.problems import (
-    GroundAtom,
-    affected_atoms,
-    angle_atoms,
-    goal_atoms,
-    initial_atoms,
-    problem_pddl,
-    static_atoms,
-)
-from artiplan.formulations.semantics import (
-    Rotation,
-    decode_state,
-    encode_step,
-    physical_rotation,
-    successor_configuration,
-)
+from artiplan.formulations.registry import FORMULATIONS, formulation, formulation_of
 
 __all__ = [
+    "ACTIONS",
+    "FORMULATIONS",
+    "AngleFrame",
     "Encoding",
+    "Formulation",
     "GroundAtom",
     "Model",
+    "Move",
     "ProblemSpec",
     "Rotation",
     "TaskSpec",
@@ -45,6 +52,8 @@ __all__ = [
     "domain_name",
     "domain_pddl",
     "encode_step",
+    "formulation",
+    "formulation_of",
     "goal_atoms",
     "initial_atoms",
     "physical_rotation",

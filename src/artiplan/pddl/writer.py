@@ -1,4 +1,9 @@
-"""PDDL text from the syntax tree (a formatter, not ``__str__``): ``parse(format(x)) == x``."""
+"""PDDL text from the syntax tree (a formatter, not ``__str__``): ``parse(format(x)) == x``.
+
+Formulas and effects print on one line (:func:`format_formula`, :func:`format_effect`);
+whole domains and problems print one conjunct, fact or predicate per line. This module is
+the one place that decides how requirements are written.
+"""
 
 from __future__ import annotations
 
@@ -6,6 +11,7 @@ from collections.abc import Sequence
 
 from artiplan.pddl.syntax import (
     OBJECT,
+    Action,
     And,
     AndEffect,
     Atom,
@@ -19,6 +25,7 @@ from artiplan.pddl.syntax import (
     Literal,
     Not,
     Or,
+    Predicate,
     Problem,
     TypedName,
     When,
@@ -69,51 +76,153 @@ def format_effect(effect: Effect) -> str:
     raise TypeError(f"not an effect: {effect!r}")
 
 
-def _requirements(requirements: frozenset[str]) -> list[str]:
-    if not requirements:
-        return []
-    return [f"  (:requirements {' '.join(sorted(requirements))})"]
+#: The order requirements are printed in (the generated domains' order since version 1);
+#: any other requirement follows, alphabetically.
+REQUIREMENT_ORDER = (
+    ":strips",
+    ":typing",
+    ":equality",
+    ":negative-preconditions",
+    ":disjunctive-preconditions",
+    ":existential-preconditions",
+    ":universal-preconditions",
+    ":quantified-preconditions",
+    ":conditional-effects",
+    ":adl",
+)
 
 
-def format_domain(domain: Domain) -> str:
-    """The domain as PDDL text."""
-    lines = [f"(define (domain {domain.name})", *_requirements(domain.requirements)]
-    if domain.types:
-        lines.append(f"  (:types {format_typed(domain.types)})")
-    if domain.constants:
-        lines.append(f"  (:constants {format_typed(domain.constants)})")
-    lines.append("  (:predicates")
-    for pred in domain.predicates:
-        params = format_typed(pred.parameters)
-        lines.append(f"    ({pred.name}{' ' + params if params else ''})")
-    lines.append("  )")
-    for action in domain.actions:
-        lines += [
+def format_requirements(requirements: frozenset[str]) -> str:
+    """``(:requirements …)`` in :data:`REQUIREMENT_ORDER`; empty when there are none."""
+    rank = {name: k for k, name in enumerate(REQUIREMENT_ORDER)}
+    ordered = sorted(requirements, key=lambda r: (rank.get(r, len(rank)), r))
+    return f"(:requirements {' '.join(ordered)})" if ordered else ""
+
+
+# --- block layout: one conjunct per line, closing parentheses on the last line -----------
+#
+# A node that opens a block (and, forall, when) prints its head, then its children two
+# columns further in. A block that follows a keyword or ``(when`` on the same line keeps
+# the indentation it would have on a line of its own, so its children line up below it.
+
+Block = list[str]
+
+
+def _close(lines: Block) -> Block:
+    lines[-1] += ")"
+    return lines
+
+
+def _block(head: str, children: Sequence[Block], indent: int) -> Block:
+    if not children:
+        return [" " * indent + head + ")"]
+    return _close([" " * indent + head, *(line for child in children for line in child)])
+
+
+def _hoist(prefix: str, lines: Block) -> Block:
+    """``prefix`` followed, on its line, by the first line of ``lines``."""
+    return [prefix + lines[0].lstrip(), *lines[1:]]
+
+
+def _formula_block(formula: Formula, indent: int) -> Block:
+    if isinstance(formula, And):
+        return _block("(and", [_formula_block(p, indent + 2) for p in formula.parts], indent)
+    return [" " * indent + format_formula(formula)]
+
+
+def _effect_block(effect: Effect, indent: int) -> Block:
+    if isinstance(effect, AndEffect):
+        return _block("(and", [_effect_block(p, indent + 2) for p in effect.parts], indent)
+    if isinstance(effect, ForAllEffect):
+        head = f"(forall ({format_typed(effect.variables)})"
+        return _block(head, [_effect_block(effect.body, indent + 2)], indent)
+    if isinstance(effect, When):
+        condition = _formula_block(effect.condition, indent + 2)
+        lines = _hoist(" " * indent + "(when ", condition)
+        return _close(lines + _effect_block(effect.effect, indent + 2))
+    return [" " * indent + format_effect(effect)]
+
+
+def _typed_lines(names: Sequence[TypedName], indent: int) -> Block:
+    """One line per run of names of one type."""
+    groups: list[list[TypedName]] = []
+    for name in names:
+        if groups and groups[-1][0].type == name.type:
+            groups[-1].append(name)
+        else:
+            groups.append([name])
+    return [" " * indent + format_typed(group) for group in groups]
+
+
+def _types(types: Sequence[TypedName]) -> str:
+    """``a b - t c d``: a last run of ``object`` types needs no ``- object``."""
+    text = format_typed(types)
+    suffix = f" - {OBJECT}"
+    return text[: -len(suffix)] if types and types[-1].type == OBJECT else text
+
+
+def _signature(predicate: Predicate) -> str:
+    """``(p ?x - t ?y - t)``: a signature gives every argument its own type."""
+    return (
+        "("
+        + " ".join([predicate.name, *(f"{p.name} - {p.type}" for p in predicate.parameters)])
+        + ")"
+    )
+
+
+def _comments(comments: Sequence[str]) -> Block:
+    return [f"; {line}".rstrip() for line in comments]
+
+
+def _action_block(action: Action) -> Block:
+    return _close(
+        [
             f"  (:action {action.name}",
             f"    :parameters ({format_typed(action.parameters)})",
-            f"    :precondition {format_formula(action.precondition)}",
-            f"    :effect {format_effect(action.effect)}",
-            "  )",
+            *_hoist("    :precondition ", _formula_block(action.precondition, 4)),
+            *_hoist("    :effect ", _effect_block(action.effect, 4)),
         ]
-    lines.append(")")
-    return "\n".join(lines) + "\n"
+    )
 
 
-def format_problem(problem: Problem) -> str:
-    """The problem as PDDL text, one initial fact per line."""
+def format_domain(domain: Domain, *, comments: Sequence[str] = ()) -> str:
+    """The domain as PDDL text, after ``comments`` (one ``;`` line each)."""
+    lines = [*_comments(comments), f"(define (domain {domain.name})"]
+    if domain.requirements:
+        lines.append("  " + format_requirements(domain.requirements))
+    if domain.types:
+        lines.append(f"  (:types {_types(domain.types)})")
+    if domain.constants:
+        lines.append(f"  (:constants {format_typed(domain.constants)})")
+    predicates = [[f"    {_signature(pred)}"] for pred in domain.predicates]
+    lines += _block("(:predicates", predicates, 2)
+    for action in domain.actions:
+        lines += _action_block(action)
+    return "\n".join(_close(lines)) + "\n"
+
+
+def format_problem(problem: Problem, *, comments: Sequence[str] = ()) -> str:
+    """The problem as PDDL text, after ``comments``; one initial fact per line."""
     lines = [
+        *_comments(comments),
         f"(define (problem {problem.name})",
         f"  (:domain {problem.domain_name})",
-        *_requirements(problem.requirements),
     ]
+    if problem.requirements:
+        lines.append("  " + format_requirements(problem.requirements))
     if problem.objects:
-        lines.append(f"  (:objects {format_typed(problem.objects)})")
-    lines.append("  (:init")
-    lines += [f"    {atom}" for atom in problem.init]
-    lines.append("  )")
-    lines.append(f"  (:goal {format_formula(problem.goal)})")
-    lines.append(")")
-    return "\n".join(lines) + "\n"
+        lines += _block("(:objects", [_typed_lines(problem.objects, 4)], 2)
+    lines += _block("(:init", [[f"    {atom}" for atom in problem.init]], 2)
+    lines += _hoist("  (:goal ", _formula_block(problem.goal, 2))
+    return "\n".join(_close(_close(lines))) + "\n"
 
 
-__all__ = ["OBJECT", "format_domain", "format_effect", "format_formula", "format_problem"]
+__all__ = [
+    "OBJECT",
+    "REQUIREMENT_ORDER",
+    "format_domain",
+    "format_effect",
+    "format_formula",
+    "format_problem",
+    "format_requirements",
+]

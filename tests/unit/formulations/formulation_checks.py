@@ -43,7 +43,8 @@ def tasks(draw: st.DrawFn, model: Model, variant: Variant) -> Instance:
 
 
 def robot_rotation(model: Model, step: PlanStep) -> tuple[int, Side, int]:
-    """Contract 5: basic holds upstream and turns downstream; conditional turns ?link1."""
+    """README "The basic model's gripper rule": basic holds upstream and turns downstream;
+    conditional turns ?link1."""
     link1, _link2, joint = step.args[:3]
     i = int(joint[1:])
     direction = 1 if step.action == "increase-angle" else -1

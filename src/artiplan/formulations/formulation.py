@@ -1,0 +1,336 @@
+"""One object per PDDL model of the articulated object (README, "Formulations").
+
+A :class:`Formulation` builds its domain and problems as :mod:`artiplan.pddl.syntax` trees,
+printed by :mod:`artiplan.pddl.writer`, and owns what its states and steps mean physically:
+:meth:`~Formulation.decode_state`, :meth:`~Formulation.physical_rotation` and its inverse
+:meth:`~Formulation.encode_step`, the :class:`~artiplan.formulations.frames.AngleFrame` of
+its joint values (which is also the frame the robot reads its tags in), and its ground
+operators as shifts of the state vector (:meth:`~Formulation.moves`, for the exact solver).
+
+The shared parts here are those of the paper's planar models: links ``l0 … ln``, joints
+``j1 … jn``, angles named by degrees on a grid, and the two operators ``increase-angle`` /
+``decrease-angle (?link1 ?link2 - link ?joint - joint ?a1 ?a2 - angle)``.
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
+from typing import ClassVar
+
+from artiplan.errors import InputError
+from artiplan.formulations.frames import AngleFrame
+from artiplan.formulations.kinds import Model, ProblemSpec, TaskSpec, Variant, domain_name
+from artiplan.model import ArticulatedObject, Configuration, Grid, Side
+from artiplan.pddl.syntax import (
+    Action,
+    And,
+    Atom,
+    Constant,
+    Domain,
+    Effect,
+    Equals,
+    Formula,
+    Literal,
+    Not,
+    Predicate,
+    Problem,
+    Term,
+    TypedName,
+    Variable,
+)
+from artiplan.pddl.writer import format_domain, format_problem
+from artiplan.plan import PlanStep
+
+#: A ground atom ``("predicate", "arg1", …)``, lower-case: the validator's state shape.
+GroundAtom = tuple[str, ...]
+
+#: The two operators and the direction (±δ) each turns.
+ACTIONS = {"increase-angle": 1, "decrease-angle": -1}
+
+REQUIREMENTS = frozenset({":strips", ":typing", ":equality", ":negative-preconditions"})
+TYPES = (TypedName("link"), TypedName("joint"), TypedName("angle"))
+PARAMETERS = (
+    TypedName("?link1", "link"),
+    TypedName("?link2", "link"),
+    TypedName("?joint", "joint"),
+    TypedName("?a1", "angle"),
+    TypedName("?a2", "angle"),
+)
+
+
+def atom(predicate: str, *args: str) -> Atom:
+    """An atom of a schema: names starting with ``?`` are variables, others constants."""
+    terms: list[Term] = [Variable(a) if a.startswith("?") else Constant(a) for a in args]
+    return Atom(predicate, tuple(terms))
+
+
+def signature(name: str, *parameters: tuple[str, str]) -> Predicate:
+    """A predicate declaration from ``(parameter, type)`` pairs."""
+    return Predicate(name, tuple(TypedName(p, t) for p, t in parameters))
+
+
+def index_of(name: str, prefix: str, what: str) -> int:
+    """``3`` for ``l3`` (prefix ``l``); anything else is an :class:`InputError`."""
+    if len(name) < 2 or name[0] != prefix or not name[1:].isdigit():
+        raise InputError(f"{name!r} is not a {what} name ({prefix}0, {prefix}1, …)")
+    return int(name[1:])
+
+
+@dataclass(frozen=True, slots=True)
+class Rotation:
+    """One manipulation: turn ``side`` of joint ``joint`` by ``direction`` × δ (±1).
+
+    The dispatch rule follows from it: the gripper turns :attr:`turned` and the other holds
+    :attr:`held` (``None``: ``l0``, which the table keeps still).
+    """
+
+    joint: int
+    side: Side
+    direction: int
+
+    @property
+    def turned(self) -> int:
+        """The link the turning gripper grasps: the turning side's link at the joint."""
+        return self.joint if self.side is Side.DOWNSTREAM else self.joint - 1
+
+    @property
+    def held(self) -> int | None:
+        """The link kept still: the other link at the joint (``None`` for ``l0``)."""
+        if self.side is Side.DOWNSTREAM:
+            return self.joint - 1 or None
+        return self.joint
+
+
+@dataclass(frozen=True, slots=True)
+class Move:
+    """A ground operator as a shift: turning ``turning`` about ``joint`` while ``held`` is held
+    adds ±1 to the state values ``first … last`` (1-based; links are 0 … n)."""
+
+    first: int
+    last: int
+    turning: int
+    held: int
+    joint: int
+
+
+@dataclass(frozen=True, slots=True)
+class Formulation(abc.ABC):
+    """A PDDL model of the articulated object in one ``variant`` (see the module docstring)."""
+
+    variant: Variant = Variant.EXACT
+
+    model: ClassVar[Model]
+    frame: ClassVar[AngleFrame]
+    requirements: ClassVar[frozenset[str]] = REQUIREMENTS
+    #: The sides of a joint this model's steps may turn.
+    sides: ClassVar[tuple[Side, ...]] = (Side.DOWNSTREAM, Side.UPSTREAM)
+
+    # -- what each model says ------------------------------------------------------------
+    @abc.abstractmethod
+    def comments(self) -> tuple[str, ...]:
+        """The domain file's header comment: what the model and the variant mean."""
+
+    @abc.abstractmethod
+    def effect(self, direction: int) -> Effect:
+        """The effect of the operator turning by ``direction`` × δ."""
+
+    @abc.abstractmethod
+    def turning_side(self, step: PlanStep, turning: int, joint: int) -> Side:
+        """Which side of ``joint`` the robot turns for ``step``, whose ``?link1`` is l_turning."""
+
+    @abc.abstractmethod
+    def moves(self, joints: int) -> tuple[Move, ...]:
+        """Every ground operator of a ``joints``-joint object as a shift, preferred first."""
+
+    def guards(self) -> tuple[Formula, ...]:
+        """Preconditions beyond the paper's common ones (before the angle conditions)."""
+        return ()
+
+    def constants(self) -> tuple[TypedName, ...]:
+        """Domain constants (the problem then does not list them as objects)."""
+        return ()
+
+    def extra_predicates(self) -> tuple[Predicate, ...]:
+        """Predicates beyond ``connected``, ``angle-joint`` and ``angle-before``."""
+        return ()
+
+    def extra_static_atoms(self, spec: TaskSpec) -> list[GroundAtom]:
+        """Static facts beyond the angle order and the topology."""
+        return []
+
+    # -- the domain --------------------------------------------------------------------
+    @property
+    def name(self) -> str:
+        """The PDDL domain name, shared by the domain file and its problems."""
+        return domain_name(self.model, self.variant)
+
+    def domain(self) -> Domain:
+        """The domain's syntax tree."""
+        predicates = (
+            signature("connected", ("?joint", "joint"), ("?link", "link")),
+            signature("angle-joint", ("?angle", "angle"), ("?joint", "joint")),
+            signature("angle-before", ("?a1", "angle"), ("?a2", "angle")),
+            *self.extra_predicates(),
+        )
+        actions = tuple(self._action(name, d) for name, d in ACTIONS.items())
+        return Domain(self.name, self.requirements, TYPES, self.constants(), predicates, actions)
+
+    def _action(self, name: str, direction: int) -> Action:
+        before = ("?a1", "?a2") if direction == 1 else ("?a2", "?a1")
+        precondition = And(
+            (
+                atom("connected", "?joint", "?link1"),
+                atom("connected", "?joint", "?link2"),
+                Not(Equals(Variable("?link1"), Variable("?link2"))),
+                *self.guards(),
+                atom("angle-joint", "?a1", "?joint"),
+                atom("angle-before", *before),
+            )
+        )
+        return Action(name, PARAMETERS, precondition, self.effect(direction))
+
+    def direct_effect(self) -> tuple[Literal, Literal]:
+        """``?joint`` moves from ``?a1`` to ``?a2``."""
+        return (
+            Literal(atom("angle-joint", "?a1", "?joint"), negated=True),
+            Literal(atom("angle-joint", "?a2", "?joint")),
+        )
+
+    def domain_text(self) -> str:
+        """The domain file (deterministic)."""
+        header = f"artiplan domain: model={self.model.value} variant={self.variant.value}"
+        return format_domain(self.domain(), comments=(header, *self.comments()))
+
+    # -- problems ----------------------------------------------------------------------
+    def state_atoms(self, configuration: Configuration) -> frozenset[GroundAtom]:
+        """The ``angle-joint`` atoms of ``configuration``, in this model's frame."""
+        grid = configuration.grid
+        return frozenset(
+            ("angle-joint", grid.angle_name(v), f"j{i}")
+            for i, v in enumerate(self.frame.values(configuration), start=1)
+        )
+
+    def static_atoms(self, spec: TaskSpec) -> list[GroundAtom]:
+        """Facts no operator changes: angle order, topology, then the model's own."""
+        return [*_angle_order(spec.grid), *_connections(spec.obj), *self.extra_static_atoms(spec)]
+
+    def initial_atoms(self, instance: ProblemSpec) -> frozenset[GroundAtom]:
+        """Every atom true in the initial state."""
+        return frozenset(self.static_atoms(instance)) | self.state_atoms(instance.initial)
+
+    def goal_atoms(self, instance: ProblemSpec) -> frozenset[GroundAtom]:
+        """The goal: one ``angle-joint`` atom for every joint."""
+        return self.state_atoms(instance.goal)
+
+    def _ordered(self, configuration: Configuration) -> list[Atom]:
+        ordered = sorted(self.state_atoms(configuration), key=lambda a: int(a[2][1:]))
+        return [atom(*a) for a in ordered]
+
+    def problem(self, instance: ProblemSpec) -> Problem:
+        """The problem's syntax tree for ``instance``."""
+        constants = {c.name for c in self.constants()}
+        grid = instance.grid
+        objects = [
+            *(TypedName(n, "link") for n in instance.obj.link_names() if n not in constants),
+            *(TypedName(n, "joint") for n in instance.obj.joint_names()),
+            *(TypedName(grid.angle_name(k), "angle") for k in range(grid.size)),
+        ]
+        init = [*(atom(*a) for a in self.static_atoms(instance)), *self._ordered(instance.initial)]
+        goal = And(tuple(self._ordered(instance.goal)))
+        return Problem(instance.name, self.name, tuple(objects), tuple(init), goal)
+
+    def problem_text(self, instance: ProblemSpec) -> str:
+        """The problem file for ``instance`` (deterministic, byte-identical per input)."""
+        seed = "none" if instance.seed is None else str(instance.seed)
+        comments = (
+            f"artiplan problem: {instance.name} model={self.model.value} "
+            f"variant={self.variant.value} step={instance.grid.step} seed={seed}",
+            f"initial orientations (deg, l1..ln): {' '.join(map(str, instance.initial.degrees()))}",
+            f"goal orientations (deg, l1..ln): {' '.join(map(str, instance.goal.degrees()))}",
+        )
+        return format_problem(self.problem(instance), comments=comments)
+
+    # -- meaning -----------------------------------------------------------------------
+    def decode_state(
+        self, obj: ArticulatedObject, grid: Grid, atoms: Iterable[GroundAtom]
+    ) -> Configuration:
+        """The configuration a PDDL state encodes; atoms other than ``angle-joint`` are ignored.
+
+        Every joint must have exactly one angle.
+        """
+        n = obj.joints
+        values: dict[int, int] = {}
+        for fact in atoms:
+            if len(fact) != 3 or fact[0] != "angle-joint":
+                continue
+            joint = index_of(fact[2], "j", "joint")
+            degrees = index_of(fact[1], "d", "angle")
+            if not 1 <= joint <= n:
+                raise InputError(f"state names joint {fact[2]} of a {n}-joint object")
+            if joint in values:
+                raise InputError(f"state gives joint {fact[2]} two angles")
+            values[joint] = grid.index(degrees)
+        missing = [f"j{i}" for i in range(1, n + 1) if i not in values]
+        if missing:
+            raise InputError(f"state gives no angle for {', '.join(missing)}")
+        return self.frame.configuration([values[i] for i in range(1, n + 1)], grid)
+
+    def physical_rotation(self, obj: ArticulatedObject, step: PlanStep) -> Rotation:
+        """The manipulation the robot performs for plan step ``step``.
+
+        Both variants give the same answer: they differ in what the PDDL effect claims, not
+        in what the robot does.
+        """
+        if step.action not in ACTIONS or len(step.args) != 5:
+            raise InputError(f"{step} is not an increase-angle/decrease-angle step")
+        link1, link2, joint_name = step.args[:3]
+        joint = index_of(joint_name, "j", "joint")
+        first, second = index_of(link1, "l", "link"), index_of(link2, "l", "link")
+        if not 1 <= joint <= obj.joints or {first, second} != {joint - 1, joint}:
+            raise InputError(f"{step}: {link1} and {link2} are not the links of {joint_name}")
+        return Rotation(joint, self.turning_side(step, first, joint), ACTIONS[step.action])
+
+    def encode_step(
+        self, obj: ArticulatedObject, configuration: Configuration, rotation: Rotation
+    ) -> PlanStep:
+        """The ground action that performs ``rotation`` from ``configuration``.
+
+        ``?link1`` is the turning link and ``?link2`` the held one; ``?a1``/``?a2`` are the
+        current and next ``angle-joint`` value of ``?joint``.
+        """
+        i, grid = rotation.joint, configuration.grid
+        if rotation.side not in self.sides:
+            allowed = " or ".join(side.value for side in self.sides)
+            raise InputError(
+                f"the {self.model.value} model turns only the {allowed} side of a joint"
+            )
+        obj.moving_links(i, rotation.side)  # validates the joint and l0
+        if rotation.direction not in (1, -1):
+            raise InputError(f"rotation direction must be +1 or -1, got {rotation.direction!r}")
+        current = self.frame.values(configuration)[i - 1]
+        action = "increase-angle" if rotation.direction == 1 else "decrease-angle"
+        turning, held = (i, i - 1) if rotation.side is Side.DOWNSTREAM else (i - 1, i)
+        args = (f"l{turning}", f"l{held}", f"j{i}")
+        angles = (grid.angle_name(current), grid.angle_name(current + rotation.direction))
+        return PlanStep(action, (*args, *angles))
+
+    def successor(
+        self, obj: ArticulatedObject, configuration: Configuration, step: PlanStep
+    ) -> Configuration:
+        """The physical configuration after ``step`` (the robot meaning, either variant)."""
+        rotation = self.physical_rotation(obj, step)
+        return configuration.rotated(obj, rotation.joint, rotation.side, rotation.direction)
+
+
+def _angle_order(grid: Grid) -> Iterator[GroundAtom]:
+    for k in range(grid.size):
+        # Circular: the last angle precedes d0.
+        yield ("angle-before", grid.angle_name(k), grid.angle_name((k + 1) % grid.size))
+
+
+def _connections(obj: ArticulatedObject) -> Iterator[GroundAtom]:
+    for i in range(1, obj.joints + 1):
+        yield ("connected", f"j{i}", f"l{i - 1}")
+        yield ("connected", f"j{i}", f"l{i}")
