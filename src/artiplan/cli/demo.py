@@ -29,24 +29,39 @@ def add_parser(subparsers: Any) -> None:
     parser.set_defaults(func=run)
 
 
-def _first_task(result: Any) -> tuple[Any, list[str]]:
-    """The instance and plan of the loop's first planning call, rebuilt from the trace."""
-    from artiplan.formulations import Model, Variant
+def _first_task(result: Any, model: Any) -> tuple[Any, list[str]]:
+    """The instance and plan of the loop's first planning call."""
+    from artiplan.formulations import Variant
     from artiplan.instances import Instance
-    from artiplan.model import Configuration, Grid
+    from artiplan.robot.events import PlanEvent
 
-    plan = next(e for e in result.trace["events"] if e["event"] == "plan")
-    grid = Grid(STEP)
+    plan = next(e for e in result.events if isinstance(e, PlanEvent))
     instance = Instance(
-        name=plan["problem"],
+        name=plan.problem,
         obj=result.obj,
-        grid=grid,
-        initial=Configuration.from_degrees(plan["initial_deg"], grid),
+        grid=plan.initial.grid,
+        initial=plan.initial,
         goal=result.goal,
-        model=Model(result.trace["config"]["model"]),
+        model=model,
         variant=Variant.EXACT,
     )
-    return instance, list(plan.get("steps", []))
+    return instance, [str(step) for step in plan.steps or ()]
+
+
+def _report(events: Any) -> None:
+    """One line per plan, action and replan."""
+    from artiplan.robot.events import ActionEvent, PlanEvent, ReplanEvent
+
+    for event in events:
+        if isinstance(event, PlanEvent):
+            valid = "validated" if event.valid else "NOT validated"
+            print(f"plan ({event.planner}, {len(event.steps or ())} steps, {valid})")
+        elif isinstance(event, ActionEvent):
+            verdict = "as expected" if event.match else "MISMATCH"
+            outcome = event.execution.outcome.value
+            print(f"  {event.number:2d}. {event.dispatch.manipulation}: {outcome}, {verdict}")
+        elif isinstance(event, ReplanEvent):
+            print(f"  replan {event.number}: {event.reason}")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -54,8 +69,8 @@ def run(args: argparse.Namespace) -> int:
     from artiplan.cli.run import summary, write_run
     from artiplan.engines import registry
     from artiplan.fileio import staged_directory
-    from artiplan.formulations import Model, domain_pddl, problem_pddl
-    from artiplan.robot.execute import Faults
+    from artiplan.formulations import Model, formulation
+    from artiplan.robot.backend import Faults
     from artiplan.robot.loop import RunConfig, run_loop
     from artiplan.robot.scene import preset
 
@@ -71,13 +86,12 @@ def run(args: argparse.Namespace) -> int:
     )
     planner = registry.create(args.planner)
     result = run_loop(config, planner)
-    instance, steps = _first_task(result)
+    instance, steps = _first_task(result, config.model)
     with staged_directory(args.output) as stage:
         write_run(result, config.workspace, stage)
-        (stage / "domain.pddl").write_text(
-            domain_pddl(instance.model, instance.variant), encoding="utf-8"
-        )
-        (stage / "problem.pddl").write_text(problem_pddl(instance), encoding="utf-8")
+        made = formulation(instance.model, instance.variant)
+        (stage / "domain.pddl").write_text(made.domain_text(), encoding="utf-8")
+        (stage / "problem.pddl").write_text(made.problem_text(instance), encoding="utf-8")
         (stage / "plan.ipc").write_text("\n".join(steps) + "\n", encoding="utf-8")
     print(
         f"object: {PRESET} ({result.obj.joints} × {result.obj.lengths[0] * 100:.0f} cm links), "
@@ -86,17 +100,7 @@ def run(args: argparse.Namespace) -> int:
     )
     print(f"initial (deg): {list(result.initial.degrees())}")
     print(f"goal    (deg): {list(result.goal.degrees())}")
-    events: list[dict[str, Any]] = result.trace["events"]  # type: ignore[assignment]
-    for event in events:
-        kind = event["event"]
-        if kind == "plan":
-            valid = "validated" if event.get("valid") else "NOT validated"
-            print(f"plan ({event['planner']}, {len(event.get('steps', []))} steps, {valid})")
-        elif kind == "action":
-            verdict = "as expected" if event["match"] else "MISMATCH"
-            print(f"  {event['number']:2d}. {event['manipulation']}: {event['outcome']}, {verdict}")
-        elif kind == "replan":
-            print(f"  replan {event['number']}: {event['reason']}")
+    _report(result.events)
     print(summary(result))
     wall = time.perf_counter() - start
     print(f"{args.output}/: execution.gif final.png trace.json domain.pddl problem.pddl plan.ipc")

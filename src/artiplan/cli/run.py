@@ -40,7 +40,10 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--preset", default="seven-stiff", help="seven-stiff or three-loose")
     parser.add_argument("--joints", metavar="N", help="links (default: the preset's)")
     parser.add_argument("--step", metavar="DEG", default="90", help="angle step δ (default 90)")
-    parser.add_argument("--model", default="conditional", help="conditional or basic")
+    from artiplan.formulations import Model
+
+    models = " or ".join(m.value for m in Model)
+    parser.add_argument("--model", default="conditional", help=models)
     parser.add_argument(
         "--noise", metavar="SIGMA", default="2", help="perception noise σ in degrees (default 2)"
     )
@@ -55,6 +58,13 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--seed", metavar="S", default="1", help="random seed (default 1)")
     parser.add_argument(
         "--planner", help="registered planner (default: builtin; for --trials: exact, the fastest)"
+    )
+    from artiplan.robot.registry import BACKENDS
+
+    parser.add_argument(
+        "--backend",
+        default="kinematic",
+        help=f"robot backend: {' or '.join(BACKENDS)} (default kinematic)",
     )
 
 
@@ -82,9 +92,14 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
     from dataclasses import replace
 
     from artiplan.formulations import Model
-    from artiplan.robot.execute import Faults
+    from artiplan.robot.backend import Faults
     from artiplan.robot.loop import RunConfig
+    from artiplan.robot.registry import BACKENDS
     from artiplan.robot.scene import preset
+
+    if args.backend not in BACKENDS:  # before anything runs, like every other option
+        known = ", ".join(BACKENDS)
+        raise InputError(f"unknown robot backend {args.backend!r} (known: {known})")
 
     chosen = preset(args.preset)
     if args.joints is not None:
@@ -117,6 +132,7 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         faults=faults,
         seed=int(number(args.seed, "--seed", whole=True)),
         max_replans=int(number(args.max_replans, "--max-replans", whole=True)),
+        backend=args.backend,
     )
 
 

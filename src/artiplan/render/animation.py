@@ -13,7 +13,7 @@ from typing import Any
 
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.render.draw import ARM_COLOURS, setup_axes
-from artiplan.robot.execute import Frame
+from artiplan.robot.backend import Frame
 from artiplan.robot.scene import Point, Pose, Workspace
 
 _RGB = {

@@ -2,22 +2,25 @@
 
 For a step on joint ``j_i`` the robot (1) grasps and holds the link that must keep still,
 (2) grasps the link to rotate, (3) rotates it by ±δ about ``j_i``, (4) releases both. Which
-link turns follows the model's semantics (contract 5): basic — hold ``l_{i−1}``, turn the
-downstream side from ``l_i``; conditional — ``?link1`` turns, ``?link2`` is held. Nothing is
-held when the held link would be ``l0``: the table keeps it still. Arms are chosen by reach
-on the grasp points (link midpoints) of the robot's current estimate.
+link turns is the formulation's physical rotation (README, "Formulations"): basic — hold
+``l_{i−1}``, turn the downstream side from ``l_i``; conditional — ``?link1`` turns,
+``?link2`` is held. Nothing is held when the held link would be ``l0``: the table keeps it
+still. Arms are chosen by reach on the grasp points (link midpoints) of the robot's current
+estimate; :class:`Dispatcher` also refuses motions that, on that estimate, would bring the
+chain into contact with itself (README, "Robot loop").
 """
 
 from __future__ import annotations
 
 import enum
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from artiplan.formulations import TaskSpec, physical_rotation
-from artiplan.model import Side
+from artiplan.formulations import Formulation, Rotation, TaskSpec, physical_rotation
+from artiplan.model import ArticulatedObject, Configuration, Grid, Side
 from artiplan.plan import PlanStep
-from artiplan.robot.scene import Point, Workspace
+from artiplan.robot.geometry import Contact, sweep_contact
+from artiplan.robot.scene import Point, Pose, Workspace
 
 
 class Kind(enum.Enum):
@@ -48,6 +51,13 @@ class Manipulation:
         hold = f"hold l{self.held}, " if self.held is not None else ""
         return f"{hold}turn l{self.turned} about j{self.joint} by {sign}δ ({self.side.value})"
 
+    @classmethod
+    def of(cls, rotation: Rotation) -> Manipulation:
+        """The manipulation performing ``rotation``: it turns and holds the joint's links."""
+        return cls(
+            rotation.joint, rotation.side, rotation.direction, rotation.turned, rotation.held
+        )
+
 
 @dataclass(frozen=True, slots=True)
 class Primitive:
@@ -74,11 +84,7 @@ class Primitive:
 
 def manipulation_of(spec: TaskSpec, step: PlanStep) -> Manipulation:
     """What ground step ``step`` makes the robot do (the formulation's physical rotation)."""
-    rotation = physical_rotation(spec, step)
-    i = rotation.joint
-    if rotation.side is Side.DOWNSTREAM:
-        return Manipulation(i, rotation.side, rotation.direction, i, i - 1 or None)
-    return Manipulation(i, rotation.side, rotation.direction, i - 1, i)
+    return Manipulation.of(physical_rotation(spec, step))
 
 
 @dataclass(frozen=True, slots=True)
@@ -138,3 +144,123 @@ def primitives(rotation: Manipulation, arms: ArmChoice, step_deg: int) -> list[P
     if rotation.held is not None and arms.hold is not None:
         sequence.append(Primitive(Kind.RELEASE, arms.hold, rotation.held))
     return sequence
+
+
+#: Which arms (among the available ones) reach a manipulation's grasp points on a pose.
+Reach = Callable[[Manipulation, Pose, Sequence[str]], ArmChoice | None]
+
+
+@dataclass(frozen=True, slots=True)
+class WorkspaceReach:
+    """Reach by the workspace's bands on the table (:func:`choose_arms`)."""
+
+    obj: ArticulatedObject
+    workspace: Workspace
+
+    def __call__(
+        self, m: Manipulation, estimate: Pose, available: Sequence[str]
+    ) -> ArmChoice | None:
+        return choose_arms(m, estimate.midpoints(self.obj), self.workspace, available)
+
+
+class RefusalKind(enum.Enum):
+    """Why the dispatcher did not send a remaining rotation."""
+
+    SELF_CONTACT = "self-intersection"
+    NO_ARM_PAIR = "no free arm pair reaches the grasp points"
+
+
+@dataclass(frozen=True, slots=True)
+class Refusal:
+    """A remaining rotation not sent: its ground step, why, and the contact if any."""
+
+    step: PlanStep
+    kind: RefusalKind
+    contact: Contact | None = None
+
+    def __str__(self) -> str:
+        return f"{self.kind.value}: {self.contact}" if self.contact else self.kind.value
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready form for the trace."""
+        return {"step": str(self.step), "refused": str(self)}
+
+
+@dataclass(frozen=True, slots=True)
+class Dispatch:
+    """The rotation sent: its place in the queue, ground step, manipulation, arms, the
+    rotation commanded (degrees, from the estimate to the target) and the primitives."""
+
+    index: int
+    step: PlanStep
+    manipulation: Manipulation
+    arms: ArmChoice
+    command_deg: float
+    primitives: tuple[Primitive, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Selection:
+    """The dispatcher's answer: the rotation to send (``None``: none can go) and the
+    rotations refused before it."""
+
+    chosen: Dispatch | None
+    refusals: tuple[Refusal, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Dispatcher:
+    """Chooses the next rotation to execute, the one rule for the loop and the ROS node.
+
+    The remaining rotations commute (each adds ±δ to a prefix or suffix of the orientation
+    vector, or to one joint angle), so any of them may go next, re-grounded on the belief.
+    The first in plan order whose motion, swept on the robot's estimate, keeps the chain
+    free of self-contact and whose grasp points an arm pair reaches is sent.
+    """
+
+    formulation: Formulation
+    obj: ArticulatedObject
+    grid: Grid
+    reach: Reach
+
+    def command(self, m: Manipulation, belief: Configuration, readings: Sequence[float]) -> float:
+        """The rotation (degrees) that brings the value ``m`` changes (the turned link's
+        orientation, or the joint angle) from its reading to the belief's next value."""
+        k = self.formulation.frame.controlled(m.joint, m.side)
+        target = self.formulation.frame.degrees(belief)[k] + m.direction * self.grid.step
+        return (target - readings[k] + 180.0) % 360.0 - 180.0
+
+    def select(
+        self,
+        queue: Sequence[Rotation],
+        belief: Configuration,
+        readings: Sequence[float],
+        estimate: Pose,
+        available: Sequence[str],
+    ) -> Selection:
+        """The first rotation of ``queue`` that can go, from the belief and its readings."""
+        refusals: list[Refusal] = []
+        for index, rotation in enumerate(queue):
+            step = self.formulation.encode_step(self.obj, belief, rotation)
+            m = Manipulation.of(self.formulation.physical_rotation(self.obj, step))
+            command = self.command(m, belief, readings)
+            contact = sweep_contact(self.obj, _motion(self.obj, estimate, m, command), command)
+            if contact is not None:
+                refusals.append(Refusal(step, RefusalKind.SELF_CONTACT, contact))
+                continue
+            arms = self.reach(m, estimate, available)
+            if arms is None:
+                refusals.append(Refusal(step, RefusalKind.NO_ARM_PAIR))
+                continue
+            sequence = tuple(primitives(m, arms, self.grid.step))
+            return Selection(Dispatch(index, step, m, arms, command, sequence), tuple(refusals))
+        return Selection(None, tuple(refusals))
+
+
+def _motion(
+    obj: ArticulatedObject, start: Pose, m: Manipulation, degrees: float
+) -> Callable[[float], Pose]:
+    def motion(fraction: float) -> Pose:
+        return start.turned(obj, m.joint, m.side, degrees * fraction)
+
+    return motion

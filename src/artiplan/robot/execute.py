@@ -1,4 +1,4 @@
-"""The executor: runs a primitive sequence on the simulated continuous object, with faults.
+"""The kinematic executor: runs a primitive sequence on the simulated continuous object.
 
 Fault model (all drawn from the run's one ``random.Random``):
 
@@ -21,58 +21,25 @@ from __future__ import annotations
 
 import math
 import random
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from artiplan.errors import InputError
 from artiplan.model import ArticulatedObject, Side
+from artiplan.robot.backend import (
+    ContactRecord,
+    Execution,
+    Faults,
+    Frame,
+    Outcome,
+    PrimitiveRecord,
+    Record,
+)
 from artiplan.robot.dispatch import Kind, Manipulation, Primitive
 from artiplan.robot.geometry import self_contact
 from artiplan.robot.scene import JointKind, Point, Pose
 
 FORCED_SLIP_FRACTION = 0.25
 _SWEEP_DEG = 5.0
-
-
-@dataclass(frozen=True, slots=True)
-class Faults:
-    """What can go wrong during execution (see the module docstring)."""
-
-    actuation_deg: float = 1.0
-    slip: float = 0.0
-    forced_slips: tuple[int, ...] = ()
-    failing_gripper: str | None = None
-    gripper_fails_at: int = 1
-    grasp_tolerance: float = 0.06
-
-    def __post_init__(self) -> None:
-        if not self.actuation_deg >= 0:
-            raise InputError(f"actuation error must be ≥ 0 degrees, got {self.actuation_deg}")
-        if not 0 <= self.slip <= 1:
-            raise InputError(f"slip probability must be in [0, 1], got {self.slip}")
-        if self.failing_gripper not in (None, "left", "right"):
-            raise InputError(f"no gripper called {self.failing_gripper!r} (left, right)")
-
-
-@dataclass(frozen=True, slots=True)
-class Frame:
-    """One picture of the execution: the true pose, highlighted links, gripper positions."""
-
-    pose: Pose
-    caption: str
-    held: int | None = None
-    turned: int | None = None
-    grippers: tuple[tuple[str, Point], ...] = ()
-
-
-@dataclass(slots=True)
-class Execution:
-    """What executing one action did: the new true pose, per-primitive events, frames."""
-
-    pose: Pose
-    outcome: str = "done"  # done | slipped | missed | gripper-failed | blocked
-    events: list[dict[str, object]] = field(default_factory=list)
-    frames: list[Frame] = field(default_factory=list)
-    failed_arm: str | None = None
 
 
 def _distance_to_link(obj: ArticulatedObject, pose: Pose, link: int, point: Point) -> float:
@@ -89,6 +56,29 @@ def _dragged_joints(obj: ArticulatedObject, m: Manipulation) -> range:
     return range(2, m.joint - 1)
 
 
+@dataclass(slots=True)
+class _Run:
+    """An execution in progress."""
+
+    pose: Pose
+    m: Manipulation
+    outcome: Outcome = Outcome.DONE
+    records: list[Record] = field(default_factory=list)
+    frames: list[Frame] = field(default_factory=list)
+    grippers: dict[str, Point] = field(default_factory=dict)
+    failed_arm: str | None = None
+    slipped: bool = False
+
+    def picture(self, caption: str) -> None:
+        grippers = tuple(sorted(self.grippers.items()))
+        self.frames.append(Frame(self.pose, caption, self.m.held, self.m.turned, grippers))
+
+    def result(self) -> Execution:
+        return Execution(
+            self.pose, self.outcome, tuple(self.records), tuple(self.frames), self.failed_arm
+        )
+
+
 @dataclass(frozen=True, slots=True)
 class Executor:
     """Runs primitives on the true pose of ``obj`` (joints of ``kind``) under ``faults``."""
@@ -97,43 +87,77 @@ class Executor:
     kind: JointKind
     faults: Faults
 
-    def _rotate(
-        self,
-        pose: Pose,
-        m: Manipulation,
-        degrees: float,
-        run: Execution,
-        *,
-        grippers: dict[str, Point],
-        arm: str,
-        caption: str,
-    ) -> Pose:
+    def _rotate(self, run: _Run, degrees: float, arm: str, caption: str) -> None:
+        """Sweep the rotation; a contact jams the links where they were."""
+        m, start = run.m, run.pose
         steps = max(1, math.ceil(abs(degrees) / _SWEEP_DEG))
-        reached = pose
         for s in range(1, steps + 1):
-            candidate = pose.turned(self.obj, m.joint, m.side, degrees * s / steps)
+            candidate = start.turned(self.obj, m.joint, m.side, degrees * s / steps)
             contact = self_contact(self.obj, candidate)
             if contact is not None:
-                run.outcome = "blocked"
-                run.events.append({"contact": str(contact), "at_fraction": round(s / steps, 3)})
+                run.outcome = Outcome.BLOCKED
+                run.records.append(ContactRecord(contact, s / steps))
                 break
-            reached = candidate
+            run.pose = candidate
             if (s in (steps // 3, 2 * steps // 3, steps) and steps >= 3) or s == steps:
-                turned_at = reached.midpoints(self.obj)[m.turned - 1]
-                grippers[arm] = turned_at
-                run.frames.append(self._frame(reached, m, grippers, caption))
-        return reached
+                run.grippers[arm] = run.pose.midpoints(self.obj)[m.turned - 1]
+                run.picture(caption)
 
-    def _frame(
-        self, pose: Pose, m: Manipulation, grippers: dict[str, Point], caption: str
-    ) -> Frame:
-        return Frame(pose, caption, m.held, m.turned, tuple(sorted(grippers.items())))
+    def _grasp(
+        self,
+        run: _Run,
+        primitive: Primitive,
+        estimate: Pose,
+        action_number: int,
+        rng: random.Random,
+    ) -> bool:
+        """Close a gripper on the estimated grasp point; ``False`` if that ends the action."""
+        faults, arm = self.faults, primitive.arm
+        target = estimate.midpoints(self.obj)[primitive.link - 1]
+        if faults.failing_gripper == arm and action_number >= faults.gripper_fails_at:
+            run.outcome, run.failed_arm = Outcome.GRIPPER_FAILED, arm
+        elif _distance_to_link(self.obj, run.pose, primitive.link, target) > faults.grasp_tolerance:
+            run.outcome = Outcome.MISSED
+        if run.outcome is not Outcome.DONE:
+            run.records.append(PrimitiveRecord(primitive, target, outcome=run.outcome))
+            return False
+        run.records.append(PrimitiveRecord(primitive, target))
+        run.grippers[arm] = target
+        if primitive.kind is Kind.GRASP:
+            run.slipped = action_number in faults.forced_slips or rng.random() < faults.slip
+        run.picture(f"{arm} {primitive.kind.value}s l{primitive.link}")
+        return True
+
+    def _turn(
+        self,
+        run: _Run,
+        primitive: Primitive,
+        command_deg: float,
+        action_number: int,
+        rng: random.Random,
+    ) -> None:
+        """Rotate by the command (a part of it after a slip), then let dragged links drift."""
+        fraction = 1.0
+        if run.slipped:
+            forced = action_number in self.faults.forced_slips
+            fraction = FORCED_SLIP_FRACTION if forced else rng.uniform(0.0, 0.5)
+            run.outcome = Outcome.SLIPPED
+        actual = command_deg * fraction + rng.gauss(0.0, self.faults.actuation_deg)
+        slipped = Outcome.SLIPPED if run.slipped else None
+        run.records.append(PrimitiveRecord(primitive, None, command_deg, actual, slipped))
+        about = f"l{primitive.link} about j{primitive.joint}"
+        caption = f"{primitive.arm} turns {about} ({command_deg:+.0f}°)"
+        self._rotate(run, actual, primitive.arm, caption)
+        if run.outcome is not Outcome.BLOCKED:
+            for joint in _dragged_joints(self.obj, run.m):
+                drift = rng.gauss(0.0, self.kind.drift_deg)
+                run.pose = run.pose.turned(self.obj, joint, run.m.side, drift)
 
     def execute(
         self,
         pose: Pose,
         m: Manipulation,
-        sequence: list[Primitive],
+        sequence: Sequence[Primitive],
         *,
         estimate: Pose,
         command_deg: float,
@@ -145,63 +169,15 @@ class Executor:
         ``estimate`` is where the robot believes the object is (grasp targets);
         ``command_deg`` is the rotation it commands, to bring the turned link to its target.
         """
-        faults = self.faults
-        run = Execution(pose)
-        grippers: dict[str, Point] = {}
-        slipped = False
+        run = _Run(pose, m)
         for primitive in sequence:
-            event: dict[str, object] = primitive.to_dict()
-            run.events.append(event)
-            arm = primitive.arm
             if primitive.kind in (Kind.HOLD, Kind.GRASP):
-                target = estimate.midpoints(self.obj)[primitive.link - 1]
-                event["target"] = [round(target[0], 3), round(target[1], 3)]
-                fails = faults.failing_gripper == arm and action_number >= faults.gripper_fails_at
-                if fails:
-                    run.outcome, run.failed_arm = "gripper-failed", arm
-                elif (
-                    _distance_to_link(self.obj, run.pose, primitive.link, target)
-                    > faults.grasp_tolerance
-                ):
-                    run.outcome = "missed"
-                if run.outcome != "done":
-                    event["outcome"] = run.outcome
+                if not self._grasp(run, primitive, estimate, action_number, rng):
                     break
-                grippers[arm] = target
-                if primitive.kind is Kind.GRASP:
-                    slipped = action_number in faults.forced_slips or rng.random() < faults.slip
-                run.frames.append(
-                    self._frame(
-                        run.pose, m, grippers, f"{arm} {primitive.kind.value}s l{primitive.link}"
-                    )
-                )
             elif primitive.kind is Kind.ROTATE:
-                fraction = 1.0
-                if slipped:
-                    fraction = (
-                        FORCED_SLIP_FRACTION
-                        if action_number in faults.forced_slips
-                        else rng.uniform(0.0, 0.5)
-                    )
-                    run.outcome = "slipped"
-                actual = command_deg * fraction + rng.gauss(0.0, faults.actuation_deg)
-                event.update(commanded=round(command_deg, 2), actual=round(actual, 2))
-                if slipped:
-                    event["outcome"] = "slipped"
-                caption = (
-                    f"{arm} turns l{primitive.link} about j{primitive.joint} ({command_deg:+.0f}°)"
-                )
-                run.pose = self._rotate(
-                    run.pose, m, actual, run, grippers=grippers, arm=arm, caption=caption
-                )
-                if run.outcome != "blocked":
-                    for joint in _dragged_joints(self.obj, m):
-                        run.pose = run.pose.turned(
-                            self.obj, joint, m.side, rng.gauss(0.0, self.kind.drift_deg)
-                        )
+                self._turn(run, primitive, command_deg, action_number, rng)
             else:
-                grippers.pop(arm, None)
-                run.frames.append(
-                    self._frame(run.pose, m, grippers, f"{arm} releases l{primitive.link}")
-                )
-        return run
+                run.grippers.pop(primitive.arm, None)
+                run.records.append(PrimitiveRecord(primitive))
+                run.picture(f"{primitive.arm} releases l{primitive.link}")
+        return run.result()

@@ -2,39 +2,45 @@
 execute → perceive and compare with the expected effects → continue or replan.
 
 A step is dispatched only if its motion, checked on the robot's estimate, keeps the chain
-free of self-contact and both grasp points are in reach. Otherwise another remaining
-rotation is tried first: every step adds ±δ to a prefix or suffix of the orientation
-vector (or to one joint angle), so the remaining rotations commute and may be re-grounded
-in any order. When none can go, or the observed state differs from the expected one, the
-loop replans from the perceived state; it aborts after ``max_replans`` replans, or at
-once when the same belief is blocked twice.
+free of self-contact and both grasp points are in reach; otherwise another remaining
+rotation is tried first (:class:`~artiplan.robot.dispatch.Dispatcher`). When none can go,
+or the observed state differs from the expected one, the loop replans from the perceived
+state; it aborts after ``max_replans`` replans, or at once when the same belief is blocked
+twice. The world — true state, sensing, reach and
+execution — is a :class:`~artiplan.robot.backend.RobotBackend` chosen by name.
 """
 
 from __future__ import annotations
 
+import enum
 import random
-from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from artiplan.engines.protocol import Limits, Planner, Status
 from artiplan.errors import InternalError
-from artiplan.formulations import Encoding, Model, Rotation, Variant, encode_step, physical_rotation
+from artiplan.formulations import Model, Rotation, formulation
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
-from artiplan.plan import Plan, PlanStep
-from artiplan.robot.dispatch import (
-    ArmChoice,
-    Manipulation,
-    choose_arms,
-    manipulation_of,
-    primitives,
+from artiplan.plan import Plan
+from artiplan.robot.backend import BackendSetup, Faults, Frame
+from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal
+from artiplan.robot.events import (
+    ActionEvent,
+    BlockedEvent,
+    Event,
+    PerceiveEvent,
+    PlanEvent,
+    ReplanEvent,
+    degrees,
+    trace_document,
 )
-from artiplan.robot.execute import Executor, Faults, Frame
-from artiplan.robot.geometry import sweep_contact
 from artiplan.robot.knowledge import KnowledgeBase
 from artiplan.robot.perception import Percept, Perception, belief_readings
+from artiplan.robot.registry import make_backend
 from artiplan.robot.scene import Pose, Preset, Workspace, final_error
-from artiplan.robot.tasks import centred_pose, lying_task
+from artiplan.robot.tasks import lying_task
+
+BLOCKED = "blocked: no remaining rotation can be executed"
 
 
 @dataclass(frozen=True, slots=True)
@@ -56,47 +62,50 @@ class RunConfig:
     limits: Limits = field(default_factory=lambda: Limits(cpu_seconds=60.0))
     initial: Configuration | None = None
     goal: Configuration | None = None
+    backend: str = "kinematic"
+
+
+class Stop(enum.Enum):
+    """Why a run ended."""
+
+    GOAL_REACHED = "goal reached"
+    PLANNER_FAILED = "planner failed"
+    REPLAN_LIMIT = "replan limit"
+    ACTION_LIMIT = "action limit"
+    BLOCKED = "blocked"
+    WRONG_BELIEF = "wrong belief"  # believed at the goal, but the object is not
+
+
+@dataclass(frozen=True, slots=True)
+class Ending:
+    """How a run ends: the kind and the reason in words."""
+
+    stop: Stop
+    reason: str
 
 
 @dataclass(slots=True)
 class RunResult:
-    """How a run ended, with its trace (JSON-ready) and animation frames."""
+    """How a run ended, with its events, trace (JSON-ready) and animation frames.
+
+    ``reason`` is empty when the goal was reached.
+    """
 
     success: bool
     believed_goal: bool
     actions: int
     replans: int
     final_error_deg: float
+    stop: Stop
     reason: str
     obj: ArticulatedObject
     initial: Configuration
     goal: Configuration
     start: Pose
     final: Pose
+    events: tuple[Event, ...]
     trace: dict[str, object]
     frames: list[Frame]
-
-
-def _degrees(values: tuple[float, ...]) -> list[float]:
-    return [round(v % 360.0, 2) for v in values]
-
-
-@dataclass(slots=True)
-class _Candidate:
-    index: int
-    step: PlanStep
-    manipulation: Manipulation
-    arms: ArmChoice
-    command_deg: float
-
-
-def _motion(
-    obj: ArticulatedObject, start: Pose, m: Manipulation, degrees: float
-) -> Callable[[float], Pose]:
-    def motion(fraction: float) -> Pose:
-        return start.turned(obj, m.joint, m.side, degrees * fraction)
-
-    return motion
 
 
 class RobotLoop:
@@ -107,189 +116,138 @@ class RobotLoop:
         self.planner = planner
         self.rng = random.Random(config.seed)
         self.grid = Grid(config.step)
-        self.obj = config.preset.object()
-        self.spec = Encoding(config.model, Variant.EXACT, self.obj, self.grid)
-        self.perception = Perception(config.model, self.grid, config.noise_deg, config.dropout)
-        self.executor = Executor(self.obj, config.preset.kind, config.faults)
-        self.events: list[dict[str, object]] = []
+        self.formulation = formulation(config.model)
+        setup = BackendSetup(
+            config.preset, config.faults, config.noise_deg, config.dropout, config.workspace
+        )
+        self.backend = make_backend(config.backend, setup, self.rng)
+        self.obj = self.backend.obj
+        self.perception = Perception(self.formulation.frame, self.grid)
+        self.dispatcher = Dispatcher(self.formulation, self.obj, self.grid, self.backend.reach)
+        self.events: list[Event] = []
         self.frames: list[Frame] = []
         self.arms = ["left", "right"]
         self.actions = 0
         self.replans = 0
-        self.pose = self.start = Pose((0.0, 0.0), ())  # set when the run starts
+        self.blocked_on: Configuration | None = None  # the belief last blocked on
         self.percept: Percept
 
     # -- planning -------------------------------------------------------------------
-    def _plan(self, kb: KnowledgeBase) -> list[Rotation] | str:
+    def _plan(self, kb: KnowledgeBase) -> list[Rotation] | Ending:
         instance, result = kb.plan(self.planner, self.config.limits)
-        event: dict[str, object] = {
-            "event": "plan",
-            "planner": result.planner,
-            "status": result.status.value,
-            "problem": instance.name,
-            "initial_deg": list(kb.belief.degrees()),
-            "wall_seconds": round(result.wall_seconds, 4),
-        }
-        self.events.append(event)
+        event = PlanEvent(
+            result.planner, result.status, instance.name, kb.belief, result.wall_seconds
+        )
         if result.status is not Status.SOLVED or result.plan is None:
-            return f"planner {result.planner}: {result.status.value} {result.message}".strip()
-        event["steps"] = [str(step) for step in result.plan]
-        if self.config.validate_plans:
-            event["valid"] = self._validate(instance, result.plan)
-        return [physical_rotation(self.spec, step) for step in result.plan]
+            self.events.append(event)
+            reason = f"planner {result.planner}: {result.status.value} {result.message}"
+            return Ending(Stop.PLANNER_FAILED, reason.strip())
+        valid = self._validate(instance, result.plan) if self.config.validate_plans else None
+        self.events.append(PlanEvent(*_head(event), steps=result.plan.steps, valid=valid))
+        return [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
 
     def _validate(self, instance: Instance, plan: Plan) -> bool:
-        from artiplan.formulations import domain_pddl, problem_pddl
         from artiplan.pddl.parser import parse_domain, parse_problem
         from artiplan.validate import validate
 
         report = validate(
-            parse_domain(domain_pddl(self.spec.model, self.spec.variant), "<domain>"),
-            parse_problem(problem_pddl(instance), "<problem>"),
+            parse_domain(self.formulation.domain_text(), "<domain>"),
+            parse_problem(self.formulation.problem_text(instance), "<problem>"),
             plan,
         )
         if not report.valid:
             raise InternalError(f"the planner's plan does not validate: {report.to_text()}")
         return True
 
-    # -- dispatch -------------------------------------------------------------------
-    def _command(self, m: Manipulation, kb: KnowledgeBase, percept: Percept) -> float:
-        """Rotation that brings the turned link (basic: the joint) from its estimate to target."""
-        if self.config.model is Model.CONDITIONAL:
-            current = percept.readings[m.turned - 1]
-            target = kb.belief.degrees()[m.turned - 1] + m.direction * self.grid.step
-        else:
-            current = percept.readings[m.joint - 1]
-            target = kb.belief.relative_degrees()[m.joint - 1] + m.direction * self.grid.step
-        return (target - current + 180.0) % 360.0 - 180.0
-
-    def _select(
-        self,
-        queue: list[Rotation],
-        kb: KnowledgeBase,
-        percept: Percept,
-        pose: Pose,
-        refusals: list[object],
-    ) -> _Candidate | None:
-        estimate = Pose(pose.base, percept.orientations)
-        midpoints = estimate.midpoints(self.obj)
-        for index, rotation in enumerate(queue):
-            step = encode_step(self.spec, kb.belief, rotation)
-            m = manipulation_of(self.spec, step)
-            command = self._command(m, kb, percept)
-            contact = sweep_contact(self.obj, _motion(self.obj, estimate, m, command), command)
-            if contact is not None:
-                refusals.append({"step": str(step), "refused": f"self-intersection: {contact}"})
-                continue
-            arms = choose_arms(m, midpoints, self.config.workspace, self.arms)
-            if arms is None:
-                refusals.append(
-                    {"step": str(step), "refused": "no free arm pair reaches the grasp points"}
-                )
-                continue
-            return _Candidate(index, step, m, arms, command)
-        return None
-
-    # -- the loop -------------------------------------------------------------------
-    def _replan(self, kb: KnowledgeBase, why: str) -> list[Rotation] | str:
-        """Count a replan and plan again from the belief; a string says why to abort."""
+    def _replan(self, kb: KnowledgeBase, why: str) -> list[Rotation] | Ending:
+        """Count a replan and plan again from the belief, unless the limit is reached."""
         if self.replans >= self.config.max_replans:
-            return f"replan limit ({self.config.max_replans}) reached"
+            return Ending(Stop.REPLAN_LIMIT, f"replan limit ({self.config.max_replans}) reached")
         self.replans += 1
-        self.events.append({"event": "replan", "number": self.replans, "reason": why})
+        self.events.append(ReplanEvent(self.replans, why))
         return self._plan(kb)
 
-    def _act(self, kb: KnowledgeBase, candidate: _Candidate, refusals: list[object]) -> str:
-        """Execute one step, perceive, and compare; returns "" on a match, else why not."""
-        expected = kb.expected(candidate.step)
+    # -- acting ---------------------------------------------------------------------
+    def _perceive(self, fallback: Configuration | None) -> Percept:
+        readings = None if fallback is None else belief_readings(self.formulation.frame, fallback)
+        return self.perception.observe(self.backend.look, readings)
+
+    def _act(
+        self, kb: KnowledgeBase, chosen: Dispatch, refusals: tuple[Refusal, ...]
+    ) -> ActionEvent:
+        """Execute one step, perceive, and compare with the expected state."""
+        expected = kb.expected(chosen.step)
         self.actions += 1
-        execution = self.executor.execute(
-            self.pose,
-            candidate.manipulation,
-            primitives(candidate.manipulation, candidate.arms, self.grid.step),
-            estimate=Pose(self.pose.base, self.percept.orientations),
-            command_deg=candidate.command_deg,
+        execution = self.backend.execute(
+            chosen.manipulation,
+            chosen.primitives,
+            estimate=self.percept.estimate,
+            command_deg=chosen.command_deg,
             action_number=self.actions,
-            rng=self.rng,
         )
-        self.pose = execution.pose
         if self.config.record_frames:
             self.frames.extend(execution.frames)
         if execution.failed_arm in self.arms:
             self.arms.remove(execution.failed_arm)
-        fallback = belief_readings(self.config.model, expected)
-        self.percept = self.perception.observe(self.pose, self.rng, fallback)
-        observed = self.percept.configuration
-        self.events.append(
-            {
-                "event": "action",
-                "number": self.actions,
-                "step": str(candidate.step),
-                "manipulation": str(candidate.manipulation),
-                "arms": {"turn": candidate.arms.turn, "hold": candidate.arms.hold},
-                "refused_first": refusals,
-                "primitives": execution.events,
-                "outcome": execution.outcome,
-                "expected_deg": list(expected.degrees()),
-                "observed_deg": list(observed.degrees()),
-                "true_deg": _degrees(self.pose.orientations),
-                "perception": self.percept.to_dict(),
-                "match": observed == expected,
-            }
+        self.percept = self._perceive(expected)
+        event = ActionEvent(self.actions, chosen, refusals, execution, expected, self.percept)
+        self.events.append(event)
+        kb.belief = self.percept.configuration
+        return event
+
+    def _step(self, kb: KnowledgeBase, planned: list[Rotation]) -> list[Rotation] | Ending:
+        """Send one rotation (or replan when none can go); what remains to do, or the end."""
+        percept = self.percept
+        selection = self.dispatcher.select(
+            planned, kb.belief, percept.readings, percept.estimate, self.arms
         )
-        kb.belief = observed
-        if observed == expected:
-            return ""
-        return (
-            f"observed {list(observed.degrees())} ≠ expected {list(expected.degrees())} "
-            f"after {execution.outcome}"
-        )
+        if selection.chosen is None:
+            self.events.append(BlockedEvent(selection.refusals))
+            if kb.belief == self.blocked_on:
+                return Ending(Stop.BLOCKED, BLOCKED)
+            self.blocked_on = kb.belief
+            return self._replan(kb, BLOCKED)
+        event = self._act(kb, selection.chosen, selection.refusals)
+        if not event.match:
+            return self._replan(kb, event.mismatch())
+        planned.pop(selection.chosen.index)
+        return planned
 
     def run(self) -> RunResult:
         """Run the loop to the goal, or until it aborts."""
-        config, obj, grid = self.config, self.obj, self.grid
-        initial, goal = lying_task(obj, grid, self.rng)
+        config = self.config
+        initial, goal = lying_task(self.obj, self.grid, self.rng)
         initial, goal = config.initial or initial, config.goal or goal
-        self.pose = self.start = centred_pose(obj, initial)
+        self.backend.reset(initial)
+        start = self.backend.pose
         if config.record_frames:
-            self.frames.append(Frame(self.pose, "initial configuration"))
-        self.percept = self.perception.observe(self.pose, self.rng, None)
-        self._perceived(self.percept, self.pose, "initial")
-        kb = KnowledgeBase(obj, grid, config.model, goal, self.percept.configuration)
+            self.frames.append(self.backend.snapshot("initial configuration"))
+        self.percept = self._perceive(None)
+        self.events.append(PerceiveEvent("initial", start, self.percept))
+        kb = KnowledgeBase(self.obj, self.grid, config.model, goal, self.percept.configuration)
         planned = self._plan(kb)
-        reason = ""
-        blocked_belief: Configuration | None = None
-        while not kb.at_goal:
-            if isinstance(planned, str):
-                reason = planned
-                break
+        while not kb.at_goal and not isinstance(planned, Ending):
             if self.actions >= config.max_actions:
-                reason = f"action limit ({config.max_actions}) reached"
+                planned = Ending(Stop.ACTION_LIMIT, f"action limit ({config.max_actions}) reached")
                 break
-            refusals: list[object] = []
-            candidate = self._select(planned, kb, self.percept, self.pose, refusals)
-            if candidate is None:
-                self.events.append({"event": "blocked", "refusals": refusals})
-                if blocked_belief == kb.belief:
-                    reason = "blocked: no remaining rotation can be executed"
-                    break
-                blocked_belief = kb.belief
-                planned = self._replan(kb, "blocked: no remaining rotation can be executed")
-                continue
-            mismatch = self._act(kb, candidate, refusals)
-            if not mismatch:
-                planned.pop(candidate.index)
-            else:
-                planned = self._replan(kb, mismatch)
-        return self._result(kb, initial, goal, reason)
+            planned = self._step(kb, planned)
+        # At the goal, a replan that could not happen any more does not matter.
+        ending = planned if isinstance(planned, Ending) and not kb.at_goal else GOAL
+        return self._result(kb, initial, goal, start, ending)
 
     def _result(
-        self, kb: KnowledgeBase, initial: Configuration, goal: Configuration, reason: str
+        self,
+        kb: KnowledgeBase,
+        initial: Configuration,
+        goal: Configuration,
+        start: Pose,
+        ending: Ending,
     ) -> RunResult:
-        pose = self.pose
+        pose = self.backend.pose
         success = kb.at_goal and pose.nearest(self.grid) == goal
         if kb.at_goal and not success:
             reason = "believed at the goal, but the true configuration differs"
+            ending = Ending(Stop.WRONG_BELIEF, reason)
         error = final_error(pose, goal)
         summary = {
             "success": success,
@@ -297,68 +255,58 @@ class RobotLoop:
             "actions": self.actions,
             "replans": self.replans,
             "final_error_deg": round(error, 2),
-            "reason": reason or "goal reached",
-            "final_true_deg": _degrees(pose.orientations),
+            "reason": ending.reason or "goal reached",
+            "final_true_deg": degrees(pose),
         }
         if self.config.record_frames:
-            caption = "final configuration" if success else f"stopped: {reason}"
-            self.frames.append(Frame(pose, caption))
+            caption = "final configuration" if success else f"stopped: {ending.reason}"
+            self.frames.append(self.backend.snapshot(caption))
+        trace = trace_document(self._config_record(), initial, goal, self.events, summary)
         return RunResult(
             success=success,
             believed_goal=kb.at_goal,
             actions=self.actions,
             replans=self.replans,
             final_error_deg=error,
-            reason=reason,
+            stop=ending.stop,
+            reason=ending.reason,
             obj=self.obj,
             initial=initial,
             goal=goal,
-            start=self.start,
+            start=start,
             final=pose,
-            trace=self._trace(initial, goal, summary),
+            events=tuple(self.events),
+            trace=trace,
             frames=self.frames,
         )
 
-    def _perceived(self, percept: Percept, pose: Pose, when: str) -> None:
-        self.events.append(
-            {
-                "event": "perceive",
-                "when": when,
-                "true_deg": _degrees(pose.orientations),
-                **percept.to_dict(),
-            }
-        )
-
-    def _trace(
-        self, initial: Configuration, goal: Configuration, summary: dict[str, object]
-    ) -> dict[str, object]:
+    def _config_record(self) -> dict[str, object]:
         c = self.config
         return {
-            "format": "artiplan-trace",
-            "version": 1,
-            "config": {
-                "preset": c.preset.name,
-                "joints": self.obj.joints,
-                "link_length_m": self.obj.lengths[0],
-                "joint_kind": c.preset.kind.value,
-                "step": c.step,
-                "model": c.model.value,
-                "variant": "exact",
-                "noise_deg": c.noise_deg,
-                "dropout": c.dropout,
-                "slip": c.faults.slip,
-                "forced_slips": list(c.faults.forced_slips),
-                "actuation_deg": c.faults.actuation_deg,
-                "failing_gripper": c.faults.failing_gripper,
-                "seed": c.seed,
-                "planner": self.planner.name,
-                "max_replans": c.max_replans,
-            },
-            "initial_deg": list(initial.degrees()),
-            "goal_deg": list(goal.degrees()),
-            "events": self.events,
-            "summary": summary,
+            "preset": c.preset.name,
+            "joints": self.obj.joints,
+            "link_length_m": self.obj.lengths[0],
+            "joint_kind": c.preset.kind.value,
+            "step": c.step,
+            "model": c.model.value,
+            "variant": self.formulation.variant.value,
+            "noise_deg": c.noise_deg,
+            "dropout": c.dropout,
+            "slip": c.faults.slip,
+            "forced_slips": list(c.faults.forced_slips),
+            "actuation_deg": c.faults.actuation_deg,
+            "failing_gripper": c.faults.failing_gripper,
+            "seed": c.seed,
+            "planner": self.planner.name,
+            "max_replans": c.max_replans,
         }
+
+
+GOAL = Ending(Stop.GOAL_REACHED, "")
+
+
+def _head(event: PlanEvent) -> tuple[str, Status, str, Configuration, float]:
+    return event.planner, event.status, event.problem, event.initial, event.wall_seconds
 
 
 def run_loop(config: RunConfig, planner: Planner) -> RunResult:

@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 
 from artiplan.engines.protocol import Planner
 from artiplan.formulations import Model
-from artiplan.robot.loop import RunConfig, run_loop
+from artiplan.robot.loop import RunConfig, Stop, run_loop
 
 
 @dataclass(frozen=True, slots=True)
@@ -68,7 +68,7 @@ def run_trials(
                 )
                 result = run_loop(config, planner)
                 successes += result.success
-                blocked += result.reason.startswith("blocked")
+                blocked += result.stop is Stop.BLOCKED
                 errors.append(result.final_error_deg)
                 replans.append(result.replans)
             rows.append(

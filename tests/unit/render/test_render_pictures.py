@@ -13,7 +13,7 @@ from artiplan.formulations import Model
 from artiplan.render.animation import execution_gif
 from artiplan.render.pictures import configuration_png, outcome_png
 from artiplan.render.robustness import robustness_png
-from artiplan.robot.execute import Faults
+from artiplan.robot.backend import Faults
 from artiplan.robot.loop import RunConfig, run_loop
 from artiplan.robot.scene import Workspace, preset
 from artiplan.robot.trials import TrialRow

@@ -6,8 +6,9 @@ import random
 import statistics
 
 from artiplan.model import ArticulatedObject, Side
+from artiplan.robot.backend import Execution, Faults, Outcome
 from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, primitives
-from artiplan.robot.execute import FORCED_SLIP_FRACTION, Execution, Executor, Faults
+from artiplan.robot.execute import FORCED_SLIP_FRACTION, Executor
 from artiplan.robot.scene import JointKind, Pose
 
 OBJ = ArticulatedObject.uniform(5, 0.2)
@@ -33,33 +34,33 @@ def _execute(
 
 def test_clean_rotation_turns_the_downstream_side_and_keeps_the_held_link() -> None:
     run = _execute(Executor(OBJ, JointKind.STIFF, Faults(actuation_deg=0.0)))
-    assert run.outcome == "done"
+    assert run.outcome is Outcome.DONE
     assert run.pose.orientations[0] == 0.0
     assert all(abs(t - 90.0) < 2.0 for t in run.pose.orientations[1:])
-    assert [e["kind"] for e in run.events] == [p.kind.value for p in SEQUENCE]
+    assert [e.to_dict()["kind"] for e in run.records] == [p.kind.value for p in SEQUENCE]
     assert SEQUENCE[0].kind is Kind.HOLD and SEQUENCE[0].arm == "left"
 
 
 def test_forced_slip_turns_only_part_of_the_step() -> None:
     faults = Faults(actuation_deg=0.0, forced_slips=(3,))
     run = _execute(Executor(OBJ, JointKind.STIFF, faults), number=3)
-    assert run.outcome == "slipped"
+    assert run.outcome is Outcome.SLIPPED
     assert abs(run.pose.orientations[1] - 90.0 * FORCED_SLIP_FRACTION) < 2.0
 
 
 def test_grasp_at_a_wrong_estimate_misses_and_nothing_moves() -> None:
     wrong = Pose((0.0, 0.0), (0.0, 60.0, 60.0, 60.0, 60.0))  # l2 believed 60° off
     run = _execute(Executor(OBJ, JointKind.STIFF, Faults()), estimate=wrong)
-    assert run.outcome == "missed"
+    assert run.outcome is Outcome.MISSED
     assert run.pose == START
 
 
 def test_failing_gripper_fails_from_its_action_on() -> None:
     faults = Faults(failing_gripper="left", gripper_fails_at=2)
     executor = Executor(OBJ, JointKind.STIFF, faults)
-    assert _execute(executor, number=1).outcome == "done"
+    assert _execute(executor, number=1).outcome is Outcome.DONE
     failed = _execute(executor, number=2)
-    assert failed.outcome == "gripper-failed" and failed.failed_arm == "left"
+    assert failed.outcome is Outcome.GRIPPER_FAILED and failed.failed_arm == "left"
     assert failed.pose == START
 
 

@@ -11,7 +11,7 @@ from artiplan.engines import registry
 from artiplan.engines.protocol import Planner
 from artiplan.formulations import Model
 from artiplan.model import Configuration, Grid
-from artiplan.robot.execute import Faults
+from artiplan.robot.backend import Faults
 from artiplan.robot.loop import RunConfig, run_loop
 from artiplan.robot.scene import JointKind, Preset, preset
 

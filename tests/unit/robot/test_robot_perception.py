@@ -9,12 +9,24 @@ import statistics
 import pytest
 
 from artiplan.errors import InputError
-from artiplan.formulations import Model
+from artiplan.formulations import AngleFrame, Model, formulation
 from artiplan.model import Configuration, Grid
-from artiplan.robot.perception import Perception
+from artiplan.robot.backend import BackendSetup
+from artiplan.robot.kinematic import SimulatedTags
+from artiplan.robot.perception import Look, Perception
 from artiplan.robot.scene import Pose, angle_error, preset
 
 SIGMA = 3.0
+
+
+def _frame(model: Model) -> AngleFrame:
+    return formulation(model).frame
+
+
+def _tags(pose: Pose, seed: int, sigma: float = 0.0, dropout: float = 0.0) -> Look:
+    """The kinematic backend's tag sensor looking at ``pose``."""
+    tags = SimulatedTags(sigma, dropout, random.Random(seed))
+    return lambda frame: tags.look(pose, frame)
 
 
 def _errors(model: Model, samples: int = 400) -> list[float]:
@@ -22,11 +34,11 @@ def _errors(model: Model, samples: int = 400) -> list[float]:
     obj = preset("seven-stiff").object()
     grid = Grid(90)
     pose = Pose.of(obj, Configuration.from_degrees((0, 90, 90, 0, 0, 270, 0), grid))
-    perception = Perception(model, grid, sigma=SIGMA, looks=1)  # one look: no averaging
-    rng = random.Random(7)
+    perception = Perception(_frame(model), grid, looks=1)  # one look: no averaging
+    look = _tags(pose, 7, sigma=SIGMA)
     per_link: list[list[float]] = [[] for _ in range(obj.joints)]
     for _ in range(samples):
-        percept = perception.observe(pose, rng, (0.0,) * obj.joints)
+        percept = perception.observe(look, (0.0,) * obj.joints)
         pairs = zip(percept.orientations, pose.orientations, strict=True)
         for i, (estimate, true) in enumerate(pairs):
             signed = (estimate - true + 180.0) % 360.0 - 180.0
@@ -53,7 +65,7 @@ def test_noise_free_perception_discretises_exactly_in_both_models() -> None:
     grid = Grid(90)
     config = Configuration.from_degrees((90, 180, 90), grid)
     for model in Model:
-        percept = Perception(model, grid).observe(Pose.of(obj, config), random.Random(1), None)
+        percept = Perception(_frame(model), grid).observe(_tags(Pose.of(obj, config), 1), None)
         assert percept.configuration == config
         assert not any(percept.ambiguous)
 
@@ -62,8 +74,8 @@ def test_reading_near_a_bin_boundary_is_ambiguous() -> None:
     obj = preset("three-loose").object()
     grid = Grid(90)
     pose = Pose(obj.base, (44.0, 0.0, 0.0))  # 1° from the 45° boundary
-    percept = Perception(Model.CONDITIONAL, grid, margin_deg=5.0, looks=1).observe(
-        pose, random.Random(1), None
+    percept = Perception(_frame(Model.CONDITIONAL), grid, margin_deg=5.0, looks=1).observe(
+        _tags(pose, 1), None
     )
     assert percept.ambiguous == (True, False, False)
     assert percept.configuration.orientations[0] == 0
@@ -74,8 +86,8 @@ def test_missing_tag_keeps_the_previous_estimate_and_is_marked_stale() -> None:
     grid = Grid(90)
     pose = Pose.of(obj, Configuration((1,) * 7, grid))
     fallback = tuple(float(v) for v in range(7))
-    perception = Perception(Model.CONDITIONAL, grid, dropout=0.6, looks=1)
-    percept = perception.observe(pose, random.Random(3), fallback)
+    perception = Perception(_frame(Model.CONDITIONAL), grid, looks=1)
+    percept = perception.observe(_tags(pose, 3, dropout=0.6), fallback)
     assert any(percept.stale)
     for i, stale in enumerate(percept.stale):
         expected = fallback[i] if stale else 90.0
@@ -84,4 +96,4 @@ def test_missing_tag_keeps_the_previous_estimate_and_is_marked_stale() -> None:
 
 def test_negative_noise_is_an_input_error() -> None:
     with pytest.raises(InputError, match="noise"):
-        Perception(Model.BASIC, Grid(90), sigma=-1.0)
+        BackendSetup(preset("seven-stiff"), noise_deg=-1.0)

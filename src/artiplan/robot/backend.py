@@ -1,0 +1,206 @@
+"""The robot backend interface: the world the loop acts in (README, "Robot backends").
+
+A backend owns the true state of the object (reset to a configuration), the tag sensor
+(one look: a reading per link, or not detected), which arm pair can reach a
+manipulation's grasp points, the execution of one manipulation as its primitives (a typed
+:class:`Outcome`), and frames for pictures. The loop, the knowledge base, the monitor,
+replanning, the dispatcher and the perception post-processing (averaging looks,
+discretisation, ambiguity, stale tags) are shared by every backend; backends are made by
+name from :data:`artiplan.robot.registry.BACKENDS`.
+"""
+
+from __future__ import annotations
+
+import enum
+import random
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Protocol
+
+from artiplan.errors import InputError
+from artiplan.formulations import AngleFrame
+from artiplan.model import ArticulatedObject, Configuration
+from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive
+from artiplan.robot.geometry import Contact
+from artiplan.robot.scene import Point, Pose, Preset, Workspace
+
+
+class Outcome(enum.Enum):
+    """How executing one manipulation ended."""
+
+    DONE = "done"
+    SLIPPED = "slipped"  # the turning gripper slipped: only part of the rotation happened
+    MISSED = "missed"  # a gripper closed on nothing: the link was not where estimated
+    GRIPPER_FAILED = "gripper-failed"  # a gripper did not close
+    BLOCKED = "blocked"  # contact: the links jammed and the motion stopped
+    UNREACHABLE = "unreachable"  # a grasp point is out of the assigned arm's reach
+    IK_FAILED = "ik-failed"  # no joint trajectory was found for a primitive
+
+
+@dataclass(frozen=True, slots=True)
+class Faults:
+    """Faults injected into execution (what each backend supports of them, it documents).
+
+    Actuation error σ in degrees; slip probability per grasp, and action numbers on which
+    the grasp slips for sure; a gripper (``left``/``right``) that stops closing from action
+    ``gripper_fails_at`` on; how far (metres) a gripper may close from the link and still
+    grasp it.
+    """
+
+    actuation_deg: float = 1.0
+    slip: float = 0.0
+    forced_slips: tuple[int, ...] = ()
+    failing_gripper: str | None = None
+    gripper_fails_at: int = 1
+    grasp_tolerance: float = 0.06
+
+    def __post_init__(self) -> None:
+        if not self.actuation_deg >= 0:
+            raise InputError(f"actuation error must be ≥ 0 degrees, got {self.actuation_deg}")
+        if not 0 <= self.slip <= 1:
+            raise InputError(f"slip probability must be in [0, 1], got {self.slip}")
+        if self.failing_gripper not in (None, "left", "right"):
+            raise InputError(f"no gripper called {self.failing_gripper!r} (left, right)")
+
+
+@dataclass(frozen=True, slots=True)
+class BackendSetup:
+    """What a backend is made for: the object and its joints, faults, tag noise, the table.
+
+    ``noise_deg`` (σ of a tag reading) and ``dropout`` (probability a tag is not detected
+    in a look) are the simulated sensor's; an image-based sensor may ignore them.
+    """
+
+    preset: Preset
+    faults: Faults = field(default_factory=Faults)
+    noise_deg: float = 0.0
+    dropout: float = 0.0
+    workspace: Workspace = field(default_factory=Workspace)
+
+    def __post_init__(self) -> None:
+        if not self.noise_deg >= 0:
+            raise InputError(f"perception noise must be ≥ 0 degrees, got {self.noise_deg}")
+        if not 0 <= self.dropout < 1:
+            raise InputError(f"tag dropout must be in [0, 1), got {self.dropout}")
+
+
+@dataclass(frozen=True, slots=True)
+class TagLook:
+    """One look of the camera: where ``j1`` is, and each link's reading in the requested
+    frame, in degrees (``None``: that tag was not detected)."""
+
+    base: Point
+    readings: tuple[float | None, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Frame:
+    """One picture of the execution: the true pose, highlighted links, gripper positions."""
+
+    pose: Pose
+    caption: str
+    held: int | None = None
+    turned: int | None = None
+    grippers: tuple[tuple[str, Point], ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class PrimitiveRecord:
+    """What one primitive did: its grasp target, the rotation commanded and achieved, and
+    the outcome if it ended the manipulation (or slipped)."""
+
+    primitive: Primitive
+    target: Point | None = None
+    commanded: float | None = None
+    actual: float | None = None
+    outcome: Outcome | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready form for the trace."""
+        out = self.primitive.to_dict()
+        if self.target is not None:
+            out["target"] = [round(self.target[0], 3), round(self.target[1], 3)]
+        if self.commanded is not None and self.actual is not None:
+            out.update(commanded=round(self.commanded, 2), actual=round(self.actual, 2))
+        if self.outcome is not None:
+            out["outcome"] = self.outcome.value
+        return out
+
+
+@dataclass(frozen=True, slots=True)
+class ContactRecord:
+    """A contact that stopped a motion, ``at_fraction`` of the way through it."""
+
+    contact: Contact
+    at_fraction: float
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready form for the trace."""
+        return {"contact": str(self.contact), "at_fraction": round(self.at_fraction, 3)}
+
+
+Record = PrimitiveRecord | ContactRecord
+
+
+@dataclass(frozen=True, slots=True)
+class Execution:
+    """What executing one manipulation did: the new true pose, records, frames, and the arm
+    whose gripper failed (the loop takes it out of service)."""
+
+    pose: Pose
+    outcome: Outcome = Outcome.DONE
+    records: tuple[Record, ...] = ()
+    frames: tuple[Frame, ...] = ()
+    failed_arm: str | None = None
+
+
+class RobotBackend(Protocol):
+    """A robot and its world (see the module docstring). Randomness, if any, comes from the
+    run's one ``random.Random``, given to the factory."""
+
+    @property
+    def obj(self) -> ArticulatedObject:
+        """The object manipulated."""
+        ...
+
+    @property
+    def pose(self) -> Pose:
+        """The true state: for judging success and for traces, never for decisions."""
+        ...
+
+    def reset(self, configuration: Configuration) -> None:
+        """Lay the object in ``configuration`` where both arms reach."""
+        ...
+
+    def look(self, frame: AngleFrame) -> TagLook:
+        """One look of the tag sensor, readings in ``frame`` (the formulation's)."""
+        ...
+
+    def reach(
+        self, manipulation: Manipulation, estimate: Pose, available: Sequence[str]
+    ) -> ArmChoice | None:
+        """The arms (among ``available``) that can turn and hold the grasp points of
+        ``manipulation`` on the estimated pose; ``None`` if no pair reaches."""
+        ...
+
+    def execute(
+        self,
+        manipulation: Manipulation,
+        primitives: Sequence[Primitive],
+        *,
+        estimate: Pose,
+        command_deg: float,
+        action_number: int,
+    ) -> Execution:
+        """Run ``primitives`` (grasp targets from ``estimate``, turning by ``command_deg``)."""
+        ...
+
+    def snapshot(self, caption: str) -> Frame:
+        """A picture of the current true state."""
+        ...
+
+
+class BackendFactory(Protocol):
+    """Makes a backend for ``setup``; it draws random numbers from ``rng`` only."""
+
+    def __call__(self, setup: BackendSetup, rng: random.Random) -> RobotBackend: ...
