@@ -27,7 +27,10 @@ def add_parser(subparsers: Any) -> None:
     )
     # Numbers are read as text and checked in run(), so that every bad value gets the
     # same one-line error instead of argparse's usage block.
-    parser.add_argument("model", nargs="?", help="basic or conditional")
+    from artiplan.formulations import FORMULATIONS
+
+    models = " or ".join(model.value for model in FORMULATIONS)
+    parser.add_argument("model", nargs="?", help=f"a registered formulation: {models}")
     parser.add_argument("--joints", metavar="N", help="number of joints (= links), at least 1")
     parser.add_argument("--step", metavar="DEG", help="angle step δ in degrees; divides 360")
     parser.add_argument("--seed", metavar="S", help="random seed (default 1)")
@@ -53,7 +56,7 @@ def run(args: argparse.Namespace) -> int:
     """Generate and write; prints one line per directory written."""
     from dataclasses import replace
 
-    from artiplan.formulations import Model, Variant
+    from artiplan.formulations import FORMULATIONS, Model, Variant
     from artiplan.instances import (
         cap_suite,
         generate_instance,
@@ -65,7 +68,8 @@ def run(args: argparse.Namespace) -> int:
 
     forms = [x for x in (args.model, args.suite, args.source) if x is not None]
     if len(forms) != 1:
-        raise InputError("give exactly one of: a model (basic|conditional), --suite, --from")
+        models = "|".join(model.value for model in FORMULATIONS)
+        raise InputError(f"give exactly one of: a model ({models}), --suite, --from")
     variant = Variant.parse(args.variant) if args.variant is not None else None
     if args.suite is not None:
         if args.suite not in SUITES:

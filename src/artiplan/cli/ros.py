@@ -23,7 +23,10 @@ def add_parser(subparsers: Any) -> None:
     )
     parser.add_argument("--goal", required=True, metavar="DEG,…", help="goal orientations")
     parser.add_argument("--step", default="90", metavar="DEG", help="angle step (default 90)")
-    parser.add_argument("--model", default="conditional", help="conditional or basic")
+    from artiplan.formulations import Model
+
+    models = " or ".join(m.value for m in Model)
+    parser.add_argument("--model", default="conditional", help=models)
     parser.add_argument("--link-length", default="0.2", metavar="M", help="metres (default 0.2)")
     parser.add_argument("--planner", default="builtin", help="registered planner")
     parser.add_argument("--duration", metavar="S", help="stop after S seconds (default: never)")

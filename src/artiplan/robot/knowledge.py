@@ -15,15 +15,7 @@ from typing import Any
 
 from artiplan.engines.protocol import Limits, Planner, PlanResult
 from artiplan.errors import InternalError
-from artiplan.formulations import (
-    Model,
-    Variant,
-    decode_state,
-    domain_pddl,
-    initial_atoms,
-    problem_pddl,
-    successor_configuration,
-)
+from artiplan.formulations import Formulation, Model, Variant, formulation
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.plan import PlanStep
@@ -41,6 +33,11 @@ class KnowledgeBase:
     variant: Variant = Variant.EXACT
     generation: int = field(default=0)  # how many problems have been generated
     _simulator: Any = field(default=None, repr=False)  # built once: the objects never change
+
+    @property
+    def formulation(self) -> Formulation:
+        """The formulation the problems are written in."""
+        return formulation(self.model, self.variant)
 
     def instance(self) -> Instance:
         """The planning task from the current belief to the goal (regenerated each call)."""
@@ -60,8 +57,8 @@ class KnowledgeBase:
         instance = self.instance()
         with tempfile.TemporaryDirectory(prefix="artiplan-kb-") as tmp:
             domain, problem = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
-            domain.write_text(domain_pddl(self.model, self.variant), encoding="utf-8")
-            problem.write_text(problem_pddl(instance), encoding="utf-8")
+            domain.write_text(self.formulation.domain_text(), encoding="utf-8")
+            problem.write_text(self.formulation.problem_text(instance), encoding="utf-8")
             result = planner.solve(domain, problem, limits)
         return instance, replace(result, log_path=None)
 
@@ -81,17 +78,18 @@ class KnowledgeBase:
             self.model,
             self.variant,
         )
+        made = self.formulation
         if self._simulator is None:
             from artiplan.pddl.parser import parse_domain, parse_problem
             from artiplan.validate.semantics import Simulator
 
             self._simulator = Simulator(
-                parse_domain(domain_pddl(self.model, self.variant), "<kb domain>"),
-                parse_problem(problem_pddl(instance), "<kb problem>"),
+                parse_domain(made.domain_text(), "<kb domain>"),
+                parse_problem(made.problem_text(instance), "<kb problem>"),
             )
-        atoms = self._simulator.successor(initial_atoms(instance), step)
-        expected = decode_state(instance, atoms)
-        physical = successor_configuration(instance, self.belief, step)
+        atoms = self._simulator.successor(made.initial_atoms(instance), step)
+        expected = made.decode_state(self.obj, self.grid, atoms)
+        physical = made.successor(self.obj, self.belief, step)
         if self.variant is Variant.EXACT and expected != physical:
             raise InternalError(
                 f"{step}: PDDL effect {expected.degrees()} differs from the physical "

@@ -3,7 +3,7 @@
 For random objects, grids and states, every applicable ground action is simulated with the
 validator's simulator (VAL semantics) and compared with (a) ``Configuration.rotated`` and
 (b) forward kinematics: rotate the moving points about the joint, re-read orientations.
-The robot meaning of a step is taken from contract 5 (in ``formulation_checks``), not from
+The robot meaning of a step is the README's gripper rule (in ``formulation_checks``), not from
 the package under test.
 """
 
