@@ -76,20 +76,9 @@ def format_effect(effect: Effect) -> str:
     raise TypeError(f"not an effect: {effect!r}")
 
 
-#: The order requirements are printed in (the generated domains' order since version 1);
-#: any other requirement follows, alphabetically.
-REQUIREMENT_ORDER = (
-    ":strips",
-    ":typing",
-    ":equality",
-    ":negative-preconditions",
-    ":disjunctive-preconditions",
-    ":existential-preconditions",
-    ":universal-preconditions",
-    ":quantified-preconditions",
-    ":conditional-effects",
-    ":adl",
-)
+#: The requirements printed first, in this order (the generated domains' order since
+#: version 1); any others follow alphabetically.
+REQUIREMENT_ORDER = (":strips", ":typing", ":equality", ":negative-preconditions")
 
 
 def format_requirements(requirements: frozenset[str]) -> str:

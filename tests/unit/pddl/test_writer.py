@@ -57,3 +57,22 @@ def test_teriyaki_round_trip(teriyaki: Path) -> None:
 def test_fixture_round_trip(path: Path) -> None:
     domain = load_domain(path)
     assert parse_domain(format_domain(domain)) == domain
+
+
+def test_requirements_core_first_then_alphabetical() -> None:
+    from artiplan.pddl.writer import format_requirements
+
+    names = frozenset({":conditional-effects", ":typing", ":strips", ":adl", ":equality"})
+    assert format_requirements(names) == (
+        "(:requirements :strips :typing :equality :adl :conditional-effects)"
+    )
+    assert format_requirements(frozenset()) == ""
+
+
+def test_block_layout_one_conjunct_per_line_after_comments() -> None:
+    text = format_domain(parse_domain(ADL), comments=("made here", ""))
+    lines = text.splitlines()
+    assert lines[:3] == ["; made here", ";", "(define (domain adl)"]
+    assert "  (:types b - a a c)" in lines
+    assert "    :effect (and" in lines and "      (r)" in lines
+    assert text.endswith(")))))))\n")
