@@ -1,7 +1,10 @@
-"""The robot loop on a simulated dual-arm manipulator (paper sections 2.1 and 3).
+"""The robot loop on a dual-arm manipulator (paper sections 2.1 and 3).
 
-``scene`` (object, presets, arms' reach, true pose) → ``perception`` (noisy QR tags) →
-``knowledge`` (belief, problem regeneration) → planner → ``dispatch`` (primitive
-sequences, arm choice) → ``execute`` (faults, self-contact) → ``loop`` (monitor,
-replanning); ``trials`` for robustness, ``ros_node`` for ROS 2.
+``backend`` (the :class:`~artiplan.robot.backend.RobotBackend` interface: true state,
+tag sensing, reach, execution, frames) with ``registry`` (backends by name) and its first
+implementation ``kinematic`` (``scene``, ``execute``: the world simulated here) →
+``perception`` (looks → belief) → ``knowledge`` (belief, problem regeneration) → planner →
+``dispatch`` (the one dispatcher: primitive sequences, arm choice, contact check) →
+``loop`` (monitor, replanning; ``events`` for the trace); ``trials`` for robustness,
+``ros_session`` and ``ros_node`` for ROS 2.
 """
