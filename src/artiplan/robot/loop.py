@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import enum
 import random
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from artiplan.engines.protocol import Limits, Planner, Status
 from artiplan.errors import InternalError
@@ -84,6 +84,9 @@ class Ending:
     reason: str
 
 
+GOAL = Ending(Stop.GOAL_REACHED, "")
+
+
 @dataclass(slots=True)
 class RunResult:
     """How a run ended, with its events, trace (JSON-ready) and animation frames.
@@ -143,7 +146,7 @@ class RobotLoop:
             reason = f"planner {result.planner}: {result.status.value} {result.message}"
             return Ending(Stop.PLANNER_FAILED, reason.strip())
         valid = self._validate(instance, result.plan) if self.config.validate_plans else None
-        self.events.append(PlanEvent(*_head(event), steps=result.plan.steps, valid=valid))
+        self.events.append(replace(event, steps=result.plan.steps, valid=valid))
         return [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
 
     def _validate(self, instance: Instance, plan: Plan) -> bool:
@@ -300,13 +303,6 @@ class RobotLoop:
             "planner": self.planner.name,
             "max_replans": c.max_replans,
         }
-
-
-GOAL = Ending(Stop.GOAL_REACHED, "")
-
-
-def _head(event: PlanEvent) -> tuple[str, Status, str, Configuration, float]:
-    return event.planner, event.status, event.problem, event.initial, event.wall_seconds
 
 
 def run_loop(config: RunConfig, planner: Planner) -> RunResult:
