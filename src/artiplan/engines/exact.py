@@ -7,7 +7,6 @@ before reporting SOLVED. An instance.json may stand in for the problem (or the d
 
 from __future__ import annotations
 
-import resource
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -15,6 +14,7 @@ from pathlib import Path
 from artiplan.engines.protocol import Limits, PlanResult, Status
 from artiplan.errors import ArtiplanError, InternalError, NotArticulatedError, UnsolvableError
 from artiplan.plan import Plan
+from artiplan.usage import peak_memory_mb
 
 
 def optimal_comment(plan: Plan) -> str:
@@ -121,7 +121,7 @@ class ExactPlanner:
             plan=plan,
             cpu_seconds=time.process_time() - cpu,
             wall_seconds=time.perf_counter() - wall,
-            peak_memory_mb=resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+            peak_memory_mb=peak_memory_mb(),
             message=message,
             stats=stats,
             optimal=status is Status.SOLVED,

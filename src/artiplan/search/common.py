@@ -8,6 +8,7 @@ import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
+from artiplan import usage
 from artiplan.grounding.task import Operator, Task
 
 
@@ -51,8 +52,8 @@ def no_progress(_engine: str, _counters: Mapping[str, float | int]) -> None:
 
 
 def peak_memory_mb() -> float:
-    """Peak resident set size of this process, in MB."""
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+    """Peak resident set size of this process, in MB (measured by :mod:`artiplan.usage`)."""
+    return usage.peak_memory_mb()
 
 
 def current_memory_mb() -> float:
