@@ -70,15 +70,17 @@ def optimum_key(key: RunKey) -> RunKey:
 
 
 def instance_name(key: RunKey) -> str:
-    """Directory name of a run's instance under ``DIR/instances`` (contract 4's naming)."""
+    """Directory name of a run's instance under ``DIR/instances``, named as ``artiplan
+    generate`` names it (README, *Generating instances*)."""
     from artiplan.formulations import Model, Variant
-    from artiplan.instances import instance_name as contract_name
+    from artiplan.instances import instance_name as generated_name
 
-    return contract_name(Model(key.model), Variant(key.variant), key.joints, key.step, key.seed)
+    return generated_name(Model(key.model), Variant(key.variant), key.joints, key.step, key.seed)
 
 
 def prepare_instances(keys: Iterable[RunKey], directory: Path) -> dict[str, tuple[str, str]]:
-    """Generate (contract 4) and write each distinct instance; name → (domain, problem) text."""
+    """Generate each distinct instance with the seeded generator (README, *Generating
+    instances*) and write it; name → (domain, problem) text."""
     from artiplan.formulations import Model, Variant
     from artiplan.instances import generate_instance
 

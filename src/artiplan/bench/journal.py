@@ -13,18 +13,15 @@ from collections.abc import Callable, Iterable, Sequence
 from pathlib import Path
 from types import TracebackType
 
+from artiplan.bench.records import COLUMNS, Row
 from artiplan.bench.spec import RunKey
 from artiplan.errors import InputError
 from artiplan.fileio import atomic_write_text
 
-#: The columns of every results file, in order (the issue's list, then a diagnostic).
-COLUMNS: tuple[str, ...] = (
-    "experiment", "model", "variant", "joints", "step", "seed", "planner",
-    "status", "cpu", "wall", "memory", "length", "optimum", "valid", "message",
-)
+__all__ = ["COLUMNS", "Journal", "done_keys", "read_rows"]
 
 
-def read_rows(path: Path, columns: Sequence[str] = COLUMNS) -> list[dict[str, str]]:
+def read_rows(path: Path, columns: Sequence[str] = COLUMNS) -> list[Row]:
     """Every complete row of a journal; a torn trailing line is ignored."""
     if not path.exists():
         return []
@@ -39,14 +36,14 @@ def read_rows(path: Path, columns: Sequence[str] = COLUMNS) -> list[dict[str, st
         )
     if not lines[-1].endswith("\n"):
         lines = lines[:-1]  # torn by a kill in mid-write
-    rows: list[dict[str, str]] = []
+    rows: list[Row] = []
     for record in csv.reader(io.StringIO("".join(lines[1:]))):
         if len(record) == len(columns):
             rows.append(dict(zip(columns, record, strict=True)))
     return rows
 
 
-def done_keys(rows: Iterable[dict[str, str]]) -> set[RunKey]:
+def done_keys(rows: Iterable[Row]) -> set[RunKey]:
     """The keys of runs already in a journal."""
     return {RunKey.from_row(row) for row in rows}
 
@@ -60,8 +57,8 @@ class Journal:
         self._handle: io.TextIOWrapper | None = None
 
     def open(
-        self, *, resume: bool, drop: Callable[[dict[str, str]], bool] | None = None
-    ) -> list[dict[str, str]]:
+        self, *, resume: bool, drop: Callable[[Row], bool] | None = None
+    ) -> list[Row]:
         """Open for appending; returns the rows kept (none unless ``resume``).
 
         With ``drop``, resumed rows it selects are removed (the file is rewritten atomically)
@@ -90,7 +87,7 @@ class Journal:
             with open(self.path, "r+b") as handle:
                 handle.truncate(data.rfind(b"\n") + 1)
 
-    def append(self, row: dict[str, str]) -> None:
+    def append(self, row: Row) -> None:
         """Write one row and fsync it."""
         self._write_line([row.get(column, "") for column in self.columns])
 

@@ -1,4 +1,4 @@
-"""The paper's figures from results rows, with matplotlib's Agg backend (no display)."""
+"""The paper's figures from run records, with matplotlib's Agg backend (no display)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
-from artiplan.bench.stats import Cell, Row, cells, is_solved, supported_planners
+from artiplan.bench.records import RunRecord
+from artiplan.bench.stats import Cell, cells, supported_planners
 
 MARKERS = "osD^vP*Xh<>"
 
@@ -60,9 +61,9 @@ def _floor(value: float) -> float:
     return max(value, 1e-3)  # a log axis cannot show 0 s
 
 
-def _style(rows: Sequence[Row], planner: str) -> tuple[str, str]:
+def _style(runs: Sequence[RunRecord], planner: str) -> tuple[str, str]:
     """The same colour and marker for a planner in every figure of a run."""
-    index = list(dict.fromkeys(r["planner"] for r in rows)).index(planner)
+    index = list(dict.fromkeys(r.key.planner for r in runs)).index(planner)
     return f"C{index % 10}", MARKERS[index % len(MARKERS)]
 
 
@@ -75,10 +76,10 @@ def _mark_unsolved(axes: Any, points: Sequence[tuple[int, Cell]], marker: str,
                   markersize=11, markerfacecolor="none", color=color)
 
 
-def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
+def fig6(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
     """Mean CPU time against j*, conditional model at 90°, one line per planner (Fig. 6)."""
     plt = _pyplot()
-    mine = [r for r in rows if r["experiment"] == "E2"]
+    mine = [r for r in runs if r.key.experiment == "E2"]
     table = cells(mine, cutoff)
     figure, axes = plt.subplots(figsize=(9.0, 4.8))
     for planner in supported_planners(mine, "conditional"):
@@ -87,7 +88,7 @@ def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
             continue
         xs = [j for j, _ in points]
         ys = [_floor(c.mean_cpu) for _, c in points]
-        color, marker = _style(rows, planner)
+        color, marker = _style(runs, planner)
         axes.plot(xs, ys, marker=marker, color=color, label=planner)
         _mark_unsolved(axes, points, marker, color)
     _runtime_axes(axes, cutoff)
@@ -101,10 +102,10 @@ def fig6(rows: Sequence[Row], cutoff: float, path: Path) -> None:
     plt.close(figure)
 
 
-def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
+def fig7(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
     """Mean CPU time against j* for each g*, conditional model, one panel per planner."""
     plt = _pyplot()
-    mine = [r for r in rows if r["experiment"] == "E3" and r["model"] == "conditional"]
+    mine = [r for r in runs if r.key.experiment == "E3" and r.key.model == "conditional"]
     table = cells(mine, cutoff)
     planners = supported_planners(mine, "conditional") or ["(none)"]
     columns = min(3, len(planners))
@@ -139,27 +140,26 @@ def fig7(rows: Sequence[Row], cutoff: float, path: Path) -> None:
     plt.close(figure)
 
 
-def quality_plot(rows: Sequence[Row], cutoff: float, path: Path) -> None:
+def quality_plot(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
     """Mean plan length / exact optimum against j* per planner, one panel per model (E4)."""
     del cutoff  # quality uses solved runs only
     plt = _pyplot()
     panels = [("basic", "E1"), ("conditional", "E2")]
     figure, grid = plt.subplots(1, 2, figsize=(11, 4.6), squeeze=False)
     for (model, experiment), axes in zip(panels, grid[0], strict=True):
-        mine = [r for r in rows if r["experiment"] == experiment]
+        mine = [r for r in runs if r.key.experiment == experiment]
         planners = [p for p in supported_planners(mine, model) if p != "exact"]
         for index, planner in enumerate(planners):
             ratios: dict[int, list[float]] = {}
             for r in mine:
-                if (r["planner"] == planner and is_solved(r) and r["length"]
-                        and r["optimum"] and int(r["optimum"]) > 0):
-                    ratios.setdefault(int(r["joints"]), []).append(
-                        int(r["length"]) / int(r["optimum"]))
+                if (r.key.planner == planner and r.solved and r.length is not None
+                        and r.optimum is not None and r.optimum > 0):
+                    ratios.setdefault(r.key.joints, []).append(r.length / r.optimum)
             if ratios:
                 # Dodge planners sideways so that equal values stay visible.
                 offset = (index - (len(planners) - 1) / 2) * 0.12
                 xs = sorted(ratios)
-                color, marker = _style(rows, planner)
+                color, marker = _style(runs, planner)
                 axes.plot([x + offset for x in xs], [statistics.fmean(ratios[x]) for x in xs],
                           marker=marker, color=color, label=planner, alpha=0.85)
         axes.axhline(1.0, color="black", linestyle="--", linewidth=1.5,

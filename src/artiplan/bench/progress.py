@@ -25,7 +25,7 @@ class Progress:
         self._start = time.monotonic()
         self._last_draw = 0.0
         self._last_decile = -1
-        self._tty = bool(getattr(stream, "isatty", lambda: False)())
+        self._tty = stream.isatty()
 
     def line(self) -> str:
         """The current bar: count, percentage, elapsed time and ETA."""

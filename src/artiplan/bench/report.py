@@ -6,16 +6,16 @@ import statistics
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from artiplan.bench.records import RunRecord
 from artiplan.bench.stats import (
     Cell,
-    Row,
     cells,
     charged_cpu,
-    is_solved,
     quality,
     supported_planners,
     wilcoxon,
 )
+from artiplan.engines.protocol import Status
 
 PAPER_E1 = ("“When using the *basic* model, j* has no significant impact on a planner running "
             "time. In all cases, valid plans have been found in less than 1 CPU-time second.” "
@@ -40,6 +40,10 @@ STAND_INS = ("The paper's planners were Madagascar (Mp), Probe, SIW, Yahsp3 and 
              "and `bfws` are LAPKT's, `lpg` is LPG-td, `fd-lama-first` is Fast Downward's "
              "LAMA (first plan), `builtin` is artiplan's own search and `exact` its optimal "
              "solver; Mp, Probe and Yahsp3 are not available, so compare trends, not names.")
+
+
+#: Statuses that are not a planner giving up: the others (error, unsolvable, memout, …) are.
+_NOT_GIVING_UP = (Status.SOLVED, Status.TIMEOUT, Status.UNSUPPORTED)
 
 
 @dataclass(frozen=True, slots=True)
@@ -70,14 +74,15 @@ def _table(header: Sequence[str], body: Sequence[Sequence[str]]) -> list[str]:
     return lines
 
 
-def _unsupported(rows: Sequence[Row], model: str) -> list[str]:
-    ran = dict.fromkeys(r["planner"] for r in rows if r["model"] == model)
-    ok = set(supported_planners(rows, model))
+def _unsupported(runs: Sequence[RunRecord], model: str) -> list[str]:
+    ran = dict.fromkeys(r.key.planner for r in runs if r.key.model == model)
+    ok = set(supported_planners(runs, model))
     return [p for p in ran if p not in ok]
 
 
-def _runtime_table(rows: Sequence[Row], model: str, cutoff: float, by_step: bool) -> list[str]:
-    mine = [r for r in rows if r["model"] == model]
+def _runtime_table(runs: Sequence[RunRecord], model: str, cutoff: float, by_step: bool
+                   ) -> list[str]:
+    mine = [r for r in runs if r.key.model == model]
     planners = supported_planners(mine, model)
     table = cells(mine, cutoff)
     keys = sorted({(j, s) for (_, _, j, s) in table}, key=lambda k: (-k[1], k[0]))
@@ -90,14 +95,14 @@ def _runtime_table(rows: Sequence[Row], model: str, cutoff: float, by_step: bool
         body.append(first + ["–" if optimum is None else f"{optimum:.1f}"]
                     + [_fmt_cell(table.get((p, model, joints, step))) for p in planners])
     lines = _table(header, body)
-    skipped = _unsupported(rows, model)
+    skipped = _unsupported(runs, model)
     if skipped:
         lines += ["", f"Left out (answered *unsupported*): {', '.join(skipped)}."]
     return lines
 
 
-def _wilcoxon_table(rows: Sequence[Row], model: str, cutoff: float) -> list[str]:
-    mine = [r for r in rows if r["model"] == model]
+def _wilcoxon_table(runs: Sequence[RunRecord], model: str, cutoff: float) -> list[str]:
+    mine = [r for r in runs if r.key.model == model]
     planners = supported_planners(mine, model)
     body = []
     for i, first in enumerate(planners):
@@ -115,17 +120,16 @@ def _wilcoxon_table(rows: Sequence[Row], model: str, cutoff: float) -> list[str]
     return _table(["A", "B", "pairs", "non-tied", "p (two-sided)", "verdict", "note"], body)
 
 
-def _observed_runtime(rows: Sequence[Row], model: str, cutoff: float) -> list[str]:
-    mine = [r for r in rows if r["model"] == model]
+def _observed_runtime(runs: Sequence[RunRecord], model: str, cutoff: float) -> list[str]:
+    mine = [r for r in runs if r.key.model == model]
     notes = []
     for planner in supported_planners(mine, model):
-        own = [r for r in mine if r["planner"] == planner]
-        solved = [r for r in own if is_solved(r)]
-        largest = max((int(r["joints"]) for r in solved), default=None)
-        slowest = max((float(r["cpu"]) for r in solved), default=0.0)
-        guarded = sum(1 for r in own
-                      if r["status"] == "timeout" and float(r["cpu"]) < 0.95 * cutoff)
-        failed = sum(1 for r in own if r["status"] in ("error", "unsolvable", "memout"))
+        own = [r for r in mine if r.key.planner == planner]
+        solved = [r for r in own if r.solved]
+        largest = max((r.key.joints for r in solved), default=None)
+        slowest = max((r.cpu for r in solved), default=0.0)
+        guarded = sum(1 for r in own if r.status is Status.TIMEOUT and r.cpu < 0.95 * cutoff)
+        failed = sum(1 for r in own if r.status not in _NOT_GIVING_UP)
         notes.append(f"- `{planner}`: {len(solved)}/{len(own)} solved, largest j* solved "
                      f"{largest if largest is not None else '–'}, slowest solved run "
                      f"{slowest:.2f} s, mean charged CPU "
@@ -136,8 +140,8 @@ def _observed_runtime(rows: Sequence[Row], model: str, cutoff: float) -> list[st
     return notes
 
 
-def _granularity_effect(rows: Sequence[Row], cutoff: float) -> list[str]:
-    mine = [r for r in rows if r["model"] == "conditional"]
+def _granularity_effect(runs: Sequence[RunRecord], cutoff: float) -> list[str]:
+    mine = [r for r in runs if r.key.model == "conditional"]
     table = cells(mine, cutoff)
     notes = []
     for planner in supported_planners(mine, "conditional"):
@@ -155,8 +159,8 @@ def _granularity_effect(rows: Sequence[Row], cutoff: float) -> list[str]:
     return notes
 
 
-def _quality_table(rows: Sequence[Row], model: str) -> list[str]:
-    q = quality(rows, model)
+def _quality_table(runs: Sequence[RunRecord], model: str) -> list[str]:
+    q = quality(runs, model)
     body = [[planner, str(v.plans),
              "–" if v.mean_length is None else f"{v.mean_length:.1f}",
              "–" if v.over_optimum is None else f"{100 * v.over_optimum:+.0f} %",
@@ -168,22 +172,24 @@ def _quality_table(rows: Sequence[Row], model: str) -> list[str]:
                    "vs shortest heuristic plan"], body)
 
 
-def _invalid(rows: Sequence[Row]) -> list[str]:
-    bad = [r for r in rows if r["valid"] == "false"]
-    return [f"- INVALID plan: {r['planner']} on {r['model']} j*={r['joints']} "
-            f"g*={r['step']} seed {r['seed']} ({r['experiment']})" for r in bad]
+def _invalid(runs: Sequence[RunRecord]) -> list[str]:
+    bad = [r for r in runs if r.valid is False]
+    return [f"- INVALID plan: {r.key.planner} on {r.key.model} j*={r.key.joints} "
+            f"g*={r.key.step} seed {r.key.seed} ({r.key.experiment})" for r in bad]
 
 
-def render(rows: Sequence[Row], settings: Settings) -> str:
+def render(runs: Sequence[RunRecord], settings: Settings) -> str:
     """The whole report as Markdown."""
     cutoff = settings.cutoff
-    e = {name: [r for r in rows if r["experiment"] == name] for name in ("E1", "E2", "E3")}
+    e = {name: [r for r in runs if r.key.experiment == name] for name in ("E1", "E2", "E3")}
     out = [
         "# artiplan: the paper's experiments, reproduced",
         "",
         f"Cutoff {cutoff:g} CPU s (unsolved runs count as the cutoff and are marked †k/n), "
         f"{settings.seeds} instance(s) per cell, formulation variant `{settings.variant}`, "
-        f"workers: {settings.jobs}. Planners: {', '.join(settings.planners)}.",
+        f"workers: {settings.jobs}. Planners: {', '.join(settings.planners)}. Every run is "
+        "timed as a whole process (interpreter start, parse, ground, search, validate); "
+        "`builtin` and `exact` run as `artiplan solve`.",
         "",
         STAND_INS,
         "",
@@ -203,7 +209,7 @@ def render(rows: Sequence[Row], settings: Settings) -> str:
         ("E3 — basic model, j* × g*", "E3", "basic", True, PAPER_E3_BASIC),
     ]
     for title, name, model, by_step, paper in sections:
-        if not [r for r in e[name] if r["model"] == model]:
+        if not [r for r in e[name] if r.key.model == model]:
             continue
         out += [f"## {title}", "", f"**Paper:** {paper}", ""]
         out += [*_runtime_table(e[name], model, cutoff, by_step), ""]
@@ -216,8 +222,8 @@ def render(rows: Sequence[Row], settings: Settings) -> str:
     out += ["## E4 — plan quality against the exact optimum (`quality.png`)", "",
             f"**Paper:** {PAPER_E4}", ""]
     for model in ("basic", "conditional"):
-        out += [f"### {model} model (all experiments)", "", *_quality_table(rows, model), ""]
-    invalid = _invalid(rows)
+        out += [f"### {model} model (all experiments)", "", *_quality_table(runs, model), ""]
+    invalid = _invalid(runs)
     out += ["## Validity", "",
             "Every returned plan was re-checked with artiplan's validator."]
     out += invalid or ["All returned plans are valid."]

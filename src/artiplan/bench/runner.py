@@ -2,8 +2,8 @@
 
 Locally each run gets its own forked child (its own GIL, its own process group), at most
 ``jobs`` at a time; a child that crashes or outlives a hard wall deadline becomes an
-``error``/``timeout`` row instead of stalling or breaking the sweep. Results are yielded as
-they finish so the caller can journal each one at once.
+``error``/``timeout`` record instead of stalling or breaking the sweep. Records are yielded
+as runs finish so the caller can journal each one at once.
 """
 
 from __future__ import annotations
@@ -21,11 +21,10 @@ from dataclasses import dataclass
 from multiprocessing.connection import Connection, wait
 from typing import Any
 
+from artiplan.bench.records import RunRecord, failed_record
 from artiplan.bench.spec import Task
-from artiplan.bench.worker import failed_row, run_task
+from artiplan.bench.worker import run_task
 from artiplan.engines.protocol import Status
-
-Row = dict[str, str]
 
 
 def hard_deadline(task: Task) -> float:
@@ -44,10 +43,10 @@ def _child(connection: Connection, task: Task) -> None:
     os.setpgrp()  # so that a hard kill also reaches the planner's own subprocesses
     _die_with_parent()
     try:
-        row = run_task(task)
+        record = run_task(task)
     except BaseException as exc:  # report, never hang the parent
-        row = failed_row(task, Status.ERROR, f"worker crashed: {type(exc).__name__}: {exc}")
-    connection.send(row)
+        record = failed_record(task, Status.ERROR, f"worker crashed: {type(exc).__name__}: {exc}")
+    connection.send(record)
     connection.close()
 
 
@@ -65,8 +64,8 @@ def _kill_group(process: multiprocessing.process.BaseProcess) -> None:
     process.join()
 
 
-def run_local(tasks: Sequence[Task], jobs: int) -> Iterator[Row]:
-    """Run ``tasks`` on this machine, ``jobs`` at a time; yield rows as runs finish."""
+def run_local(tasks: Sequence[Task], jobs: int) -> Iterator[RunRecord]:
+    """Run ``tasks`` on this machine, ``jobs`` at a time; yield records as runs finish."""
     context = multiprocessing.get_context("fork")
     with contextlib.suppress(ImportError):  # import once here so each forked run starts warm
         importlib.import_module("artiplan.validate")
@@ -85,29 +84,29 @@ def run_local(tasks: Sequence[Task], jobs: int) -> Iterator[Row]:
                 assert isinstance(ready, Connection)
                 entry = running.pop(ready)
                 try:
-                    row: Row = ready.recv()
+                    record: RunRecord = ready.recv()
                 except (EOFError, OSError):
                     entry.process.join()
-                    row = failed_row(entry.task, Status.ERROR,
+                    record = failed_record(entry.task, Status.ERROR,
                                      f"worker died (exit code {entry.process.exitcode})")
                 ready.close()
                 _kill_group(entry.process)
-                yield row
+                yield record
             now = time.monotonic()
             for connection, entry in list(running.items()):
                 if now - entry.started > hard_deadline(entry.task):
                     del running[connection]
                     _kill_group(entry.process)
                     connection.close()
-                    yield failed_row(entry.task, Status.TIMEOUT, "killed by the runner at the "
+                    yield failed_record(entry.task, Status.TIMEOUT, "killed by the runner at the "
                                      "hard wall deadline", cpu=entry.task.cpu_seconds)
     finally:
         for entry in running.values():
             _kill_group(entry.process)
 
 
-def run_dask(tasks: Sequence[Task], address: str) -> Iterator[Row]:
-    """Run ``tasks`` on the Dask cluster at ``address``; yield rows as runs finish.
+def run_dask(tasks: Sequence[Task], address: str) -> Iterator[RunRecord]:
+    """Run ``tasks`` on the Dask cluster at ``address``; yield records as runs finish.
 
     Tasks carry their PDDL text, so workers need the package but no shared file system.
     Give workers one thread each for one planner run per core.
@@ -120,10 +119,10 @@ def run_dask(tasks: Sequence[Task], address: str) -> Iterator[Row]:
         for future in distributed.as_completed(futures):
             task = futures[future]
             try:
-                row: Row = future.result()
+                record: RunRecord = future.result()
             except Exception as exc:  # a lost worker is one failed run, not a failed sweep
-                row = failed_row(task, Status.ERROR, f"dask: {type(exc).__name__}: {exc}")
-            yield row
+                record = failed_record(task, Status.ERROR, f"dask: {type(exc).__name__}: {exc}")
+            yield record
 
 
 def check_dask(address: str, timeout: float = 10.0) -> None:
@@ -141,7 +140,9 @@ def check_dask(address: str, timeout: float = 10.0) -> None:
         raise InputError(f"no Dask scheduler at {address}: {exc}") from None
 
 
-def execute(tasks: Sequence[Task], jobs: int, dask_address: str | None = None) -> Iterator[Row]:
+def execute(
+    tasks: Sequence[Task], jobs: int, dask_address: str | None = None
+) -> Iterator[RunRecord]:
     """Run ``tasks`` locally or, given an address, on Dask."""
     if not tasks:
         return iter(())

@@ -55,7 +55,11 @@ class RunKey:
 
 @dataclass(frozen=True, slots=True)
 class Task:
-    """One planner run, self-contained: PDDL text, limits, and the known optimum (if any)."""
+    """One planner run, self-contained: PDDL text, limits, and the known optimum (if any).
+
+    ``options`` are the planner's registry options (e.g. ``search`` of ``builtin``);
+    ``extra`` are a suite's additional results columns, copied into the run's record.
+    """
 
     key: RunKey
     domain_text: str
@@ -64,3 +68,4 @@ class Task:
     memory_mb: int | None = None
     optimum: int | None = None
     extra: tuple[tuple[str, str], ...] = ()
+    options: tuple[tuple[str, str], ...] = ()

@@ -1,4 +1,4 @@
-"""Statistics over results rows: per-cell means with the cutoff rule, Wilcoxon tests, quality.
+"""Statistics over run records: per-cell means with the cutoff rule, Wilcoxon tests, quality.
 
 As in the paper, an unsolved run counts as the cutoff (and is marked); runs whose planner
 answered ``unsupported`` are left out altogether. A plan the validator rejects is unsolved.
@@ -12,25 +12,20 @@ from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
-Row = dict[str, str]
+from artiplan.bench.records import RunRecord
 
 #: Below this many non-zero paired differences a two-sided test cannot reach p < 0.05.
 MIN_PAIRS = 6
 
 
-def is_supported(row: Row) -> bool:
-    """False for a run whose planner does not handle the model (e.g. conditional effects)."""
-    return row["status"] != "unsupported"
+def median(values: Sequence[float]) -> float | None:
+    """The median, or None for no values."""
+    return statistics.median(values) if values else None
 
 
-def is_solved(row: Row) -> bool:
-    """Solved with a plan the validator accepted (or could not judge)."""
-    return row["status"] == "solved" and row["valid"] != "false"
-
-
-def charged_cpu(row: Row, cutoff: float) -> float:
+def charged_cpu(run: RunRecord, cutoff: float) -> float:
     """CPU seconds as the paper counts them: the cutoff for every unsolved run."""
-    return min(float(row["cpu"]), cutoff) if is_solved(row) else cutoff
+    return min(run.cpu, cutoff) if run.solved else cutoff
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,33 +49,32 @@ def _mean(values: Sequence[float]) -> float | None:
 
 
 def cells(
-    rows: Iterable[Row], cutoff: float
+    runs: Iterable[RunRecord], cutoff: float
 ) -> dict[tuple[str, str, int, int], Cell]:
     """(planner, model, joints, step) → :class:`Cell`, unsupported runs left out."""
-    groups: dict[tuple[str, str, int, int], list[Row]] = defaultdict(list)
-    for row in rows:
-        if is_supported(row):
-            key = (row["planner"], row["model"], int(row["joints"]), int(row["step"]))
-            groups[key].append(row)
+    groups: dict[tuple[str, str, int, int], list[RunRecord]] = defaultdict(list)
+    for run in runs:
+        if run.supported:
+            groups[(run.key.planner, run.key.model, run.key.joints, run.key.step)].append(run)
     result: dict[tuple[str, str, int, int], Cell] = {}
     for key, group in groups.items():
-        solved = [row for row in group if is_solved(row)]
+        solved = [run for run in group if run.solved]
         result[key] = Cell(
             runs=len(group),
             solved=len(solved),
-            mean_cpu=statistics.fmean(charged_cpu(row, cutoff) for row in group),
-            mean_length=_mean([float(row["length"]) for row in solved if row["length"]]),
-            mean_optimum=_mean([float(row["optimum"]) for row in group if row["optimum"]]),
+            mean_cpu=statistics.fmean(charged_cpu(run, cutoff) for run in group),
+            mean_length=_mean([float(run.length) for run in solved if run.length is not None]),
+            mean_optimum=_mean([float(run.optimum) for run in group if run.optimum is not None]),
         )
     return result
 
 
-def supported_planners(rows: Iterable[Row], model: str) -> list[str]:
+def supported_planners(runs: Iterable[RunRecord], model: str) -> list[str]:
     """Planners with at least one supported run on ``model``, in first-seen order."""
     seen: dict[str, bool] = {}
-    for row in rows:
-        if row["model"] == model:
-            seen[row["planner"]] = seen.get(row["planner"], False) or is_supported(row)
+    for run in runs:
+        if run.key.model == model:
+            seen[run.key.planner] = seen.get(run.key.planner, False) or run.supported
     return [planner for planner, ok in seen.items() if ok]
 
 
@@ -103,16 +97,13 @@ class Comparison:
         return self.p_value is not None and self.p_value < 0.05 and self.nonzero >= MIN_PAIRS
 
 
-def wilcoxon(rows: Sequence[Row], first: str, second: str, cutoff: float) -> Comparison:
+def wilcoxon(runs: Sequence[RunRecord], first: str, second: str, cutoff: float) -> Comparison:
     """Paired two-sided test on instances both planners ran (ties and zeros handled)."""
     from scipy.stats import wilcoxon as scipy_wilcoxon
 
-    def by_instance(planner: str) -> dict[tuple[str, ...], float]:
-        return {
-            (r["experiment"], r["model"], r["variant"], r["joints"], r["step"], r["seed"]):
-                charged_cpu(r, cutoff)
-            for r in rows if r["planner"] == planner and is_supported(r)
-        }
+    def by_instance(planner: str) -> dict[tuple[str, str, str, int, int, int], float]:
+        return {r.key.cell: charged_cpu(r, cutoff)
+                for r in runs if r.key.planner == planner and r.supported}
 
     a, b = by_instance(first), by_instance(second)
     common = sorted(a.keys() & b.keys())
@@ -153,28 +144,23 @@ class Quality:
     over_best: float | None  # mean of length / shortest non-optimal planner's plan − 1
 
 
-def quality(rows: Sequence[Row], model: str, optimal: Sequence[str] = ("exact",)
+def quality(runs: Sequence[RunRecord], model: str, optimal: Sequence[str] = ("exact",)
             ) -> dict[str, Quality]:
     """Per planner on ``model``: lengths against the optimum and against the shortest plan of
     the other, non-optimal planners on the same instance (the paper's comparison)."""
-    mine = [r for r in rows if r["model"] == model and is_solved(r) and r["length"]]
-    shortest: dict[tuple[str, ...], int] = {}
-    for r in mine:
-        if r["planner"] in optimal:
-            continue
-        k = (r["experiment"], r["variant"], r["joints"], r["step"], r["seed"])
-        shortest[k] = min(shortest.get(k, 1 << 30), int(r["length"]))
+    mine = [(r, r.length) for r in runs
+            if r.key.model == model and r.solved and r.length is not None]
+    shortest: dict[tuple[str, str, str, int, int, int], int] = {}
+    for r, length in mine:
+        if r.key.planner not in optimal:
+            shortest[r.key.cell] = min(shortest.get(r.key.cell, 1 << 30), length)
     result: dict[str, Quality] = {}
-    for planner in dict.fromkeys(r["planner"] for r in mine):
-        own = [r for r in mine if r["planner"] == planner]
-        lengths = [int(r["length"]) for r in own]
-        vs_optimum = [int(r["length"]) / int(r["optimum"]) - 1 for r in own
-                      if r["optimum"] and int(r["optimum"]) > 0]
-        vs_best = []
-        for r in own:
-            best = shortest.get((r["experiment"], r["variant"], r["joints"], r["step"], r["seed"]),
-                                0)
-            if best > 0:
-                vs_best.append(int(r["length"]) / best - 1)
+    for planner in dict.fromkeys(r.key.planner for r, _ in mine):
+        own = [(r, length) for r, length in mine if r.key.planner == planner]
+        lengths = [length for _, length in own]
+        vs_optimum = [length / r.optimum - 1 for r, length in own
+                      if r.optimum is not None and r.optimum > 0]
+        vs_best = [length / shortest[r.key.cell] - 1 for r, length in own
+                   if shortest.get(r.key.cell, 0) > 0]
         result[planner] = Quality(len(own), _mean(lengths), _mean(vs_optimum), _mean(vs_best))
     return result

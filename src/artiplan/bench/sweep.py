@@ -1,19 +1,80 @@
-"""Run a list of tasks through the runner into a journal, skipping what is already done."""
+"""A journaled sweep: the options every sweep takes, its planners, and running its tasks.
+
+Runs go through the runner into ``results.csv`` (one record per run, fsynced at once),
+skipping what the journal already holds; ``bench paper``, ``cap`` and ``teriyaki`` are
+sweeps (README, *Reproducing the paper*).
+"""
 
 from __future__ import annotations
 
+import os
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
 from artiplan.bench.experiments import instance_name, optimum_key, tasks_for
 from artiplan.bench.journal import COLUMNS, Journal, done_keys
+from artiplan.bench.options import SweepOptions
 from artiplan.bench.progress import Progress
+from artiplan.bench.records import RunRecord
 from artiplan.bench.runner import execute
 from artiplan.bench.spec import RunKey, Task
-from artiplan.bench.stats import is_solved
+from artiplan.engines.protocol import Status
+from artiplan.errors import InputError
 
-Row = dict[str, str]
+
+def check_sweep(options: SweepOptions) -> int:
+    """Validate the shared options before anything is written; returns the job count."""
+    if options.timeout is not None and options.timeout <= 0:
+        raise InputError(f"--timeout must be positive, got {options.timeout:g}")
+    if options.retry_errors and not options.resume:
+        raise InputError("--retry-errors needs --resume")
+    jobs = options.jobs if options.jobs is not None else (os.cpu_count() or 1)
+    if jobs < 1:
+        raise InputError(f"--jobs must be at least 1, got {jobs}")
+    output = options.output
+    if output.exists() and not output.is_dir():
+        raise InputError("output path exists and is not a directory", file=str(output))
+    if not output.parent.exists():
+        raise InputError("parent directory does not exist", file=str(output))
+    if options.dask:
+        from artiplan.bench.runner import check_dask
+
+        check_dask(options.dask)
+    return jobs
+
+
+def resolve_planners(requested: tuple[str, ...] | None, default: tuple[str, ...],
+                     log: TextIO) -> tuple[str, ...]:
+    """The planners to run: those requested (all must exist and be usable here), or the
+    defaults that are registered and usable (the others are named on ``log``)."""
+    from artiplan.engines.availability import planner_availability
+    from artiplan.engines.registry import planner_names
+
+    known = planner_names()
+    if requested is None:
+        chosen = []
+        for name in default:
+            verdict = planner_availability(name) if name in known else None
+            if verdict is not None and verdict.usable:
+                chosen.append(name)
+            else:
+                why = "not registered" if verdict is None else verdict.reason
+                log.write(f"artiplan bench: skipping planner {name}: {why}\n")
+        if not chosen:
+            raise InputError(f"none of the default planners can run ({', '.join(default)})")
+        return tuple(chosen)
+    unknown = [p for p in requested if p not in known]
+    if unknown:
+        raise InputError(f"unknown planner(s) {', '.join(unknown)} "
+                         f"(known: {', '.join(known) or 'none'})")
+    if not requested:
+        raise InputError("--planners is empty")
+    for name in requested:
+        verdict = planner_availability(name)
+        if not verdict.usable:
+            raise InputError(f"planner {name} cannot run here: {verdict.reason}")
+    return requested
 
 
 def sweep(
@@ -27,24 +88,27 @@ def sweep(
     label: str,
     columns: Sequence[str] = COLUMNS,
     retry_errors: bool = False,
-) -> list[Row]:
-    """Run every task whose key is not yet in ``path``; return all rows of the journal.
+) -> list[RunRecord]:
+    """Run every task whose key is not yet in ``path``; return all records of the journal.
 
     Each finished run is appended and fsynced at once. Keys already journaled are skipped,
     so a resumed sweep never duplicates a run; ``retry_errors`` also re-runs those that
     ended in ``error`` (a crash, a broken binary), replacing their rows.
     """
+    def errored(row: dict[str, str]) -> bool:
+        return row["status"] == Status.ERROR.value
+
     with Journal(path, columns) as journal:
-        rows = journal.open(resume=resume,
-                            drop=(lambda row: row["status"] == "error") if retry_errors else None)
+        rows = journal.open(resume=resume, drop=errored if retry_errors else None)
         done = done_keys(rows)
+        records = [RunRecord.from_row(row) for row in rows]
         todo = [task for task in tasks if task.key not in done]
         progress = Progress(len(todo), stream, label)
-        for row in execute(todo, jobs, dask_address):
-            journal.append(row)
-            rows.append(row)
-            progress.advance(is_solved(row))
-    return rows
+        for record in execute(todo, jobs, dask_address):
+            journal.append(record.as_row())
+            records.append(record)
+            progress.advance(record.solved)
+    return records
 
 
 def sweep_with_optima(
@@ -53,7 +117,7 @@ def sweep_with_optima(
     output: Path,
     timeout: float,
     **common: Any,
-) -> list[Row]:
+) -> list[RunRecord]:
     """Phase 1: one exact run per instance into ``optima.csv``; phase 2: every run of ``keys``
     into ``results.csv``, with the optimum column filled in from phase 1."""
     from artiplan.engines.registry import planner_names
@@ -61,9 +125,9 @@ def sweep_with_optima(
     optimum_keys = list(dict.fromkeys(optimum_key(k) for k in keys))
     if "exact" not in planner_names():  # no exact solver here: the optimum column stays empty
         optimum_keys = []
-    optimum_rows = sweep(tasks_for(optimum_keys, texts, timeout), output / "optima.csv",
+    optimum_runs = sweep(tasks_for(optimum_keys, texts, timeout), output / "optima.csv",
                          label="optima", **common)
-    optima = {instance_name(RunKey.from_row(row)): int(row["length"])
-              for row in optimum_rows if row["status"] == "solved" and row["length"]}
+    optima = {instance_name(run.key): run.length for run in optimum_runs
+              if run.status is Status.SOLVED and run.length is not None}
     return sweep(tasks_for(keys, texts, timeout, optima), output / "results.csv",
                  label="runs", **common)

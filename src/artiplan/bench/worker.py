@@ -1,37 +1,32 @@
-"""Perform one :class:`~artiplan.bench.spec.Task`: plan, re-validate, and return a CSV row.
+"""Perform one :class:`~artiplan.bench.spec.Task`: plan, re-validate, return its record.
 
-The row is built here, in the worker, so that the parent only journals it. The plan is
-checked again with the validator (contract 3), independently of the planner's own check.
+The record is built here, in the worker, so that the parent only journals it. The plan is
+checked again with artiplan's validator (README, *Validating plans*), independently of the
+planner's own check. The planner is timed as a whole process (:mod:`artiplan.bench.measure`).
 """
 
 from __future__ import annotations
 
-import resource
 import tempfile
 from pathlib import Path
 
+from artiplan.bench.records import RunRecord, failed_record
 from artiplan.bench.spec import Task
 from artiplan.engines.protocol import Limits, PlanResult, Status
+from artiplan.usage import peak_memory_mb
 
 
-def _validate(domain: Path, problem: Path, result: PlanResult) -> str:
-    """``true``/``false`` for a returned plan, empty when there is none."""
+def _validate(domain: Path, problem: Path, result: PlanResult) -> bool | None:
+    """Whether a returned plan is valid; None when there is none."""
     if result.plan is None:
-        return ""
+        return None
     from artiplan.validate import validate_files
 
     try:
         report = validate_files(domain, problem, result.plan)
     except Exception:  # a crash of the validator is a 'not valid' verdict for the report
-        return "false"
-    return "true" if report.valid else "false"
-
-
-def _peak_rss_mb() -> float:
-    """Peak resident memory of this process and its waited-for children, in MB."""
-    own = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
-    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    return max(own, children) / 1024.0
+        return False
+    return report.valid
 
 
 def limits_for(task: Task) -> Limits:
@@ -44,38 +39,9 @@ def limits_for(task: Task) -> Limits:
     )
 
 
-def row_of(task: Task, result: PlanResult, valid: str, memory: float) -> dict[str, str]:
-    """The CSV row of a finished run."""
-    length = len(result.plan) if result.plan is not None else None
-    message = " ".join(result.message.split())
-    if result.status is Status.TIMEOUT and result.cpu_seconds < 0.95 * task.cpu_seconds:
-        # Stopped by the wall guard on a loaded machine: say so, the CPU cutoff was not hit.
-        message = f"wall guard before the CPU cutoff; {message}"
-    row = task.key.as_row()
-    row.update(
-        status=result.status.value,
-        cpu=f"{result.cpu_seconds:.3f}",
-        wall=f"{result.wall_seconds:.3f}",
-        memory=f"{memory:.1f}",
-        length="" if length is None else str(length),
-        optimum="" if task.optimum is None else str(task.optimum),
-        valid=valid,
-        message=message[:200],
-    )
-    row.update(dict(task.extra))
-    return row
-
-
-def failed_row(task: Task, status: Status, message: str, cpu: float = 0.0) -> dict[str, str]:
-    """The row of a run that never returned a result (a crash, a hard kill)."""
-    result = PlanResult(status=status, planner=task.key.planner, cpu_seconds=cpu,
-                        wall_seconds=cpu, message=message)
-    return row_of(task, result, "", 0.0)
-
-
-def run_task(task: Task) -> dict[str, str]:
-    """Run the task's planner on its PDDL and return the results row; never raises."""
-    from artiplan.engines.registry import create
+def run_task(task: Task) -> RunRecord:
+    """Run the task's planner on its PDDL and return the run's record; never raises."""
+    from artiplan.bench.measure import solve_whole_process
 
     with tempfile.TemporaryDirectory(prefix="artiplan-bench-") as tmp:
         domain = Path(tmp) / "domain.pddl"
@@ -83,13 +49,11 @@ def run_task(task: Task) -> dict[str, str]:
         domain.write_text(task.domain_text, encoding="utf-8")
         problem.write_text(task.problem_text, encoding="utf-8")
         try:
-            planner = create(task.key.planner)
-            result = planner.solve(domain, problem, limits_for(task))
+            result = solve_whole_process(task.key.planner, domain, problem, limits_for(task),
+                                         dict(task.options))
         except Exception as exc:  # a planner bug is a data point, not the end of a sweep
-            return failed_row(task, Status.ERROR, f"{type(exc).__name__}: {exc}")
-        if result.status is Status.SOLVED and result.plan is not None:
-            valid = _validate(domain, problem, result)
-        else:
-            valid = ""
-        memory = result.peak_memory_mb or _peak_rss_mb()
-        return row_of(task, result, valid, memory)
+            return failed_record(task, Status.ERROR, f"{type(exc).__name__}: {exc}")
+        valid = _validate(domain, problem, result) if result.status is Status.SOLVED else None
+        # A run that never started a process (e.g. unsupported) has no figure of its own.
+        memory = result.peak_memory_mb or peak_memory_mb(children=True)
+        return RunRecord.of(task, result, valid, memory)

@@ -1,34 +1,83 @@
-"""``artiplan bench NAME …``: one subcommand per benchmark, from an explicit table.
+"""``artiplan bench NAME …``: one sub-command per suite of :data:`artiplan.bench.suites.SUITES`.
 
-Each benchmark module exposes ``add_arguments(parser)`` and ``run(args) -> int``.
+Each suite's options are the fields of its options dataclass (:mod:`artiplan.bench.options`);
+this module turns them into ``argparse`` arguments, builds the options from the parsed
+namespace, runs the suite with stderr as its log and prints its report on stdout.
 """
 
 from __future__ import annotations
 
-import importlib
+import argparse
+import dataclasses
+import functools
+import sys
+import types
+import typing
+from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
-#: Benchmark name -> (module, one-line help). Add one line per benchmark.
-BENCHMARKS: dict[str, tuple[str, str]] = {
-    "paper": ("artiplan.bench.paper", "the paper's experiments E1-E4: results, report, figures"),
-    "cap": ("artiplan.bench.cap", "the 3..14 links x 2..36 orientations capability grid"),
-    "teriyaki": ("artiplan.bench.teriyaki", "our planners on the authors' data set, vs Probe"),
-    "exact": (
-        "artiplan.bench.exact",
-        "the exact solver's DP at up to 5000 joints, vs plain Python",
-    ),
-    "validator": ("artiplan.bench.validator", "our validator vs VAL, our parser vs pddl"),
-    "planner": ("artiplan.bench.planner", "builtin planner vs FD lama-first: grids, grounding"),
-    "planners": ("artiplan.bench.planner_ratios", "every usable planner, ratios to one, same run"),
-}
+#: Field types read as themselves; other types need the option's ``parse``.
+_PLAIN_TYPES: tuple[type, ...] = (int, float, str, Path)
+
+
+def _converter(name: str, hint: Any, parse: Callable[[str], Any] | None) -> Callable[[str], Any]:
+    """The argparse ``type`` of a field: its parser (ValueError → a usage error) or its type."""
+    if parse is not None:
+        def convert(text: str) -> Any:
+            try:
+                return parse(text)
+            except ValueError as exc:
+                raise argparse.ArgumentTypeError(str(exc)) from None
+
+        convert.__name__ = parse.__name__
+        return convert
+    members = [t for t in typing.get_args(hint) if t is not type(None)]
+    plain = members[0] if isinstance(hint, types.UnionType) and len(members) == 1 else hint
+    if plain in _PLAIN_TYPES:
+        converter: Callable[[str], Any] = plain
+        return converter
+    raise TypeError(f"bench option {name}: type {hint} needs parse=")
+
+
+def add_options(parser: argparse.ArgumentParser, options_type: type[Any]) -> None:
+    """One argument per field of ``options_type``, as ``--field-name``."""
+    from artiplan.bench.options import option_of
+
+    hints = typing.get_type_hints(options_type)
+    for field in dataclasses.fields(options_type):
+        declared = option_of(field.metadata)
+        flags = [f"--{field.name.replace('_', '-')}"]
+        if declared.short:
+            flags.insert(0, declared.short)
+        if hints[field.name] is bool:
+            parser.add_argument(*flags, dest=field.name, action="store_true",
+                                help=declared.help)
+            continue
+        extra: dict[str, Any] = {"metavar": declared.metavar} if declared.metavar else {}
+        parser.add_argument(*flags, dest=field.name, default=field.default,
+                            type=_converter(field.name, hints[field.name], declared.parse),
+                            choices=declared.choices, help=declared.help, **extra)
+
+
+def _run(name: str, args: argparse.Namespace) -> int:
+    from artiplan.bench.suites import SUITES
+
+    suite = SUITES[name]
+    options = suite.options(**{f.name: vars(args)[f.name]
+                               for f in dataclasses.fields(suite.options)})
+    report = suite.run(options, sys.stderr)
+    sys.stdout.write(report)
+    return 0
 
 
 def add_parser(subparsers: Any) -> None:
-    """Register ``bench`` and its benchmarks."""
+    """Register ``bench`` and one sub-command per suite."""
+    from artiplan.bench.suites import SUITES
+
     parser = subparsers.add_parser("bench", help="run a benchmark and report ratios")
     benches = parser.add_subparsers(dest="benchmark", metavar="BENCHMARK", required=True)
-    for name, (module_name, help_text) in BENCHMARKS.items():
-        sub = benches.add_parser(name, help=help_text)
-        module = importlib.import_module(module_name)
-        module.add_arguments(sub)
-        sub.set_defaults(func=module.run)
+    for name, suite in SUITES.items():
+        sub = benches.add_parser(name, help=suite.help)
+        add_options(sub, suite.options)
+        sub.set_defaults(func=functools.partial(_run, name))

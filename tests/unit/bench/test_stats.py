@@ -2,18 +2,21 @@
 
 from __future__ import annotations
 
+import dataclasses
+
+from artiplan.bench.records import RunRecord
 from artiplan.bench.stats import cells, quality, supported_planners, wilcoxon
 
 CUTOFF = 10.0
 
 
 def _row(planner: str, seed: int, cpu: float, *, status: str = "solved", length: int = 5,
-         optimum: int = 4, joints: int = 3) -> dict[str, str]:
-    return {"experiment": "E2", "model": "conditional", "variant": "exact",
+         optimum: int = 4, joints: int = 3) -> RunRecord:
+    return RunRecord.from_row({"experiment": "E2", "model": "conditional", "variant": "exact",
             "joints": str(joints), "step": "90", "seed": str(seed), "planner": planner,
             "status": status, "cpu": str(cpu), "wall": str(cpu), "memory": "1",
             "length": str(length) if status == "solved" else "", "optimum": str(optimum),
-            "valid": "true" if status == "solved" else "", "message": ""}
+            "valid": "true" if status == "solved" else "", "message": ""})
 
 
 def test_unsolved_runs_count_as_the_cutoff_and_unsupported_ones_not_at_all() -> None:
@@ -29,8 +32,7 @@ def test_unsolved_runs_count_as_the_cutoff_and_unsupported_ones_not_at_all() -> 
 
 
 def test_an_invalid_plan_is_unsolved() -> None:
-    row = _row("a", 1, 1.0)
-    row["valid"] = "false"
+    row = dataclasses.replace(_row("a", 1, 1.0), valid=False)
     assert cells([row], CUTOFF)[("a", "conditional", 3, 90)].solved == 0
 
 

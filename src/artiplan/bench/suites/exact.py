@@ -1,6 +1,7 @@
-"""``artiplan bench exact``: the exact solver's speed, against same-run peers.
+"""``artiplan bench exact``: the exact solver's speed, against same-run peers (in-process).
 
-For each size (j* joints, δ degrees) it times, as medians of repeats on one random task:
+For each size (j* joints, δ degrees) it times in this process, as medians of repeats
+(:func:`artiplan.bench.measure.median_times`) on one random task:
 the numpy dynamic programme with plan reconstruction (the solver's path), the same
 recursion in plain Python (the peer: ratio = Python / numpy), the basic model, and writing
 the ground plan. A BFS over the whole group of a small size is the second peer, and the
@@ -9,32 +10,29 @@ full file-to-validated-plan path of the ``exact`` planner is reported for two ta
 
 from __future__ import annotations
 
-import random
-import statistics
-import tempfile
-import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any, TextIO
+
+from artiplan.bench.options import option
+
+if TYPE_CHECKING:
+    import random
 
 DEFAULT_SIZES = "10x90,100x30,1000x10,1000x5,5000x10"
 
 
-def add_arguments(parser: Any) -> None:
-    """Register the options of ``bench exact``."""
-    parser.add_argument(
-        "--sizes",
-        default=DEFAULT_SIZES,
-        help=f"comma-separated JOINTSxSTEP sizes (default {DEFAULT_SIZES})",
-    )
-    parser.add_argument("--repeats", type=int, default=15, help="timed repeats per size")
-    parser.add_argument("--seed", type=int, default=0, help="seed of the random tasks")
-    parser.add_argument("--out", type=Path, default=None, help="also write the report here")
-    parser.add_argument(
-        "--no-files",
-        action="store_true",
-        help="skip the file-to-validated-plan runs of the exact planner",
-    )
+@dataclass(frozen=True, slots=True)
+class ExactOptions:
+    """The options of ``bench exact``."""
+
+    sizes: str = option(DEFAULT_SIZES,
+                        f"comma-separated JOINTSxSTEP sizes (default {DEFAULT_SIZES})")
+    repeats: int = option(15, "timed repeats per size")
+    seed: int = option(0, "seed of the random tasks")
+    out: Path | None = option(None, "also write the report here")
+    no_files: bool = option(False, "skip the file-to-validated-plan runs of the exact planner")
 
 
 def _sizes(text: str) -> list[tuple[int, int]]:
@@ -49,17 +47,6 @@ def _sizes(text: str) -> list[tuple[int, int]]:
             raise InputError(f"--sizes: step {step} does not divide 360")
         sizes.append((int(joints), int(step)))
     return sizes
-
-
-def _median(function: Callable[[], object], repeats: int) -> tuple[float, float]:
-    """Median wall and CPU seconds of ``function`` (CPU is fairer on a busy machine)."""
-    walls, cpus = [], []
-    for _ in range(max(1, repeats)):
-        wall, cpu = time.perf_counter(), time.process_time()
-        function()
-        cpus.append(time.process_time() - cpu)
-        walls.append(time.perf_counter() - wall)
-    return statistics.median(walls), statistics.median(cpus)
 
 
 def python_length(initial: Sequence[int], goal: Sequence[int], size: int) -> int:
@@ -79,6 +66,7 @@ def python_length(initial: Sequence[int], goal: Sequence[int], size: int) -> int
 
 
 def _size_row(joints: int, step: int, repeats: int, rng: random.Random) -> list[str]:
+    from artiplan.bench.measure import median_times
     from artiplan.exact import instance_chain
     from artiplan.exact.emit import plan_steps
     from artiplan.exact.moves import basic_shifts, conditional_length, conditional_shifts
@@ -88,28 +76,28 @@ def _size_row(joints: int, step: int, repeats: int, rng: random.Random) -> list[
     size = 360 // step
     instance = generate_instance(Model.CONDITIONAL, joints, step, rng.randrange(10**9))
     start, goal = instance.initial.orientations, instance.goal.orientations
-    numpy_wall, numpy_cpu = _median(lambda: conditional_shifts(start, goal, size), repeats)
+    numpy = median_times(lambda: conditional_shifts(start, goal, size), repeats)
     peer_repeats = max(1, min(repeats, int(2e6 // (joints * size * size))))
-    python_wall, python_cpu = _median(lambda: python_length(start, goal, size), peer_repeats)
+    python = median_times(lambda: python_length(start, goal, size), peer_repeats)
     length = conditional_length(start, goal, size)
     if python_length(start, goal, size) != length:
         raise AssertionError("the plain-Python peer disagrees with the solver")
-    basic_wall, _ = _median(lambda: basic_shifts(start, goal, size), repeats)
+    basic = median_times(lambda: basic_shifts(start, goal, size), repeats)
     chain = instance_chain(instance)
     moves = conditional_shifts(start, goal, size)
-    emit_wall, emit_cpu = _median(lambda: plan_steps(chain, moves), repeats)
+    emit = median_times(lambda: plan_steps(chain, moves), repeats)
     return [
         f"{joints}",
         f"{step}°",
         f"{size}",
         f"{length}",
-        f"{numpy_wall * 1e3:.2f}",
-        f"{numpy_cpu * 1e3:.2f}",
-        f"{python_cpu * 1e3:.1f}",
-        f"{python_cpu / max(numpy_cpu, 1e-9):.1f}× ({python_wall / numpy_wall:.1f}× wall)",
-        f"{basic_wall * 1e3:.2f}",
-        f"{emit_wall * 1e3:.2f}",
-        f"{(numpy_cpu + emit_cpu) * 1e3:.1f}",
+        f"{numpy.wall * 1e3:.2f}",
+        f"{numpy.cpu * 1e3:.2f}",
+        f"{python.cpu * 1e3:.1f}",
+        f"{python.cpu / max(numpy.cpu, 1e-9):.1f}× ({python.wall / numpy.wall:.1f}× wall)",
+        f"{basic.wall * 1e3:.2f}",
+        f"{emit.wall * 1e3:.2f}",
+        f"{(numpy.cpu + emit.cpu) * 1e3:.1f}",
     ]
 
 
@@ -118,6 +106,7 @@ def _bfs_row(rng: random.Random, repeats: int) -> list[str]:
 
     import numpy as np
 
+    from artiplan.bench.measure import median_times
     from artiplan.exact.moves import conditional_shifts
 
     joints, size = 5, 12
@@ -137,10 +126,10 @@ def _bfs_row(rng: random.Random, repeats: int) -> list[str]:
             dist[reached], frontier = depth, reached
         return dist
 
-    bfs_s, _ = _median(bfs, max(1, repeats // 5))
+    bfs_s = median_times(bfs, max(1, repeats // 5)).wall
     start = [rng.randrange(size) for _ in range(joints)]
     goal = [rng.randrange(size) for _ in range(joints)]
-    dp_s, _ = _median(lambda: conditional_shifts(start, goal, size), repeats)
+    dp_s = median_times(lambda: conditional_shifts(start, goal, size), repeats).wall
     return [
         f"{joints}",
         f"{size}",
@@ -151,6 +140,8 @@ def _bfs_row(rng: random.Random, repeats: int) -> list[str]:
 
 
 def _file_rows(rng: random.Random) -> list[list[str]]:
+    import tempfile
+
     from artiplan.engines.exact import ExactPlanner
     from artiplan.engines.protocol import Limits
     from artiplan.formulations import Model
@@ -183,16 +174,18 @@ def _table(header: list[str], rows: list[list[str]]) -> list[str]:
     return lines + ["| " + " | ".join(row) + " |" for row in rows]
 
 
-def run(args: Any) -> int:
-    """Time the exact solver at each size and print a Markdown report."""
+def run(options: ExactOptions, log: TextIO) -> str:
+    """Time the exact solver at each size; returns the Markdown report (also to ``--out``)."""
+    import random
+
     from artiplan.fileio import atomic_write_text
 
-    sizes = _sizes(args.sizes)
-    rng = random.Random(args.seed)
+    sizes = _sizes(options.sizes)
+    rng = random.Random(options.seed)
     out = [
-        "# Exact solver benchmark",
+        "# Exact solver benchmark (in-process)",
         "",
-        f"Medians of {args.repeats} repeats (the plain-Python peer: fewer on large sizes), "
+        f"Medians of {options.repeats} repeats (the plain-Python peer: fewer on large sizes), "
         "one random conditional task per size, milliseconds.",
         "",
     ]
@@ -210,17 +203,17 @@ def run(args: Any) -> int:
             "emit plan wall",
             "DP + plan CPU",
         ],
-        [_size_row(j, s, args.repeats, rng) for j, s in sizes],
+        [_size_row(j, s, options.repeats, rng) for j, s in sizes],
     )
     out += ["", "Peer: BFS over the whole group (all 12^5 goals at once) vs one DP call.", ""]
-    out += _table(["j*", "g", "BFS ms", "DP ms", "ratio"], [_bfs_row(rng, args.repeats)])
-    if not args.no_files:
-        out += ["", "The `exact` planner from files (parse s, solve ms, validate s):", ""]
+    out += _table(["j*", "g", "BFS ms", "DP ms", "ratio"], [_bfs_row(rng, options.repeats)])
+    if not options.no_files:
+        out += ["", "The `exact` planner from files, in-process (parse s, solve ms, "
+                "validate s):", ""]
         out += _table(
             ["model", "j*", "δ", "status", "length", "parse", "solve", "validate"], _file_rows(rng)
         )
     text = "\n".join(out) + "\n"
-    if args.out is not None:
-        atomic_write_text(args.out, text)
-    print(text, end="")
-    return 0
+    if options.out is not None:
+        atomic_write_text(options.out, text)
+    return text

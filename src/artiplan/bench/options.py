@@ -1,0 +1,90 @@
+"""What a bench suite is for the CLI: its options as a frozen dataclass, and its run function.
+
+A suite declares each option as a dataclass field made with :func:`option` (help text, an
+optional short flag, a parser for the text, choices); ``artiplan.cli.bench`` builds the
+``argparse`` sub-command from those fields, so that a new suite needs no CLI code (README,
+*How to extend*). Parsers raise ``ValueError`` with a message for bad text.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Generic, TextIO, TypeVar
+
+T = TypeVar("T")
+OptionsT = TypeVar("OptionsT")
+
+
+@dataclass(frozen=True, slots=True)
+class Option:
+    """How one options field appears on the command line, as ``--field-name``."""
+
+    help: str | None = None
+    short: str | None = None
+    parse: Callable[[str], Any] | None = None
+    choices: tuple[str, ...] | None = None
+    metavar: str | None = None
+
+
+def option(default: T, help: str | None = None, *, short: str | None = None,
+           parse: Callable[[str], Any] | None = None, choices: tuple[str, ...] | None = None,
+           metavar: str | None = None) -> T:
+    """A field of a suite's options dataclass, with what the CLI needs to offer it.
+
+    A ``bool`` field is a flag; ``int``, ``float``, ``str`` and ``Path`` fields (or ``None``
+    able) are read as such; any other type needs ``parse``.
+    """
+    declared = Option(help, short, parse, choices, metavar)
+    return field(default=default, metadata={"option": declared})
+
+
+def option_of(metadata: Any) -> Option:
+    """The :class:`Option` of a dataclass field's metadata (a plain one if undeclared)."""
+    declared = metadata.get("option")
+    return declared if isinstance(declared, Option) else Option()
+
+
+@dataclass(frozen=True, slots=True)
+class Suite(Generic[OptionsT]):
+    """A benchmark: its one-line help, its options type, and how to run it.
+
+    ``run(options, log)`` returns the report for stdout ('' when it only writes files) and
+    writes progress and notes to ``log`` (the CLI passes stderr).
+    """
+
+    help: str
+    options: type[OptionsT]
+    run: Callable[[OptionsT, TextIO], str]
+
+
+def int_list(text: str) -> tuple[int, ...]:
+    """``3,4,5`` → (3, 4, 5)."""
+    try:
+        values = tuple(int(part) for part in text.split(",") if part.strip())
+    except ValueError:
+        raise ValueError(f"expected comma-separated integers, got {text!r}") from None
+    if not values:
+        raise ValueError("expected at least one integer")
+    return values
+
+
+def name_list(text: str) -> tuple[str, ...]:
+    """``a, b`` → ('a', 'b')."""
+    return tuple(part.strip() for part in text.split(",") if part.strip())
+
+
+@dataclass(frozen=True, slots=True)
+class SweepOptions:
+    """Options shared by every sweep: output, planners, cutoff, parallelism, resume."""
+
+    output: Path = option(Path("bench"), "output directory", short="-o")
+    planners: tuple[str, ...] | None = option(None, "comma-separated registry names",
+                                              parse=name_list)
+    timeout: float | None = option(None, "cutoff in CPU seconds")
+    jobs: int | None = option(None, "parallel runs on this machine (default: number of cores)")
+    dask: str | None = option(None, "run on a Dask cluster, e.g. tcp://host:8786",
+                              metavar="ADDRESS")
+    resume: bool = option(False, "keep finished runs in DIR/results.csv and run only the rest")
+    retry_errors: bool = option(False, "with --resume, also re-run the runs that ended in error")
