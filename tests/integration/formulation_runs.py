@@ -6,7 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from artiplan.engines.binaries import fast_downward_driver, val_validate
+from artiplan.binaries import fast_downward_driver, val_validate
 from artiplan.plan import PlanStep
 
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import pytest
 
+from artiplan import binaries
 from artiplan.cli.main import main
-from artiplan.engines import binaries
 
 
 @pytest.mark.integration

@@ -9,7 +9,8 @@ from pathlib import Path
 
 import pytest
 
-from artiplan.engines import binaries, registry
+from artiplan import binaries
+from artiplan.engines import registry
 from artiplan.engines.protocol import Limits, Status
 from artiplan.exact import optimal_length
 from artiplan.formulations import Model, Variant

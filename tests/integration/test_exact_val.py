@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from artiplan.engines.binaries import val_validate
+from artiplan.binaries import val_validate
 from artiplan.engines.protocol import Limits, Status
 from artiplan.engines.registry import create
 from artiplan.exact import solve_instance

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pytest
 
-from artiplan.engines import binaries
+from artiplan import binaries
 from artiplan.engines.protocol import Limits
 from artiplan.engines.registry import create
 from artiplan.errors import PlanFileError

@@ -16,7 +16,7 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from artiplan.engines import binaries
+from artiplan import binaries
 from artiplan.engines.process import RunOutcome, last_line, run_limited
 from artiplan.engines.protocol import Limits, PlanResult, Status
 from artiplan.errors import ArtiplanError, InputError, UnsupportedError

@@ -12,7 +12,7 @@ import sys
 import tempfile
 from pathlib import Path
 
-from artiplan.engines import binaries
+from artiplan import binaries
 from artiplan.engines.external import (
     Finished,
     failure,

@@ -10,7 +10,7 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
-from artiplan.engines import binaries
+from artiplan import binaries
 from artiplan.engines.external import (
     Finished,
     failure,

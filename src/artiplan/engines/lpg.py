@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from artiplan.engines import binaries
+from artiplan import binaries
 from artiplan.engines.external import (
     Finished,
     failure,

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
 
-from artiplan.engines.binaries import val_validate
+from artiplan.binaries import val_validate
 from artiplan.errors import InputError
 
 

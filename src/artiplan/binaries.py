@@ -1,5 +1,8 @@
 """Where the real external tools live: binaries shipped inside their PyPI packages, or PATH.
 
+At the bottom of the layer table: both the planner adapters (``artiplan.engines``) and the
+VAL runner (``artiplan.validate.val``) find their programs here.
+
 Each locator returns a path or None, and never imports the package (importing
 unified-planning adapters is slow and has side effects).
 """
