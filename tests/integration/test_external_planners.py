@@ -105,13 +105,37 @@ def test_unreachable_goal_is_unsolvable(name: str) -> None:
 
 
 @pytest.mark.parametrize("name", ["bfws", "siw"])
-def test_lapkt_empty_plan_for_unmet_goals_is_not_success(name: str) -> None:
+def test_lapkt_empty_plan_for_unmet_goals_is_an_incomplete_search(name: str) -> None:
     # LAPKT exits 0 with an empty plan file here: the goal asks j1 for two angles at once.
     domain = FIXTURES / "arm-basic" / "domain.pddl"
     result = create(name).solve(domain, FIXTURES / "arm-basic" / "mutex-goal.pddl", LIMITS)
-    assert result.status is Status.ERROR
+    # Not a success, and not a proof either: the incomplete search gave up.
+    assert result.status is Status.INCOMPLETE
     assert "empty plan" in result.message
     assert "\n" not in result.message
+
+
+PIGEONS = (FIXTURES / "pigeons" / "domain.pddl", FIXTURES / "pigeons" / "p01.pddl")
+
+
+def test_fast_downward_incomplete_search_that_gives_up_is_incomplete() -> None:
+    # Enforced hill-climbing is incomplete: on three pigeons and two holes FD exits 12.
+    result = create("fd", search="ehc(ff())").solve(*PIGEONS, LIMITS)
+    assert result.status is Status.INCOMPLETE, result.message
+    assert "exit 12" in result.message
+    assert result.plan is None
+    # A complete search on the same task proves it unsolvable.
+    assert create("fd-lama-first").solve(*PIGEONS, LIMITS).status is Status.UNSOLVABLE
+
+
+def test_solve_exit_code_for_an_incomplete_search(capsys: pytest.CaptureFixture[str]) -> None:
+    from artiplan.cli.main import main
+
+    argv = ["solve", "--planner", "siw", "--quiet", *map(str, PIGEONS)]
+    assert main(argv) == 6
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    assert "artiplan: incomplete:" in captured.err
 
 
 @contextmanager

@@ -17,14 +17,15 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-from artiplan.engines.protocol import Limits, Planner, PlanResult, ReportsAvailability
+from artiplan.engines.external import ExternalPlanner
+from artiplan.engines.protocol import Limits, Planner, PlanResult
 from artiplan.usage import cpu_seconds
 
 
 def runs_in_this_interpreter(planner: Planner) -> bool:
-    """True for a planner that is Python code here: one with no binary whose availability it
-    reports (``builtin``, ``exact``; see :mod:`artiplan.engines.availability`)."""
-    return not isinstance(planner, ReportsAvailability)
+    """True for a planner that is Python code here (``builtin``, ``exact``): every other one
+    is an :class:`~artiplan.engines.external.ExternalPlanner`, which runs its own process."""
+    return not isinstance(planner, ExternalPlanner)
 
 
 def solve_whole_process(

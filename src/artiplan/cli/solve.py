@@ -6,7 +6,8 @@ expansions, time, peak memory) go to stderr as ``;`` comment lines, so stdout is
 file. ``--json`` prints one JSON object instead. Progress of a long search is on stderr.
 
 Exit codes: 0 solved, 2 bad input or unsupported requirement, 3 unsolvable, 4 time limit,
-5 memory limit, 70 internal error (for instance a plan the validator rejects).
+5 memory limit, 6 an incomplete search gave up, 70 internal error (for instance a plan the
+validator rejects, or a planner that crashed).
 """
 
 from __future__ import annotations
@@ -21,7 +22,14 @@ from pathlib import Path
 from typing import Any
 
 #: PlanResult status value -> exit code (documented in the README's ``## Solving``).
-EXIT_CODES = {"solved": 0, "unsupported": 2, "unsolvable": 3, "timeout": 4, "memout": 5}
+EXIT_CODES = {
+    "solved": 0,
+    "unsupported": 2,
+    "unsolvable": 3,
+    "timeout": 4,
+    "memout": 5,
+    "incomplete": 6,
+}
 
 
 def add_parser(subparsers: Any) -> None:

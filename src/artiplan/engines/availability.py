@@ -2,22 +2,18 @@
 
 from __future__ import annotations
 
-from artiplan.engines.protocol import Availability, ReportsAvailability
+from artiplan.engines.protocol import Availability
 from artiplan.engines.registry import PLANNERS, create
 from artiplan.errors import ArtiplanError
 
 
 def planner_availability(name: str) -> Availability:
-    """Usable or not, with the reason: a missing module, binary, package or option."""
+    """Usable or not, with the reason: a missing binary, package or option."""
     try:
         planner = create(name)
-    except ImportError as exc:
-        return Availability(False, f"module not importable: {exc}")
     except ArtiplanError as exc:
         return Availability(False, str(exc))
-    if isinstance(planner, ReportsAvailability):
-        return planner.availability()
-    return Availability(True, "pure Python, always available")
+    return planner.availability()
 
 
 def all_availability() -> dict[str, Availability]:

@@ -13,7 +13,7 @@ from collections.abc import Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING
 
-from artiplan.engines.protocol import Limits, PlanResult, Status
+from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
 from artiplan.errors import (
     ArtiplanError,
     InputError,
@@ -84,6 +84,10 @@ class BuiltinPlanner:
     def name(self) -> str:
         """``builtin`` or ``builtin-<search>``."""
         return "builtin" if self.search == "default" else f"builtin-{self.search}"
+
+    def availability(self) -> Availability:
+        """Always usable: pure Python."""
+        return Availability(True, "pure Python, always available")
 
     def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
         """Plan within ``limits``; failures become a status, an invalid plan raises."""

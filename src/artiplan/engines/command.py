@@ -12,16 +12,8 @@ import shlex
 import shutil
 from pathlib import Path
 
-from artiplan.engines.external import (
-    Finished,
-    failure,
-    log_reason,
-    plan_result,
-    planner_options,
-    run_in_scratch,
-)
-from artiplan.engines.process import limit_status
-from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
+from artiplan.engines.external import ExternalPlanner, Finished
+from artiplan.engines.protocol import Availability, Limits
 from artiplan.errors import InputError
 
 PLACEHOLDERS = ("{domain}", "{problem}", "{plan}", "{dir}")
@@ -35,7 +27,7 @@ def fill(word: str, values: dict[str, str]) -> str:
     return word
 
 
-class CommandPlanner:
+class CommandPlanner(ExternalPlanner):
     """A planner given as a command template and a plan-file glob."""
 
     def __init__(
@@ -44,8 +36,9 @@ class CommandPlanner:
         *,
         plan_glob: str = DEFAULT_PLAN_GLOB,
         name: str = "command",
-        log_dir: Path | None = None,
+        log_dir: Path | str | None = None,
     ) -> None:
+        super().__init__(name, log_dir)
         self.words: tuple[str, ...] = ()
         if template is not None:
             try:
@@ -55,13 +48,6 @@ class CommandPlanner:
             if not self.words:
                 raise InputError("--planner-cmd is empty")
         self.plan_glob = plan_glob
-        self._name = name
-        self.log_dir = log_dir
-
-    @property
-    def name(self) -> str:
-        """``command`` (or the name given)."""
-        return self._name
 
     def availability(self) -> Availability:
         """Usable iff a template was given and its program exists."""
@@ -73,6 +59,10 @@ class CommandPlanner:
             return Availability(False, f"program {program!r} not found")
         return Availability(True, f"runs {program}")
 
+    def configuration_error(self) -> str | None:
+        """Without a template there is nothing to run."""
+        return None if self.words else "needs a command template (--planner-cmd)"
+
     def _values(self, domain: Path, problem: Path, scratch: Path) -> dict[str, str]:
         return {
             "domain": str(domain),
@@ -81,7 +71,9 @@ class CommandPlanner:
             "dir": str(scratch),
         }
 
-    def command(self, domain: Path, problem: Path, scratch: Path) -> list[str]:
+    def command(
+        self, domain: Path, problem: Path, scratch: Path, limits: Limits | None = None
+    ) -> list[str]:
         """The filled-in command line."""
         values = self._values(domain, problem, scratch)
         return [fill(word, values) for word in self.words]
@@ -94,54 +86,13 @@ class CommandPlanner:
             return list(Path(path.anchor).glob(str(path.relative_to(path.anchor))))
         return list(scratch.glob(pattern))
 
-    def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        """Run the command; the last matching plan file, validated, is the result."""
-        availability = self.availability()
-        if not availability.usable:
-            status = Status.ERROR if not self.words else Status.UNSUPPORTED
-            return PlanResult(status, self.name, message=availability.reason)
-        domain, problem = domain.resolve(), problem.resolve()
-        run = run_in_scratch(
-            self.name,
-            lambda scratch: self.command(domain, problem, scratch),
-            lambda scratch: self.plan_files(domain, problem, scratch),
-            limits,
-            self.log_dir,
-        )
-        if isinstance(run, PlanResult):
-            return run
-        return self._result(run, domain, problem, limits)
-
-    def _result(self, run: Finished, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        outcome = run.outcome
-        code = outcome.returncode
-        if run.plan_texts and code == 0:
-            return plan_result(
-                self.name,
-                outcome,
-                (domain, problem),
-                (run.plan_texts[-1], run.plan_files[-1].name),
-                plans_found=len(run.plan_texts),
-            )
-        stopped = limit_status(outcome, limits)
-        if stopped is not None:
-            return failure(self.name, stopped, outcome, f"{stopped.value} (limits {limits})")
-        reason = log_reason(outcome, "no output")
-        if code < 0:
-            return failure(self.name, Status.ERROR, outcome, f"killed by signal {-code}: {reason}")
-        if code != 0:
-            return failure(self.name, Status.ERROR, outcome, f"exit {code}: {reason}")
-        return failure(
-            self.name, Status.ERROR, outcome, f"no plan file matched {self.plan_glob!r}: {reason}"
-        )
+    def no_plan_message(self, run: Finished, reason: str) -> str:
+        """Exit 0, and nothing matched the glob."""
+        return f"no plan file matched {self.plan_glob!r}: {reason}"
 
 
-def create(**options: object) -> CommandPlanner:
+def create(
+    *, cmd: str | None = None, plan_glob: str = DEFAULT_PLAN_GLOB, log_dir: Path | str | None = None
+) -> CommandPlanner:
     """``command``: options ``cmd`` (the template), ``plan_glob``, ``log_dir``."""
-    chosen = planner_options(options, "command", ("cmd", "plan_glob", "log_dir"))
-    template = chosen.get("cmd")
-    return CommandPlanner(
-        str(template) if template is not None else None,
-        plan_glob=str(chosen.get("plan_glob", DEFAULT_PLAN_GLOB)),
-        log_dir=Path(str(chosen["log_dir"])) if "log_dir" in chosen else None,
-    )
+    return CommandPlanner(cmd, plan_glob=plan_glob, log_dir=log_dir)

@@ -11,7 +11,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from artiplan.engines.protocol import Limits, PlanResult, Status
+from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
 from artiplan.errors import ArtiplanError, InternalError, NotArticulatedError, UnsolvableError
 from artiplan.plan import Plan
 from artiplan.usage import peak_memory_mb
@@ -94,6 +94,10 @@ class ExactPlanner:
     def name(self) -> str:
         """``exact``."""
         return "exact"
+
+    def availability(self) -> Availability:
+        """Always usable: pure Python."""
+        return Availability(True, "pure Python, always available")
 
     def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
         """The shortest plan, validated; never raises (failures become a status)."""

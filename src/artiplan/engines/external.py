@@ -1,25 +1,29 @@
-"""What every adapter to an external planner shares: scratch dirs, logs, plan checking.
+"""One base for every adapter to an external planner, in unified-planning's ``PDDLPlanner`` shape.
 
-An adapter only builds a command line and maps the planner's exit code and output to a
-:class:`Status`; running it (:func:`run_in_scratch`), reading and validating the plan
-(:func:`plan_result`) and the one-line failure results live here.
+A subclass of :class:`ExternalPlanner` says only what is its own: whether it is installed
+(:meth:`~ExternalPlanner.availability`), its command line (:meth:`~ExternalPlanner.command`),
+where it writes plans (:meth:`~ExternalPlanner.plan_files`) and which one is the answer
+(:meth:`~ExternalPlanner.chosen_plan`), and its exit-code table
+(:meth:`~ExternalPlanner.exit_status`). The base owns the rest: refusing when unusable, the
+scratch directory and the log, the limits, the process and its signals, and parsing and
+validating the plan (README ``## Planners``, "How a run is done").
 """
 
 from __future__ import annotations
 
+import abc
 import os
 import re
 import shutil
 import subprocess
 import tempfile
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
-from artiplan import binaries
-from artiplan.engines.process import RunOutcome, last_line, run_limited
-from artiplan.engines.protocol import Limits, PlanResult, Status
-from artiplan.errors import ArtiplanError, InputError, UnsupportedError
+from artiplan.engines.process import RunOutcome, last_line, limit_status, run_limited
+from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
+from artiplan.errors import ArtiplanError, InputError, InternalError, UnsupportedError
 from artiplan.plan import Plan
 
 #: Seconds VAL may take to check one plan of a task outside artiplan's fragment.
@@ -42,32 +46,6 @@ def natural_key(path: Path) -> tuple[object, ...]:
     return tuple(int(part) if part.isdigit() else part for part in re.split(r"(\d+)", path.name))
 
 
-#: Long option names (as the CLI spells them) -> the factories' keyword names.
-OPTION_ALIASES = {"planner_cmd": "cmd", "fd_search": "search"}
-
-
-def planner_options(
-    options: dict[str, object], planner: str, allowed: Sequence[str]
-) -> dict[str, object]:
-    """The options a factory takes: ``None`` values dropped, unknown names an InputError.
-
-    The ``solve`` CLI forwards ``--planner-cmd``, ``--plan-glob`` and ``--fd-search``; both
-    the short names (``cmd=``, ``plan_glob=``, ``search=``) and the option names
-    (``planner_cmd=``, ``fd_search=``) are accepted, unset ones may come as ``None``.
-    """
-    chosen: dict[str, object] = {}
-    for key, value in options.items():
-        if value is not None:
-            chosen[OPTION_ALIASES.get(key, key)] = value
-    unknown = sorted(set(chosen) - set(allowed))
-    if unknown:
-        known = ", ".join(allowed) or "none"
-        raise InputError(
-            f"planner {planner} does not take option(s) {', '.join(unknown)} (it takes: {known})"
-        )
-    return chosen
-
-
 def one_line(text: str) -> str:
     """``text`` squeezed onto one line (messages in results and tables are single lines)."""
     return " ".join(text.split())[:300]
@@ -75,59 +53,19 @@ def one_line(text: str) -> str:
 
 @dataclass(frozen=True, slots=True)
 class Finished:
-    """A finished run: its outcome and the plan files it left, newest last."""
+    """A finished run: its outcome and the plan files it left, in natural order."""
 
     outcome: RunOutcome
     plan_files: tuple[Path, ...]
     plan_texts: tuple[str, ...]
 
 
-def run_in_scratch(
-    planner: str,
-    build_argv: Callable[[Path], Sequence[str]],
-    plan_files: Callable[[Path], Iterable[Path]],
-    limits: Limits,
-    log_dir: Path | None,
-) -> Finished | PlanResult:
-    """Run the command ``build_argv(scratch)`` in a fresh scratch dir, removed afterwards.
+@dataclass(frozen=True, slots=True)
+class NoPlan:
+    """Why a planner gives no plan: the status and a one-line message."""
 
-    Plan files (``plan_files(scratch)``) are read before the directory goes. A command that
-    cannot start at all gives an ERROR result.
-    """
-    log_path = new_log_path(log_dir, planner)
-    scratch = Path(tempfile.mkdtemp(prefix=f"artiplan-{planner}-"))
-    try:
-        argv = build_argv(scratch)
-        try:
-            outcome = run_limited(argv, cwd=scratch, log_path=log_path, limits=limits)
-        except OSError as exc:
-            return PlanResult(
-                Status.ERROR,
-                planner,
-                log_path=log_path,
-                message=one_line(f"cannot start {argv[0]}: {exc.strerror or exc}"),
-            )
-        found = sorted({p for p in plan_files(scratch) if p.is_file()}, key=natural_key)
-        texts = tuple(p.read_text(encoding="utf-8", errors="replace") for p in found)
-        return Finished(outcome, tuple(found), texts)
-    finally:
-        shutil.rmtree(scratch, ignore_errors=True)
-
-
-def failure(
-    planner: str, status: Status, outcome: RunOutcome, message: str, **stats: float | int | str
-) -> PlanResult:
-    """A result without a plan, with the run's resource figures and a one-line message."""
-    return PlanResult(
-        status,
-        planner,
-        cpu_seconds=outcome.cpu_seconds,
-        wall_seconds=outcome.wall_seconds,
-        peak_memory_mb=outcome.peak_memory_mb,
-        log_path=outcome.log_path,
-        message=one_line(message),
-        stats={"returncode": outcome.returncode, **stats},
-    )
+    status: Status
+    message: str
 
 
 def log_reason(outcome: RunOutcome, default: str) -> str:
@@ -142,7 +80,6 @@ def check_plan(domain: Path, problem: Path, text: str, source: str) -> Plan:
     Raises :class:`ArtiplanError` (PlanFileError for garbage, InternalError for an invalid
     plan). A task outside artiplan's PDDL fragment (e.g. action costs) is checked by VAL.
     """
-    from artiplan.errors import InternalError
     from artiplan.validate import validate_files
     from artiplan.validate.planfile import parse_plan
 
@@ -150,7 +87,7 @@ def check_plan(domain: Path, problem: Path, text: str, source: str) -> Plan:
     try:
         report = validate_files(domain, problem, plan)
     except UnsupportedError as exc:
-        val_check(domain, problem, plan, exc)
+        _val_check(domain, problem, plan, exc)
         return plan
     if not report.valid:
         first = report.to_text().strip().splitlines()
@@ -158,59 +95,178 @@ def check_plan(domain: Path, problem: Path, text: str, source: str) -> Plan:
     return plan
 
 
-def val_check(domain: Path, problem: Path, plan: Plan, why: UnsupportedError) -> None:
-    """Validate with VAL's ``Validate``; raise InternalError unless it says "Plan valid"."""
-    from artiplan.errors import InternalError
+def _val_check(domain: Path, problem: Path, plan: Plan, why: UnsupportedError) -> None:
+    """Validate with VAL (:func:`artiplan.validate.val.run_val`); raise unless it is valid."""
+    from artiplan.validate.val import Verdict, run_val
 
-    validate = binaries.val_validate()
-    if validate is None:
-        raise InternalError(f"cannot validate the plan: {why} (and VAL is not installed)")
     with tempfile.TemporaryDirectory(prefix="artiplan-val-") as scratch:
         plan_file = Path(scratch) / "plan"
         plan_file.write_text(plan.to_ipc(), encoding="utf-8")
         try:
-            done = subprocess.run(
-                [str(validate), str(domain), str(problem), str(plan_file)],
-                capture_output=True,
-                text=True,
-                timeout=VAL_TIMEOUT,
-                check=False,
-            )
+            verdict = run_val(domain, problem, plan_file, timeout=VAL_TIMEOUT)
+        except InputError:
+            raise InternalError(
+                f"cannot validate the plan: {why} (and VAL is not installed)"
+            ) from None
         except subprocess.TimeoutExpired:
             raise InternalError(f"cannot validate: VAL took over {VAL_TIMEOUT} s") from None
-    if done.returncode != 0 or "Plan valid" not in done.stdout:
-        reason = next(
-            (line.strip() for line in done.stdout.splitlines() if "invalid" in line.lower()),
-            f"VAL exit {done.returncode}",
+    if verdict.verdict is not Verdict.VALID:
+        raise InternalError(f"invalid plan (VAL): {verdict.reason()}")
+
+
+class ExternalPlanner(abc.ABC):
+    """A planner program run in a scratch directory under limits; see the module docstring."""
+
+    def __init__(self, name: str, log_dir: Path | str | None = None) -> None:
+        self._name = name
+        self.log_dir = Path(log_dir) if log_dir is not None else None
+
+    @property
+    def name(self) -> str:
+        """The registry name, e.g. ``fd-lama-first``."""
+        return self._name
+
+    @abc.abstractmethod
+    def availability(self) -> Availability:
+        """Usable or not on this machine (installed?), with the reason."""
+
+    @abc.abstractmethod
+    def command(
+        self, domain: Path, problem: Path, scratch: Path, limits: Limits | None = None
+    ) -> list[str]:
+        """The command line; plans are to be written inside ``scratch``.
+
+        ``limits`` are enforced from outside; they are given for a planner that also takes
+        them on its command line.
+        """
+
+    @abc.abstractmethod
+    def plan_files(self, domain: Path, problem: Path, scratch: Path) -> Iterable[Path]:
+        """Where the run may have left plan files (missing ones are ignored)."""
+
+    def configuration_error(self) -> str | None:
+        """Why the options given cannot make a run (e.g. a missing template), or None."""
+        return None
+
+    def refusal(self, domain: Path, problem: Path) -> NoPlan | None:
+        """Why this planner will not take this task before running, or None."""
+        return None
+
+    def chosen_plan(self, run: Finished, stopped: Status | None) -> int | None:
+        """The index of the plan file that is the answer, or None: by default the last one
+        of a run that exited 0. ``stopped`` is the limit the run hit, if any."""
+        del stopped
+        return len(run.plan_texts) - 1 if run.plan_texts and run.outcome.returncode == 0 else None
+
+    def exit_status(self, run: Finished) -> NoPlan | None:
+        """What a run without an answer means, from its exit code or log; None if unknown."""
+        del run
+        return None
+
+    def gave_up(self, run: Finished, text: str) -> str | None:
+        """Why a chosen plan that does not validate means the search gave up, or None."""
+        del run, text
+        return None
+
+    def no_plan_message(self, run: Finished, reason: str) -> str:
+        """The message when the run exited 0 without an answer."""
+        del run
+        return f"no plan file written: {reason}"
+
+    def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
+        """Run the planner and return its plan, validated; failures are a status."""
+        misconfigured = self.configuration_error()
+        if misconfigured is not None:
+            return PlanResult(Status.ERROR, self.name, message=misconfigured)
+        availability = self.availability()
+        if not availability.usable:
+            return PlanResult(Status.UNSUPPORTED, self.name, message=availability.reason)
+        domain, problem = domain.resolve(), problem.resolve()
+        refused = self.refusal(domain, problem)
+        if refused is not None:
+            return PlanResult(refused.status, self.name, message=refused.message)
+        return self.run((domain, problem), (domain, problem), limits)
+
+    def run(self, files: tuple[Path, Path], task: tuple[Path, Path], limits: Limits) -> PlanResult:
+        """Run on the PDDL ``files``; the plan is validated against ``task`` (the user's)."""
+        log_path = new_log_path(self.log_dir, self.name)
+        scratch = Path(tempfile.mkdtemp(prefix=f"artiplan-{self.name}-"))
+        try:
+            argv = self.command(files[0], files[1], scratch, limits)
+            try:
+                outcome = run_limited(argv, cwd=scratch, log_path=log_path, limits=limits)
+            except OSError as exc:
+                return PlanResult(
+                    Status.ERROR, self.name, log_path=log_path,
+                    message=one_line(f"cannot start {argv[0]}: {exc.strerror or exc}"),
+                )
+            found = self.plan_files(files[0], files[1], scratch)
+            paths = sorted({p for p in found if p.is_file()}, key=natural_key)
+            texts = tuple(p.read_text(encoding="utf-8", errors="replace") for p in paths)
+        finally:
+            shutil.rmtree(scratch, ignore_errors=True)
+        return self._read(Finished(outcome, tuple(paths), texts), task, limits)
+
+    def _read(self, run: Finished, task: tuple[Path, Path], limits: Limits) -> PlanResult:
+        """The result of a finished run: its validated plan, or why there is none."""
+        outcome = run.outcome
+        stopped = limit_status(outcome, limits)
+        index = self.chosen_plan(run, stopped)
+        if index is not None:
+            return self._plan(run, index, task, stopped)
+        if stopped is not None:
+            return self.failure(stopped, outcome, f"{stopped.value} (limits {limits})")
+        known = self.exit_status(run)
+        if known is not None:
+            return self.failure(known.status, outcome, known.message)
+        code = outcome.returncode
+        reason = log_reason(outcome, "no output")
+        if code < 0:
+            return self.failure(Status.ERROR, outcome, f"killed by signal {-code}: {reason}")
+        if code != 0:
+            return self.failure(Status.ERROR, outcome, f"exit {code}: {reason}")
+        return self.failure(Status.ERROR, outcome, self.no_plan_message(run, reason))
+
+    def _plan(
+        self, run: Finished, index: int, task: tuple[Path, Path], stopped: Status | None
+    ) -> PlanResult:
+        """SOLVED with plan file ``index`` validated, or why it is not an answer."""
+        outcome, text, source = run.outcome, run.plan_texts[index], run.plan_files[index].name
+        stats: dict[str, float | int | str] = {"plans_found": len(run.plan_texts)}
+        try:
+            plan = check_plan(task[0], task[1], text, source)
+        except ArtiplanError as exc:
+            why = self.gave_up(run, text)
+            if why is not None:
+                return self.failure(Status.INCOMPLETE, outcome, why, **stats)
+            return self.failure(Status.ERROR, outcome, f"{source}: {exc}", **stats)
+        note = ""
+        if outcome.returncode != 0 or stopped is not None:
+            note = "anytime search stopped by a limit; the last plan is kept"
+        return PlanResult(
+            Status.SOLVED,
+            self.name,
+            plan=plan,
+            cpu_seconds=outcome.cpu_seconds,
+            wall_seconds=outcome.wall_seconds,
+            peak_memory_mb=outcome.peak_memory_mb,
+            log_path=outcome.log_path,
+            message=note,
+            stats={"returncode": outcome.returncode, "plan_length": len(plan), **stats},
         )
-        raise InternalError(f"invalid plan (VAL): {reason}")
 
+    def failure(
+        self, status: Status, outcome: RunOutcome, message: str, **stats: float | int | str
+    ) -> PlanResult:
+        """A result without a plan, with the run's resource figures and a one-line message."""
+        return PlanResult(
+            status,
+            self.name,
+            cpu_seconds=outcome.cpu_seconds,
+            wall_seconds=outcome.wall_seconds,
+            peak_memory_mb=outcome.peak_memory_mb,
+            log_path=outcome.log_path,
+            message=one_line(message),
+            stats={"returncode": outcome.returncode, **stats},
+        )
 
-def plan_result(
-    planner: str,
-    outcome: RunOutcome,
-    task: tuple[Path, Path],
-    plan_file: tuple[str, str],
-    message: str = "",
-    **stats: float | int | str,
-) -> PlanResult:
-    """SOLVED with the validated plan, or ERROR with a one-line reason (garbage, invalid).
-
-    ``task`` is (domain, problem); ``plan_file`` is (its text, its name for messages).
-    """
-    text, source = plan_file
-    try:
-        plan = check_plan(task[0], task[1], text, source)
-    except ArtiplanError as exc:
-        return failure(planner, Status.ERROR, outcome, f"{source}: {exc}", **stats)
-    return PlanResult(
-        Status.SOLVED,
-        planner,
-        plan=plan,
-        cpu_seconds=outcome.cpu_seconds,
-        wall_seconds=outcome.wall_seconds,
-        peak_memory_mb=outcome.peak_memory_mb,
-        log_path=outcome.log_path,
-        message=one_line(message),
-        stats={"returncode": outcome.returncode, "plan_length": len(plan), **stats},
-    )

@@ -10,18 +10,12 @@ import dataclasses
 import re
 import sys
 import tempfile
+from collections.abc import Iterable
 from pathlib import Path
 
 from artiplan import binaries
-from artiplan.engines.external import (
-    Finished,
-    failure,
-    log_reason,
-    plan_result,
-    planner_options,
-    run_in_scratch,
-)
-from artiplan.engines.process import RunOutcome, limit_status
+from artiplan.engines.external import ExternalPlanner, Finished, NoPlan
+from artiplan.engines.process import RunOutcome
 from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
 from artiplan.errors import ArtiplanError, InputError
 
@@ -30,7 +24,7 @@ from artiplan.errors import ArtiplanError, InputError
 EXIT_STATUS: dict[int, tuple[Status, str]] = {
     10: (Status.UNSOLVABLE, "translator proved the task unsolvable"),
     11: (Status.UNSOLVABLE, "search proved the task unsolvable"),
-    12: (Status.ERROR, "incomplete search ended without a plan"),
+    12: (Status.INCOMPLETE, "incomplete search ended without a plan"),
     13: (Status.UNSOLVABLE, "no plan within the cost bound"),
     20: (Status.MEMOUT, "translator out of memory"),
     21: (Status.TIMEOUT, "translator out of time"),
@@ -71,7 +65,7 @@ def fd_reason(outcome: RunOutcome) -> str:
     return useful[-1][:200] if useful else "no output"
 
 
-class FastDownward:
+class FastDownward(ExternalPlanner):
     """Fast Downward with an alias (``lama-first``, ``lama``) or a ``--search`` string."""
 
     def __init__(
@@ -80,21 +74,15 @@ class FastDownward:
         alias: str | None = None,
         search: str | None = None,
         name: str | None = None,
-        log_dir: Path | None = None,
+        log_dir: Path | str | None = None,
     ) -> None:
         if alias is not None and search is not None:
             raise InputError("Fast Downward takes an alias or a --search string, not both")
         if alias is not None and alias not in ALIASES:
             raise InputError(f"unknown Fast Downward alias {alias!r} (known: {', '.join(ALIASES)})")
+        super().__init__(name or (f"fd-{alias}" if alias else "fd"), log_dir)
         self.alias = alias
         self.search = search
-        self._name = name or (f"fd-{alias}" if alias else "fd")
-        self.log_dir = log_dir
-
-    @property
-    def name(self) -> str:
-        """``fd-lama-first``, ``fd-lama`` or ``fd``."""
-        return self._name
 
     @property
     def anytime(self) -> bool:
@@ -109,7 +97,15 @@ class FastDownward:
             return Availability(True, "Fast Downward driver found; give a --search string")
         return Availability(True, "Fast Downward driver from up-fast-downward")
 
-    def command(self, domain: Path, problem: Path, scratch: Path) -> list[str]:
+    def configuration_error(self) -> str | None:
+        """``fd`` without a search string cannot run."""
+        if self.alias is None and not (self.search or "").strip():
+            return "planner fd needs a --search string (--fd-search)"
+        return None
+
+    def command(
+        self, domain: Path, problem: Path, scratch: Path, limits: Limits | None = None
+    ) -> list[str]:
         """The driver's command line; plans go to ``scratch/sas_plan[.N]``."""
         driver = binaries.fast_downward_driver()
         if driver is None:
@@ -121,33 +117,39 @@ class FastDownward:
             argv += [str(domain), str(problem), "--search", str(self.search)]
         return argv
 
+    def plan_files(self, domain: Path, problem: Path, scratch: Path) -> Iterable[Path]:
+        """``sas_plan``, or ``sas_plan.1``, ``sas_plan.2``, … of an anytime search."""
+        return scratch.glob("sas_plan*")
+
+    def chosen_plan(self, run: Finished, stopped: Status | None) -> int | None:
+        """The last plan, if FD says it found one, or an anytime search hit a limit."""
+        # Numbered plan files (sas_plan.N) come from an anytime search, also a --search one.
+        anytime = self.anytime or any(path.name != "sas_plan" for path in run.plan_files)
+        code = run.outcome.returncode
+        if run.plan_texts and (code in PLAN_CODES or (anytime and stopped is not None)):
+            return len(run.plan_texts) - 1
+        return None
+
+    def exit_status(self, run: Finished) -> NoPlan | None:
+        """The driver's exit-code table; errors quote the component's own reason."""
+        code = run.outcome.returncode
+        if code not in EXIT_STATUS:
+            return None
+        status, what = EXIT_STATUS[code]
+        if status in (Status.ERROR, Status.UNSUPPORTED):
+            what = f"{what}: {fd_reason(run.outcome)}"
+        return NoPlan(status, f"{what} (exit {code})")
+
+    def no_plan_message(self, run: Finished, reason: str) -> str:
+        """FD exited 0 and wrote no plan."""
+        return "exit 0 but no plan file written"
+
     def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        """Run the driver, map its exit code, and return the (last) plan, validated."""
-        availability = self.availability()
-        if not availability.usable:
-            return PlanResult(Status.UNSUPPORTED, self.name, message=availability.reason)
-        if self.alias is None and not (self.search or "").strip():
-            return PlanResult(
-                Status.ERROR, self.name, message="planner fd needs a --search string (--fd-search)"
-            )
-        domain, problem = domain.resolve(), problem.resolve()
-        result = self._run((domain, problem), (domain, problem), limits)
+        """Run the driver; if its translator cannot read the text, retry once reformatted."""
+        result = super().solve(domain, problem, limits)
         if result.stats.get("returncode") != TRANSLATE_INPUT_ERROR:
             return result
-        return self._retry_reformatted(domain, problem, limits, result)
-
-    def _run(self, files: tuple[Path, Path], task: tuple[Path, Path], limits: Limits) -> PlanResult:
-        """Run FD on ``files``; its plan is validated against ``task`` (the user's files)."""
-        run = run_in_scratch(
-            self.name,
-            lambda scratch: self.command(files[0], files[1], scratch),
-            lambda scratch: scratch.glob("sas_plan*"),
-            limits,
-            self.log_dir,
-        )
-        if isinstance(run, PlanResult):
-            return run
-        return self._result(run, task[0], task[1], limits)
+        return self._retry_reformatted(domain.resolve(), problem.resolve(), limits, result)
 
     def _retry_reformatted(
         self, domain: Path, problem: Path, limits: Limits, first: PlanResult
@@ -166,7 +168,7 @@ class FastDownward:
             files = (Path(scratch) / "domain.pddl", Path(scratch) / "problem.pddl")
             files[0].write_text(format_domain(parsed), encoding="utf-8")
             files[1].write_text(format_problem(task), encoding="utf-8")
-            retry = self._run(files, (domain, problem), limits)
+            retry = self.run(files, (domain, problem), limits)
         note = "FD's translator rejected the PDDL text; ran on artiplan's re-formatting of it"
         return dataclasses.replace(
             retry,
@@ -177,59 +179,17 @@ class FastDownward:
             stats={**retry.stats, "reformatted": 1},
         )
 
-    def _result(self, run: Finished, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        outcome = run.outcome
-        code = outcome.returncode
-        stopped = limit_status(outcome, limits)
-        # Numbered plan files (sas_plan.N) come from an anytime search, also a --search one.
-        anytime = self.anytime or any(path.name != "sas_plan" for path in run.plan_files)
-        if run.plan_texts and (code in PLAN_CODES or (anytime and stopped is not None)):
-            note = ""
-            if code != 0 or stopped is not None:
-                note = "anytime search stopped by a limit; the last plan is kept"
-            return plan_result(
-                self.name,
-                outcome,
-                (domain, problem),
-                (run.plan_texts[-1], run.plan_files[-1].name),
-                note,
-                plans_found=len(run.plan_texts),
-            )
-        if stopped is not None:
-            return failure(self.name, stopped, outcome, f"{stopped.value} (limits {limits})")
-        if code in EXIT_STATUS:
-            status, what = EXIT_STATUS[code]
-            if status in (Status.ERROR, Status.UNSUPPORTED):
-                what = f"{what}: {fd_reason(outcome)}"
-            return failure(self.name, status, outcome, f"{what} (exit {code})")
-        if code == 0:
-            return failure(self.name, Status.ERROR, outcome, "exit 0 but no plan file written")
-        reason = log_reason(outcome, "no output")
-        if code < 0:
-            return failure(self.name, Status.ERROR, outcome, f"killed by signal {-code}: {reason}")
-        return failure(self.name, Status.ERROR, outcome, f"exit {code}: {reason}")
 
-
-def lama_first(**options: object) -> FastDownward:
+def lama_first(*, log_dir: Path | str | None = None) -> FastDownward:
     """``fd-lama-first``: LAMA's first iteration (greedy, FF + landmarks)."""
-    return FastDownward(alias="lama-first", log_dir=_log_dir(options, "fd-lama-first"))
+    return FastDownward(alias="lama-first", log_dir=log_dir)
 
 
-def lama(**options: object) -> FastDownward:
+def lama(*, log_dir: Path | str | None = None) -> FastDownward:
     """``fd-lama``: anytime LAMA; the best (last) plan is returned."""
-    return FastDownward(alias="lama", log_dir=_log_dir(options, "fd-lama"))
+    return FastDownward(alias="lama", log_dir=log_dir)
 
 
-def search(**options: object) -> FastDownward:
+def search(*, search: str | None = None, log_dir: Path | str | None = None) -> FastDownward:
     """``fd``: Fast Downward with ``search=`` a free ``--search`` string (checked at solve)."""
-    chosen = planner_options(options, "fd", ("search", "log_dir"))
-    text = chosen.get("search")
-    return FastDownward(
-        search=str(text) if text is not None else None,
-        log_dir=Path(str(chosen["log_dir"])) if "log_dir" in chosen else None,
-    )
-
-
-def _log_dir(options: dict[str, object], planner: str) -> Path | None:
-    chosen = planner_options(options, planner, ("log_dir",))
-    return Path(str(chosen["log_dir"])) if "log_dir" in chosen else None
+    return FastDownward(search=search, log_dir=log_dir)

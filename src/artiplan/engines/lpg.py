@@ -6,19 +6,12 @@ gets UNSUPPORTED before LPG runs (the paper notes LPG and Yahsp3 lack them).
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from pathlib import Path
 
 from artiplan import binaries
-from artiplan.engines.external import (
-    Finished,
-    failure,
-    log_reason,
-    plan_result,
-    planner_options,
-    run_in_scratch,
-)
-from artiplan.engines.process import limit_status
-from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
+from artiplan.engines.external import ExternalPlanner, Finished, NoPlan
+from artiplan.engines.protocol import Availability, Limits, Status
 from artiplan.errors import ArtiplanError, InputError
 from artiplan.pddl.syntax import AndEffect, Effect, ForAllEffect, When
 
@@ -50,22 +43,17 @@ def _has_when(effect: Effect) -> bool:
     return False
 
 
-class LPG:
-    """LPG-td on basic (STRIPS + typing + equality) tasks."""
+class LPG(ExternalPlanner):
+    """LPG-td on basic (STRIPS + typing + equality) tasks; ``mode`` first, speed or quality."""
 
     def __init__(
-        self, *, mode: str = "first", seed: int | None = None, log_dir: Path | None = None
+        self, *, mode: str = "first", seed: int | None = None, log_dir: Path | str | None = None
     ) -> None:
         if mode not in MODES:
             raise InputError(f"unknown LPG mode {mode!r} (known: {', '.join(MODES)})")
+        super().__init__("lpg", log_dir)
         self.mode = mode
         self.seed = seed
-        self.log_dir = log_dir
-
-    @property
-    def name(self) -> str:
-        """``lpg``."""
-        return "lpg"
 
     def availability(self) -> Availability:
         """Usable iff the ``lpg`` binary of ``up-lpg`` is installed."""
@@ -73,7 +61,20 @@ class LPG:
             return Availability(False, "PyPI package up-lpg is not installed")
         return Availability(True, "LPG-td from up-lpg (basic formulation only)")
 
-    def command(self, domain: Path, problem: Path, scratch: Path, limits: Limits) -> list[str]:
+    def refusal(self, domain: Path, problem: Path) -> NoPlan | None:
+        """Conditional effects are beyond LPG."""
+        try:
+            conditional = needs_conditional_effects(domain)
+        except ArtiplanError as exc:
+            return NoPlan(Status.ERROR, f"cannot read the domain: {exc}")
+        if conditional:
+            message = "LPG does not support conditional effects (use the basic formulation)"
+            return NoPlan(Status.UNSUPPORTED, message)
+        return None
+
+    def command(
+        self, domain: Path, problem: Path, scratch: Path, limits: Limits | None = None
+    ) -> list[str]:
         """LPG's command line; its plan goes to ``scratch/plan`` (and ``plan_N.SOL``)."""
         binary = binaries.lpg_binary()
         if binary is None:
@@ -82,72 +83,29 @@ class LPG:
         argv += MODES[self.mode]
         if self.seed is not None:
             argv += ["-seed", str(self.seed)]
-        if limits.cpu_seconds is not None:
+        if limits is not None and limits.cpu_seconds is not None:
             argv += ["-cputime", str(max(1, int(limits.cpu_seconds)))]
         return argv
 
-    def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        """Refuse conditional tasks, run LPG, and return its plan, validated."""
-        availability = self.availability()
-        if not availability.usable:
-            return PlanResult(Status.UNSUPPORTED, self.name, message=availability.reason)
-        domain, problem = domain.resolve(), problem.resolve()
-        try:
-            conditional = needs_conditional_effects(domain)
-        except ArtiplanError as exc:
-            return PlanResult(Status.ERROR, self.name, message=f"cannot read the domain: {exc}")
-        if conditional:
-            return PlanResult(
-                Status.UNSUPPORTED,
-                self.name,
-                message="LPG does not support conditional effects (use the basic formulation)",
-            )
-        run = run_in_scratch(
-            self.name,
-            lambda scratch: self.command(domain, problem, scratch, limits),
-            lambda scratch: [*scratch.glob("plan_*.SOL"), scratch / "plan"],
-            limits,
-            self.log_dir,
-        )
-        if isinstance(run, PlanResult):
-            return run
-        return self._result(run, domain, problem, limits)
+    def plan_files(self, domain: Path, problem: Path, scratch: Path) -> Iterable[Path]:
+        """``plan`` (LPG's final plan) and the numbered solutions ``plan_N.SOL``."""
+        return [*scratch.glob("plan_*.SOL"), scratch / "plan"]
 
-    def _result(self, run: Finished, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        outcome = run.outcome
-        solved = outcome.returncode == 0 and not any(NO_SOLUTION in t for t in run.plan_texts)
-        if run.plan_texts and solved:
-            # ``plan`` holds LPG's final (best) plan; else its last numbered solution.
-            final = [i for i, path in enumerate(run.plan_files) if path.name == "plan"]
-            index = final[0] if final else len(run.plan_files) - 1
-            return plan_result(
-                self.name,
-                outcome,
-                (domain, problem),
-                (run.plan_texts[index], run.plan_files[index].name),
-                plans_found=len(run.plan_texts),
-            )
-        stopped = limit_status(outcome, limits)
-        if stopped is not None:
-            return failure(self.name, stopped, outcome, f"{stopped.value} (limits {limits})")
-        log = outcome.log_text()
+    def chosen_plan(self, run: Finished, stopped: Status | None) -> int | None:
+        """``plan`` holds LPG's final (best) plan; else its last numbered solution."""
+        solved = run.outcome.returncode == 0 and not any(NO_SOLUTION in t for t in run.plan_texts)
+        if not (run.plan_texts and solved):
+            return None
+        final = [i for i, path in enumerate(run.plan_files) if path.name == "plan"]
+        return final[0] if final else len(run.plan_files) - 1
+
+    def exit_status(self, run: Finished) -> NoPlan | None:
+        """LPG's reachability or mutex analysis proved the goal unreachable."""
+        log = run.outcome.log_text()
         if any(phrase in log for phrase in UNSOLVABLE_PHRASES):
-            return failure(
-                self.name, Status.UNSOLVABLE, outcome, "goals unreachable or mutex (LPG's analysis)"
-            )
-        reason = log_reason(outcome, "no output")
-        code = outcome.returncode
-        if code < 0:
-            return failure(self.name, Status.ERROR, outcome, f"killed by signal {-code}: {reason}")
-        return failure(self.name, Status.ERROR, outcome, f"no plan (exit {code}): {reason}")
+            return NoPlan(Status.UNSOLVABLE, "goals unreachable or mutex (LPG's analysis)")
+        return None
 
-
-def create(**options: object) -> LPG:
-    """``lpg``: options ``mode`` (first, speed, quality), ``seed``, ``log_dir``."""
-    chosen = planner_options(options, "lpg", ("mode", "seed", "log_dir"))
-    seed = chosen.get("seed")
-    return LPG(
-        mode=str(chosen.get("mode", "first")),
-        seed=int(str(seed)) if seed is not None else None,
-        log_dir=Path(str(chosen["log_dir"])) if "log_dir" in chosen else None,
-    )
+    def no_plan_message(self, run: Finished, reason: str) -> str:
+        """LPG exited 0 and wrote ``no solution`` (or nothing)."""
+        return f"no plan (exit 0): {reason}"

@@ -15,11 +15,15 @@ class Status(enum.Enum):
     """How a planner run ended."""
 
     SOLVED = "solved"
+    #: The planner proved that no plan exists.
     UNSOLVABLE = "unsolvable"
     TIMEOUT = "timeout"
     MEMOUT = "memout"
     UNSUPPORTED = "unsupported"
     ERROR = "error"
+    #: An incomplete search gave up without a plan, and without a proof that none exists
+    #: (unified-planning's ``UNSOLVABLE_INCOMPLETELY``).
+    INCOMPLETE = "incomplete"
 
 
 @dataclass(frozen=True, slots=True)
@@ -64,15 +68,10 @@ class Planner(Protocol):
         """Short identifier, e.g. ``builtin``, ``exact``, ``fd-lama-first``."""
         ...
 
-    def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        """Plan for the task given as PDDL files, within ``limits``; never raises on failure."""
+    def availability(self) -> Availability:
+        """Usable or not on this machine (an external binary can be missing), with the reason."""
         ...
 
-
-@runtime_checkable
-class ReportsAvailability(Protocol):
-    """A planner that can tell whether it is usable here (external binaries can be missing)."""
-
-    def availability(self) -> Availability:
-        """Usable or not on this machine, with the reason."""
+    def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
+        """Plan for the task given as PDDL files, within ``limits``; never raises on failure."""
         ...

@@ -1,29 +1,40 @@
-"""The planners artiplan knows, by name: an explicit table, imported lazily.
+"""The planners artiplan knows, by name: an explicit table of factories.
 
-Each entry maps a planner name to ``"module:factory"``; the factory takes keyword options
-(e.g. ``search=`` for the built-in planner) and returns a :class:`Planner`.
+Each entry maps a planner name to a factory that takes keyword options (e.g. ``search=``
+for the built-in planner) and returns a :class:`Planner`. :func:`create` checks the options
+against the factory's signature before calling it, so an option the planner does not take
+is the user's error, while a ``TypeError`` raised inside a planner is a bug and propagates.
 """
 
 from __future__ import annotations
 
-import importlib
+import inspect
+from collections.abc import Callable
 from typing import Any
 
+from artiplan.engines import fd, lapkt
+from artiplan.engines.builtin import BuiltinPlanner
+from artiplan.engines.command import create as command_planner
+from artiplan.engines.exact import ExactPlanner
+from artiplan.engines.lpg import LPG
 from artiplan.engines.protocol import Planner
 from artiplan.errors import InputError
 
-#: Planner name -> "module:factory". Add one line per planner.
-PLANNERS: dict[str, str] = {
-    "builtin": "artiplan.engines.builtin:BuiltinPlanner",
-    "exact": "artiplan.engines.exact:ExactPlanner",
-    "fd-lama-first": "artiplan.engines.fd:lama_first",
-    "fd-lama": "artiplan.engines.fd:lama",
-    "fd": "artiplan.engines.fd:search",
-    "lpg": "artiplan.engines.lpg:create",
-    "bfws": "artiplan.engines.lapkt:bfws",
-    "siw": "artiplan.engines.lapkt:siw",
-    "command": "artiplan.engines.command:create",
+#: Planner name -> factory. Add one line per planner.
+PLANNERS: dict[str, Callable[..., Planner]] = {
+    "builtin": BuiltinPlanner,
+    "exact": ExactPlanner,
+    "fd-lama-first": fd.lama_first,
+    "fd-lama": fd.lama,
+    "fd": fd.search,
+    "lpg": LPG,
+    "bfws": lapkt.bfws,
+    "siw": lapkt.siw,
+    "command": command_planner,
 }
+
+#: The ``solve`` CLI's option names (``--planner-cmd``, ``--fd-search``) -> factory keywords.
+OPTION_ALIASES = {"planner_cmd": "cmd", "fd_search": "search"}
 
 
 def planner_names() -> list[str]:
@@ -32,18 +43,24 @@ def planner_names() -> list[str]:
 
 
 def create(name: str, **options: Any) -> Planner:
-    """Instantiate planner ``name`` with ``options``; an unknown name is a clear error."""
+    """Instantiate planner ``name`` with ``options``; an unknown name or option is an InputError.
+
+    Options whose value is ``None`` are dropped (unset CLI options), and the CLI's option
+    names are accepted for the factories' keywords (:data:`OPTION_ALIASES`).
+    """
     try:
-        target = PLANNERS[name]
+        factory = PLANNERS[name]
     except KeyError:
         known = ", ".join(PLANNERS) or "none"
         raise InputError(f"unknown planner {name!r} (known: {known})") from None
-    module_name, _, factory_name = target.partition(":")
-    factory = getattr(importlib.import_module(module_name), factory_name)
+    chosen = {OPTION_ALIASES.get(k, k): v for k, v in options.items() if v is not None}
+    signature = inspect.signature(factory)
     try:
-        planner: Planner = factory(**options)
+        signature.bind(**chosen)
     except TypeError as exc:
-        # An option the planner does not take: the user's mistake, said in one line.
-        given = ", ".join(sorted(options)) or "none"
-        raise InputError(f"planner {name!r} does not take these options ({given}): {exc}") from None
-    return planner
+        given = ", ".join(sorted(chosen)) or "none"
+        takes = ", ".join(signature.parameters) or "none"
+        raise InputError(
+            f"planner {name!r} does not take these options ({given}): {exc} (it takes: {takes})"
+        ) from None
+    return factory(**chosen)

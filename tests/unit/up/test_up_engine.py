@@ -145,3 +145,25 @@ def test_default_engine_is_the_builtin_planner() -> None:
     angle = unsolvable.fluent("angle-joint")
     unsolvable.add_goal(angle(unsolvable.object("d180"), unsolvable.object("j1")))
     assert solve_up_problem(unsolvable).status is Status.UNSOLVABLE
+
+
+def test_every_status_has_a_up_status_and_incomplete_is_not_a_proof() -> None:
+    from artiplan.up.engine import STATUS
+
+    assert set(STATUS) == set(Status)
+    assert STATUS[Status.INCOMPLETE] is UPStatus.UNSOLVABLE_INCOMPLETELY
+    assert STATUS[Status.UNSOLVABLE] is UPStatus.UNSOLVABLE_PROVEN
+
+
+@pytest.mark.integration
+def test_an_incomplete_search_that_gives_up_is_unsolvable_incompletely() -> None:
+    # Both goals on j1 at once: SIW's incomplete search gives up with an empty plan.
+    problem = arm_problem()
+    problem.clear_goals()
+    angle = problem.fluent("angle-joint")
+    problem.add_goal(angle(problem.object("d90"), problem.object("j1")))
+    problem.add_goal(angle(problem.object("d180"), problem.object("j1")))
+    with ups.OneshotPlanner(name="artiplan", params={"planner": "siw"}) as planner:
+        result = planner.solve(problem)
+    assert result.status is UPStatus.UNSOLVABLE_INCOMPLETELY
+    assert result.plan is None
