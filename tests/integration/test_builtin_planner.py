@@ -46,7 +46,7 @@ def _task(
 
 @pytest.mark.parametrize("model", list(Model))
 @pytest.mark.parametrize("variant", list(Variant))
-@pytest.mark.parametrize("search", ["gbfs", "anytime", "astar"])
+@pytest.mark.parametrize("search", ["alternation", "anytime", "astar"])
 def test_every_formulation_and_variant(
     tmp_path: Path, model: Model, variant: Variant, search: str
 ) -> None:
@@ -57,7 +57,7 @@ def test_every_formulation_and_variant(
     assert _val_accepts(domain, problem, result.plan.to_ipc(), tmp_path)
     optimum = optimal_length(load_domain(domain), load_problem(problem))
     assert len(result.plan) >= optimum
-    if search != "gbfs":
+    if search != "alternation":
         assert result.optimal and len(result.plan) == optimum
 
 
@@ -94,7 +94,7 @@ def test_teriyaki_gripper_domain(teriyaki: Path, tmp_path: Path, number: int) ->
 def test_one_operator_variant(tmp_path: Path) -> None:
     domain = FIXTURES / "one-operator" / "domain.pddl"
     problem = FIXTURES / "one-operator" / "p01.pddl"
-    for search in ("gbfs", "astar"):
+    for search in ("alternation", "astar"):
         result = registry.create("builtin", search=search).solve(domain, problem, Limits(60))
         assert result.plan is not None
         assert _val_accepts(domain, problem, result.plan.to_ipc(), tmp_path)

@@ -16,20 +16,35 @@ import argparse
 import json
 import sys
 import tempfile
-import time
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-#: PlanResult status value -> exit code (documented in the README's ``## Solving``).
+from artiplan.cli.choices import RegistryChoices
+from artiplan.engines.protocol import PlanResult, Status
+
+#: Status -> exit code (documented in the README's ``## Solving``); ERROR is an internal
+#: error, 70.
 EXIT_CODES = {
-    "solved": 0,
-    "unsupported": 2,
-    "unsolvable": 3,
-    "timeout": 4,
-    "memout": 5,
-    "incomplete": 6,
+    Status.SOLVED: 0,
+    Status.UNSUPPORTED: 2,
+    Status.UNSOLVABLE: 3,
+    Status.TIMEOUT: 4,
+    Status.MEMOUT: 5,
+    Status.INCOMPLETE: 6,
 }
+
+
+def _searches() -> Iterable[str]:
+    from artiplan.search.registry import SEARCHES
+
+    return SEARCHES
+
+
+def _heuristics() -> Iterable[str]:
+    from artiplan.search.heuristics import HEURISTICS
+
+    return HEURISTICS
 
 
 def add_parser(subparsers: Any) -> None:
@@ -43,9 +58,13 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("task", nargs="+", metavar="FILE", help="DOMAIN PROBLEM, or INSTANCE.json")
     parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
     parser.add_argument(
-        "--search", help="builtin search: default, gbfs, anytime, astar, astar-hmax, gbfs-ff"
+        "--search", choices=RegistryChoices(_searches), metavar="NAME",
+        help="builtin search engine: %(choices)s (default: default)",
     )
-    parser.add_argument("--heuristic", help="builtin heuristic override (e.g. hff, hadd, pmax)")
+    parser.add_argument(
+        "--heuristic", choices=RegistryChoices(_heuristics), metavar="NAME",
+        help="builtin heuristic instead of the engine's own: %(choices)s",
+    )
     parser.add_argument("--timeout", type=float, default=300.0, help="seconds (default 300)")
     parser.add_argument("--memory", type=int, help="memory limit in MB")
     parser.add_argument("-o", "--output", help="also write the plan to this file (atomically)")
@@ -76,14 +95,14 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
 
         if args.search or args.heuristic:
             raise InputError("--search and --heuristic apply to the builtin planner only")
-        for name in ("planner_cmd", "plan_glob", "fd_search"):
-            value = getattr(args, name)
-            if value is not None:
-                options[name] = value
+        # Unset ones are None, which the registry drops.
+        options.update(
+            planner_cmd=args.planner_cmd, plan_glob=args.plan_glob, fd_search=args.fd_search
+        )
     return options
 
 
-def _stats_lines(result: Any) -> list[str]:
+def _stats_lines(result: PlanResult) -> list[str]:
     lines = [
         f"; planner: {result.planner}",
         f"; status: {result.status.value}",
@@ -107,22 +126,17 @@ def _stats_lines(result: Any) -> list[str]:
 
 def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     from artiplan.engines import registry
-    from artiplan.engines.builtin import BuiltinPlanner
-    from artiplan.engines.protocol import Limits, Status
+    from artiplan.engines.protocol import Limits
     from artiplan.errors import InternalError
     from artiplan.fileio import atomic_write_text
     from artiplan.pddl.parser import load_domain, load_problem
 
-    # Parse first, so bad input is one `file:line: cause` line (exit 2) for every planner.
-    started, cpu_started = time.perf_counter(), time.process_time()
-    parsed_domain = load_domain(domain)
-    parsed_problem = load_problem(problem, parsed_domain)
+    # Parse first, so bad input is one `file:line: cause` line (exit 2) for every planner
+    # (planners report it as a status, which would lose the line).
+    load_problem(problem, load_domain(domain))
     planner = registry.create(args.planner, **_planner_options(args))
     limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.timeout, memory_mb=args.memory)
-    if isinstance(planner, BuiltinPlanner):
-        result = planner.solve_parsed(parsed_domain, parsed_problem, limits, started, cpu_started)
-    else:
-        result = planner.solve(domain, problem, limits)
+    result = planner.solve(domain, problem, limits)
     if result.status is Status.ERROR:
         raise InternalError(f"planner {result.planner} failed: {result.message}")
     plan_text = ""
@@ -152,7 +166,7 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     if result.status is not Status.SOLVED:
         message = result.message or result.status.value
         print(f"artiplan: {result.status.value}: {message}", file=sys.stderr)
-    return EXIT_CODES.get(result.status.value, 70)
+    return EXIT_CODES.get(result.status, 70)
 
 
 def run(args: argparse.Namespace) -> int:

@@ -1,13 +1,14 @@
 """The built-in planner: parse → normalize → ground → search → validate, in pure Python.
 
-``BuiltinPlanner(search=NAME)`` picks an engine from :data:`SEARCHES` (each with its default
-heuristic, overridable with ``heuristic=``). Every plan is checked by the validator before
-it is returned; a plan the validator rejects is a bug and raises InternalError.
+``BuiltinPlanner(search=NAME)`` picks an engine from
+:data:`artiplan.search.registry.SEARCHES` (each with its default heuristic, overridable with
+``heuristic=`` from :data:`artiplan.search.heuristics.HEURISTICS`). Every plan is checked by
+the validator before it is returned; a plan the validator rejects is a bug and raises
+InternalError.
 """
 
 from __future__ import annotations
 
-import importlib
 import time
 from collections.abc import Mapping
 from pathlib import Path
@@ -29,28 +30,14 @@ from artiplan.search.common import (
     no_progress,
     peak_memory_mb,
 )
-
-#: Search name -> (engine module, default heuristic, one-line description).
-SEARCHES: dict[str, tuple[str, str, str]] = {
-    "default": (
-        "artiplan.search.satisficing",
-        "projection",
-        "best-first (g + 3h | novelty), then a short bounded weighted-A* improvement",
-    ),
-    "gbfs": ("artiplan.search.gbfs", "projection", "best-first (g + 3h | novelty) only"),
-    "anytime": (
-        "artiplan.search.anytime",
-        "projection",
-        "greedy first plan, then restarting weighted A* and an h_max proof until the limit",
-    ),
-    "astar": ("artiplan.search.astar", "pmax", "optimal A*, max of atomic projections"),
-    "astar-hmax": ("artiplan.search.astar", "hmax", "optimal A* with h_max (conditional effects)"),
-    "gbfs-ff": ("artiplan.search.gbfs", "hff", "greedy best-first with h_FF"),
-}
+from artiplan.search.heuristics import HEURISTICS
+from artiplan.search.registry import SEARCHES
 
 if TYPE_CHECKING:
     from artiplan.pddl.syntax import Domain, Problem
 
+#: What a registered engine's outcome means for the planner. NO_PLAN_BELOW_BOUND is missing
+#: on purpose: only the bounded phases inside an engine return it.
 _STATUS = {
     SearchStatus.SOLVED: Status.SOLVED,
     SearchStatus.UNSOLVABLE: Status.UNSOLVABLE,
@@ -71,10 +58,8 @@ class BuiltinPlanner:
         if search not in SEARCHES:
             known = ", ".join(SEARCHES)
             raise InputError(f"unknown search {search!r} for the builtin planner (known: {known})")
-        from artiplan.search.heuristics import HEURISTICS
-
         self.search = search
-        self.heuristic = heuristic or SEARCHES[search][1]
+        self.heuristic = heuristic or SEARCHES[search].heuristic
         if self.heuristic not in HEURISTICS:
             known = ", ".join(HEURISTICS)
             raise InputError(f"unknown heuristic {self.heuristic!r} (known: {known})")
@@ -101,23 +86,15 @@ class BuiltinPlanner:
         except ArtiplanError as exc:
             status = Status.UNSUPPORTED if isinstance(exc, UnsupportedError) else Status.ERROR
             return self._result(status, started, cpu_started, message=str(exc))
-        return self.solve_parsed(parsed_domain, parsed_problem, limits, started, cpu_started)
+        return self._plan(parsed_domain, parsed_problem, limits, started, cpu_started)
 
-    def solve_parsed(
-        self,
-        domain: Domain,
-        problem: Problem,
-        limits: Limits,
-        started: float | None = None,
-        cpu_started: float | None = None,
+    def _plan(
+        self, domain: Domain, problem: Problem, limits: Limits, started: float, cpu_started: float
     ) -> PlanResult:
-        """Plan for an already parsed task (same contract as :meth:`solve`)."""
+        """Ground, search and validate a parsed task (the contract of :meth:`solve`)."""
         from artiplan.grounding.ground import ground
         from artiplan.grounding.reachability import GroundingTimeout
-        from artiplan.search.heuristics import HEURISTICS
 
-        started = time.perf_counter() if started is None else started
-        cpu_started = time.process_time() if cpu_started is None else cpu_started
         seconds = [s for s in (limits.cpu_seconds, limits.wall_seconds) if s is not None]
         search_limits = SearchLimits(
             seconds=min(seconds) if seconds else None,
@@ -129,9 +106,8 @@ class BuiltinPlanner:
             deadline = None if search_limits.seconds is None else started + search_limits.seconds
             task = ground(domain, problem, deadline)
             stats.update(task.stats)
-            engine = importlib.import_module(SEARCHES[self.search][0])
             heuristic = HEURISTICS[self.heuristic](task)
-            result = engine.search(task, heuristic, search_limits, self.progress)
+            result = SEARCHES[self.search].engine(task, heuristic, search_limits, self.progress)
         except UnsolvableError as exc:
             return self._result(
                 Status.UNSOLVABLE, started, cpu_started, message=str(exc), stats=stats
@@ -151,7 +127,9 @@ class BuiltinPlanner:
             generated=result.generated,
             **result.stats,
         )
-        status = _STATUS[result.status]
+        status = _STATUS.get(result.status)
+        if status is None:
+            raise InternalError(f"search {self.search} ended with {result.status.value!r}")
         if status is not Status.SOLVED or result.plan is None:
             message = {
                 Status.UNSOLVABLE: "search space exhausted: the task has no plan",

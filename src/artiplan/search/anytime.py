@@ -1,16 +1,16 @@
-"""Anytime search: a greedy first plan, then restarting weighted A* with decreasing
-weights bounded by the incumbent, then A* with the admissible max of projections to prove
-optimality, until the time limit.
+"""Anytime search: a first plan from the alternation search, then restarting weighted A*
+with decreasing weights bounded by the incumbent, then A* with the admissible max of
+projections to prove optimality, until the time limit.
 
 Every plan found is shortened by action elimination. A limit reached after a first plan
 returns that plan (SOLVED); the result is marked optimal only if the last bounded A* with
-an admissible heuristic exhausted its space.
+an admissible heuristic found no plan below the incumbent.
 """
 
 from __future__ import annotations
 
 from artiplan.grounding.task import Operator, Task
-from artiplan.search import astar, gbfs
+from artiplan.search import alternation, astar
 from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
 from artiplan.search.heuristics import Heuristic
 from artiplan.search.heuristics.projection import ProjectionMax
@@ -24,7 +24,7 @@ def search(
     task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
 ) -> SearchResult:
     """Improve a plan until the limits stop it or optimality is proved."""
-    first = gbfs.search(task, heuristic, limits, progress)
+    first = alternation.search(task, heuristic, limits, progress)
     if first.status is not SearchStatus.SOLVED or first.plan is None:
         return first
     best = eliminate_actions(task, first.plan)
@@ -48,7 +48,7 @@ def search(
     proof = astar.weighted_search(task, ProjectionMax(task), limits, progress, bound=len(best))
     expansions += proof.expansions
     evaluations += proof.evaluations
-    optimal = proof.status is SearchStatus.UNSOLVABLE
+    optimal = proof.status is SearchStatus.NO_PLAN_BELOW_BOUND
     if proof.status is SearchStatus.SOLVED and proof.plan is not None:
         best, optimal = proof.plan, True
     return _done(best, expansions, evaluations, phases + 1, optimal=optimal or not best)

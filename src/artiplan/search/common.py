@@ -16,7 +16,11 @@ class SearchStatus(enum.Enum):
     """How a search ended."""
 
     SOLVED = "solved"
+    #: The reachable state space is exhausted: no plan exists.
     UNSOLVABLE = "unsolvable"
+    #: A bounded search exhausted the states below its bound: no plan shorter than the
+    #: bound exists, which says nothing about the task having a plan.
+    NO_PLAN_BELOW_BOUND = "no plan below the bound"
     TIMEOUT = "timeout"
     MEMOUT = "memout"
 

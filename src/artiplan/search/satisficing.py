@@ -1,6 +1,6 @@
 """The default satisficing search: a first plan, then a short bounded improvement.
 
-1. :mod:`artiplan.search.gbfs` (g + 3·h alternating with novelty) finds a first plan;
+1. :mod:`artiplan.search.alternation` (g + 3·h alternating with novelty) finds a first plan;
 2. weighted A* (w = 2) bounded by that plan's length looks for a shorter one, for at most
    twice the time the first search took (between 0.1 s and 1 s, within the limits);
 3. action elimination drops redundant steps.
@@ -14,7 +14,7 @@ import time
 from dataclasses import replace
 
 from artiplan.grounding.task import Task
-from artiplan.search import astar, gbfs
+from artiplan.search import alternation, astar
 from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
 from artiplan.search.heuristics import Heuristic
 from artiplan.search.postprocess import eliminate_actions
@@ -28,7 +28,7 @@ def search(
 ) -> SearchResult:
     """A first plan, improved for a moment; the status is the first search's."""
     started = time.perf_counter()
-    first = gbfs.search(task, heuristic, limits, progress)
+    first = alternation.search(task, heuristic, limits, progress)
     if first.status is not SearchStatus.SOLVED or first.plan is None:
         return first
     best = eliminate_actions(task, first.plan, seconds=0.5)

@@ -9,7 +9,7 @@ from artiplan.grounding.ground import ground
 from artiplan.grounding.task import Task
 from artiplan.instances import generate_instance
 from artiplan.pddl.parser import parse_domain, parse_problem
-from artiplan.search import SearchLimits, SearchStatus, anytime, astar, gbfs, no_progress
+from artiplan.search import SearchLimits, SearchStatus, alternation, anytime, astar, no_progress
 from artiplan.search.common import plan_is_valid
 from artiplan.search.heuristics import HEURISTICS
 from artiplan.search.postprocess import eliminate_actions
@@ -31,7 +31,7 @@ def _conditional(joints: int, step: int, seed: int) -> Task:
     return ground(domain, parse_problem(problem_pddl(instance), domain=domain))
 
 
-@pytest.mark.parametrize("engine", [gbfs, astar, anytime])
+@pytest.mark.parametrize("engine", [alternation, astar, anytime])
 @pytest.mark.parametrize("heuristic", ["projection", "hff", "hadd", "goalcount", "pmax"])
 def test_exhausted_space_is_unsolvable(engine: object, heuristic: str) -> None:
     domain = parse_domain(TRAP)
@@ -43,9 +43,9 @@ def test_exhausted_space_is_unsolvable(engine: object, heuristic: str) -> None:
 
 
 @pytest.mark.parametrize("heuristic", ["projection", "hff", "hadd", "goalcount"])
-def test_gbfs_plans_are_valid(heuristic: str) -> None:
+def test_alternation_plans_are_valid(heuristic: str) -> None:
     task = _conditional(4, 90, 3)
-    result = gbfs.search(task, HEURISTICS[heuristic](task), SearchLimits(30), no_progress)
+    result = alternation.search(task, HEURISTICS[heuristic](task), SearchLimits(30), no_progress)
     assert result.status is SearchStatus.SOLVED and result.plan is not None
     assert plan_is_valid(task, result.plan)
 
@@ -76,7 +76,8 @@ def test_action_elimination_keeps_plans_valid_and_drops_detours() -> None:
     from artiplan.grounding.task import SuccessorGenerator
 
     task = _conditional(3, 90, 5)
-    plan = gbfs.search(task, HEURISTICS["projection"](task), SearchLimits(30), no_progress).plan
+    heuristic = HEURISTICS["projection"](task)
+    plan = alternation.search(task, heuristic, SearchLimits(30), no_progress).plan
     assert plan is not None
     # A turn and its inverse inserted up front are a detour the post-processing removes.
     generator = SuccessorGenerator(task)
@@ -101,7 +102,7 @@ NEGATIVE_GOAL_P = """
 """
 
 
-@pytest.mark.parametrize(("engine", "heuristic"), [(gbfs, "projection"), (astar, "pmax")])
+@pytest.mark.parametrize(("engine", "heuristic"), [(alternation, "projection"), (astar, "pmax")])
 def test_negative_goal_literals(engine: object, heuristic: str) -> None:
     domain = parse_domain(NEGATIVE_GOAL)
     task = ground(domain, parse_problem(NEGATIVE_GOAL_P, domain=domain))
@@ -112,3 +113,47 @@ def test_negative_goal_literals(engine: object, heuristic: str) -> None:
     result = search(task, h, SearchLimits(10), no_progress)
     assert result.plan is not None and len(result.plan) == 2
     assert plan_is_valid(task, result.plan)
+
+
+@pytest.mark.parametrize("weight", [1.0, 2.0])
+def test_bounded_search_says_nothing_below_the_bound_not_unsolvable(weight: float) -> None:
+    task = _conditional(4, 90, 2)
+    optimum = astar.search(task, HEURISTICS["pmax"](task), SearchLimits(30), no_progress).plan
+    assert optimum is not None
+    for name in ("pmax", "projection"):  # pruning on g + h only with the admissible one
+        h = HEURISTICS[name](task)
+        below = astar.weighted_search(
+            task, h, SearchLimits(30), no_progress, weight=weight, bound=len(optimum)
+        )
+        assert below.status is SearchStatus.NO_PLAN_BELOW_BOUND
+        assert below.plan is None
+        within = astar.weighted_search(
+            task, h, SearchLimits(30), no_progress, weight=weight, bound=len(optimum) + 1
+        )
+        assert within.status is SearchStatus.SOLVED and within.plan is not None
+        assert len(within.plan) == len(optimum)
+
+
+def test_declared_admissible_heuristics_never_overestimate() -> None:
+    task = _conditional(3, 90, 4)
+    optimum = astar.search(task, HEURISTICS["blind"](task), SearchLimits(30), no_progress).plan
+    assert optimum is not None
+    # States along an optimal plan: the distance of the i-th is len(optimum) - i.
+    states = [task.init]
+    for op in optimum:
+        states.append(op.apply(states[-1]))
+    admissible = [name for name, make in HEURISTICS.items() if make(task).admissible]
+    assert {"pmax", "hmax", "blind"} <= set(admissible)
+    for name in admissible:
+        h = HEURISTICS[name](task)
+        for i, state in enumerate(states):
+            value = h(state)
+            assert value is not None and value <= len(optimum) - i, (name, i)
+
+
+def test_only_a_heuristic_with_preferred_facts_switches_to_lazy_expansion() -> None:
+    task = _conditional(4, 90, 1)
+    assert HEURISTICS["projection"](task).preferred_mask != 0
+    assert all(
+        HEURISTICS[name](task).preferred_mask == 0 for name in HEURISTICS if name != "projection"
+    )

@@ -9,6 +9,8 @@ class GoalCount:
     """Number of goal literals not satisfied."""
 
     name = "goalcount"
+    admissible = False  # one operator may achieve several goal literals
+    preferred_mask = 0
 
     def __init__(self, task: Task) -> None:
         self.goal = task.goal
@@ -23,6 +25,7 @@ class Blind:
 
     name = "blind"
     admissible = True
+    preferred_mask = 0
 
     def __init__(self, task: Task) -> None:
         self.task = task

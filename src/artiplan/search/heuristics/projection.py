@@ -54,6 +54,7 @@ class ProjectionSum:
     """h(s) = Σ goal-variable DTG distances + unsatisfied goal facts outside variables."""
 
     name = "projection"
+    admissible = False  # one operator may move several goal variables (conditional model)
 
     def __init__(self, task: Task) -> None:
         self.task = task
@@ -124,6 +125,7 @@ class ProjectionMax:
 
     name = "pmax"
     admissible = True
+    preferred_mask = 0
 
     def __init__(self, task: Task) -> None:
         self.sum = ProjectionSum(task)

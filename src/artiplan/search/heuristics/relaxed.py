@@ -113,6 +113,7 @@ class HMax:
 
     name = "hmax"
     admissible = True
+    preferred_mask = 0
 
     def __init__(self, task: Task) -> None:
         self.graph = RelaxedGraph(task)
@@ -127,6 +128,8 @@ class HAdd:
     """h_add: the sum of the goal facts' relaxed costs (inadmissible, informative)."""
 
     name = "hadd"
+    admissible = False
+    preferred_mask = 0
 
     def __init__(self, task: Task) -> None:
         self.graph = RelaxedGraph(task)
@@ -141,16 +144,16 @@ class HFF:
     """h_FF: the number of operators in a relaxed plan extracted from h_add supporters."""
 
     name = "hff"
+    admissible = False
+    preferred_mask = 0
 
     def __init__(self, task: Task) -> None:
         self.graph = RelaxedGraph(task)
-        self.preferred: list[Operator] = []
 
     def __call__(self, state: int) -> int | None:
         graph = self.graph
         value, support = graph.explore(state, additive=True)
         if any(value[g] == INF for g in graph.goal):
-            self.preferred = []
             return None
         chosen_ops: set[int] = set()
         seen: set[int] = set()
@@ -177,8 +180,6 @@ class HFF:
                     stack.extend(q for q in graph.pre[best] if not state >> q & 1)
                 elif not state >> p & 1:
                     stack.append(p)
-        ops = graph.operators
-        self.preferred = [ops[o] for o in sorted(chosen_ops) if ops[o].applicable(state)]
         return len(chosen_ops)
 
     def _op_cost(self, value: list[float], op_index: int) -> float:

@@ -1,0 +1,50 @@
+"""The built-in search engines by name, each with its default heuristic.
+
+An engine is any function ``search(task, heuristic, limits, progress) -> SearchResult``;
+``artiplan solve --search`` takes its choices from :data:`SEARCHES`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from artiplan.grounding.task import Task
+from artiplan.search import alternation, anytime, astar, satisficing
+from artiplan.search.common import Progress, SearchLimits, SearchResult
+from artiplan.search.heuristics import Heuristic
+
+#: The one signature every engine has.
+SearchEngine = Callable[[Task, Heuristic, SearchLimits, Progress], SearchResult]
+
+
+@dataclass(frozen=True, slots=True)
+class SearchSpec:
+    """A registered engine: the function, its default heuristic, a one-line description."""
+
+    engine: SearchEngine
+    heuristic: str
+    description: str
+
+
+#: Search name -> engine. Add one line per engine.
+SEARCHES: dict[str, SearchSpec] = {
+    "default": SearchSpec(
+        satisficing.search,
+        "projection",
+        "alternation (g + 3h | novelty), then a short bounded weighted-A* improvement",
+    ),
+    "alternation": SearchSpec(
+        alternation.search, "projection", "alternation (g + 3h | novelty) only"
+    ),
+    "anytime": SearchSpec(
+        anytime.search,
+        "projection",
+        "alternation first plan, then restarting weighted A* and a pmax proof until the limit",
+    ),
+    "astar": SearchSpec(astar.search, "pmax", "optimal A*, max of atomic projections"),
+    "astar-hmax": SearchSpec(astar.search, "hmax", "optimal A* with h_max (conditional effects)"),
+    "alternation-ff": SearchSpec(
+        alternation.search, "hff", "alternation (g + 3h | novelty) with h_FF"
+    ),
+}
