@@ -243,25 +243,27 @@ class ExternalPlanner(abc.ABC):
         note = ""
         if outcome.returncode != 0 or stopped is not None:
             note = "anytime search stopped by a limit; the last plan is kept"
-        return PlanResult(
-            Status.SOLVED,
-            self.name,
-            plan=plan,
-            cpu_seconds=outcome.cpu_seconds,
-            wall_seconds=outcome.wall_seconds,
-            peak_memory_mb=outcome.peak_memory_mb,
-            log_path=outcome.log_path,
-            message=note,
-            stats={"returncode": outcome.returncode, "plan_length": len(plan), **stats},
-        )
+        stats["plan_length"] = len(plan)
+        return self._result(Status.SOLVED, outcome, note, stats, plan)
 
     def failure(
         self, status: Status, outcome: RunOutcome, message: str, **stats: float | int | str
     ) -> PlanResult:
         """A result without a plan, with the run's resource figures and a one-line message."""
+        return self._result(status, outcome, message, stats)
+
+    def _result(
+        self,
+        status: Status,
+        outcome: RunOutcome,
+        message: str,
+        stats: dict[str, float | int | str],
+        plan: Plan | None = None,
+    ) -> PlanResult:
         return PlanResult(
             status,
             self.name,
+            plan=plan,
             cpu_seconds=outcome.cpu_seconds,
             wall_seconds=outcome.wall_seconds,
             peak_memory_mb=outcome.peak_memory_mb,
@@ -269,4 +271,3 @@ class ExternalPlanner(abc.ABC):
             message=one_line(message),
             stats={"returncode": outcome.returncode, **stats},
         )
-
