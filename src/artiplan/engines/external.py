@@ -15,16 +15,19 @@ import abc
 import os
 import re
 import shutil
-import subprocess
 import tempfile
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
-from artiplan.engines.process import RunOutcome, last_line, limit_status, run_limited
 from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
 from artiplan.errors import ArtiplanError, InputError, InternalError, UnsupportedError
 from artiplan.plan import Plan
+
+if TYPE_CHECKING:
+    # The sandbox (and psutil) is imported when a planner runs, not when the registry loads.
+    from artiplan.engines.process import RunOutcome
 
 #: Seconds VAL may take to check one plan of a task outside artiplan's fragment.
 VAL_TIMEOUT = 120
@@ -70,6 +73,8 @@ class NoPlan:
 
 def log_reason(outcome: RunOutcome, default: str) -> str:
     """The last line the planner wrote (its usual error message), or ``default``."""
+    from artiplan.engines.process import last_line
+
     lines = outcome.log_text().splitlines()[1:]  # the first line is our command line
     return last_line("\n".join(lines), default)
 
@@ -97,6 +102,8 @@ def check_plan(domain: Path, problem: Path, text: str, source: str) -> Plan:
 
 def _val_check(domain: Path, problem: Path, plan: Plan, why: UnsupportedError) -> None:
     """Validate with VAL (:func:`artiplan.validate.val.run_val`); raise unless it is valid."""
+    import subprocess
+
     from artiplan.validate.val import Verdict, run_val
 
     with tempfile.TemporaryDirectory(prefix="artiplan-val-") as scratch:
@@ -189,6 +196,8 @@ class ExternalPlanner(abc.ABC):
 
     def run(self, files: tuple[Path, Path], task: tuple[Path, Path], limits: Limits) -> PlanResult:
         """Run on the PDDL ``files``; the plan is validated against ``task`` (the user's)."""
+        from artiplan.engines.process import run_limited
+
         log_path = new_log_path(self.log_dir, self.name)
         scratch = Path(tempfile.mkdtemp(prefix=f"artiplan-{self.name}-"))
         try:
@@ -209,6 +218,8 @@ class ExternalPlanner(abc.ABC):
 
     def _read(self, run: Finished, task: tuple[Path, Path], limits: Limits) -> PlanResult:
         """The result of a finished run: its validated plan, or why there is none."""
+        from artiplan.engines.process import limit_status
+
         outcome = run.outcome
         stopped = limit_status(outcome, limits)
         index = self.chosen_plan(run, stopped)

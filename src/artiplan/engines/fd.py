@@ -12,12 +12,15 @@ import sys
 import tempfile
 from collections.abc import Iterable
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from artiplan import binaries
 from artiplan.engines.external import ExternalPlanner, Finished, NoPlan
-from artiplan.engines.process import RunOutcome
 from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
 from artiplan.errors import ArtiplanError, InputError
+
+if TYPE_CHECKING:
+    from artiplan.engines.process import RunOutcome
 
 #: The driver's exit codes (driver/returncodes.py) mapped to a status when no plan exists.
 #: 12 is an incomplete search that gave up: no proof that no plan exists, so not UNSOLVABLE.
