@@ -41,6 +41,10 @@ class OpenList(Protocol):
         """Add a node."""
         ...
 
+    def extend(self, nodes: list[tuple[int, int, int]]) -> None:
+        """Add nodes (state, g, h), in order: the same as pushing each in turn."""
+        ...
+
     def pop(self) -> tuple[int, int, int]:
         """Remove and return the next node as (state, g, h)."""
         ...
@@ -59,6 +63,12 @@ class HeapOpenList:
     def push(self, state: int, g: int, h: int) -> None:
         """Add a node; ties on the key and tie-break go first in, first out."""
         heapq.heappush(self._heap, self._make(state, g, h, next(self._order)))
+
+    def extend(self, nodes: list[tuple[int, int, int]]) -> None:
+        """Add nodes in order (one call per expansion rather than per successor)."""
+        heap, make, order = self._heap, self._make, self._order
+        for state, g, h in nodes:
+            heapq.heappush(heap, make(state, g, h, next(order)))
 
     def pop(self) -> tuple[int, int, int]:
         """The node with the smallest entry."""
@@ -84,9 +94,15 @@ class AlternationOpenList:
 
     def push(self, state: int, g: int, h: int) -> None:
         """Add a node to every queue."""
-        order = next(self._order)
-        for heap, make in self._queues:
-            heapq.heappush(heap, make(state, g, h, order))
+        self.extend([(state, g, h)])
+
+    def extend(self, nodes: list[tuple[int, int, int]]) -> None:
+        """Add nodes to every queue, in order."""
+        queues, counter = self._queues, self._order
+        for state, g, h in nodes:
+            order = next(counter)
+            for heap, make in queues:
+                heapq.heappush(heap, make(state, g, h, order))
 
     def pop(self) -> tuple[int, int, int]:
         """The next node of the next non-empty queue."""
@@ -141,7 +157,7 @@ class _Run:
         task, heuristic, g_of, h_of = self.task, self.heuristic, self.g_of, self.h_of
         reopen, on_generation = self.expansion.reopen, self.expansion.goal_on_generation
         h_bound, parents, closed = self.h_bound, self.parents, self.closed
-        push = open_list.push
+        successors: list[tuple[int, int, int]] = []
         generated = evaluations = 0
         best_h = self.best_h
         found = None
@@ -170,7 +186,8 @@ class _Run:
             best_h = min(best_h, hc)
             if reopen:
                 closed.discard(child)
-            push(child, g + 1, hc)
+            successors.append((child, g + 1, hc))
+        open_list.extend(successors)
         self.generated += generated
         self.evaluations += evaluations
         self.best_h = best_h
