@@ -72,6 +72,16 @@ def arm_problem(goal: tuple[int, int] = (1, 2)) -> Any:
     return problem
 
 
+def mutex_goal_problem() -> Any:
+    """:func:`arm_problem` with both goals on j1 at once, d90 and d180: no plan."""
+    problem = arm_problem()
+    problem.clear_goals()
+    angle = problem.fluent("angle-joint")
+    problem.add_goal(angle(problem.object("d90"), problem.object("j1")))
+    problem.add_goal(angle(problem.object("d180"), problem.object("j1")))
+    return problem
+
+
 @pytest.fixture(autouse=True)
 def _quiet_credits() -> None:
     ups.get_environment().credits_stream = None
@@ -113,13 +123,7 @@ def test_supported_kind_is_honest_about_numbers() -> None:
 
 @pytest.mark.integration
 def test_unsolvable_up_problem() -> None:
-    # Both goals on j1 at once: d90 and d180.
-    problem = arm_problem()
-    problem.clear_goals()
-    angle = problem.fluent("angle-joint")
-    problem.add_goal(angle(problem.object("d90"), problem.object("j1")))
-    problem.add_goal(angle(problem.object("d180"), problem.object("j1")))
-    result = solve_up_problem(problem, PLANNER)
+    result = solve_up_problem(mutex_goal_problem(), PLANNER)
     assert result.status is Status.UNSOLVABLE
     assert result.plan is None
 
@@ -157,13 +161,8 @@ def test_every_status_has_a_up_status_and_incomplete_is_not_a_proof() -> None:
 
 @pytest.mark.integration
 def test_an_incomplete_search_that_gives_up_is_unsolvable_incompletely() -> None:
-    # Both goals on j1 at once: SIW's incomplete search gives up with an empty plan.
-    problem = arm_problem()
-    problem.clear_goals()
-    angle = problem.fluent("angle-joint")
-    problem.add_goal(angle(problem.object("d90"), problem.object("j1")))
-    problem.add_goal(angle(problem.object("d180"), problem.object("j1")))
+    # SIW's incomplete search gives up with an empty plan.
     with ups.OneshotPlanner(name="artiplan", params={"planner": "siw"}) as planner:
-        result = planner.solve(problem)
+        result = planner.solve(mutex_goal_problem())
     assert result.status is UPStatus.UNSOLVABLE_INCOMPLETELY
     assert result.plan is None
