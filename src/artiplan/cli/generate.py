@@ -1,16 +1,20 @@
 """``artiplan generate``: write domain.pddl, problem.pddl and instance.json for a task.
 
-Three forms: a random instance (``MODEL --joints N --step DEG``), a whole suite
-(``--suite paper|cap``, one subdirectory per instance), or the PDDL of an existing
-instance file (``--from INSTANCE.json``).
+Three forms: a random instance (``MODEL --joints N --step DEG``; a 3D model takes
+``--joints N --seed S`` at δ = 90°), a whole suite (``--suite paper|cap``, one subdirectory
+per instance), or the PDDL of an existing instance file (``--from INSTANCE.json``).
 """
 
 from __future__ import annotations
 
 import argparse
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from artiplan.errors import InputError
+
+if TYPE_CHECKING:
+    from artiplan.formulations import Variant
+    from artiplan.instances import AnyInstance, Instance
 
 SUITES = ("paper", "cap")
 
@@ -27,9 +31,7 @@ def add_parser(subparsers: Any) -> None:
     )
     # Numbers are read as text and checked in run(), so that every bad value gets the
     # same one-line error instead of argparse's usage block.
-    from artiplan.formulations import FORMULATIONS
-
-    models = " or ".join(model.value for model in FORMULATIONS)
+    models = " or ".join(_model_names())
     parser.add_argument("model", nargs="?", help=f"a registered formulation: {models}")
     parser.add_argument("--joints", metavar="N", help="number of joints (= links), at least 1")
     parser.add_argument("--step", metavar="DEG", help="angle step δ in degrees; divides 360")
@@ -43,6 +45,12 @@ def add_parser(subparsers: Any) -> None:
     parser.set_defaults(func=run)
 
 
+def _model_names() -> list[str]:
+    from artiplan.formulations import FORMULATIONS, SPATIAL_FORMULATIONS
+
+    return [*(m.value for m in FORMULATIONS), *(m.value for m in SPATIAL_FORMULATIONS)]
+
+
 def _integer(text: str | None, option: str) -> int:
     if text is None:
         raise InputError(f"{option} is required with a model")
@@ -52,15 +60,42 @@ def _integer(text: str | None, option: str) -> int:
         raise InputError(f"{option} must be a whole number, got {text!r}") from None
 
 
-def run(args: argparse.Namespace) -> int:
-    """Generate and write; prints one line per directory written."""
+def _generated(args: argparse.Namespace, variant: Variant | None) -> AnyInstance:
+    """The random instance of a model (planar or 3D) that the options describe."""
+    from artiplan.formulations import SPATIAL_FORMULATIONS, Model, SpatialModel, Variant
+    from artiplan.instances import SPATIAL_STEP, generate_instance, generate_spatial_instance
+
+    joints = _integer(args.joints, "--joints")
+    seed = _integer(args.seed if args.seed is not None else "1", "--seed")
+    if args.model.strip().lower() in (m.value for m in SPATIAL_FORMULATIONS):
+        if variant is not None:
+            raise InputError("--variant does not apply to a 3D model (it has one meaning)")
+        step = _integer(args.step if args.step is not None else str(SPATIAL_STEP), "--step")
+        return generate_spatial_instance(SpatialModel.parse(args.model), joints, seed, step)
+    model = Model.parse(args.model)
+    return generate_instance(model, joints, _integer(args.step, "--step"), seed,
+                             variant or Variant.EXACT)
+
+
+def _renamed(instance: Instance, variant: Variant) -> Instance:
+    """``instance`` in another variant; generated names stay truthful
+    (conditional-paper-… becomes conditional-exact-…)."""
     from dataclasses import replace
 
-    from artiplan.formulations import FORMULATIONS, Model, Variant
+    old = f"{instance.model.value}-{instance.variant.value}-"
+    name = instance.name
+    if name.startswith(old):
+        name = f"{instance.model.value}-{variant.value}-{name[len(old) :]}"
+    return replace(instance, variant=variant, name=name)
+
+
+def run(args: argparse.Namespace) -> int:
+    """Generate and write; prints one line per directory written."""
+    from artiplan.formulations import Variant
     from artiplan.instances import (
+        SpatialInstance,
         cap_suite,
-        generate_instance,
-        load_instance,
+        load_task,
         paper_suite,
         write_instance_files,
         write_suite,
@@ -68,8 +103,8 @@ def run(args: argparse.Namespace) -> int:
 
     forms = [x for x in (args.model, args.suite, args.source) if x is not None]
     if len(forms) != 1:
-        models = "|".join(model.value for model in FORMULATIONS)
-        raise InputError(f"give exactly one of: a model ({models}), --suite, --from")
+        raise InputError(f"give exactly one of: a model ({'|'.join(_model_names())}), "
+                         "--suite, --from")
     variant = Variant.parse(args.variant) if args.variant is not None else None
     if args.suite is not None:
         if args.suite not in SUITES:
@@ -80,26 +115,17 @@ def run(args: argparse.Namespace) -> int:
         paths = write_suite(make(variant or Variant.EXACT), args.output)
         print(f"wrote {len(paths)} instances of suite {args.suite} under {args.output}")
         return 0
+    instance: AnyInstance
     if args.source is not None:
         if args.joints is not None or args.step is not None or args.seed is not None:
             raise InputError("--joints, --step and --seed do not apply to --from")
-        instance = load_instance(args.source)
-        if variant is not None and variant is not instance.variant:
-            # Keep generated names truthful: conditional-paper-… becomes conditional-exact-….
-            old = f"{instance.model.value}-{instance.variant.value}-"
-            name = instance.name
-            if name.startswith(old):
-                name = f"{instance.model.value}-{variant.value}-{name[len(old) :]}"
-            instance = replace(instance, variant=variant, name=name)
+        instance = load_task(args.source)
+        if variant is not None and isinstance(instance, SpatialInstance):
+            raise InputError("--variant does not apply to a 3D instance (it has one meaning)")
+        if variant is not None and not isinstance(instance, SpatialInstance):
+            instance = _renamed(instance, variant) if variant is not instance.variant else instance
     else:
-        model = Model.parse(args.model)
-        instance = generate_instance(
-            model,
-            _integer(args.joints, "--joints"),
-            _integer(args.step, "--step"),
-            _integer(args.seed if args.seed is not None else "1", "--seed"),
-            variant or Variant.EXACT,
-        )
+        instance = _generated(args, variant)
     directory = write_instance_files(instance, args.output)
     print(f"wrote {directory}/{{domain.pddl,problem.pddl,instance.json}} ({instance.name})")
     return 0

@@ -177,9 +177,9 @@ def run(args: argparse.Namespace) -> int:
         return _solve(args, Path(args.task[0]), Path(args.task[1]))
     if len(args.task) != 1:
         raise InputError("give DOMAIN PROBLEM, or one INSTANCE.json")
-    from artiplan.instances import load_instance, write_instance_files
+    from artiplan.instances import load_task, write_instance_files
 
-    instance = load_instance(args.task[0])
+    instance = load_task(args.task[0])
     with tempfile.TemporaryDirectory(prefix="artiplan-solve-") as tmp:
         directory = write_instance_files(instance, Path(tmp) / "task")
         return _solve(args, directory / "domain.pddl", directory / "problem.pddl")

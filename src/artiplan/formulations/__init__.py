@@ -1,7 +1,9 @@
 """The paper's PDDL formulations as objects (README, "Formulations").
 
 :data:`FORMULATIONS` maps each :class:`Model` to its :class:`Formulation` (basic, conditional),
-made in a :class:`Variant` (paper, exact). A formulation builds the domain and problem
+made in a :class:`Variant` (paper, exact); :data:`SPATIAL_FORMULATIONS` maps each
+:class:`SpatialModel` to its :class:`SpatialFormulation` (basic3d, conditional3d: chains in
+space, README "Multi-dimensional joints (3D)"). A formulation builds the domain and problem
 trees, and says what states and steps mean: :meth:`~Formulation.decode_state`,
 :meth:`~Formulation.physical_rotation`, :meth:`~Formulation.encode_step`, and the
 :class:`AngleFrame` of its values (the robot's reading frame). The functions below ask the
@@ -27,15 +29,24 @@ from artiplan.formulations.kinds import (
     Encoding,
     Model,
     ProblemSpec,
+    SpatialModel,
     TaskSpec,
     Variant,
     domain_name,
 )
-from artiplan.formulations.registry import FORMULATIONS, formulation, formulation_of
+from artiplan.formulations.registry import (
+    FORMULATIONS,
+    SPATIAL_FORMULATIONS,
+    formulation,
+    formulation_of,
+    spatial_formulation,
+)
+from artiplan.formulations.spatial import SpatialFormulation, SpatialProblemSpec
 
 __all__ = [
     "ACTIONS",
     "FORMULATIONS",
+    "SPATIAL_FORMULATIONS",
     "AngleFrame",
     "Encoding",
     "Formulation",
@@ -44,6 +55,9 @@ __all__ = [
     "Move",
     "ProblemSpec",
     "Rotation",
+    "SpatialFormulation",
+    "SpatialModel",
+    "SpatialProblemSpec",
     "TaskSpec",
     "Variant",
     "affected_atoms",
@@ -58,6 +72,7 @@ __all__ = [
     "initial_atoms",
     "physical_rotation",
     "problem_pddl",
+    "spatial_formulation",
     "static_atoms",
     "successor_configuration",
 ]

@@ -30,6 +30,23 @@ class Model(enum.Enum):
             raise InputError(f"unknown model {text!r} (known: {known})") from None
 
 
+class SpatialModel(enum.Enum):
+    """The 3D models (README, "Multi-dimensional joints (3D)"): relative joint rotations or
+    absolute link orientations in the cube group, at δ = 90°."""
+
+    BASIC3D = "basic3d"
+    CONDITIONAL3D = "conditional3d"
+
+    @classmethod
+    def parse(cls, text: str) -> SpatialModel:
+        """The 3D model named ``text``; anything else is an :class:`InputError`."""
+        try:
+            return cls(text.strip().lower())
+        except ValueError:
+            known = ", ".join(m.value for m in cls)
+            raise InputError(f"unknown 3D model {text!r} (known: {known})") from None
+
+
 class Variant(enum.Enum):
     """``paper``: the figures literally; ``exact``: every operator moves what really moves."""
 

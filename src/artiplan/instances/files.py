@@ -1,55 +1,86 @@
-"""Instance files on disk: instance.json alone, or a task directory with its PDDL."""
+"""Instance files on disk: instance.json alone, or a task directory with its PDDL.
+
+A task is a planar :class:`Instance` or a 3D :class:`SpatialInstance`; :func:`load_task`
+reads either (by the file's ``format``), :func:`load_instance` only a planar one.
+"""
 
 from __future__ import annotations
 
+import json
 import os
 from collections.abc import Iterable
 from pathlib import Path
 
 from artiplan.errors import InputError
 from artiplan.fileio import atomic_write_text, staged_directory
-from artiplan.formulations import domain_pddl, problem_pddl
+from artiplan.formulations import domain_pddl, problem_pddl, spatial_formulation
+from artiplan.instances import spatial
 from artiplan.instances.instance import Instance
 from artiplan.instances.jsonio import instance_from_json
+from artiplan.instances.spatial import SpatialInstance, spatial_from_json
+
+#: Any task the generator writes: on the table, or in space.
+AnyInstance = Instance | SpatialInstance
 
 DOMAIN_FILE = "domain.pddl"
 PROBLEM_FILE = "problem.pddl"
 INSTANCE_FILE = "instance.json"
 
 
-def load_instance(path: str | os.PathLike[str]) -> Instance:
-    """Read an instance file; unreadable or malformed files raise InputError naming it."""
-    source = str(path)
+def _read(path: str | os.PathLike[str]) -> str:
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        return Path(path).read_text(encoding="utf-8")
     except UnicodeDecodeError:
-        raise InputError("not UTF-8 text", file=source) from None
+        raise InputError("not UTF-8 text", file=str(path)) from None
     except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", file=source) from None
-    return instance_from_json(text, source)
+        raise InputError(f"cannot read: {exc.strerror}", file=str(path)) from None
 
 
-def save_instance(instance: Instance, path: str | os.PathLike[str]) -> None:
+def load_instance(path: str | os.PathLike[str]) -> Instance:
+    """Read a planar instance file; unreadable or malformed files raise InputError naming it."""
+    return instance_from_json(_read(path), str(path))
+
+
+def load_task(path: str | os.PathLike[str]) -> AnyInstance:
+    """Read a planar or a 3D instance file, whichever its ``format`` says."""
+    text = _read(path)
+    try:
+        document = json.loads(text)
+    except json.JSONDecodeError:
+        document = None  # the planar reader reports the syntax error with its line
+    if isinstance(document, dict) and document.get("format") == spatial.FORMAT:
+        return spatial_from_json(text, str(path))
+    return instance_from_json(text, str(path))
+
+
+def save_instance(instance: AnyInstance, path: str | os.PathLike[str]) -> None:
     """Write ``instance`` as JSON, atomically."""
     atomic_write_text(path, instance.to_json())
 
 
-def _write_task(instance: Instance, directory: Path) -> None:
-    (directory / DOMAIN_FILE).write_text(
-        domain_pddl(instance.model, instance.variant), encoding="utf-8"
-    )
-    (directory / PROBLEM_FILE).write_text(problem_pddl(instance), encoding="utf-8")
+def task_texts(instance: AnyInstance) -> tuple[str, str]:
+    """The domain and problem text of a task."""
+    if isinstance(instance, SpatialInstance):
+        made = spatial_formulation(instance.model)
+        return made.domain_text(), made.problem_text(instance)
+    return domain_pddl(instance.model, instance.variant), problem_pddl(instance)
+
+
+def _write_task(instance: AnyInstance, directory: Path) -> None:
+    domain, problem = task_texts(instance)
+    (directory / DOMAIN_FILE).write_text(domain, encoding="utf-8")
+    (directory / PROBLEM_FILE).write_text(problem, encoding="utf-8")
     (directory / INSTANCE_FILE).write_text(instance.to_json(), encoding="utf-8")
 
 
-def write_instance_files(instance: Instance, directory: str | os.PathLike[str]) -> Path:
+def write_instance_files(instance: AnyInstance, directory: str | os.PathLike[str]) -> Path:
     """Write domain.pddl, problem.pddl and instance.json into ``directory``, all or nothing."""
     with staged_directory(directory) as stage:
         _write_task(instance, stage)
     return Path(directory)
 
 
-def write_suite(instances: Iterable[Instance], directory: str | os.PathLike[str]) -> list[Path]:
+def write_suite(instances: Iterable[AnyInstance], directory: str | os.PathLike[str]) -> list[Path]:
     """One subdirectory per instance (named after it) under ``directory``, all or nothing."""
     written: list[str] = []
     with staged_directory(directory) as stage:

@@ -25,7 +25,8 @@ from artiplan.model import ArticulatedObject, Configuration, Grid
 
 FORMAT = "artiplan-instance"
 VERSION = 1
-_SCALAR_LIST = re.compile(r"\[\s*([-0-9.eE+,\s]*?)\s*\]")
+_SCALAR = r'(?:[-0-9.eE+]+|"[a-z-]*")'  # a number, or a name such as "px-py"
+_SCALAR_LIST = re.compile(rf"\[\s*((?:{_SCALAR}(?:,\s*{_SCALAR})*)?)\s*\]")
 
 
 def _configuration(config: Configuration) -> dict[str, list[int]]:
@@ -50,8 +51,13 @@ def instance_to_json(instance: Instance) -> str:
         "initial": _configuration(instance.initial),
         "goal": _configuration(instance.goal),
     }
+    return compact_json(document)
+
+
+def compact_json(document: dict[str, Any]) -> str:
+    """Two-space indented JSON with a final newline, each list of scalars on one line."""
     text = json.dumps(document, indent=2)
-    # Lists of numbers on one line each, so that a configuration reads as a vector.
+    # Lists of numbers (or names) on one line each, so that a configuration reads as a vector.
     return _SCALAR_LIST.sub(_one_line, text) + "\n"
 
 
@@ -59,16 +65,19 @@ def _one_line(match: re.Match[str]) -> str:
     return "[" + ", ".join(item.strip() for item in match.group(1).split(",")) + "]"
 
 
-class _Reader:
+class FieldReader:
     """Field access that turns every schema problem into an InputError naming the file."""
 
     def __init__(self, source: str) -> None:
+        """Read fields of a document from ``source`` (named in every error)."""
         self.source = source
 
     def fail(self, message: str) -> InputError:
+        """An InputError naming the file."""
         return InputError(message, file=self.source)
 
     def get(self, table: Any, key: str, kind: type | tuple[type, ...], where: str) -> Any:
+        """``table[key]``, checked to be a ``kind``; ``where`` names the table in errors."""
         if not isinstance(table, dict):
             raise self.fail(f"{where or 'document'} must be a JSON object")
         if key not in table:
@@ -82,6 +91,7 @@ class _Reader:
         return value
 
     def configuration(self, document: Any, key: str, grid: Grid) -> Configuration:
+        """The planar configuration ``document[key]``."""
         table = self.get(document, key, dict, "")
         orientations = self.get(table, "orientations", list, key)
         if not all(isinstance(d, int) and not isinstance(d, bool) for d in orientations):
@@ -107,7 +117,7 @@ def instance_from_json(text: str, source: str = "<string>") -> Instance:
         raise InputError(
             f"malformed JSON: {exc.msg} (column {exc.colno})", file=source, line=exc.lineno
         ) from None
-    read = _Reader(source)
+    read = FieldReader(source)
     if read.get(document, "format", str, "") != FORMAT:
         raise read.fail(f"not an artiplan instance (format must be {FORMAT!r})")
     version = read.get(document, "version", int, "")
