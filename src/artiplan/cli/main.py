@@ -20,6 +20,7 @@ from artiplan.errors import ArtiplanError
 COMMANDS: dict[str, str] = {
     "bench": "artiplan.cli.bench",
     "demo": "artiplan.cli.demo",
+    "draw": "artiplan.cli.draw",
     "generate": "artiplan.cli.generate",
     "planners": "artiplan.cli.planners",
     "ros": "artiplan.cli.ros",
