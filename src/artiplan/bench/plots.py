@@ -15,7 +15,8 @@ from artiplan.bench.stats import Cell, cells, supported_planners
 MARKERS = "osD^vP*Xh<>"
 
 
-def _pyplot() -> Any:
+def pyplot() -> Any:
+    """matplotlib's pyplot on the Agg backend (no display needed)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -24,7 +25,7 @@ def _pyplot() -> Any:
     return plt
 
 
-def _save(figure: Any, path: Path) -> None:
+def save_figure(figure: Any, path: Path) -> None:
     """Write through a temporary sibling and a rename, so no half-written PNG is left."""
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
     try:
@@ -78,7 +79,7 @@ def _mark_unsolved(axes: Any, points: Sequence[tuple[int, Cell]], marker: str,
 
 def fig6(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
     """Mean CPU time against j*, conditional model at 90°, one line per planner (Fig. 6)."""
-    plt = _pyplot()
+    plt = pyplot()
     mine = [r for r in runs if r.key.experiment == "E2"]
     table = cells(mine, cutoff)
     figure, axes = plt.subplots(figsize=(9.0, 4.8))
@@ -98,13 +99,13 @@ def fig6(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
                    fontsize=10)
     _legend(axes, fontsize=9, loc="center left", bbox_to_anchor=(1.01, 0.5))  # off the data
     figure.tight_layout()
-    _save(figure, path)
+    save_figure(figure, path)
     plt.close(figure)
 
 
 def fig7(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
     """Mean CPU time against j* for each g*, conditional model, one panel per planner."""
-    plt = _pyplot()
+    plt = pyplot()
     mine = [r for r in runs if r.key.experiment == "E3" and r.key.model == "conditional"]
     table = cells(mine, cutoff)
     planners = supported_planners(mine, "conditional") or ["(none)"]
@@ -136,14 +137,14 @@ def fig7(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
                     "large hollow marker = some runs unsolved, counted at the cutoff",
                     fontsize=10)
     figure.tight_layout()
-    _save(figure, path)
+    save_figure(figure, path)
     plt.close(figure)
 
 
 def quality_plot(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
     """Mean plan length / exact optimum against j* per planner, one panel per model (E4)."""
     del cutoff  # quality uses solved runs only
-    plt = _pyplot()
+    plt = pyplot()
     panels = [("basic", "E1"), ("conditional", "E2")]
     figure, grid = plt.subplots(1, 2, figsize=(11, 4.6), squeeze=False)
     for (model, experiment), axes in zip(panels, grid[0], strict=True):
@@ -172,5 +173,5 @@ def quality_plot(runs: Sequence[RunRecord], cutoff: float, path: Path) -> None:
         _legend(axes, fontsize=8, loc="upper left")
     figure.suptitle("E4: plan quality (valid plans only; 1.0 = optimal)")
     figure.tight_layout()
-    _save(figure, path)
+    save_figure(figure, path)
     plt.close(figure)

@@ -88,6 +88,14 @@ def per_joint_optimum(instance: SpatialInstance) -> SpatialOptimum:
     return SpatialOptimum(_plan(instance, turns), "per-joint")
 
 
+def upper_bound(instance: SpatialInstance) -> int:
+    """The length of the per-joint plan of the same task: the ``basic3d`` optimum, and an
+    upper bound for ``conditional3d``, whose moves include every ``basic3d`` motion."""
+    words = quarter_turn_words()
+    return sum(len(words[PRODUCT[b][INVERSE[a]]])
+               for a, b in zip(instance.initial.relative, instance.goal.relative, strict=True))
+
+
 def _tables() -> np.ndarray:
     """[0]: the product table; [1][h, q]: the table-frame index of H·Q·Hᵀ."""
     import numpy as np

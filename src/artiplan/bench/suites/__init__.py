@@ -9,7 +9,16 @@ from __future__ import annotations
 from typing import Any
 
 from artiplan.bench.options import Suite
-from artiplan.bench.suites import cap, exact, paper, planner, planners, teriyaki, validator
+from artiplan.bench.suites import (
+    cap,
+    exact,
+    paper,
+    planner,
+    planners,
+    spatial,
+    teriyaki,
+    validator,
+)
 
 #: Suite name -> the suite. Add one line per suite.
 SUITES: dict[str, Suite[Any]] = {
@@ -27,4 +36,6 @@ SUITES: dict[str, Suite[Any]] = {
                      planner.PlannerOptions, planner.run),
     "planners": Suite("every usable planner, ratios to one, same run",
                       planners.PlannersOptions, planners.run),
+    "spatial": Suite("3D chains at 90 degrees: builtin, FD, BFWS vs the BFS optimum",
+                     spatial.SpatialOptions, spatial.run),
 }
