@@ -16,7 +16,13 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from artiplan.errors import InputError
-from artiplan.formulations.formulation import REQUIREMENTS, GroundAtom, atom, index_of, signature
+from artiplan.formulations.formulation import (
+    REQUIREMENTS,
+    GroundAtom,
+    atom,
+    joint_links,
+    signature,
+)
 from artiplan.formulations.kinds import SpatialModel
 from artiplan.formulations.spatial import SpatialFormulation, step_turn
 from artiplan.model import ArticulatedObject, Side
@@ -130,11 +136,7 @@ class Conditional3DFormulation(SpatialFormulation):
         """``?link1`` turns: downstream if it is ``l_i``, upstream if ``l_{i−1}`` (not ``l0``)."""
         if step.action != "turn" or len(step.args) != 4:
             raise InputError(f"{step} is not a conditional3d turn step")
-        link1, link2, joint_name = step.args[:3]
-        joint = index_of(joint_name, "j", "joint")
-        turning, held = index_of(link1, "l", "link"), index_of(link2, "l", "link")
-        if not 1 <= joint <= obj.joints or {turning, held} != {joint - 1, joint}:
-            raise InputError(f"{step}: {link1} and {link2} are not the links of {joint_name}")
+        joint, turning, _held = joint_links(obj, step)
         if turning == 0:
             raise InputError(f"{step}: the table l0 cannot be turned")
         side = Side.DOWNSTREAM if turning == joint else Side.UPSTREAM

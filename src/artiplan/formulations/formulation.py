@@ -78,6 +78,17 @@ def index_of(name: str, prefix: str, what: str) -> int:
     return int(name[1:])
 
 
+def joint_links(obj: ArticulatedObject, step: PlanStep) -> tuple[int, int, int]:
+    """``(joint, link1, link2)`` of a step whose arguments start ``?link1 ?link2 ?joint``;
+    the two links must be the two of that joint of ``obj``, else an :class:`InputError`."""
+    link1, link2, joint_name = step.args[:3]
+    joint = index_of(joint_name, "j", "joint")
+    first, second = index_of(link1, "l", "link"), index_of(link2, "l", "link")
+    if not 1 <= joint <= obj.joints or {first, second} != {joint - 1, joint}:
+        raise InputError(f"{step}: {link1} and {link2} are not the links of {joint_name}")
+    return joint, first, second
+
+
 @dataclass(frozen=True, slots=True)
 class Rotation:
     """One manipulation: turn ``side`` of joint ``joint`` by ``direction`` × δ (±1).
@@ -285,11 +296,7 @@ class Formulation(abc.ABC):
         """
         if step.action not in ACTIONS or len(step.args) != 5:
             raise InputError(f"{step} is not an increase-angle/decrease-angle step")
-        link1, link2, joint_name = step.args[:3]
-        joint = index_of(joint_name, "j", "joint")
-        first, second = index_of(link1, "l", "link"), index_of(link2, "l", "link")
-        if not 1 <= joint <= obj.joints or {first, second} != {joint - 1, joint}:
-            raise InputError(f"{step}: {link1} and {link2} are not the links of {joint_name}")
+        joint, first, _second = joint_links(obj, step)
         return Rotation(joint, self.turning_side(step, first, joint), ACTIONS[step.action])
 
     def encode_step(

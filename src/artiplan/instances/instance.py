@@ -13,6 +13,15 @@ from artiplan.model import ArticulatedObject, Configuration, Grid
 _NAME = re.compile(r"[a-z][a-z0-9_-]*\Z")
 
 
+def check_instance_name(name: object) -> None:
+    """An instance's name must be a PDDL name; anything else is an :class:`InputError`."""
+    if not isinstance(name, str) or not _NAME.match(name):
+        raise InputError(
+            f"instance name {name!r} is not a PDDL name "
+            "(a lower-case letter, then letters, digits, '-' or '_')"
+        )
+
+
 @dataclass(frozen=True, slots=True)
 class Instance:
     """One task, validated on construction; ``seed`` is None for hand-made instances."""
@@ -27,11 +36,7 @@ class Instance:
     seed: int | None = None
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not _NAME.match(self.name):
-            raise InputError(
-                f"instance name {self.name!r} is not a PDDL name "
-                "(a lower-case letter, then letters, digits, '-' or '_')"
-            )
+        check_instance_name(self.name)
         if not isinstance(self.model, Model) or not isinstance(self.variant, Variant):
             raise InputError("model and variant must be Model and Variant values")
         for label, config in (("initial", self.initial), ("goal", self.goal)):

@@ -90,6 +90,30 @@ class FieldReader:
             raise self.fail(f"field {where + '.' if where else ''}{key} has the wrong type")
         return value
 
+    def articulated_object(self, document: Any) -> ArticulatedObject:
+        """The object of ``document["object"]``: link lengths, base, name."""
+        table = self.get(document, "object", dict, "")
+        lengths = self.get(table, "lengths", list, "object")
+        base = self.get(table, "base", list, "object")
+        if len(base) != 2 or not all(
+            isinstance(v, int | float) and not isinstance(v, bool) for v in base
+        ):
+            raise self.fail("object.base must be two numbers")
+        if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in lengths):
+            raise self.fail("object.lengths must be numbers")
+        return ArticulatedObject(
+            tuple(float(v) for v in lengths),
+            (float(base[0]), float(base[1])),
+            self.get(table, "name", str, "object"),
+        )
+
+    def seed(self, document: Any) -> int | None:
+        """``document["seed"]``: an integer, or null (absent) for a hand-made instance."""
+        seed = document.get("seed")
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int)):
+            raise self.fail("field seed must be an integer or null")
+        return seed
+
     def configuration(self, document: Any, key: str, grid: Grid) -> Configuration:
         """The planar configuration ``document[key]``."""
         table = self.get(document, key, dict, "")
@@ -127,23 +151,8 @@ def instance_from_json(text: str, source: str = "<string>") -> Instance:
         model = Model.parse(read.get(document, "model", str, ""))
         variant = Variant.parse(read.get(document, "variant", str, ""))
         grid = Grid(read.get(document, "step", int, ""))
-        obj_table = read.get(document, "object", dict, "")
-        lengths = read.get(obj_table, "lengths", list, "object")
-        base = read.get(obj_table, "base", list, "object")
-        if len(base) != 2 or not all(
-            isinstance(v, int | float) and not isinstance(v, bool) for v in base
-        ):
-            raise read.fail("object.base must be two numbers")
-        if not all(isinstance(v, int | float) and not isinstance(v, bool) for v in lengths):
-            raise read.fail("object.lengths must be numbers")
-        obj = ArticulatedObject(
-            tuple(float(v) for v in lengths),
-            (float(base[0]), float(base[1])),
-            read.get(obj_table, "name", str, "object"),
-        )
-        seed = document.get("seed")
-        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int)):
-            raise read.fail("field seed must be an integer or null")
+        obj = read.articulated_object(document)
+        seed = read.seed(document)
         return Instance(
             name=read.get(document, "name", str, ""),
             obj=obj,

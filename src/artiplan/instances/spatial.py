@@ -23,12 +23,12 @@ from __future__ import annotations
 
 import json
 import random
-import re
 from dataclasses import dataclass
 from typing import Any
 
 from artiplan.errors import InputError
 from artiplan.formulations import SpatialModel
+from artiplan.instances.instance import check_instance_name
 from artiplan.instances.jsonio import FieldReader, compact_json
 from artiplan.model import CUBE_GROUP, ArticulatedObject, SpatialConfiguration
 
@@ -38,7 +38,6 @@ VERSION = 1
 SPATIAL_STEP = 90
 LINK_LENGTH_M = 0.2
 _GOAL_REDRAWS = 100
-_NAME = re.compile(r"[a-z][a-z0-9_-]*\Z")
 
 
 @dataclass(frozen=True, slots=True)
@@ -53,9 +52,7 @@ class SpatialInstance:
     seed: int | None = None
 
     def __post_init__(self) -> None:
-        if not isinstance(self.name, str) or not _NAME.match(self.name):
-            raise InputError(f"instance name {self.name!r} is not a PDDL name "
-                             "(a lower-case letter, then letters, digits, '-' or '_')")
+        check_instance_name(self.name)
         if not isinstance(self.model, SpatialModel):
             raise InputError("model must be a SpatialModel value")
         for label, config in (("initial", self.initial), ("goal", self.goal)):
@@ -164,19 +161,7 @@ def spatial_from_json(text: str, source: str = "<string>") -> SpatialInstance:
     try:
         model = SpatialModel.parse(read.get(document, "model", str, ""))
         check_spatial_step(read.get(document, "step", int, ""))
-        table = read.get(document, "object", dict, "")
-        lengths, base = (read.get(table, "lengths", list, "object"),
-                         read.get(table, "base", list, "object"))
-        numbers = all(isinstance(v, int | float) and not isinstance(v, bool)
-                      for v in (*lengths, *base))
-        if len(base) != 2 or not numbers:
-            raise read.fail("object.lengths must be numbers and object.base two numbers")
-        seed = document.get("seed")
-        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, int)):
-            raise read.fail("field seed must be an integer or null")
-        obj = ArticulatedObject(tuple(float(v) for v in lengths),
-                                (float(base[0]), float(base[1])),
-                                read.get(table, "name", str, "object"))
+        obj, seed = read.articulated_object(document), read.seed(document)
         return SpatialInstance(read.get(document, "name", str, ""), obj,
                                _read_configuration(read, document, "initial"),
                                _read_configuration(read, document, "goal"), model, seed)
