@@ -1,7 +1,7 @@
 """``artiplan draw INSTANCE.json [--plan PLAN] -o DIR``: pictures of a 3D task.
 
-Writes ``DIR/configurations.png`` (initial and goal, matplotlib 3D) and, with ``--plan``,
-``DIR/plan.gif`` (the plan step by step). The plan is validated against the instance's
+Writes ``DIR/shapes.png`` (initial and goal side by side, matplotlib 3D) and, with
+``--plan``, ``DIR/plan.gif`` (the plan step by step). The plan is validated against the instance's
 PDDL first; an invalid plan is bad input (exit 2) and nothing is written.
 """
 
@@ -32,7 +32,7 @@ def run(args: argparse.Namespace) -> int:
     from artiplan.formulations import spatial_formulation
     from artiplan.instances import SpatialInstance, load_task, task_texts
     from artiplan.pddl.parser import parse_domain, parse_problem
-    from artiplan.render.spatial import configurations_png, plan_gif
+    from artiplan.render.spatial import plan_gif, shapes_png
     from artiplan.validate import validate
     from artiplan.validate.planfile import load_plan
 
@@ -49,10 +49,10 @@ def run(args: argparse.Namespace) -> int:
         if not report.valid:
             first = report.to_text().strip().splitlines()[0]
             raise InputError(f"the plan does not solve the task: {first}", file=args.plan)
-    written = ["configurations.png"]
+    written = ["shapes.png"]
     with staged_directory(args.output) as stage:
-        configurations_png(instance.obj, instance.initial, instance.goal,
-                           stage / "configurations.png", instance.name)
+        shapes_png(instance.obj, instance.initial, instance.goal, stage / "shapes.png",
+                           instance.name)
         if plan is not None:
             made = spatial_formulation(instance.model)
             turns = [(made.physical_turn(instance.obj, step), str(step)) for step in plan]

@@ -25,7 +25,7 @@ from artiplan.model import ArticulatedObject, Configuration, Grid
 
 FORMAT = "artiplan-instance"
 VERSION = 1
-_SCALAR = r'(?:[-0-9.eE+]+|"[a-z-]*")'  # a number, or a name such as "px-py"
+_SCALAR = r'(?:[-0-9.eE+]+|null|"[a-z-]*")'  # a number, null, or a name such as "px-py"
 _SCALAR_LIST = re.compile(rf"\[\s*((?:{_SCALAR}(?:,\s*{_SCALAR})*)?)\s*\]")
 
 

@@ -133,7 +133,7 @@ def _draw(ax: Any, pose: Pose3, obj: ArticulatedObject, *, colour: str = _LINK,
         ax.text(*p[0], "j1  ", fontsize=8, color=colour, ha="right")
 
 
-def configurations_png(obj: ArticulatedObject, initial: SpatialConfiguration,
+def shapes_png(obj: ArticulatedObject, initial: SpatialConfiguration,
                        goal: SpatialConfiguration, path: Path, title: str) -> None:
     """Initial and goal configuration side by side, on the same axes."""
     plt = _pyplot()

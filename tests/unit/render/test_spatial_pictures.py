@@ -1,4 +1,4 @@
-"""3D pictures: the configurations PNG, the plan's frames and GIF, and ``artiplan draw``."""
+"""3D pictures: initial and goal side by side, the plan's frames and GIF, ``artiplan draw``."""
 
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from artiplan.instances import (
     write_instance_files,
 )
 from artiplan.model import SpatialTurn
-from artiplan.render.spatial import Pose3, configurations_png, plan_frames, plan_gif
+from artiplan.render.spatial import Pose3, plan_frames, plan_gif, shapes_png
 
 
 def _turns(model: SpatialModel, joints: int, seed: int
@@ -35,7 +35,7 @@ def _turns(model: SpatialModel, joints: int, seed: int
 def test_configurations_png(tmp_path: Path) -> None:
     instance = generate_spatial_instance(SpatialModel.CONDITIONAL3D, 5, 1)
     path = tmp_path / "c.png"
-    configurations_png(instance.obj, instance.initial, instance.goal, path, instance.name)
+    shapes_png(instance.obj, instance.initial, instance.goal, path, instance.name)
     with Image.open(path) as image:
         assert image.format == "PNG"
         assert image.size == (990, 522)
@@ -78,7 +78,7 @@ def test_draw_writes_the_pictures_and_refuses_bad_input(
     out = tmp_path / "pics"
     assert main(["draw", str(folder / "instance.json"), "--plan", str(plan), "-o",
                  str(out)]) == 0
-    assert sorted(p.name for p in out.iterdir()) == ["configurations.png", "plan.gif"]
+    assert sorted(p.name for p in out.iterdir()) == ["plan.gif", "shapes.png"]
     capsys.readouterr()
     plan.write_text(optimum.plan.to_ipc().splitlines()[0] + "\n")  # one step short
     assert main(["draw", str(folder / "instance.json"), "--plan", str(plan), "-o",
