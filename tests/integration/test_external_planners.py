@@ -224,17 +224,30 @@ def test_fast_downward_says_why_it_refuses(conditional_task: tuple[Path, Path]) 
     assert "conditional effects" in lmcut.message
 
 
-def test_task_outside_our_fragment_is_checked_by_val(tmp_path: Path) -> None:
-    # Action costs are outside artiplan's PDDL fragment: VAL is the referee there.
-    # (Kept out of tests/fixtures/pddl, whose every task artiplan's parser must read.)
-    outside = FIXTURES.parent / "pddl-outside-fragment" / "arm-costs"
-    domain, problem = outside / "domain.pddl", outside / "p01.pddl"
+def test_task_with_action_costs_is_solved_and_checked(tmp_path: Path) -> None:
+    domain, problem = FIXTURES / "arm-costs" / "domain.pddl", FIXTURES / "arm-costs" / "p01.pddl"
     solved = create("fd-lama-first").solve(domain, problem, LIMITS)
     assert solved.status is Status.SOLVED, solved.message
     assert solved.plan is not None and len(solved.plan) == 2
     short = tmp_path / "short.plan"
     short.write_text("(increase-angle l1 l0 j1 d0 d90)\n")  # j2 never moves
     wrong = create("command", cmd=f"cp {short} {{plan}}").solve(domain, problem, LIMITS)
+    assert wrong.status is Status.ERROR
+    assert "invalid plan" in wrong.message
+
+
+def test_task_outside_our_fragment_is_checked_by_val(tmp_path: Path) -> None:
+    # Numeric fluents are outside artiplan's PDDL fragment (and FD's): VAL is the referee.
+    # (Kept out of tests/fixtures/pddl, whose every task artiplan's parser must read.)
+    outside = FIXTURES.parent / "pddl-outside-fragment" / "arm-battery"
+    domain, problem = outside / "domain.pddl", outside / "p01.pddl"
+    good = tmp_path / "good.plan"
+    good.write_text("(increase-angle l1 l0 j1 d0 d90)\n(increase-angle l2 l1 j2 d0 d90)\n")
+    solved = create("command", cmd=f"cp {good} {{plan}}").solve(domain, problem, LIMITS)
+    assert solved.status is Status.SOLVED, solved.message
+    drained = tmp_path / "drained.plan"
+    drained.write_text(good.read_text() + "(increase-angle l2 l1 j2 d90 d180)\n")  # battery 0
+    wrong = create("command", cmd=f"cp {drained} {{plan}}").solve(domain, problem, LIMITS)
     assert wrong.status is Status.ERROR
     assert "invalid plan (VAL)" in wrong.message
 

@@ -1,9 +1,11 @@
 """``artiplan solve DOMAIN PROBLEM`` or ``artiplan solve INSTANCE.json``: plan and print it.
 
-The plan goes to stdout in IPC form, ending with ``; cost = N (unit cost)``, or
-``; cost = N (optimal)`` when the planner proved it; the statistics (grounded facts and operators,
-expansions, time, peak memory) go to stderr as ``;`` comment lines, so stdout is a plan
-file. ``--json`` prints one JSON object instead. Progress of a long search is on stderr.
+The plan goes to stdout in IPC form, ending with ``; cost = N (unit cost)``,
+``; cost = N (optimal)`` when the planner proved it, or ``; cost = N (general cost)``
+(the total-cost) when the problem has a total-cost metric; the statistics (grounded facts
+and operators, expansions, time, peak memory) go to stderr as ``;`` comment lines, so
+stdout is a plan file. ``--json`` prints one JSON object instead. Progress of a long
+search is on stderr.
 
 Exit codes: 0 solved, 2 bad input or unsupported requirement, 3 unsolvable, 4 time limit,
 5 memory limit, 6 an incomplete search gave up, 70 internal error (for instance a plan the
@@ -130,20 +132,23 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     from artiplan.errors import InternalError
     from artiplan.fileio import atomic_write_text
     from artiplan.pddl.parser import load_domain, load_problem
+    from artiplan.validate.costs import plan_cost
 
     # Parse first, so bad input is one `file:line: cause` line (exit 2) for every planner
     # (planners report it as a status, which would lose the line).
-    load_problem(problem, load_domain(domain))
+    parsed_domain = load_domain(domain)
+    parsed_problem = load_problem(problem, parsed_domain)
     planner = registry.create(args.planner, **_planner_options(args))
     limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.timeout, memory_mb=args.memory)
     result = planner.solve(domain, problem, limits)
     if result.status is Status.ERROR:
         raise InternalError(f"planner {result.planner} failed: {result.message}")
     plan_text = ""
+    cost = None
     if result.status is Status.SOLVED and result.plan is not None:
-        kind = "optimal" if result.optimal else "unit cost"  # issue 3: `; cost = N (optimal)`
-        cost = f"; cost = {len(result.plan)} ({kind})"
-        plan_text = result.plan.to_ipc(comment=cost)
+        # `; cost = N (optimal)` (issue 3); `(general cost)` under a total-cost metric.
+        cost = plan_cost(parsed_domain, parsed_problem, result.plan)
+        plan_text = result.plan.to_ipc(comment=cost.comment(result.optimal))
         if args.output:
             atomic_write_text(args.output, plan_text)
     if args.json:
@@ -152,7 +157,7 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
             "planner": result.planner,
             "optimal": result.optimal,
             "plan": [str(s) for s in result.plan] if result.plan is not None else None,
-            "cost": len(result.plan) if result.plan is not None else None,
+            "cost": cost.value if cost is not None else None,
             "wall_seconds": round(result.wall_seconds, 4),
             "cpu_seconds": round(result.cpu_seconds, 4),
             "peak_memory_mb": round(result.peak_memory_mb, 1),

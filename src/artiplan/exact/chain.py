@@ -17,7 +17,17 @@ from artiplan.errors import NotArticulatedError, UnsolvableError
 from artiplan.exact.operators import OperatorShape, read_operator
 from artiplan.formulations import Model, Variant, formulation
 from artiplan.formulations.conditional import affected_facts
-from artiplan.pddl.syntax import OBJECT, And, Atom, Constant, Domain, Formula, Problem
+from artiplan.pddl.syntax import (
+    OBJECT,
+    And,
+    Atom,
+    Constant,
+    Domain,
+    Formula,
+    Problem,
+    TypeRef,
+    type_names,
+)
 
 #: The predicates the chain is read from; an operator changes only ``angle-joint``.
 CHAIN_PREDICATES = ("connected", "angle-joint", "angle-before", "affected")
@@ -283,7 +293,14 @@ def _initial(
     return tuple(index[values[j][0]] for j in joints)
 
 
-def _subtype(kind: str, ancestor: str, parents: Mapping[str, str]) -> bool:
+def _subtype(kind: TypeRef, ancestor: TypeRef, parents: Mapping[str, str]) -> bool:
+    # An ``either`` on either side: some member of ``kind`` under some member of ``ancestor``.
+    return any(
+        _subtype_name(k, a, parents) for k in type_names(kind) for a in type_names(ancestor)
+    )
+
+
+def _subtype_name(kind: str, ancestor: str, parents: Mapping[str, str]) -> bool:
     while True:
         if ancestor in (kind, OBJECT):
             return True

@@ -3,7 +3,9 @@
 Static facts are folded in (checked during the fixpoint, dropped from preconditions);
 negated fluent atoms become "must be false" masks; each schema effect is instantiated once
 per binding of its own variables and the resulting :class:`EffectGroup` is shared by every
-ground operator with that binding.
+ground operator with that binding. Reachable axiom bindings become :class:`Axiom` masks for
+the task's :class:`AxiomEvaluator`; operator costs come from the cost effects and the
+initial numeric values when the problem has a metric (Fast Downward's rule).
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import time
 from dataclasses import replace
 
 from artiplan.errors import UnsolvableError
+from artiplan.grounding.axioms import Axiom, AxiomEvaluator
 from artiplan.grounding.normalize import (
     Conjunction,
     NormalAction,
@@ -27,7 +30,7 @@ from artiplan.grounding.reachability import (
     explore,
 )
 from artiplan.grounding.task import CondEffect, EffectGroup, Operator, Task
-from artiplan.pddl.syntax import Atom, Domain, Problem, Variable
+from artiplan.pddl.syntax import Atom, Domain, Problem, Term, Variable
 
 #: Name of the compiled operator that reaches a disjunctive or quantified goal.
 GOAL_ACTION = "@goal"
@@ -116,6 +119,41 @@ class _Builder:
         self.groups[memo_key] = result
         return result
 
+    def cost(self, action: NormalAction, index: dict[str, int], values: tuple[str, ...]) -> int:
+        """The operator's cost: Fast Downward's (0 without cost effects) under a metric."""
+        if action.name == GOAL_ACTION:
+            return 0  # a compiled helper, not an action of the plan
+        if not self.task.metric:
+            return 1
+        total = 0
+        for increase in action.costs:
+            amount = increase.amount
+            if isinstance(amount, int):
+                total += amount
+            else:
+                key = (amount.name, *(_value(t, index, values) for t in amount.args))
+                total += self.task.values[key]  # defined: the precondition requires it
+        return total
+
+    def axioms(self) -> list[Axiom]:
+        """Every reachable ground axiom that can derive something."""
+        found: dict[Axiom, None] = {}
+        for xi, axiom in enumerate(self.task.axioms):
+            names = axiom.parameters + axiom.hidden
+            index = {n: i for i, n in enumerate(names)}
+            stratum = self.task.strata.get(axiom.predicate, 0)
+            cond = axiom.condition
+            for values in self.reach.axiom_bindings[xi]:
+                pre = self.atom_mask(cond.atoms, index, values, strict=True)
+                neg = self.atom_mask(cond.negated, index, values, strict=False)
+                head = self.bit[(axiom.predicate, *values[: len(axiom.parameters)])]
+                assert neg is not None
+                # An axiom needing its own head derives nothing new.
+                if pre is None or pre & neg or pre & head:
+                    continue
+                found[Axiom(pre, neg, head, stratum)] = None
+        return list(found)
+
     def operators(self) -> list[Operator]:
         ops: list[Operator] = []
         for ai, action in enumerate(self.task.actions):
@@ -150,9 +188,14 @@ class _Builder:
                         delete,
                         tuple(groups),
                         visible=action.name != GOAL_ACTION,
+                        cost=self.cost(action, index, values),
                     )
                 )
         return ops
+
+
+def _value(term: Term, index: dict[str, int], values: tuple[str, ...]) -> str:
+    return values[index[term.name]] if isinstance(term, Variable) else term.name
 
 
 def _index_group(effects: set[CondEffect]) -> EffectGroup:
@@ -220,11 +263,24 @@ def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> T
     init = 0
     for fact in normal.init:
         init |= builder.bit.get(fact, 0)
+    axioms = builder.axioms()
+    evaluator = None
+    if normal.strata:
+        derived = sum(
+            bit for fact, bit in builder.bit.items() if fact[0] in normal.strata
+        )
+        evaluator = AxiomEvaluator(axioms, derived)
+        operators = [replace(op, axioms=evaluator) for op in operators]
+        init = evaluator.close(init)
     finished = time.perf_counter()
-    task = Task(builder.facts, tuple(operators), init, goal, goal_neg)
+    task = Task(
+        builder.facts, tuple(operators), init, goal, goal_neg, metric=normal.metric,
+        axioms=evaluator,
+    )
     stats: dict[str, float | int] = {
         "facts": len(builder.facts),
         "operators": len(operators),
+        "axioms": len(axioms),
         "conditional_effects": task.conditional_effect_count(),
         "normalize_seconds": round(normalized - started, 4),
         "reachability_seconds": round(explored - normalized, 4),

@@ -24,9 +24,16 @@ class Variable:
 
 
 def _candidates(task: Task) -> list[list[int]]:
-    """Facts grouped by (predicate, counted position, the other arguments)."""
+    """Facts grouped by (predicate, counted position, the other arguments).
+
+    Derived facts are left out: axioms, not effects, change them, so the effect checks
+    below would say nothing about them.
+    """
     groups: dict[tuple[str, int, tuple[str, ...]], list[int]] = {}
+    derived = task.derived_mask
     for index, fact in enumerate(task.facts):
+        if derived >> index & 1:
+            continue
         pred, args = fact[0], fact[1:]
         for pos in range(len(args)):
             key = (pred, pos, args[:pos] + args[pos + 1 :])

@@ -36,7 +36,7 @@ class _Step:
 class Rule:
     """A body (atoms over numbered variables) and what a binding of it produces."""
 
-    kind: str  # "action" or "effect"
+    kind: str  # "action", "effect" or "axiom" (then ``action`` is the axiom's index)
     action: int
     effect: int
     variables: tuple[str, ...]
@@ -132,6 +132,15 @@ def build_rules(task: NormalTask) -> list[Rule]:
                     tuple(_filters(effect.condition, eindex, static)),
                 )
             )
+    for xi, axiom in enumerate(task.axioms):
+        names = axiom.parameters + axiom.hidden
+        index = {n: i for i, n in enumerate(names)}
+        body = tuple(
+            (a.predicate, tuple(_arg(t, index) for t in a.args)) for a in axiom.condition.atoms
+        )
+        rules.append(
+            Rule("axiom", xi, -1, names, body, tuple(_filters(axiom.condition, index, static)))
+        )
     for rule in rules:
         rule.plans = [_plan(rule, i) for i in range(len(rule.body))]
     return rules
@@ -162,6 +171,7 @@ class Reachability:
     facts: set[Fact]
     action_bindings: list[list[tuple[str, ...]]]
     effect_bindings: dict[tuple[int, int], dict[tuple[str, ...], list[tuple[str, ...]]]]
+    axiom_bindings: list[list[tuple[str, ...]]] = field(default_factory=list)
 
 
 def _check(kind: str, values: list[str], facts: set[Fact]) -> bool:
@@ -183,6 +193,7 @@ class _Explorer:
         self.index: dict[tuple[str, int, str], list[Fact]] = {}
         self.by_pred: dict[str, list[Fact]] = {}
         self.action_bindings: list[list[tuple[str, ...]]] = [[] for _ in task.actions]
+        self.axiom_bindings: list[list[tuple[str, ...]]] = [[] for _ in task.axioms]
         self.effect_bindings: dict[
             tuple[int, int], dict[tuple[str, ...], list[tuple[str, ...]]]
         ] = {}
@@ -267,7 +278,9 @@ class _Explorer:
                 self.index.setdefault((fact[0], pos, value), []).append(fact)
             for rule, trigger in self.triggers.get(fact[0], ()):
                 self.trigger(rule, trigger, fact)
-        return Reachability(self.reached, self.action_bindings, self.effect_bindings)
+        return Reachability(
+            self.reached, self.action_bindings, self.effect_bindings, self.axiom_bindings
+        )
 
     def trigger(self, rule: Rule, trigger: int, fact: Fact) -> None:
         steps = rule.plans[trigger]
@@ -291,6 +304,11 @@ class _Explorer:
                 self.fire(rule, values)
 
     def fire(self, rule: Rule, values: tuple[str, ...]) -> None:
+        if rule.kind == "axiom":
+            axiom = self.task.axioms[rule.action]
+            self.axiom_bindings[rule.action].append(values)
+            self.add((axiom.predicate, *values[: len(axiom.parameters)]))
+            return
         action = self.task.actions[rule.action]
         if rule.kind == "action":
             self.action_bindings[rule.action].append(values)

@@ -5,12 +5,20 @@ masks, unconditional add/delete masks and shared :class:`EffectGroup` objects ho
 conditional effects, indexed by one condition fact each, so that applying an operator costs
 time in the number of relevant TRUE facts, not in the number of effects. Semantics are
 VAL's: every condition is read in the old state, deletes are applied before adds.
+
+Derived facts (``:derived`` predicates and the auxiliary ones of complex conditions) are
+bits of the state too, never added or deleted by an operator: ``Operator.apply`` ends with
+the task's :class:`~artiplan.grounding.axioms.AxiomEvaluator`, and the initial state is
+closed already, so every state a search makes has its derived facts and preconditions,
+effect conditions and the goal read them like any other fact.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
+
+from artiplan.grounding.axioms import AxiomEvaluator
 
 
 @dataclass(frozen=True, slots=True)
@@ -55,7 +63,11 @@ class EffectGroup:
 
 @dataclass(frozen=True, slots=True)
 class Operator:
-    """A ground operator; ``visible`` is False for compiled helper operators (goal)."""
+    """A ground operator; ``visible`` is False for compiled helper operators (goal).
+
+    ``cost`` is its non-negative integer cost (see :attr:`Task.metric`); ``axioms`` the
+    task's evaluator of derived facts, run on every successor (None: no derived facts).
+    """
 
     name: str
     args: tuple[str, ...]
@@ -65,6 +77,8 @@ class Operator:
     delete: int
     groups: tuple[EffectGroup, ...] = ()
     visible: bool = True
+    cost: int = 1
+    axioms: AxiomEvaluator | None = field(default=None, compare=False, repr=False)
 
     def __str__(self) -> str:
         return "(" + " ".join([self.name, *self.args]) + ")"
@@ -76,6 +90,8 @@ class Operator:
     def apply(self, state: int) -> int:
         """The successor of ``state`` (the operator must be applicable)."""
         if not self.groups:
+            if self.axioms is not None:
+                return self.axioms.close((state & ~self.delete) | self.add)
             return (state & ~self.delete) | self.add
         add, delete = self.add, self.delete
         for group in self.groups:
@@ -100,12 +116,19 @@ class Operator:
                 if state & eff.pre == eff.pre and not state & eff.neg:
                     add |= eff.add
                     delete |= eff.delete
+        if self.axioms is not None:
+            return self.axioms.close((state & ~delete) | add)
         return (state & ~delete) | add
 
 
 @dataclass(frozen=True, slots=True)
 class Task:
-    """A ground STRIPS task with negative preconditions and conditional effects."""
+    """A ground STRIPS task with negative preconditions, conditional effects and axioms.
+
+    ``metric`` is True when the problem minimises total-cost: operator costs are then the
+    actions' cost effects (0 where an action has none, as in Fast Downward); otherwise every
+    visible operator costs 1. ``axioms`` evaluates the derived facts (``derived_mask``).
+    """
 
     facts: tuple[tuple[str, ...], ...]
     operators: tuple[Operator, ...]
@@ -113,6 +136,13 @@ class Task:
     goal: int
     goal_neg: int = 0
     stats: Mapping[str, float | int] = field(default_factory=dict)
+    metric: bool = False
+    axioms: AxiomEvaluator | None = None
+
+    @property
+    def derived_mask(self) -> int:
+        """The bits of the derived facts (0 without derived predicates)."""
+        return self.axioms.derived_mask if self.axioms is not None else 0
 
     def goal_reached(self, state: int) -> bool:
         """Whether ``state`` satisfies the goal."""

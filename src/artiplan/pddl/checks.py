@@ -20,6 +20,8 @@ from artiplan.pddl.syntax import (
     Or,
     Problem,
     Term,
+    TypeRef,
+    type_names,
 )
 
 
@@ -80,10 +82,11 @@ def _check_formula(formula: Formula, names: _Names, bound: frozenset[str]) -> No
         _check_formula(formula.consequent, names, bound)
     elif isinstance(formula, Exists | ForAll):
         for var in formula.variables:
-            if var.type not in names.types:
-                raise PDDLSemanticError(
-                    f"unknown type '{var.type}'", file=problem.source, line=var.line
-                )
+            for kind in type_names(var.type):
+                if kind not in names.types:
+                    raise PDDLSemanticError(
+                        f"unknown type '{kind}'", file=problem.source, line=var.line
+                    )
         _check_formula(formula.body, names, bound | {v.name for v in formula.variables})
 
 
@@ -94,14 +97,15 @@ def check_problem(domain: Domain, problem: Problem) -> None:
     reports it as a warning.
     """
     types = {OBJECT, *(t.name for t in domain.types)}
-    declared: dict[str, str] = {c.name: c.type for c in domain.constants}
+    declared: dict[str, TypeRef] = {c.name: c.type for c in domain.constants}
     for obj in problem.objects:
-        if obj.type not in types:
-            raise PDDLSemanticError(
-                f"unknown type '{obj.type}' of object '{obj.name}'",
-                file=problem.source,
-                line=obj.line,
-            )
+        for kind in type_names(obj.type):
+            if kind not in types:
+                raise PDDLSemanticError(
+                    f"unknown type '{kind}' of object '{obj.name}'",
+                    file=problem.source,
+                    line=obj.line,
+                )
         previous = declared.get(obj.name)
         if previous is not None and previous != obj.type and obj.name not in {
             c.name for c in domain.constants
@@ -114,6 +118,44 @@ def check_problem(domain: Domain, problem: Problem) -> None:
         declared.setdefault(obj.name, obj.type)
     arities = {p.name: p.arity for p in domain.predicates}
     names = set(declared)
+    derived = domain.derived_predicates
     for atom in problem.init:
         _check_atom(atom, arities, names, frozenset(), problem)
+        if atom.predicate in derived:
+            raise PDDLSemanticError(
+                f"derived predicate '{atom.predicate}' appears in ':init' (derived atoms "
+                "are never given, only derived)",
+                file=problem.source,
+                line=atom.line,
+            )
+    _check_values(domain, problem, names)
     _check_formula(problem.goal, _Names(arities, names, types, problem), frozenset())
+
+
+def _check_values(domain: Domain, problem: Problem, names: set[str]) -> None:
+    """Initial numeric values: declared functions, known objects, one value each."""
+    functions = {f.name: f.arity for f in domain.functions}
+    seen: dict[tuple[str, ...], int] = {}
+    for value in problem.values:
+        arity = functions.get(value.name)
+        if arity is None or arity != len(value.args):
+            cause = (
+                f"unknown function '{value.name}'"
+                if arity is None
+                else f"function '{value.name}' takes {arity} argument(s) but is given "
+                f"{len(value.args)}"
+            )
+            raise PDDLSemanticError(cause, file=problem.source, line=value.line)
+        for arg in value.args:
+            if arg not in names:
+                raise PDDLSemanticError(
+                    f"unknown object '{arg}'", file=problem.source, line=value.line
+                )
+        key = (value.name, *value.args)
+        if seen.get(key, value.value) != value.value:
+            raise PDDLSemanticError(
+                f"conflicting initial values for ({' '.join(key)})",
+                file=problem.source,
+                line=value.line,
+            )
+        seen[key] = value.value

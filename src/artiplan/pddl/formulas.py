@@ -18,6 +18,7 @@ from artiplan.pddl.syntax import (
     Atom,
     Constant,
     Effect,
+    Either,
     Equals,
     Exists,
     ForAll,
@@ -29,13 +30,16 @@ from artiplan.pddl.syntax import (
     Or,
     Term,
     TypedName,
+    TypeRef,
     Variable,
     When,
 )
 
 #: Heads of constructs outside the fragment, with the requirement that introduces them.
+#: (``(increase (total-cost) …)`` directly in an action's effect is :action-costs and is
+#: read by :mod:`artiplan.pddl.numeric`; anywhere else it is a numeric fluent.)
 UNSUPPORTED_HEADS: dict[str, str] = {
-    "increase": ":action-costs",
+    "increase": ":numeric-fluents",
     "decrease": ":numeric-fluents",
     "assign": ":numeric-fluents",
     "scale-up": ":numeric-fluents",
@@ -45,7 +49,6 @@ UNSUPPORTED_HEADS: dict[str, str] = {
     "<=": ":numeric-fluents",
     ">=": ":numeric-fluents",
     "preference": ":preferences",
-    "either": "either-types",
 }
 
 
@@ -58,6 +61,8 @@ class Scope:
     constants: frozenset[str] | None
     types: frozenset[str] | None
     variables: frozenset[str] = frozenset()
+    #: Declared numeric fluents and their arities (``:functions``).
+    functions: Mapping[str, int] | None = None
 
     def with_variables(self, names: Sequence[TypedName]) -> Scope:
         """This scope with quantified or parameter variables added."""
@@ -67,6 +72,7 @@ class Scope:
             self.constants,
             self.types,
             self.variables | {n.name for n in names},
+            self.functions,
         )
 
     def syntax(self, message: str, line: int) -> PDDLSyntaxError:
@@ -107,10 +113,49 @@ def _unsupported(head: str, line: int, scope: Scope) -> UnsupportedError:
     )
 
 
+def _read_type(items: Sequence[SExpr], i: int, scope: Scope, what: str) -> tuple[TypeRef, int]:
+    """The type after the ``-`` at ``items[i]`` and the index after it."""
+    node = items[i]
+    assert isinstance(node, Token)
+    if len(node.text) > 1:  # "-link", as some hand-written domains have it
+        kind: TypeRef = node.text[1:].lower()
+        names: tuple[str, ...] = (node.text[1:].lower(),)
+        end = i + 1
+    else:
+        if i + 1 >= len(items):
+            raise scope.syntax(f"expected a type name after '-' in {what}", node.line)
+        type_node = items[i + 1]
+        end = i + 2
+        if isinstance(type_node, SList):
+            if head_of(type_node, scope, "a type") != "either" or len(type_node.items) < 2:
+                raise scope.syntax(
+                    "expected a type name or '(either type …)' after '-'", type_node.line
+                )
+            names = tuple(name_of(t, scope, "a type name") for t in type_node.items[1:])
+            kind = Either(names) if len(names) > 1 else names[0]
+        else:
+            kind = type_node.text.lower()
+            names = (kind,)
+    if scope.types is not None:
+        for name in names:
+            if name not in scope.types:
+                raise scope.semantic(f"unknown type '{name}'", node.line)
+    return kind, end
+
+
 def read_typed_list(
-    items: Sequence[SExpr], scope: Scope, *, variables: bool, what: str
+    items: Sequence[SExpr],
+    scope: Scope,
+    *,
+    variables: bool,
+    what: str,
+    placeholders: bool = False,
 ) -> tuple[TypedName, ...]:
-    """``a b - t c`` → typed names; untyped names get ``object``. Checks variable syntax."""
+    """``a b - t c`` → typed names; untyped names get ``object``. Checks variable syntax.
+
+    ``placeholders`` (predicate declarations) allows a variable name twice, as Fast Downward
+    and VAL do: there the names only count the arguments.
+    """
     result: list[TypedName] = []
     pending: list[Token] = []
     i = 0
@@ -124,24 +169,10 @@ def read_typed_list(
             raise scope.syntax(f"expected a name in {what} but found a '(' list", node.line)
         text = node.text.lower()
         if text.startswith("-"):
-            # "- link", or "-link" as some hand-written domains have it.
-            if len(text) > 1:
-                type_name, i = text[1:], i + 1
-            else:
-                if i + 1 >= len(items):
-                    raise scope.syntax(f"expected a type name after '-' in {what}", node.line)
-                type_node = items[i + 1]
-                if isinstance(type_node, SList):
-                    head = head_of(type_node, scope, "a type")
-                    if head == "either":
-                        raise _unsupported(head, type_node.line, scope)
-                    raise scope.syntax("expected a type name after '-'", type_node.line)
-                type_name, i = type_node.text.lower(), i + 2
+            kind, i = _read_type(items, i, scope, what)
             if not pending:
-                raise scope.syntax(f"'- {type_name}' with no name before it in {what}", node.line)
-            if scope.types is not None and type_name not in scope.types:
-                raise scope.semantic(f"unknown type '{type_name}'", node.line)
-            result.extend(TypedName(t.text.lower(), type_name, t.line) for t in pending)
+                raise scope.syntax(f"'- {kind}' with no name before it in {what}", node.line)
+            result.extend(TypedName(t.text.lower(), kind, t.line) for t in pending)
             pending = []
             continue
         if variables and not text.startswith("?"):
@@ -153,11 +184,14 @@ def read_typed_list(
         pending.append(node)
         i += 1
     result.extend(TypedName(t.text.lower(), OBJECT, t.line) for t in pending)
-    seen: set[str] = set()
-    for typed in result:
-        if variables and typed.name in seen:
-            raise scope.semantic(f"variable '{typed.name}' declared twice in {what}", typed.line)
-        seen.add(typed.name)
+    if variables and not placeholders:
+        seen: set[str] = set()
+        for typed in result:
+            if typed.name in seen:
+                raise scope.semantic(
+                    f"variable '{typed.name}' declared twice in {what}", typed.line
+                )
+            seen.add(typed.name)
     return tuple(result)
 
 
@@ -269,6 +303,15 @@ def read_effect(node: SExpr, scope: Scope) -> Effect:
         if len(rest) != 2:
             raise scope.syntax("'(when condition effect)' takes exactly two parts", slist.line)
         return When(read_formula(rest[0], scope), read_effect(rest[1], scope), slist.line)
+    if head == "increase":
+        raise UnsupportedError(
+            "a cost effect under 'when' or 'forall' is not supported (Fast Downward's "
+            "translator refuses it too); put '(increase (total-cost) ...)' in the action's "
+            "top-level effect",
+            requirement=":numeric-fluents",
+            file=scope.source,
+            line=slist.line,
+        )
     negated = head == "not"
     target = slist
     if negated:

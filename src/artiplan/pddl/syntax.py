@@ -1,8 +1,9 @@
 """Immutable syntax tree of the PDDL fragment artiplan reads.
 
-The fragment: ``:strips :typing :equality :negative-preconditions :disjunctive-preconditions
-:existential-preconditions :universal-preconditions :quantified-preconditions
-:conditional-effects :adl``, with a type hierarchy and constants.
+The fragment is what Fast Downward's translator accepts: ``:strips :typing :equality
+:negative-preconditions :disjunctive-preconditions :existential-preconditions
+:universal-preconditions :quantified-preconditions :conditional-effects :adl
+:derived-predicates :action-costs``, with a type hierarchy, ``either`` types and constants.
 
 All names are lower-cased at parse time (PDDL is case-insensitive). Variables keep their
 leading ``?``. Every node that can be named in an error message carries ``line``, which is
@@ -42,11 +43,30 @@ Term: TypeAlias = Variable | Constant
 
 
 @dataclass(frozen=True, slots=True)
+class Either:
+    """``(either t1 t2 …)``: the objects of any of the named types."""
+
+    types: tuple[str, ...]
+
+    def __str__(self) -> str:
+        return "(either " + " ".join(self.types) + ")"
+
+
+#: A declared type: one type name, or a union of them.
+TypeRef: TypeAlias = str | Either
+
+
+def type_names(kind: TypeRef) -> tuple[str, ...]:
+    """The type names a declared type stands for (one, or the members of an ``either``)."""
+    return kind.types if isinstance(kind, Either) else (kind,)
+
+
+@dataclass(frozen=True, slots=True)
 class TypedName:
     """A typed parameter, object or constant: ``?l - link`` or ``l3 - link``."""
 
     name: str
-    type: str = OBJECT
+    type: TypeRef = OBJECT
     line: int = field(default=0, compare=False)
 
 
@@ -172,6 +192,50 @@ class When:
 Effect: TypeAlias = Literal | AndEffect | ForAllEffect | When
 
 
+# --- action costs (:action-costs) ------------------------------------------------------
+
+
+@dataclass(frozen=True, slots=True)
+class FunctionTerm:
+    """A numeric fluent applied to terms: ``(road-length ?from ?to)`` or ``(total-cost)``."""
+
+    name: str
+    args: tuple[Term, ...] = ()
+    line: int = field(default=0, compare=False)
+
+    def __str__(self) -> str:
+        return "(" + " ".join([self.name, *(str(a) for a in self.args)]) + ")"
+
+
+#: The only numeric fluent an effect may change, as in Fast Downward.
+TOTAL_COST = "total-cost"
+
+
+@dataclass(frozen=True, slots=True)
+class Increase:
+    """``(increase (total-cost) amount)``: a non-negative integer or a static fluent."""
+
+    amount: int | FunctionTerm
+    line: int = field(default=0, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class FunctionValue:
+    """An initial numeric value ``(= (road-length a b) 5)``; arguments are objects."""
+
+    name: str
+    args: tuple[str, ...]
+    value: int
+    line: int = field(default=0, compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Metric:
+    """``(:metric minimize (total-cost))``, the one metric of :action-costs."""
+
+    line: int = field(default=0, compare=False)
+
+
 # --- domain and problem -----------------------------------------------------------------
 
 
@@ -197,6 +261,21 @@ class Action:
     precondition: Formula
     effect: Effect
     line: int = field(default=0, compare=False)
+    #: The action's ``(increase (total-cost) …)`` effects (summed, as VAL does).
+    costs: tuple[Increase, ...] = ()
+
+
+@dataclass(frozen=True, slots=True)
+class DerivedPredicate:
+    """``(:derived (name ?x - t …) condition)``: one rule of a derived predicate.
+
+    Several rules of one predicate are alternatives (their disjunction defines it).
+    """
+
+    name: str
+    parameters: tuple[TypedName, ...]
+    condition: Formula
+    line: int = field(default=0, compare=False)
 
 
 @dataclass(frozen=True, slots=True)
@@ -210,12 +289,39 @@ class Domain:
     predicates: tuple[Predicate, ...]
     actions: tuple[Action, ...]
     source: str = field(default="<string>", compare=False)
+    #: Numeric fluent declarations (``(:functions …)``), e.g. ``total-cost``.
+    functions: tuple[Predicate, ...] = ()
+    derived: tuple[DerivedPredicate, ...] = ()
 
     def type_parents(self) -> dict[str, str]:
-        """Each type's parent; ``object`` is its own root and is always present."""
-        parents = {t.name: t.type for t in self.types}
+        """Each type's parent; ``object`` is its own root and is always present.
+
+        A type declared ``- (either a b)`` has several parents: see :meth:`type_ancestors`;
+        here it maps to ``object``.
+        """
+        parents = {t.name: t.type if isinstance(t.type, str) else OBJECT for t in self.types}
         parents.setdefault(OBJECT, OBJECT)
         return parents
+
+    def type_ancestors(self) -> dict[str, frozenset[str]]:
+        """Each declared type with all its ancestors (itself and ``object`` included)."""
+        parents = {t.name: type_names(t.type) for t in self.types}
+        result: dict[str, frozenset[str]] = {}
+        for start in (*parents, OBJECT):
+            seen = {start, OBJECT}
+            stack = [start]
+            while stack:
+                for parent in parents.get(stack.pop(), ()):
+                    if parent not in seen:
+                        seen.add(parent)
+                        stack.append(parent)
+            result[start] = frozenset(seen)
+        return result
+
+    @property
+    def derived_predicates(self) -> frozenset[str]:
+        """Names of the predicates defined by ``:derived`` rules."""
+        return frozenset(d.name for d in self.derived)
 
     def predicate(self, name: str) -> Predicate | None:
         """The declaration of ``name``, or None."""
@@ -243,3 +349,6 @@ class Problem:
     goal: Formula
     requirements: frozenset[str] = frozenset()
     source: str = field(default="<string>", compare=False)
+    #: Initial numeric values ``(= (f a …) n)``, e.g. ``(= (total-cost) 0)``.
+    values: tuple[FunctionValue, ...] = ()
+    metric: Metric | None = None

@@ -11,10 +11,12 @@ from collections.abc import Sequence
 
 from artiplan.pddl.syntax import (
     OBJECT,
+    TOTAL_COST,
     Action,
     And,
     AndEffect,
     Atom,
+    DerivedPredicate,
     Domain,
     Effect,
     Equals,
@@ -22,6 +24,7 @@ from artiplan.pddl.syntax import (
     ForAllEffect,
     Formula,
     Imply,
+    Increase,
     Literal,
     Not,
     Or,
@@ -163,15 +166,41 @@ def _comments(comments: Sequence[str]) -> Block:
     return [f"; {line}".rstrip() for line in comments]
 
 
+def format_increase(increase: Increase) -> str:
+    """``(increase (total-cost) amount)``."""
+    return f"(increase ({TOTAL_COST}) {increase.amount})"
+
+
+def _action_effect_block(action: Action, indent: int) -> Block:
+    """The effect, with the cost effects last in its top-level ``and``."""
+    if not action.costs:
+        return _effect_block(action.effect, indent)
+    effect = action.effect
+    parts = effect.parts if isinstance(effect, AndEffect) else (effect,)
+    children = [_effect_block(p, indent + 2) for p in parts]
+    children += [[" " * (indent + 2) + format_increase(c)] for c in action.costs]
+    return _block("(and", children, indent)
+
+
 def _action_block(action: Action) -> Block:
     return _close(
         [
             f"  (:action {action.name}",
             f"    :parameters ({format_typed(action.parameters)})",
             *_hoist("    :precondition ", _formula_block(action.precondition, 4)),
-            *_hoist("    :effect ", _effect_block(action.effect, 4)),
+            *_hoist("    :effect ", _action_effect_block(action, 4)),
         ]
     )
+
+
+def _derived_block(rule: DerivedPredicate) -> Block:
+    head = " ".join([rule.name, format_typed(rule.parameters)]).strip()
+    return _close([f"  (:derived ({head})", *_formula_block(rule.condition, 4)])
+
+
+def _function_line(function: Predicate) -> str:
+    head = " ".join([function.name, format_typed(function.parameters)]).strip()
+    return f"    ({head}) - number"
 
 
 def format_domain(domain: Domain, *, comments: Sequence[str] = ()) -> str:
@@ -185,8 +214,12 @@ def format_domain(domain: Domain, *, comments: Sequence[str] = ()) -> str:
         lines.append(f"  (:constants {format_typed(domain.constants)})")
     predicates = [[f"    {_signature(pred)}"] for pred in domain.predicates]
     lines += _block("(:predicates", predicates, 2)
+    if domain.functions:
+        lines += _block("(:functions", [[_function_line(f) for f in domain.functions]], 2)
     for action in domain.actions:
         lines += _action_block(action)
+    for rule in domain.derived:
+        lines += _derived_block(rule)
     return "\n".join(_close(lines)) + "\n"
 
 
@@ -201,9 +234,12 @@ def format_problem(problem: Problem, *, comments: Sequence[str] = ()) -> str:
         lines.append("  " + format_requirements(problem.requirements))
     if problem.objects:
         lines += _block("(:objects", [_typed_lines(problem.objects, 4)], 2)
-    lines += _block("(:init", [[f"    {atom}" for atom in problem.init]], 2)
-    lines += _hoist("  (:goal ", _formula_block(problem.goal, 2))
-    return "\n".join(_close(_close(lines))) + "\n"
+    values = [f"    (= ({' '.join([v.name, *v.args])}) {v.value})" for v in problem.values]
+    lines += _block("(:init", [[f"    {atom}" for atom in problem.init] + values], 2)
+    lines += _close(_hoist("  (:goal ", _formula_block(problem.goal, 2)))
+    if problem.metric is not None:
+        lines.append(f"  (:metric minimize ({TOTAL_COST}))")
+    return "\n".join(_close(lines)) + "\n"
 
 
 __all__ = [
@@ -212,6 +248,7 @@ __all__ = [
     "format_domain",
     "format_effect",
     "format_formula",
+    "format_increase",
     "format_problem",
     "format_requirements",
 ]

@@ -7,6 +7,7 @@ unmet goals. Malformed input (PDDL, plan file) raises InputError subclasses inst
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from artiplan.pddl.checks import check_problem
@@ -30,6 +31,7 @@ def validate(
             f"problem names domain '{problem.domain_name}' but the domain is '{domain.name}'"
         )
     sim = simulator if simulator is not None else Simulator(domain, problem)
+    metric = problem.metric is not None
     sources = (domain.source, problem.source, "<plan>")
     execution = sim.execution()
     for number, step in enumerate(plan.steps, 1):
@@ -42,15 +44,18 @@ def validate(
                 conditions = tuple(explain(action.precondition, env, execution.view(), sim.world))
             failure = StepFailure(number, step, exc.kind, exc.message, conditions)
             return ValidationReport(
-                False, len(plan), number - 1, failure, warnings=tuple(warnings), sources=sources
+                False, len(plan), number - 1, failure, warnings=tuple(warnings), sources=sources,
+                metric=metric,
             )
     if execution.goal_holds():
         return ValidationReport(
-            True, len(plan), len(plan), warnings=tuple(warnings), sources=sources
+            True, len(plan), len(plan), warnings=tuple(warnings), sources=sources,
+            cost=execution.cost if metric else len(plan), metric=metric,
         )
     unmet = tuple(explain(problem.goal, {}, execution.view(), sim.world))
     return ValidationReport(
-        False, len(plan), len(plan), unmet_goals=unmet, warnings=tuple(warnings), sources=sources
+        False, len(plan), len(plan), unmet_goals=unmet, warnings=tuple(warnings), sources=sources,
+        metric=metric,
     )
 
 
@@ -65,15 +70,7 @@ def validate_files(
         plan_source = str(plan)
         plan = load_plan(plan)
     report = validate(domain, problem, plan)
-    return ValidationReport(
-        report.valid,
-        report.plan_length,
-        report.steps_applied,
-        report.failure,
-        report.unmet_goals,
-        report.warnings,
-        (str(domain_path), str(problem_path), plan_source),
-    )
+    return replace(report, sources=(str(domain_path), str(problem_path), plan_source))
 
 
 __all__ = [

@@ -31,6 +31,7 @@ from artiplan.pddl.syntax import (
     Or,
     Term,
     TypedName,
+    TypeRef,
     Variable,
     When,
 )
@@ -97,8 +98,9 @@ class StateView:
 class World:
     """What compiled code needs to know: the objects of each type and the static predicates."""
 
-    objects_of_type: Mapping[str, tuple[str, ...]]
-    object_types: Mapping[str, frozenset[str]]  # object -> its type and all ancestors
+    objects_of_type: Mapping[TypeRef, tuple[str, ...]]
+    #: object -> its types and all their ancestors (and the ``either`` types it is in)
+    object_types: Mapping[str, frozenset[TypeRef]]
     static_predicates: frozenset[str]
 
 
@@ -193,7 +195,7 @@ class _Level:
 
     predicate: str
     fixed: tuple[tuple[int, str | None, str | None], ...]  # (position, constant, variable)
-    binds: tuple[tuple[int, str, str, bool], ...]  # (position, variable, type, first use)
+    binds: tuple[tuple[int, str, TypeRef, bool], ...]  # (position, variable, type, first use)
 
 
 class Binder:
@@ -231,7 +233,7 @@ class Binder:
         """Which positions of ``atom`` are known before it is joined, and which it binds."""
         known = {t.name for a in earlier for t in a.args if t.name in names}
         fixed: list[tuple[int, str | None, str | None]] = []
-        binds: list[tuple[int, str, str, bool]] = []
+        binds: list[tuple[int, str, TypeRef, bool]] = []
         for pos, term in enumerate(atom.args, 1):
             if isinstance(term, Constant):
                 fixed.append((pos, term.name, None))

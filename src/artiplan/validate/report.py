@@ -32,7 +32,12 @@ class StepFailure:
 
 @dataclass(frozen=True, slots=True)
 class ValidationReport:
-    """Result of validating a plan; ``valid`` is the verdict."""
+    """Result of validating a plan; ``valid`` is the verdict.
+
+    ``cost`` is the plan's value as VAL reports it ("Final value") for a valid plan: the
+    final total-cost when the problem has ``(:metric minimize (total-cost))`` (``metric``),
+    otherwise the number of steps; None for an invalid plan.
+    """
 
     valid: bool
     plan_length: int
@@ -41,6 +46,8 @@ class ValidationReport:
     unmet_goals: tuple[FalseCondition, ...] = ()
     warnings: tuple[str, ...] = ()
     sources: tuple[str, str, str] = field(default=("<domain>", "<problem>", "<plan>"))
+    cost: int | None = None
+    metric: bool = False
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready form (the CLI's ``--json``)."""
@@ -51,6 +58,8 @@ class ValidationReport:
             "failure": self.failure.to_dict() if self.failure else None,
             "unmet_goals": [g.to_dict() for g in self.unmet_goals],
             "warnings": list(self.warnings),
+            "cost": self.cost,
+            "metric": self.metric,
             "domain": self.sources[0],
             "problem": self.sources[1],
             "plan": self.sources[2],
@@ -60,7 +69,8 @@ class ValidationReport:
         """A human-readable verdict, one fact per line."""
         lines = [f"warning: {w}" for w in self.warnings]
         if self.valid:
-            lines.append(f"plan valid: {self.plan_length} step(s), goal reached")
+            total = f", total-cost {self.cost}" if self.metric else ""
+            lines.append(f"plan valid: {self.plan_length} step(s), goal reached{total}")
             return "\n".join(lines) + "\n"
         failure = self.failure
         if failure is not None:

@@ -5,7 +5,10 @@ ground action reads every condition — its precondition and the conditions of i
 conditional effects — in the state before the action, then removes the deletes and adds
 the adds, so an atom both deleted and added stays true (as in VAL, which applies the
 delete list first). Only the plan's own actions are grounded; quantifiers are evaluated
-by joins (see :mod:`artiplan.validate.compiled`).
+by joins (see :mod:`artiplan.validate.compiled`). Derived atoms are part of every state,
+recomputed after each step (:mod:`artiplan.validate.derived`). A step's cost is its
+``(increase (total-cost) …)`` amounts; a fluent amount without an initial value makes the
+step fail, as VAL's "undefined expression" does.
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ from dataclasses import dataclass
 
 from artiplan.errors import ArtiplanError
 from artiplan.pddl.syntax import (
-    OBJECT,
+    TOTAL_COST,
     Action,
     AndEffect,
     Atom,
@@ -24,8 +27,10 @@ from artiplan.pddl.syntax import (
     ForAllEffect,
     Literal,
     Problem,
+    TypeRef,
     When,
 )
+from artiplan.pddl.typesets import objects_by_type
 from artiplan.plan import PlanStep
 from artiplan.validate.compiled import (
     Binder,
@@ -39,6 +44,8 @@ from artiplan.validate.compiled import (
     compile_formula,
     generators_of,
 )
+from artiplan.validate.costs import UndefinedValueError, action_cost, initial_values
+from artiplan.validate.derived import Derivation
 
 State = frozenset[GroundAtom]
 
@@ -55,14 +62,21 @@ class InvalidStepError(ArtiplanError):
 
 
 #: The kinds of :class:`InvalidStepError`.
-STEP_ERRORS = ("unknown-action", "wrong-arity", "unknown-object", "type-mismatch", "precondition")
+STEP_ERRORS = (
+    "unknown-action",
+    "wrong-arity",
+    "unknown-object",
+    "type-mismatch",
+    "precondition",
+    "undefined-value",
+)
 
 
 @dataclass(frozen=True, slots=True)
 class _Schema:
     action: Action
     parameters: tuple[str, ...]
-    types: tuple[str, ...]
+    types: tuple[TypeRef, ...]
     precondition: Test
     effect: Collect
     binder: Binder
@@ -90,34 +104,49 @@ class Simulator:
     def __init__(self, domain: Domain, problem: Problem) -> None:
         self.domain = domain
         self.problem = problem
-        parents = domain.type_parents()
-        ancestors: dict[str, frozenset[str]] = {}
-        for name in parents:
-            chain, current = {name, OBJECT}, name
-            while parents.get(current, OBJECT) != current and current != OBJECT:
-                current = parents.get(current, OBJECT)
-                chain.add(current)
-            ancestors[name] = frozenset(chain)
         #: Object name -> declared type; domain constants first, as VAL lists them.
-        self.objects: dict[str, str] = {}
+        self.objects: dict[str, TypeRef] = {}
         for typed in (*domain.constants, *problem.objects):
             self.objects.setdefault(typed.name, typed.type)
-        object_types = {
-            name: ancestors.get(kind, frozenset({kind, OBJECT}))
-            for name, kind in self.objects.items()
-        }
-        of_type: dict[str, list[str]] = {}
-        for name, kinds in object_types.items():
-            for kind in kinds:
-                of_type.setdefault(kind, []).append(name)
+        of_type = objects_by_type(domain, problem)
+        kinds: dict[str, set[TypeRef]] = {name: set() for name in self.objects}
+        for kind, members in of_type.items():
+            for name in members:
+                kinds[name].add(kind)
+        object_types = {name: frozenset(found) for name, found in kinds.items()}
         fluent = {p for a in domain.actions for p in _effect_predicates(a.effect)}
-        static = frozenset(p.name for p in domain.predicates) - fluent
-        self.world = World({k: tuple(v) for k, v in of_type.items()}, object_types, static)
-        self._init: State = frozenset(_ground_init(a) for a in problem.init)
+        derived = domain.derived_predicates
+        static = frozenset(p.name for p in domain.predicates) - fluent - derived
+        self.world = World(of_type, object_types, static)
         #: The static atoms, indexed once for all states.
-        self.static_view = StateView(frozenset(a for a in self._init if a[0] in static))
+        self.static_view = StateView(
+            frozenset(_ground_init(a) for a in problem.init if a.predicate in static)
+        )
+        self.derivation = Derivation(domain, self.world) if domain.derived else None
+        self._init: State = self.with_derived(frozenset(_ground_init(a) for a in problem.init))
         self._schemas = {a.name: self._compile(a) for a in domain.actions}
         self._goal = compile_formula(problem.goal, self.world)
+        self._values = initial_values(problem)
+        #: VAL's value of the metric before the plan: total-cost's initial value (0 if unset).
+        self.initial_cost = self._values.get((TOTAL_COST,), 0)
+
+    def with_derived(self, state: State) -> State:
+        """``state`` with its derived atoms recomputed from the others."""
+        if self.derivation is None:
+            return state
+        derived = self.derivation.predicates
+        base = frozenset(a for a in state if a[0] not in derived)
+        return base | self.derivation.derive(base, self.static_view)
+
+    def step_cost(self, step: PlanStep) -> int:
+        """What ``step`` adds to total-cost; InvalidStepError if a fluent has no value."""
+        action, env = self.bind(step)
+        try:
+            return action_cost(action, env, self._values)
+        except UndefinedValueError as exc:
+            raise InvalidStepError(
+                f"the cost {exc} for {step}", step=step, kind="undefined-value"
+            ) from None
 
     def _compile(self, action: Action) -> _Schema:
         return _Schema(
@@ -190,7 +219,7 @@ class Simulator:
         """The state after ``step``; InvalidStepError (kind ``precondition``) if inapplicable."""
         adds, deletes = self._step_effects(step, self.view(state))
         # Deletes first, then adds: an atom both deleted and added stays true.
-        return (state - deletes) | adds
+        return self.with_derived((state - deletes) | adds)
 
     def execution(self) -> Execution:
         """A plan execution from the initial state that updates one state in place."""
@@ -199,7 +228,9 @@ class Simulator:
     def apply_in_place(self, execution: Execution, step: PlanStep) -> None:
         """Apply ``step`` to ``execution`` (InvalidStepError, state unchanged, if it fails)."""
         adds, deletes = self._step_effects(step, execution.view())
+        cost = self.step_cost(step)
         execution.update(adds, deletes)
+        execution.cost += cost
 
     def _step_effects(
         self, step: PlanStep, view: StateView
@@ -241,6 +272,8 @@ class Execution:
         for atom in self.atoms:
             if atom[0] not in static:
                 self._fluent.setdefault(atom[0], set()).add(atom)
+        #: total-cost so far (its initial value plus every applied step's cost).
+        self.cost = simulator.initial_cost
 
     def view(self) -> StateView:
         """The current state with lazily built indexes."""
@@ -256,6 +289,19 @@ class Execution:
                 group.discard(atom)
         self.atoms |= adds
         for atom in adds:
+            self._fluent.setdefault(atom[0], set()).add(atom)
+        derivation = self._simulator.derivation
+        if derivation is not None:
+            self._rederive(derivation)
+
+    def _rederive(self, derivation: Derivation) -> None:
+        old = {a for a in self.atoms if a[0] in derivation.predicates}
+        self.atoms -= old
+        new = derivation.derive(self.atoms, self._simulator.static_view)
+        self.atoms |= new
+        for name in derivation.predicates:
+            self._fluent.pop(name, None)
+        for atom in new:
             self._fluent.setdefault(atom[0], set()).add(atom)
 
     def apply(self, step: PlanStep) -> None:

@@ -117,13 +117,18 @@ def test_errors_name_line_and_cause(text: str, line: int, cause: str) -> None:
     ("text", "requirement", "line"),
     [
         ("(define (domain d)\n (:requirements :strips :durative-actions))", ":durative-actions", 2),
-        ("(define (domain d)\n (:requirements :strips)\n (:functions (total-cost)))",
-         ":action-costs", 3),
-        ("(define (domain d) (:predicates (p))\n (:derived (p) (p)))", ":derived-predicates", 2),
-        ("(define (domain d) (:types a b)\n (:predicates (p ?x - (either a b))))",
-         "either-types", 2),
-        ("(define (domain d) (:predicates (p))\n (:action a :parameters ()\n"
-         " :effect (increase (total-cost) 1)))", ":action-costs", 3),
+        ("(define (domain d)\n (:requirements :strips)\n (:functions (fuel) - object))",
+         ":object-fluents", 3),
+        ("(define (domain d) (:predicates (p)) (:functions (fuel))\n (:action a :parameters ()\n"
+         " :effect (increase (fuel) 1)))", ":numeric-fluents", 3),
+        ("(define (domain d) (:predicates (p)) (:functions (total-cost))\n"
+         " (:action a :parameters ()\n :effect (when (p)\n (increase (total-cost) 1))))",
+         ":numeric-fluents", 4),
+        ("(define (domain d) (:predicates (p)) (:functions (total-cost))\n"
+         " (:action a :parameters ()\n :effect (and (p) (increase (total-cost) 1.5))))",
+         ":numeric-fluents", 3),
+        ("(define (domain d) (:predicates (p)) (:functions (f))\n (:action a :parameters ()\n"
+         " :precondition (> (f) 1) :effect (p)))", ":numeric-fluents", 3),
         ("(define (domain d)\n (:requirements :fluents))", ":fluents", 2),
     ],
 )
@@ -142,8 +147,12 @@ def test_problem_semantic_errors() -> None:
     assert info.value.line == 4
     with pytest.raises(PDDLSemanticError, match="unknown predicate 'gone'"):
         parse_problem(PROBLEM.replace("(free l0)", "(gone l0)"), "p.pddl", domain)
-    with pytest.raises(UnsupportedError) as unsupported:
+    with pytest.raises(PDDLSemanticError, match="unknown function 'total-cost'"):
         parse_problem(PROBLEM.replace("(free l0)", "(= (total-cost) 0)"), "p.pddl", domain)
+    with pytest.raises(UnsupportedError) as unsupported:
+        parse_problem(
+            PROBLEM.replace("(at l1 j2))))", "(at l1 j2)))\n (:metric maximize (total-cost)))")
+        )
     assert unsupported.value.requirement == ":numeric-fluents"
 
 

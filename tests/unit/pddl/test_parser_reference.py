@@ -10,12 +10,12 @@ from pathlib import Path
 
 import pddl
 import pytest
-from pddl.exceptions import PDDLMissingRequirementError
+from pddl.exceptions import PDDLMissingRequirementError, PDDLValidationError
 from pddl.logic.base import And as PAnd
 
 from artiplan.pddl.parser import load_domain, load_problem
 from artiplan.pddl.samples import BASIC_DOMAIN, basic_problem
-from artiplan.pddl.syntax import OBJECT, And, Atom, Domain, Problem
+from artiplan.pddl.syntax import OBJECT, And, Atom, Domain, Problem, type_names
 
 FIXTURES = Path(__file__).resolve().parents[2] / "fixtures" / "pddl"
 
@@ -36,9 +36,9 @@ def _compare_domain(ours: Domain, path: Path) -> None:
     ref_actions = {a.name: a for a in ref.actions}
     assert {a.name for a in ours.actions} == set(ref_actions)
     for action in ours.actions:
-        params = [(v.name.lstrip("?"), v.type) for v in action.parameters]
+        params = [(v.name.lstrip("?"), frozenset(type_names(v.type))) for v in action.parameters]
         ref_params = [
-            (v.name, next(iter(v.type_tags)) if v.type_tags else OBJECT)
+            (v.name, frozenset(v.type_tags) if v.type_tags else frozenset({OBJECT}))
             for v in ref_actions[action.name].parameters
         ]
         assert params == ref_params, action.name
@@ -50,8 +50,10 @@ def _compare_problem(ours: Problem, path: Path) -> None:
     assert ours.domain_name == ref.domain_name
     # pddl keeps names' case; PDDL is case-insensitive and we lower-case.
     assert {o.name for o in ours.objects} == {o.name.lower() for o in ref.objects}
-    # pddl keeps the initial state as a set, so duplicates collapse there.
-    assert {str(a) for a in ours.init} == {str(a).lower() for a in ref.init}
+    # pddl keeps the initial state as a set, so duplicates collapse there; it lists the
+    # numeric values among the atoms.
+    values = {f"(= ({' '.join([v.name, *v.args])}) {v.value})" for v in ours.values}
+    assert {str(a) for a in ours.init} | values == {str(a).lower() for a in ref.init}
     if isinstance(ours.goal, And) and all(isinstance(g, Atom) for g in ours.goal.parts):
         assert isinstance(ref.goal, PAnd)
         assert {str(g) for g in ours.goal.parts} == {str(g).lower() for g in ref.goal.operands}
@@ -71,23 +73,38 @@ def _fixture_domains() -> list[Path]:
     return sorted(FIXTURES.glob("*/domain.pddl"))
 
 
-#: Fixtures pddl 0.5 rejects although they are valid PDDL, and why.
+#: Fixtures (or single problems) pddl 0.5 rejects although they are valid PDDL, and why.
 PDDL_REJECTS = {
     # A goal with exists/forall: pddl checks it against the problem's own requirements
     # (none here) and does not take :adl from the domain, as VAL and FD do.
     "lights-adl": PDDLMissingRequirementError,
+    "stacker-either/p01.pddl": PDDLMissingRequirementError,
+    "workshop-adl": PDDLMissingRequirementError,
+}
+
+#: Fixture domains pddl 0.5 rejects although FD and VAL read them, and why.
+PDDL_REJECTS_DOMAIN = {
+    # A cost fluent other than total-cost, (distance ?from ?to): pddl wants
+    # :numeric-fluents for it; :action-costs allows it (FD and VAL agree).
+    "courier-costs": PDDLValidationError,
 }
 
 
 @pytest.mark.parametrize("domain_path", _fixture_domains(), ids=lambda p: p.parent.name)
 def test_fixture_files_match_pddl(domain_path: Path) -> None:
     domain = load_domain(domain_path)
+    domain_rejection = PDDL_REJECTS_DOMAIN.get(domain_path.parent.name)
+    if domain_rejection is not None:
+        with pytest.raises(domain_rejection):
+            pddl.parse_domain(domain_path)
+        return
     _compare_domain(domain, domain_path)
     problems = sorted(domain_path.parent.glob("p*.pddl"))
     assert problems, "every fixture domain has a problem"
-    rejection = PDDL_REJECTS.get(domain_path.parent.name)
+    folder = domain_path.parent.name
     for path in problems:
         problem = load_problem(path, domain)
+        rejection = PDDL_REJECTS.get(f"{folder}/{path.name}", PDDL_REJECTS.get(folder))
         if rejection is not None:
             with pytest.raises(rejection):
                 pddl.parse_problem(path)

@@ -53,6 +53,12 @@ class RelaxedGraph:
                 eff.append(list(bits(e.add)))
                 cost.append(0)
                 owner.append(-1)
+        # Derived facts: each axiom is a free relaxed action (negative conditions ignored).
+        for axiom in task.axioms.axioms if task.axioms is not None else ():
+            pre.append(list(bits(axiom.pre)))
+            eff.append(list(bits(axiom.head)))
+            cost.append(0)
+            owner.append(-1)
         self.nnodes = nfacts + len(group_node)
         self.pre = pre
         self.eff = eff
