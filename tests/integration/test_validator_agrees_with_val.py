@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import random
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
+from val_agreement import assert_agree, fd_plan, mutations
 
 from artiplan import binaries
 from artiplan.engines.protocol import Limits
@@ -25,10 +25,9 @@ from artiplan.instances import generate_instance, write_instance_files
 from artiplan.pddl.parser import load_domain, load_problem
 from artiplan.pddl.syntax import And
 from artiplan.pddl.writer import format_problem
-from artiplan.plan import Plan, PlanStep
-from artiplan.validate import validate, validate_files
+from artiplan.plan import Plan
+from artiplan.validate import validate
 from artiplan.validate.planfile import load_plan
-from artiplan.validate.val import Verdict, run_val
 
 pytestmark = [
     pytest.mark.integration,
@@ -36,26 +35,15 @@ pytestmark = [
 ]
 
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures" / "pddl"
-OUR_FIXTURES = ("depot-typed", "lights-adl")
-
-
-def ours_accepts(domain: Path, problem: Path, plan: Path) -> tuple[bool, str]:
-    try:
-        report = validate_files(domain, problem, plan)
-    except PlanFileError as exc:
-        return False, str(exc)
-    return report.valid, report.to_text()
-
-
-def assert_agree(domain: Path, problem: Path, plan: Path) -> bool:
-    """Run both validators; fail with both outputs on disagreement; return the verdict."""
-    val = run_val(domain, problem, plan)
-    ours, text = ours_accepts(domain, problem, plan)
-    assert (val.verdict is Verdict.VALID) == ours, (
-        f"{plan}: VAL says {val.verdict.value}, we say {'valid' if ours else 'invalid'}\n"
-        f"--- ours:\n{text}--- VAL (tail):\n{val.output[-1500:]}"
-    )
-    return ours
+OUR_FIXTURES = (
+    "depot-typed",
+    "lights-adl",
+    "courier-costs",
+    "stacker-either",
+    "circuit-derived",
+    "workshop-adl",
+    "relay-placeholders",
+)
 
 
 def _fixture_cases() -> list[tuple[str, Path]]:
@@ -80,19 +68,6 @@ def test_fixture_plans(fixture: str, plan: Path) -> None:
 # --- generated instances: plans from two planners, and mutations of them -----------------
 
 
-def fd_plan(domain: Path, problem: Path, workdir: Path) -> Plan:
-    driver = binaries.fast_downward_driver()
-    assert driver is not None, "up-fast-downward is installed by the setup"
-    subprocess.run(
-        [sys.executable, str(driver), "--alias", "lama-first", str(domain), str(problem)],
-        cwd=workdir,
-        capture_output=True,
-        timeout=120,
-        check=True,
-    )
-    return load_plan(workdir / "sas_plan")
-
-
 def lpg_plan(domain: Path, problem: Path, workdir: Path) -> Plan:
     lpg = binaries.lpg_binary()
     assert lpg is not None, "up-lpg is installed by the setup"
@@ -110,31 +85,6 @@ def exact_plan(domain: Path, problem: Path) -> Plan:
     result = create("exact").solve(domain, problem, Limits(cpu_seconds=60))
     assert result.plan is not None, result.message
     return result.plan
-
-
-def mutations(plan: Plan, objects: list[str], rng: random.Random) -> dict[str, Plan]:
-    steps = list(plan.steps)
-    result: dict[str, Plan] = {}
-    if steps:
-        k = rng.randrange(len(steps))
-        result["dropped"] = Plan(tuple(steps[:k] + steps[k + 1 :]))
-    if len(steps) >= 2:
-        i = rng.randrange(len(steps) - 1)
-        swapped = steps[:]
-        swapped[i], swapped[i + 1] = swapped[i + 1], swapped[i]
-        result["swapped"] = Plan(tuple(swapped))
-    if steps:
-        k = rng.randrange(len(steps))
-        step = steps[k]
-        if step.args:
-            a = rng.randrange(len(step.args))
-            same_kind = [o for o in objects if o[0] == step.args[a][0] and o != step.args[a]]
-            args = list(step.args)
-            args[a] = rng.choice(same_kind)
-            changed = steps[:]
-            changed[k] = PlanStep(step.action, tuple(args))
-            result["argument"] = Plan(tuple(changed))
-    return result
 
 
 @pytest.mark.parametrize("model", list(Model), ids=lambda m: m.value)

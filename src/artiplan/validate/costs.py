@@ -20,7 +20,7 @@ class UndefinedValueError(Exception):
     """A cost fluent without an initial value (VAL: "undefined expression")."""
 
     def __init__(self, key: tuple[str, ...]) -> None:
-        super().__init__(f"({' '.join(key)}) has no value in the initial state")
+        super().__init__(f"({' '.join(key)})")
         self.key = key
 
 

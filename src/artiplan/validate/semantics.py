@@ -145,7 +145,9 @@ class Simulator:
             return action_cost(action, env, self._values)
         except UndefinedValueError as exc:
             raise InvalidStepError(
-                f"the cost {exc} for {step}", step=step, kind="undefined-value"
+                f"the cost of {step} is {exc}, which has no value in the initial state",
+                step=step,
+                kind="undefined-value",
             ) from None
 
     def _compile(self, action: Action) -> _Schema:
