@@ -250,13 +250,23 @@ class Simulator:
         return adds, deletes
 
     def applicable(self, state: State) -> list[PlanStep]:
-        """Every applicable ground action in ``state`` (for small tasks and tests)."""
+        """Every applicable ground action in ``state`` (for small tasks and tests).
+
+        An action whose cost has no value is left out: applying it fails (VAL), and Fast
+        Downward does not ground it.
+        """
         view = self.view(state)
         result = []
         for name, schema in self._schemas.items():
             for env in schema.binder.bindings(view, {}):
                 if schema.precondition(view, env):
-                    result.append(PlanStep(name, tuple(env[p] for p in schema.parameters)))
+                    step = PlanStep(name, tuple(env[p] for p in schema.parameters))
+                    if schema.action.costs:
+                        try:
+                            action_cost(schema.action, env, self._values)
+                        except UndefinedValueError:
+                            continue
+                    result.append(step)
         return result
 
 

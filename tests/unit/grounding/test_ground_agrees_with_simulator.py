@@ -28,6 +28,11 @@ def _fluent(sim_state: frozenset[tuple[str, ...]], task: Task) -> frozenset[tupl
     return frozenset(a for a in sim_state if a[0] in predicates)
 
 
+def _declared(state: int, task: Task) -> frozenset[tuple[str, ...]]:
+    """The true facts of the domain's own predicates (not the auxiliary ``@…`` ones)."""
+    return frozenset(f for f in task.state_atoms(state) if not f[0].startswith("@"))
+
+
 def _walk(domain: Domain, problem: Problem, steps: int, seed: int) -> int:
     task = ground(domain, problem)
     sim = Simulator(domain, problem)
@@ -36,7 +41,7 @@ def _walk(domain: Domain, problem: Problem, steps: int, seed: int) -> int:
     state, sim_state = task.init, sim.initial_state()
     checked = 0
     for _ in range(steps):
-        assert task.state_atoms(state) == _fluent(sim_state, task)
+        assert _declared(state, task) == _fluent(sim_state, task)
         ours = {PlanStep(op.name, op.args) for op in generator.applicable(state) if op.visible}
         theirs = set(sim.applicable(sim_state))
         assert ours == theirs
@@ -44,10 +49,12 @@ def _walk(domain: Domain, problem: Problem, steps: int, seed: int) -> int:
             break
         ops = sorted((o for o in generator.applicable(state) if o.visible), key=str)
         op = rng.choice(ops)
+        step = PlanStep(op.name, op.args)
+        assert op.cost == (sim.step_cost(step) if task.metric else 1)
         state = op.apply(state)
-        sim_state = sim.successor(sim_state, PlanStep(op.name, op.args))
+        sim_state = sim.successor(sim_state, step)
         checked += 1
-    assert task.state_atoms(state) == _fluent(sim_state, task)
+    assert _declared(state, task) == _fluent(sim_state, task)
     return checked
 
 
@@ -62,7 +69,19 @@ def test_formulations(model: Model, variant: Variant) -> None:
 
 @pytest.mark.parametrize(
     ("folder", "problem_file"),
-    [("lights-adl", "p01.pddl"), ("depot-typed", "p01.pddl"), ("one-operator", "p01.pddl")],
+    [
+        ("lights-adl", "p01.pddl"),
+        ("depot-typed", "p01.pddl"),
+        ("one-operator", "p01.pddl"),
+        ("courier-costs", "p01.pddl"),
+        ("courier-costs", "p02.pddl"),
+        ("stacker-either", "p01.pddl"),
+        ("circuit-derived", "p01.pddl"),
+        ("circuit-derived", "p02.pddl"),
+        ("workshop-adl", "p01.pddl"),
+        ("workshop-adl", "p02.pddl"),
+        ("relay-placeholders", "p01.pddl"),
+    ],
 )
 def test_fixtures(folder: str, problem_file: str) -> None:
     domain = load_domain(FIXTURES / folder / "domain.pddl")

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from artiplan.pddl.parser import load_domain, parse_domain, parse_problem
+from artiplan.pddl.parser import load_domain, load_problem, parse_domain, parse_problem
 from artiplan.pddl.samples import BASIC_DOMAIN, basic_problem
 from artiplan.pddl.writer import format_domain, format_problem
 
@@ -57,6 +57,9 @@ def test_teriyaki_round_trip(teriyaki: Path) -> None:
 def test_fixture_round_trip(path: Path) -> None:
     domain = load_domain(path)
     assert parse_domain(format_domain(domain)) == domain
+    for problem_path in sorted(path.parent.glob("p*.pddl")):
+        problem = load_problem(problem_path, domain)
+        assert parse_problem(format_problem(problem), domain=domain) == problem
 
 
 def test_requirements_core_first_then_alphabetical() -> None:
