@@ -11,10 +11,13 @@ initial numeric values when the problem has a metric (Fast Downward's rule).
 from __future__ import annotations
 
 import time
+from collections.abc import Iterable
 from dataclasses import replace
 
 from artiplan.errors import UnsolvableError
 from artiplan.grounding.axioms import Axiom, AxiomEvaluator
+from artiplan.grounding.conditions import AUXILIARY
+from artiplan.grounding.inline import Inliner, needed_axioms
 from artiplan.grounding.normalize import (
     Conjunction,
     NormalAction,
@@ -68,6 +71,19 @@ class _Builder:
         self.groups: dict[
             tuple[int, int, tuple[str, ...]], tuple[int, int, EffectGroup | None]
         ] = {}
+        #: Set once the axioms are ground: conditions then lose inlinable auxiliary facts.
+        self.inliner: Inliner | None = None
+
+    def mask_of(self, predicates: Iterable[str]) -> int:
+        """The bits of every reached fact of these predicates."""
+        wanted = set(predicates)
+        return sum(bit for fact, bit in self.bit.items() if fact[0] in wanted)
+
+    def inline(self, pre: int, neg: int) -> tuple[int, int] | None:
+        """The condition with inlinable auxiliary facts replaced (None: contradictory)."""
+        if pre & neg:
+            return None
+        return (pre, neg) if self.inliner is None else self.inliner.condition(pre, neg)
 
     def atom_mask(
         self, atoms: tuple[Atom, ...], index: dict[str, int], values: tuple[str, ...], strict: bool
@@ -107,8 +123,10 @@ class _Builder:
             add = self.atom_mask(effect.adds, index, values, strict=False)
             delete = self.atom_mask(effect.deletes, index, values, strict=False)
             assert pre is not None and neg is not None and add is not None and delete is not None
-            if pre & neg:
+            condition = self.inline(pre, neg)
+            if condition is None:
                 continue
+            pre, neg = condition
             if not pre and not neg:
                 add_all |= add
                 del_all |= delete
@@ -168,8 +186,10 @@ class _Builder:
                 pre = self.atom_mask(cond.atoms, index, values, strict=True)
                 neg = self.atom_mask(cond.negated, index, values, strict=False)
                 assert pre is not None and neg is not None
-                if pre & neg:
+                condition = self.inline(pre, neg)
+                if condition is None:
                     continue
+                pre, neg = condition
                 add = delete = 0
                 groups: list[EffectGroup] = []
                 for ei, key_index in enumerate(keys):
@@ -192,6 +212,20 @@ class _Builder:
                     )
                 )
         return ops
+
+
+def _condition_facts(operators: Iterable[Operator]) -> int:
+    """Every fact some precondition or effect condition reads."""
+    found = 0
+    seen: set[int] = set()
+    for op in operators:
+        found |= op.pre | op.neg
+        for group in op.groups:
+            if id(group) not in seen:
+                seen.add(id(group))
+                for effect in group.effects():
+                    found |= effect.pre | effect.neg
+    return found
 
 
 def _value(term: Term, index: dict[str, int], values: tuple[str, ...]) -> str:
@@ -244,7 +278,10 @@ def _goal_masks(task: NormalTask, builder: _Builder) -> tuple[int, int]:
             raise UnsolvableError(
                 f"goal requires static fact ({' '.join(fact)}) to be false", file=task.source
             )
-    return goal, neg
+    condition = builder.inline(goal, neg)
+    if condition is None:
+        raise UnsolvableError("the goal contradicts itself", file=task.source)
+    return condition
 
 
 def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> Task:
@@ -258,17 +295,19 @@ def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> T
     reach = explore(normal, build_rules(normal), deadline)
     explored = time.perf_counter()
     builder = _Builder(normal, reach)
+    axioms = builder.axioms()
+    derived = builder.mask_of(normal.strata)
+    if axioms:
+        auxiliary = builder.mask_of(p for p in normal.strata if p.startswith(AUXILIARY))
+        builder.inliner = Inliner(axioms, auxiliary, derived)
     operators = builder.operators()
     goal, goal_neg = _goal_masks(normal, builder)
     init = 0
     for fact in normal.init:
         init |= builder.bit.get(fact, 0)
-    axioms = builder.axioms()
+    axioms = needed_axioms(axioms, _condition_facts(operators) | goal | goal_neg)
     evaluator = None
-    if normal.strata:
-        derived = sum(
-            bit for fact, bit in builder.bit.items() if fact[0] in normal.strata
-        )
+    if axioms:
         evaluator = AxiomEvaluator(axioms, derived)
         operators = [replace(op, axioms=evaluator) for op in operators]
         init = evaluator.close(init)

@@ -119,3 +119,30 @@ def test_recursion_through_a_universal_condition_is_refused() -> None:
     )
     with pytest.raises(UnsupportedError, match="recurse through a universal condition"):
         ground(domain, problem)
+
+
+def test_auxiliary_facts_with_one_literal_rules_are_inlined() -> None:
+    # forall over 8 parts with a disjunctive body: 2^8 disjuncts, so an auxiliary predicate;
+    # ground, each of its axioms is one literal (not fitted q), so the precondition becomes
+    # "fitted q" for the parts p needs, and no axiom is left to evaluate.
+    domain = parse_domain(
+        "(define (domain d) (:requirements :adl) (:types part)"
+        " (:predicates (needs ?p ?q - part) (fitted ?p - part))"
+        " (:action fit :parameters (?p - part)"
+        "  :precondition (forall (?q - part) (imply (needs ?p ?q) (fitted ?q)))"
+        "  :effect (fitted ?p)))"
+    )
+    parts = " ".join(f"q{i}" for i in range(8))
+    problem = parse_problem(
+        f"(define (problem x) (:domain d) (:objects {parts} - part)"
+        " (:init (needs q0 q1) (needs q0 q2) (needs q1 q2)) (:goal (fitted q0)))",
+        domain=domain,
+    )
+    task = ground(domain, problem)
+    assert task.axioms is None and task.stats["axioms"] == 0
+    fit_q0 = _op(task, "(fit q0)")
+    assert {task.fact_name(i) for i in range(len(task.facts)) if fit_q0.pre >> i & 1} == {
+        "(fitted q1)",
+        "(fitted q2)",
+    }
+    assert _op(task, "(fit q3)").pre == 0
