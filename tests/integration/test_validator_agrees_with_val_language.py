@@ -35,6 +35,7 @@ pytestmark = [
 FIXTURES = Path(__file__).resolve().parents[1] / "fixtures" / "pddl"
 LANGUAGE_FIXTURES = (
     "courier-costs",
+    "arm-costs",
     "stacker-either",
     "circuit-derived",
     "workshop-adl",

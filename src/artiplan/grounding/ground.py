@@ -123,10 +123,13 @@ class _Builder:
             add = self.atom_mask(effect.adds, index, values, strict=False)
             delete = self.atom_mask(effect.deletes, index, values, strict=False)
             assert pre is not None and neg is not None and add is not None and delete is not None
-            condition = self.inline(pre, neg)
-            if condition is None:
+            if pre & neg:
                 continue
-            pre, neg = condition
+            if self.inliner is not None:
+                condition = self.inliner.condition(pre, neg)
+                if condition is None:
+                    continue
+                pre, neg = condition
             if not pre and not neg:
                 add_all |= add
                 del_all |= delete
@@ -186,10 +189,13 @@ class _Builder:
                 pre = self.atom_mask(cond.atoms, index, values, strict=True)
                 neg = self.atom_mask(cond.negated, index, values, strict=False)
                 assert pre is not None and neg is not None
-                condition = self.inline(pre, neg)
-                if condition is None:
+                if pre & neg:
                     continue
-                pre, neg = condition
+                if self.inliner is not None:
+                    condition = self.inliner.condition(pre, neg)
+                    if condition is None:
+                        continue
+                    pre, neg = condition
                 add = delete = 0
                 groups: list[EffectGroup] = []
                 for ei, key_index in enumerate(keys):
@@ -305,7 +311,8 @@ def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> T
     init = 0
     for fact in normal.init:
         init |= builder.bit.get(fact, 0)
-    axioms = needed_axioms(axioms, _condition_facts(operators) | goal | goal_neg)
+    if axioms:
+        axioms = needed_axioms(axioms, _condition_facts(operators) | goal | goal_neg)
     evaluator = None
     if axioms:
         evaluator = AxiomEvaluator(axioms, derived)

@@ -49,18 +49,15 @@ class Inliner:
 
     def condition(self, pre: int, neg: int) -> tuple[int, int] | None:
         """``pre``/``neg`` with inlinable auxiliary facts replaced; None if now contradictory."""
-        hits = pre & self.true_mask
-        if hits:
-            pre &= ~hits
+        true_hits = pre & self.true_mask
+        false_hits = neg & self.false_mask
+        if not true_hits and not false_hits:
+            return None if pre & neg else (pre, neg)
+        pre &= ~true_hits
+        neg &= ~false_hits
+        for hits, table in ((true_hits, self.when_true), (false_hits, self.when_false)):
             for head in _bits(hits):
-                more_pre, more_neg = self.when_true[head]
-                pre |= more_pre
-                neg |= more_neg
-        hits = neg & self.false_mask
-        if hits:
-            neg &= ~hits
-            for head in _bits(hits):
-                more_pre, more_neg = self.when_false[head]
+                more_pre, more_neg = table[head]
                 pre |= more_pre
                 neg |= more_neg
         return None if pre & neg else (pre, neg)

@@ -99,20 +99,25 @@ def _plan(rule: Rule, trigger: int) -> list[_Step]:
     return steps
 
 
+def _condition_rule(
+    kind: str, number: int, names: tuple[str, ...], condition: Conjunction, static: frozenset[str]
+) -> Rule:
+    """The rule of a schema's precondition or an axiom's condition over ``names``."""
+    index = {n: i for i, n in enumerate(names)}
+    body = tuple((a.predicate, tuple(_arg(t, index) for t in a.args)) for a in condition.atoms)
+    return Rule(kind, number, -1, names, body, tuple(_filters(condition, index, static)))
+
+
 def build_rules(task: NormalTask) -> list[Rule]:
-    """One rule per schema and one per schema effect."""
+    """One rule per schema, one per schema effect and one per axiom."""
     static = frozenset(
         p for p in {a[0] for a in task.init} if p not in task.fluent_predicates
     )
     rules: list[Rule] = []
     for ai, action in enumerate(task.actions):
-        names = action.parameters + action.hidden
-        index = {n: i for i, n in enumerate(names)}
-        body = tuple(
-            (a.predicate, tuple(_arg(t, index) for t in a.args)) for a in action.precondition.atoms
-        )
         rules.append(
-            Rule("action", ai, -1, names, body, tuple(_filters(action.precondition, index, static)))
+            _condition_rule("action", ai, action.parameters + action.hidden, action.precondition,
+                            static)
         )
         for ei, effect in enumerate(action.effects):
             used = effect_key_variables(action, ei)
@@ -133,13 +138,8 @@ def build_rules(task: NormalTask) -> list[Rule]:
                 )
             )
     for xi, axiom in enumerate(task.axioms):
-        names = axiom.parameters + axiom.hidden
-        index = {n: i for i, n in enumerate(names)}
-        body = tuple(
-            (a.predicate, tuple(_arg(t, index) for t in a.args)) for a in axiom.condition.atoms
-        )
         rules.append(
-            Rule("axiom", xi, -1, names, body, tuple(_filters(axiom.condition, index, static)))
+            _condition_rule("axiom", xi, axiom.parameters + axiom.hidden, axiom.condition, static)
         )
     for rule in rules:
         rule.plans = [_plan(rule, i) for i in range(len(rule.body))]

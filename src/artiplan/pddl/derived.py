@@ -15,20 +15,16 @@ from collections.abc import Iterator, Mapping
 from artiplan.errors import PDDLSemanticError
 from artiplan.pddl.syntax import (
     And,
-    AndEffect,
     Atom,
     Domain,
-    Effect,
     Equals,
     Exists,
     ForAll,
-    ForAllEffect,
     Formula,
     Imply,
-    Literal,
     Not,
     Or,
-    When,
+    effect_literals,
 )
 
 #: ``p -> {(q, positive)}``: the predicates a rule for ``p`` reads, with their polarity.
@@ -51,18 +47,6 @@ def atom_polarities(formula: Formula, positive: bool = True) -> Iterator[tuple[A
         yield from atom_polarities(formula.body, positive)
     elif not isinstance(formula, Equals):  # pragma: no cover - no other formula kinds
         raise TypeError(f"not a formula: {formula!r}")
-
-
-def _effect_literals(effect: Effect) -> Iterator[Literal]:
-    if isinstance(effect, Literal):
-        yield effect
-    elif isinstance(effect, AndEffect):
-        for part in effect.parts:
-            yield from _effect_literals(part)
-    elif isinstance(effect, ForAllEffect):
-        yield from _effect_literals(effect.body)
-    elif isinstance(effect, When):
-        yield from _effect_literals(effect.effect)
 
 
 def stratify(dependencies: Dependencies) -> dict[str, int] | list[str]:
@@ -150,7 +134,7 @@ def check_derived(domain: Domain) -> None:
     """PDDLSemanticError unless derived predicates are only derived and are stratified."""
     derived = domain.derived_predicates
     for action in domain.actions:
-        for literal in _effect_literals(action.effect):
+        for literal in effect_literals(action.effect):
             if literal.atom.predicate in derived:
                 raise PDDLSemanticError(
                     f"derived predicate '{literal.atom.predicate}' appears in an effect of "

@@ -12,6 +12,7 @@ excluded from equality so that trees compare by meaning.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from typing import TypeAlias
 
@@ -190,6 +191,19 @@ class When:
 
 
 Effect: TypeAlias = Literal | AndEffect | ForAllEffect | When
+
+
+def effect_literals(effect: Effect) -> Iterator[Literal]:
+    """Every add and delete literal of ``effect``, under any ``and``/``forall``/``when``."""
+    if isinstance(effect, Literal):
+        yield effect
+    elif isinstance(effect, AndEffect):
+        for part in effect.parts:
+            yield from effect_literals(part)
+    elif isinstance(effect, ForAllEffect):
+        yield from effect_literals(effect.body)
+    else:
+        yield from effect_literals(effect.effect)
 
 
 # --- action costs (:action-costs) ------------------------------------------------------

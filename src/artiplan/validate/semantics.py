@@ -13,22 +13,17 @@ step fail, as VAL's "undefined expression" does.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
 from dataclasses import dataclass
 
 from artiplan.errors import ArtiplanError
 from artiplan.pddl.syntax import (
     TOTAL_COST,
     Action,
-    AndEffect,
     Atom,
     Domain,
-    Effect,
-    ForAllEffect,
-    Literal,
     Problem,
     TypeRef,
-    When,
+    effect_literals,
 )
 from artiplan.pddl.typesets import objects_by_type
 from artiplan.plan import PlanStep
@@ -82,18 +77,6 @@ class _Schema:
     binder: Binder
 
 
-def _effect_predicates(effect: Effect) -> Iterator[str]:
-    if isinstance(effect, Literal):
-        yield effect.atom.predicate
-    elif isinstance(effect, AndEffect):
-        for part in effect.parts:
-            yield from _effect_predicates(part)
-    elif isinstance(effect, ForAllEffect):
-        yield from _effect_predicates(effect.body)
-    elif isinstance(effect, When):
-        yield from _effect_predicates(effect.effect)
-
-
 def _ground_init(atom: Atom) -> GroundAtom:
     return (atom.predicate, *(t.name for t in atom.args))
 
@@ -114,7 +97,7 @@ class Simulator:
             for name in members:
                 kinds[name].add(kind)
         object_types = {name: frozenset(found) for name, found in kinds.items()}
-        fluent = {p for a in domain.actions for p in _effect_predicates(a.effect)}
+        fluent = {e.atom.predicate for a in domain.actions for e in effect_literals(a.effect)}
         derived = domain.derived_predicates
         static = frozenset(p.name for p in domain.predicates) - fluent - derived
         self.world = World(of_type, object_types, static)
