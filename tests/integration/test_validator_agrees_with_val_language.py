@@ -58,7 +58,7 @@ def _plans(name: str, domain: Path, problem: Path, workdir: Path) -> dict[str, P
             fd_plan(domain, problem, workdir)
     else:
         plans["fd"] = fd_plan(domain, problem, workdir)
-    builtin = create("builtin").solve(domain, problem, Limits(cpu_seconds=20))
+    builtin = create("builtin").solve(domain, problem, Limits(cpu_seconds=5))
     if builtin.plan is not None:  # the default search may time out (workshop-adl p01)
         plans["builtin"] = builtin.plan
     assert plans, f"no planner solved {name}/{problem.name}"
