@@ -179,44 +179,38 @@ def _cost_atoms(action_costs: Sequence[Increase]) -> tuple[Atom, ...]:
     )
 
 
+def _conjunctions(
+    norm: ConditionNormalizer,
+    parameters: tuple[TypedName, ...],
+    condition: Formula,
+    extra_atoms: tuple[Atom, ...] = (),
+) -> Iterator[tuple[tuple[str, ...], Conjunction]]:
+    """(hidden variables, conjunction) per satisfiable disjunct of a schema's condition."""
+    types = {p.name: p.type for p in parameters}
+    for extra, lits in norm.dnf(condition, True, types):
+        conj = conjunction(parameters + extra, lits + extra_atoms)
+        if conj is not None:
+            yield tuple(v.name for v in extra), conj
+
+
 def _normal_actions(domain: Domain, norm: ConditionNormalizer) -> list[NormalAction]:
     actions: list[NormalAction] = []
     for action in domain.actions:
-        types = {p.name: p.type for p in action.parameters}
-        effects = _normal_effects(norm, action.effect, types)
-        cost_atoms = _cost_atoms(action.costs)
-        for extra, lits in norm.dnf(action.precondition, True, types):
-            conj = conjunction(action.parameters + extra, lits + cost_atoms)
-            if conj is None:
-                continue
-            actions.append(
-                NormalAction(
-                    action.name,
-                    tuple(p.name for p in action.parameters),
-                    tuple(v.name for v in extra),
-                    conj,
-                    effects,
-                    action.costs,
-                )
-            )
+        names = tuple(p.name for p in action.parameters)
+        effects = _normal_effects(norm, action.effect, {p.name: p.type for p in action.parameters})
+        for hidden, conj in _conjunctions(
+            norm, action.parameters, action.precondition, _cost_atoms(action.costs)
+        ):
+            actions.append(NormalAction(action.name, names, hidden, conj, effects, action.costs))
     return actions
 
 
 def _normal_axioms(domain: Domain, norm: ConditionNormalizer) -> list[NormalAxiom]:
     axioms: list[NormalAxiom] = []
     for rule in domain.derived:
-        types = {p.name: p.type for p in rule.parameters}
-        for extra, lits in norm.dnf(rule.condition, True, types):
-            conj = conjunction(rule.parameters + extra, lits)
-            if conj is not None:
-                axioms.append(
-                    NormalAxiom(
-                        rule.name,
-                        tuple(p.name for p in rule.parameters),
-                        tuple(v.name for v in extra),
-                        conj,
-                    )
-                )
+        names = tuple(p.name for p in rule.parameters)
+        for hidden, conj in _conjunctions(norm, rule.parameters, rule.condition):
+            axioms.append(NormalAxiom(rule.name, names, hidden, conj))
     return axioms
 
 
