@@ -83,7 +83,7 @@ def check_plan(domain: Path, problem: Path, text: str, source: str) -> Plan:
     """Parse a plan in the planner's own format and validate it; raise with a one-line reason.
 
     Raises :class:`ArtiplanError` (PlanFileError for garbage, InternalError for an invalid
-    plan). A task outside artiplan's PDDL fragment (e.g. action costs) is checked by VAL.
+    plan). A task outside artiplan's PDDL fragment (e.g. numeric fluents) is checked by VAL.
     """
     from artiplan.validate import validate_files
     from artiplan.validate.planfile import parse_plan
