@@ -7,11 +7,14 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.artiplan-setup
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 PYTEST_WORKERS ?= 2
+EGL_PACKAGES := libegl1 libgl1-mesa-dri
 
 .PHONY: setup demo test lint typecheck unit
 
 $(STAMP): pyproject.toml Makefile
-	@command -v gringo >/dev/null 2>&1 || { $(SUDO) apt-get update -qq && $(SUDO) apt-get install -y -qq gringo; }
+	@# gringo for the ASP checks; libegl1 and libgl1-mesa-dri for MuJoCo's headless (EGL) rendering.
+	@{ command -v gringo && dpkg -s $(EGL_PACKAGES); } >/dev/null 2>&1 || \
+	  { $(SUDO) apt-get update -qq && $(SUDO) apt-get install -y -qq gringo $(EGL_PACKAGES); }
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e '.[all]'

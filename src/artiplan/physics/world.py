@@ -1,0 +1,278 @@
+"""The simulated world: the compiled scene, its state, and what can be read off it.
+
+:class:`PhysicsWorld` owns the MuJoCo model and data. It places the object, reads its
+true pose, drives the arms' position actuators and fingers, switches grasp welds, and
+classifies contacts. Motion and primitives live in :mod:`artiplan.physics.control`.
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+from dataclasses import dataclass, replace
+from typing import Any
+
+import mujoco
+import numpy as np
+
+from artiplan.model import ArticulatedObject, joint_positions
+from artiplan.physics.arms import ArmModel, Mount, arm_model, compile_spec
+from artiplan.physics.ik import ArmKinematics
+from artiplan.physics.scene import (
+    DEFAULT_CONFIG,
+    DEFAULT_MOUNTS,
+    JointCharacter,
+    SceneConfig,
+    build_scene,
+    hinge,
+    link_body,
+)
+
+Point = tuple[float, float]
+
+
+@dataclass(frozen=True, slots=True)
+class ChainPose:
+    """A continuous pose of the object on the table: where ``j1`` is (metres) and every
+    link's absolute orientation (degrees, any range)."""
+
+    base: Point
+    orientations: tuple[float, ...]
+
+    def points(self, obj: ArticulatedObject) -> list[Point]:
+        """``j1 … jn`` and the free end of ``ln``."""
+        return joint_positions(replace(obj, base=self.base), self.orientations)
+
+    def along(self, obj: ArticulatedObject, link: int, fraction: float) -> Point:
+        """The point ``fraction`` of the way along link ``l_link`` from its joint."""
+        pts = self.points(obj)
+        (x0, y0), (x1, y1) = pts[link - 1], pts[link]
+        return (x0 + fraction * (x1 - x0), y0 + fraction * (y1 - y0))
+
+
+class ContactKind(enum.Enum):
+    """Contacts that matter to the loop (finger-on-grasped-link and object-on-table are
+    the intended ones and not reported)."""
+
+    SELF = "object links touch"
+    ARM_OBJECT = "an arm touches the object"
+    ARM_ARM = "the arms touch"
+    ARM_TABLE = "an arm touches the table"
+
+
+@dataclass(frozen=True, slots=True)
+class ContactEvent:
+    """One contact: its kind, the two things touching, and the simulated time (s)."""
+
+    kind: ContactKind
+    first: str
+    second: str
+    time: float
+
+    def __str__(self) -> str:
+        return f"{self.first} touches {self.second} at t = {self.time:.2f} s"
+
+
+class PhysicsWorld:
+    """The compiled scene for one object, with both arms, ready to step."""
+
+    def __init__(
+        self,
+        obj: ArticulatedObject,
+        character: JointCharacter,
+        arm: str = "panda",
+        mounts: tuple[Mount, ...] = DEFAULT_MOUNTS,
+        config: SceneConfig = DEFAULT_CONFIG,
+    ) -> None:
+        self.obj, self.character, self.config, self.mounts = obj, character, config, mounts
+        self.arm: ArmModel = arm_model(arm)[1]
+        spec = build_scene(obj, character, arm, mounts, config)
+        for mount in mounts:
+            for link in range(1, obj.joints + 1):
+                spec.add_equality(
+                    name=_weld_name(mount.name, link),
+                    type=mujoco.mjtEq.mjEQ_WELD,
+                    objtype=mujoco.mjtObj.mjOBJ_BODY,
+                    name1=mount.prefix + self.arm.hand_body,
+                    name2=link_body(link),
+                    active=False,
+                )
+        self.model: Any = compile_spec(spec)
+        # A stiff grasp: the fastest time constant that is stable at the time step.
+        self.model.eq_solref[:] = [2 * config.timestep, 1.0]
+        self.model.eq_solimp[:] = [0.95, 0.99, 0.001, 0.5, 2.0]
+        self.data: Any = mujoco.MjData(self.model)
+        self._body_owner = [self._owner(self.model.body(b).name) for b in range(self.model.nbody)]
+        self._arm_qpos = {m.name: self._addresses(m, self.arm.arm_joints) for m in mounts}
+        self._finger_qpos = {m.name: self._addresses(m, self.arm.finger_joints) for m in mounts}
+        self._arm_ctrl = {m.name: self._actuators(m, self.arm.arm_joints) for m in mounts}
+        self._finger_ctrl = {m.name: self._actuators(m, self.arm.finger_joints) for m in mounts}
+        self._hinge_qpos = [
+            int(self.model.joint(hinge(i)).qposadr[0]) for i in range(2, obj.joints + 1)
+        ]
+        self._free_qpos = int(self.model.joint("j1").qposadr[0])
+        self.kinematics = {m.name: ArmKinematics(self.arm, m) for m in mounts}
+
+    def _addresses(self, mount: Mount, joints: tuple[str, ...]) -> list[int]:
+        return [int(self.model.joint(mount.prefix + j).qposadr[0]) for j in joints]
+
+    def _actuators(self, mount: Mount, joints: tuple[str, ...]) -> list[int]:
+        return [int(self.model.actuator(mount.prefix + j).id) for j in joints]
+
+    def _owner(self, body: str) -> str:
+        if "/" in body:
+            return body.split("/", 1)[0]
+        return body if body.startswith("l") and body[1:].isdigit() else "table"
+
+    @property
+    def time(self) -> float:
+        """Simulated time since the world was made, in seconds."""
+        return float(self.data.time)
+
+    def place(self, pose: ChainPose) -> None:
+        """Put the object at ``pose`` (at rest) and both arms at home, fingers open."""
+        mujoco.mj_resetData(self.model, self.data)
+        yaw = math.radians(pose.orientations[0])
+        adr = self._free_qpos
+        self.data.qpos[adr : adr + 3] = [pose.base[0], pose.base[1], self.config.link_thickness / 2]
+        self.data.qpos[adr + 3 : adr + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
+        for adr, (a, b) in zip(
+            self._hinge_qpos,
+            zip(pose.orientations, pose.orientations[1:], strict=False),
+            strict=True,
+        ):
+            self.data.qpos[adr] = math.radians(b - a)
+        for mount in self.mounts:
+            self.set_arm(mount.name, self.kinematics[mount.name].home, qpos=True)
+            self.set_fingers(mount.name, self.arm.finger_open, qpos=True)
+        mujoco.mj_forward(self.model, self.data)
+
+    def pose(self) -> ChainPose:
+        """The object's true pose, orientations continuous from ``l1``'s yaw and the hinges."""
+        adr = self._free_qpos
+        w, _, _, z = self.data.qpos[adr + 3 : adr + 7]
+        theta = math.degrees(2 * math.atan2(z, w))
+        orientations = [theta]
+        for hinge_adr in self._hinge_qpos:
+            theta += math.degrees(float(self.data.qpos[hinge_adr]))
+            orientations.append(theta)
+        base = (float(self.data.qpos[adr]), float(self.data.qpos[adr + 1]))
+        return ChainPose(base, tuple(orientations))
+
+    def arm_q(self, arm: str) -> tuple[float, ...]:
+        """The arm's measured joint angles, radians."""
+        return tuple(float(self.data.qpos[a]) for a in self._arm_qpos[arm])
+
+    def arm_command(self, arm: str) -> tuple[float, ...]:
+        """The arm's current position set-points, radians."""
+        return tuple(float(self.data.ctrl[a]) for a in self._arm_ctrl[arm])
+
+    def finger_opening(self, arm: str) -> float:
+        """The mean finger joint position of the arm (metres, 0 = closed)."""
+        return float(np.mean([self.data.qpos[a] for a in self._finger_qpos[arm]]))
+
+    def set_arm(self, arm: str, q: tuple[float, ...], *, qpos: bool = False) -> None:
+        """Command the arm's position actuators to ``q`` (and teleport there if ``qpos``)."""
+        for act, adr, value in zip(self._arm_ctrl[arm], self._arm_qpos[arm], q, strict=True):
+            self.data.ctrl[act] = value
+            if qpos:
+                self.data.qpos[adr] = value
+
+    def set_fingers(self, arm: str, opening: float, *, qpos: bool = False) -> None:
+        """Command both fingers of the arm to ``opening`` (metres each)."""
+        for act, adr in zip(self._finger_ctrl[arm], self._finger_qpos[arm], strict=True):
+            self.data.ctrl[act] = opening
+            if qpos:
+                self.data.qpos[adr] = opening
+
+    def step(self, steps: int = 1) -> None:
+        """Advance the simulation ``steps`` time steps."""
+        mujoco.mj_step(self.model, self.data, nstep=steps)
+
+    def fingers_on(self, arm: str, link: int) -> bool:
+        """Whether both of the arm's fingers touch link ``l_link`` (a pinch, not a poke)."""
+        fingers = {self.model.body(self.arm_body(arm, f)).id for f in self.arm.finger_bodies}
+        target = self.model.body(link_body(link)).id
+        touching: set[int] = set()
+        for contact in self.data.contact[: self.data.ncon]:
+            b1 = int(self.model.geom_bodyid[contact.geom1])
+            b2 = int(self.model.geom_bodyid[contact.geom2])
+            if b1 == target and b2 in fingers:
+                touching.add(b2)
+            elif b2 == target and b1 in fingers:
+                touching.add(b1)
+        return touching == fingers
+
+    def arm_body(self, arm: str, body: str) -> str:
+        """The scene name of body ``body`` of the arm."""
+        return f"{arm}/{body}"
+
+    def weld(self, arm: str, link: int, on: bool) -> None:
+        """Lock (or free) the arm's hand to link ``l_link`` at their current relative pose."""
+        eq = self.model.equality(_weld_name(arm, link)).id
+        if on:
+            hand = self.model.body(self.arm_body(arm, self.arm.hand_body)).id
+            target = self.model.body(link_body(link)).id
+            self.model.eq_data[eq, :10] = _relative_pose(self.data, hand, target)
+        self.data.eq_active[eq] = 1 if on else 0
+
+    def welded(self) -> list[tuple[str, int]]:
+        """The (arm, link) grasp welds switched on now."""
+        return [
+            (m.name, link)
+            for m in self.mounts
+            for link in range(1, self.obj.joints + 1)
+            if self.data.eq_active[self.model.equality(_weld_name(m.name, link)).id]
+        ]
+
+    def contacts(self, grasped: dict[str, int]) -> list[ContactEvent]:
+        """Contacts other than the intended ones (fingers on their grasped link, the
+        object on the table, adjacent links at their joint)."""
+        events = []
+        for contact in self.data.contact[: self.data.ncon]:
+            g1, g2 = int(contact.geom1), int(contact.geom2)
+            b1, b2 = int(self.model.geom_bodyid[g1]), int(self.model.geom_bodyid[g2])
+            kind = self._classify(b1, b2, grasped)
+            if kind is not None:
+                events.append(
+                    ContactEvent(
+                        kind, self.model.body(b1).name, self.model.body(b2).name, self.time
+                    )
+                )
+        return events
+
+    def _classify(self, b1: int, b2: int, grasped: dict[str, int]) -> ContactKind | None:
+        o1, o2 = self._body_owner[b1], self._body_owner[b2]
+        links = [o for o in (o1, o2) if o.startswith("l") and o[1:].isdigit()]
+        arms = [o for o in (o1, o2) if o in self._arm_qpos]
+        if len(links) == 2:
+            return ContactKind.SELF if abs(int(o1[1:]) - int(o2[1:])) > 1 else None
+        if len(arms) == 2:
+            return ContactKind.ARM_ARM if o1 != o2 else None
+        if arms and links:
+            arm, link = arms[0], int(links[0][1:])
+            body = self.model.body(b1 if o1 == arm else b2).name.split("/", 1)[1]
+            if grasped.get(arm) == link and body in self.arm.finger_bodies:
+                return None
+            return ContactKind.ARM_OBJECT
+        if arms:
+            return ContactKind.ARM_TABLE
+        return None
+
+
+def _weld_name(arm: str, link: int) -> str:
+    return f"{arm}/grasp-l{link}"
+
+
+def _relative_pose(data: Any, body1: int, body2: int) -> np.ndarray:
+    """MuJoCo's weld data for keeping ``body2`` where it is now relative to ``body1``:
+    anchor (origin of body2), relative position and relative quaternion."""
+    q1, q2 = np.array(data.xquat[body1]), np.array(data.xquat[body2])
+    p1, p2 = np.array(data.xpos[body1]), np.array(data.xpos[body2])
+    inverse = np.zeros(4)
+    mujoco.mju_negQuat(inverse, q1)
+    rel_pos = np.zeros(3)
+    mujoco.mju_rotVecQuat(rel_pos, p2 - p1, inverse)
+    rel_quat = np.zeros(4)
+    mujoco.mju_mulQuat(rel_quat, inverse, q2)
+    return np.concatenate([np.zeros(3), rel_pos, rel_quat])

@@ -1,0 +1,54 @@
+"""The MJCF scene: the object's bodies, masses and joint characters, the arm model."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from artiplan.errors import InputError
+from artiplan.physics.arms import PANDA, arm_model
+from artiplan.physics.ik import GripperTarget, IkStatus
+from artiplan.physics.scene import JointCharacter, SceneConfig
+from artiplan.physics.world import ChainPose, PhysicsWorld
+
+
+def test_links_weigh_what_their_wood_weighs(three_stiff: PhysicsWorld) -> None:
+    config = SceneConfig()
+    expected = 0.2 * config.link_width * config.link_thickness * config.wood_density
+    for link in (1, 2, 3):
+        assert three_stiff.model.body(f"l{link}").mass[0] == pytest.approx(expected, rel=1e-6)
+
+
+def test_stiff_joints_resist_more_than_loose_ones() -> None:
+    assert JointCharacter.STIFF.frictionloss > 10 * JointCharacter.LOOSE.frictionloss
+    assert JointCharacter.STIFF.damping > JointCharacter.LOOSE.damping
+
+
+def test_placing_and_reading_a_pose_round_trips(three_stiff: PhysicsWorld) -> None:
+    pose = ChainPose((-0.2, 0.1), (30.0, 120.0, 75.0))
+    three_stiff.place(pose)
+    read = three_stiff.pose()
+    assert read.base == pytest.approx(pose.base, abs=1e-9)
+    assert read.orientations == pytest.approx(pose.orientations, abs=1e-6)
+
+
+def test_both_pandas_have_their_joints_and_actuators(three_stiff: PhysicsWorld) -> None:
+    for arm in ("left", "right"):
+        for joint in (*PANDA.arm_joints, *PANDA.finger_joints):
+            assert three_stiff.model.actuator(f"{arm}/{joint}").id >= 0
+
+
+def test_unknown_arm_model_is_an_input_error() -> None:
+    with pytest.raises(InputError, match="unknown arm model"):
+        arm_model("baxter")
+
+
+def test_ik_reaches_a_point_in_front_and_not_one_far_away(three_stiff: PhysicsWorld) -> None:
+    kin = three_stiff.kinematics["left"]
+    target = GripperTarget(-0.3, -0.1, 0.02, 90.0)
+    solution = kin.solve(target, kin.home)
+    assert solution.status is IkStatus.SOLVED
+    position, _ = kin.tcp(solution.q)
+    assert math.dist(position, (target.x, target.y, target.z)) < 0.005
+    assert kin.solve(GripperTarget(-0.3, 0.9, 0.02, 90.0), kin.home).status is IkStatus.UNREACHABLE
