@@ -17,13 +17,13 @@ import mink
 import mujoco
 import numpy as np
 
-from artiplan.physics.arms import ArmModel, Mount, compile_spec, load_arm
+from artiplan.physics.arm_model import ArmModel, Mount
+from artiplan.physics.arms import compile_spec, load_arm
 
 _DT = 1.0  # mink integrates v·dt; with gain 1 one iteration is one Gauss–Newton step
 _MAX_ITERATIONS = 60
 _POSITION_TOLERANCE = 0.003  # metres
 _ORIENTATION_TOLERANCE = math.radians(1.5)
-_REACHING = (0.0, 0.5, 0.0, -1.5, 0.0, 2.0, 0.785)  # a second IK seed, arm stretched out
 
 
 class IkStatus(enum.Enum):
@@ -96,7 +96,7 @@ class ArmKinematics:
         target = GripperTarget(
             mount.x + 0.35 * math.cos(facing), mount.y + 0.35 * math.sin(facing), 0.45, 0.0
         )
-        for seed in (self.arm.home, _REACHING):
+        for seed in (self.arm.home, self.arm.reaching):
             solution = self.solve_from(target, seed)
             if solution.status is IkStatus.SOLVED:
                 return solution.q
@@ -121,7 +121,7 @@ class ArmKinematics:
         best = self.solve_from(target, seed)
         if best.status is IkStatus.SOLVED or not hasattr(self, "home"):
             return best
-        for start in (self.home, _REACHING):
+        for start in (self.home, self.arm.reaching):
             if start == seed:
                 continue
             solution = self.solve_from(target, start)

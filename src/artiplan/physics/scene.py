@@ -20,7 +20,8 @@ import mujoco
 
 from artiplan.errors import InputError
 from artiplan.model import ArticulatedObject
-from artiplan.physics.arms import Mount, load_arm
+from artiplan.physics.arm_model import Mount
+from artiplan.physics.arms import load_arm
 from artiplan.physics.tags import TAG_TEXTURE_PIXELS, tag_pixels
 
 #: Geom groups: what each camera may hide (MuJoCo renders groups 0–2 by default).
@@ -61,13 +62,6 @@ class SceneConfig:
 
 DEFAULT_CONFIG = SceneConfig()
 
-#: The arms stand upright at the robot's edge of the table, side by side and facing it
-#: (+y), like the two arms of the paper's Baxter.
-DEFAULT_MOUNTS: tuple[Mount, Mount] = (
-    Mount("left", -0.45, -0.62, 0.0, yaw_deg=90.0),
-    Mount("right", 0.45, -0.62, 0.0, yaw_deg=90.0),
-)
-
 
 def link_body(link: int) -> str:
     """The scene name of link ``l_i`` (1-based)."""
@@ -82,8 +76,8 @@ def hinge(joint: int) -> str:
 def build_scene(
     obj: ArticulatedObject,
     character: JointCharacter,
-    arm_model: str = "panda",
-    mounts: tuple[Mount, ...] = DEFAULT_MOUNTS,
+    arm_model: str,
+    mounts: tuple[Mount, ...],
     config: SceneConfig = DEFAULT_CONFIG,
 ) -> Any:
     """A MuJoCo spec of the whole scene, the object straight along +x from ``obj.base``.
@@ -91,7 +85,7 @@ def build_scene(
     The caller places the object by writing ``qpos`` (see :mod:`artiplan.physics.world`).
     """
     if config.link_width >= 0.08:
-        raise InputError("links wider than 8 cm do not fit between the Panda's fingers")
+        raise InputError("links wider than 8 cm do not fit between the Franka Hand's fingers")
     spec = mujoco.MjSpec()
     spec.modelname = f"artiplan-{obj.name}"
     spec.option.timestep = config.timestep

@@ -2,7 +2,8 @@
 
 :class:`PhysicsWorld` owns the MuJoCo model and data. It places the object, reads its
 true pose, drives the arms' position actuators and fingers, switches grasp welds, and
-classifies contacts. Motion and primitives live in :mod:`artiplan.physics.control`.
+classifies contacts. Motion planning lives in :mod:`artiplan.physics.motion`, the
+primitives in :mod:`artiplan.physics.control`.
 """
 
 from __future__ import annotations
@@ -16,11 +17,11 @@ import mujoco
 import numpy as np
 
 from artiplan.model import ArticulatedObject, joint_positions
-from artiplan.physics.arms import ArmModel, Mount, arm_model, compile_spec
+from artiplan.physics.arm_model import ArmModel, Mount
+from artiplan.physics.arms import DEFAULT_ARM, arm_model, compile_spec
 from artiplan.physics.ik import ArmKinematics
 from artiplan.physics.scene import (
     DEFAULT_CONFIG,
-    DEFAULT_MOUNTS,
     JointCharacter,
     SceneConfig,
     build_scene,
@@ -74,18 +75,20 @@ class ContactEvent:
 
 
 class PhysicsWorld:
-    """The compiled scene for one object, with both arms, ready to step."""
+    """The compiled scene for one object, with both arms (``mounts``: the arm model's
+    layout unless given), ready to step."""
 
     def __init__(
         self,
         obj: ArticulatedObject,
         character: JointCharacter,
-        arm: str = "panda",
-        mounts: tuple[Mount, ...] = DEFAULT_MOUNTS,
+        arm: str = DEFAULT_ARM,
+        mounts: tuple[Mount, ...] | None = None,
         config: SceneConfig = DEFAULT_CONFIG,
     ) -> None:
-        self.obj, self.character, self.config, self.mounts = obj, character, config, mounts
         self.arm: ArmModel = arm_model(arm)[1]
+        mounts = self.arm.layout if mounts is None else mounts
+        self.obj, self.character, self.config, self.mounts = obj, character, config, mounts
         spec = build_scene(obj, character, arm, mounts, config)
         for mount in mounts:
             for link in range(1, obj.joints + 1):

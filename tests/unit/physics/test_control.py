@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 from artiplan.model import Side
-from artiplan.physics.control import Executor, Faults, Outcome, Primitive, manipulation_for
+from artiplan.physics.control import Executor
 from artiplan.physics.ik import IkStatus
+from artiplan.physics.manipulation import Faults, Outcome, Primitive, manipulation_for
 from artiplan.physics.world import ChainPose, PhysicsWorld
 
 

@@ -7,7 +7,8 @@ import math
 import pytest
 
 from artiplan.errors import InputError
-from artiplan.physics.arms import PANDA, arm_model
+from artiplan.model import ArticulatedObject
+from artiplan.physics.arms import ARM_MODELS, arm_model
 from artiplan.physics.ik import GripperTarget, IkStatus
 from artiplan.physics.scene import JointCharacter, SceneConfig
 from artiplan.physics.world import ChainPose, PhysicsWorld
@@ -33,15 +34,20 @@ def test_placing_and_reading_a_pose_round_trips(three_stiff: PhysicsWorld) -> No
     assert read.orientations == pytest.approx(pose.orientations, abs=1e-6)
 
 
-def test_both_pandas_have_their_joints_and_actuators(three_stiff: PhysicsWorld) -> None:
+@pytest.mark.parametrize("name", list(ARM_MODELS))
+def test_every_arm_model_mounts_twice_with_its_joints_and_actuators(name: str) -> None:
+    world = PhysicsWorld(ArticulatedObject.uniform(2, 0.2), JointCharacter.LOOSE, arm=name)
+    model = ARM_MODELS[name][1]
     for arm in ("left", "right"):
-        for joint in (*PANDA.arm_joints, *PANDA.finger_joints):
-            assert three_stiff.model.actuator(f"{arm}/{joint}").id >= 0
+        for joint in (*model.arm_joints, *model.finger_joints):
+            assert world.model.actuator(f"{arm}/{joint}").id >= 0
+        tcp, _ = world.kinematics[arm].tcp(world.kinematics[arm].home)
+        assert tcp[2] > 0.3  # the retreated hand is well above the table
 
 
 def test_unknown_arm_model_is_an_input_error() -> None:
     with pytest.raises(InputError, match="unknown arm model"):
-        arm_model("baxter")
+        arm_model("abb-yumi")
 
 
 def test_ik_reaches_a_point_in_front_and_not_one_far_away(three_stiff: PhysicsWorld) -> None:

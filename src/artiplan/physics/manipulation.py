@@ -1,0 +1,130 @@
+"""What one manipulation is, and how it ended: the physics layer's typed vocabulary.
+
+A manipulation turns one side of a joint by ±δ while the other side is held (README
+"Robot loop", "Dispatcher"); :class:`~artiplan.physics.control.Executor` runs it as the
+six :class:`Primitive` motions and reports a :class:`ManipulationResult`.
+"""
+
+from __future__ import annotations
+
+import enum
+from dataclasses import dataclass
+
+from artiplan.model import ArticulatedObject, Side
+from artiplan.physics.ik import IkStatus
+from artiplan.physics.world import ChainPose, ContactEvent
+
+Point = tuple[float, float]
+
+
+class Primitive(enum.Enum):
+    """The six motions of one manipulation."""
+
+    APPROACH = "approach"
+    DESCEND = "descend"
+    CLOSE = "close"
+    ROTATE = "rotate"
+    OPEN = "open"
+    RETREAT = "retreat"
+
+
+class Outcome(enum.Enum):
+    """How a manipulation ended."""
+
+    DONE = "done"
+    SLIPPED = "slipped"  # the turning grasp let go during the rotation
+    MISSED_GRASP = "missed grasp"  # the fingers closed without the link between them
+    GRIPPER_FAILED = "gripper failed"  # a gripper did not close
+    JAMMED = "jammed"  # links touched during the rotation; the motion stopped there
+    UNREACHABLE = "unreachable"  # a grasp pose is outside an arm's reach
+    IK_FAILURE = "ik failure"  # a pose along the rotation arc has no IK solution
+
+
+@dataclass(frozen=True, slots=True)
+class Grasp:
+    """Where an arm takes a link: the link, the point on the table, the link's believed
+    orientation (degrees; the fingers close across it)."""
+
+    arm: str
+    link: int
+    point: Point
+    link_deg: float
+
+
+@dataclass(frozen=True, slots=True)
+class Manipulation:
+    """Turn the link grasped by ``turn`` by ``degrees`` about ``pivot`` (the believed
+    joint position) while ``hold`` keeps the other side still (``None``: the table does)."""
+
+    turn: Grasp
+    hold: Grasp | None
+    pivot: Point
+    degrees: float
+
+
+@dataclass(frozen=True, slots=True)
+class Faults:
+    """Faults to inject into one manipulation: the turning grasp slips after this fraction
+    of the arc (``None``: no slip); these arms' grippers do not close."""
+
+    slip_at: float | None = None
+    failed_grippers: frozenset[str] = frozenset()
+
+
+#: No faults: the manipulation as commanded.
+NO_FAULTS = Faults()
+
+
+@dataclass(frozen=True, slots=True)
+class PrimitiveRecord:
+    """One primitive as executed: which, by which arm(s), when it ended (simulated s)."""
+
+    primitive: Primitive
+    arms: tuple[str, ...]
+    time: float
+
+
+@dataclass(frozen=True, slots=True)
+class ManipulationResult:
+    """What happened: the outcome, a one-line reason, the IK status of the plan, the
+    primitives run, the contacts seen, and the simulated duration."""
+
+    outcome: Outcome
+    message: str
+    ik_status: IkStatus
+    primitives: tuple[PrimitiveRecord, ...] = ()
+    contacts: tuple[ContactEvent, ...] = ()
+    seconds: float = 0.0
+
+
+#: Where the hands take the links, as a fraction of the link's length from the joint being
+#: turned: the turning hand far out (a longer lever, and clear of the holding hand when
+#: the links come to a right angle), the holding hand in the middle of its link.
+TURN_GRASP, HOLD_GRASP = 0.75, 0.5
+
+
+def manipulation_for(
+    obj: ArticulatedObject,
+    believed: ChainPose,
+    rotation: tuple[int, Side, float],
+    turn_arm: str,
+    hold_arm: str | None,
+) -> Manipulation:
+    """The manipulation turning ``side`` of joint ``j_joint`` by ``degrees`` (the
+    ``rotation`` triple), with grasp points and pivot taken from the ``believed`` pose."""
+    joint, side, degrees = rotation
+    points = believed.points(obj)
+    pivot = points[joint - 1]
+    if side is Side.DOWNSTREAM:
+        turned, turned_at, held = joint, TURN_GRASP, joint - 1
+    else:
+        turned, turned_at, held = joint - 1, 1.0 - TURN_GRASP, joint
+    turn = Grasp(
+        turn_arm, turned, believed.along(obj, turned, turned_at), believed.orientations[turned - 1]
+    )
+    hold = None
+    if held >= 1 and hold_arm is not None:
+        hold = Grasp(
+            hold_arm, held, believed.along(obj, held, HOLD_GRASP), believed.orientations[held - 1]
+        )
+    return Manipulation(turn, hold, pivot, degrees)

@@ -1,0 +1,106 @@
+"""Motion planning of one manipulation: every IK target solved before anything moves.
+
+For each hand: a pose high above its grasp point, one just above it, and the grasp itself
+(top-down, the fingers across the link, trying both finger directions); for the turning
+hand also the arc about the joint, every ``ARC_STEP_DEG``. If any of them has no IK
+solution the manipulation is refused with the world untouched: ``UNREACHABLE`` when a
+grasp pose itself is out of reach, ``IK_FAILURE`` when the grasp is reachable but the arc
+is not.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from artiplan.physics.ik import GripperTarget, IkStatus
+from artiplan.physics.manipulation import Grasp, Manipulation, ManipulationResult, Outcome
+from artiplan.physics.world import PhysicsWorld
+
+APPROACH_HEIGHT = 0.12  # metres above the grasp point
+ARC_STEP_DEG = 5.0
+
+Joints = tuple[float, ...]
+
+
+@dataclass
+class MotionPlan:
+    """Joint-space waypoints of every arm involved, solved before moving."""
+
+    high: dict[str, Joints] = field(default_factory=dict)
+    above: dict[str, Joints] = field(default_factory=dict)
+    at: dict[str, Joints] = field(default_factory=dict)
+    arc: list[Joints] = field(default_factory=list)
+
+
+def grasp_height(world: PhysicsWorld) -> float:
+    """Tool-centre height for a grasp: fingertips 4 mm above the table, so the finger
+    pads close on the link's sides."""
+    return 0.006 + world.arm.tips_below_tcp
+
+
+def plan_motion(world: PhysicsWorld, m: Manipulation) -> MotionPlan | ManipulationResult:
+    """The waypoints of ``m``, or the refusal (``UNREACHABLE``/``IK_FAILURE``) if some
+    pose has no IK solution."""
+    plan = MotionPlan()
+    z = grasp_height(world)
+    for grasp in (m.hold, m.turn):
+        if grasp is None:
+            continue
+        kin = world.kinematics[grasp.arm]
+        best = None
+        for yaw in (grasp.link_deg + 90.0, grasp.link_deg - 90.0):
+            at = kin.solve(GripperTarget(*grasp.point, z, yaw), kin.home)
+            if at.status is not IkStatus.SOLVED:
+                continue
+            above = kin.solve(GripperTarget(*grasp.point, z + APPROACH_HEIGHT, yaw), at.q)
+            high = kin.solve(GripperTarget(*grasp.point, z + 3 * APPROACH_HEIGHT, yaw), above.q)
+            arc = _arc(world, m, yaw, at.q) if grasp is m.turn else []
+            solved = above.status is IkStatus.SOLVED and high.status is IkStatus.SOLVED
+            if solved and arc is not None:
+                best = (high.q, above.q, at.q, arc)
+                break
+        if best is None:
+            return _unreachable(world, grasp, m)
+        plan.high[grasp.arm], plan.above[grasp.arm], plan.at[grasp.arm], arc_q = best
+        if grasp is m.turn:
+            plan.arc = arc_q
+    return plan
+
+
+def _unreachable(world: PhysicsWorld, grasp: Grasp, m: Manipulation) -> ManipulationResult:
+    kin = world.kinematics[grasp.arm]
+    z = grasp_height(world)
+    reach = any(
+        kin.solve(GripperTarget(*grasp.point, z, y), kin.home).status is IkStatus.SOLVED
+        for y in (grasp.link_deg + 90.0, grasp.link_deg - 90.0)
+    )
+    outcome = Outcome.IK_FAILURE if reach and grasp is m.turn else Outcome.UNREACHABLE
+    where = f"({grasp.point[0]:.2f}, {grasp.point[1]:.2f})"
+    message = (
+        f"the {grasp.arm} arm cannot follow the arc turning l{grasp.link}"
+        if outcome is Outcome.IK_FAILURE
+        else f"the {grasp.arm} arm cannot reach l{grasp.link} at {where}"
+    )
+    return ManipulationResult(outcome, message, IkStatus.UNREACHABLE)
+
+
+def _arc(world: PhysicsWorld, m: Manipulation, yaw: float, q0: Joints) -> list[Joints] | None:
+    """IK along the arc of the turning hand, every ``ARC_STEP_DEG``; ``None`` if any pose
+    along it has no solution."""
+    kin = world.kinematics[m.turn.arm]
+    steps = max(1, math.ceil(abs(m.degrees) / ARC_STEP_DEG))
+    px, py = m.pivot
+    dx, dy = m.turn.point[0] - px, m.turn.point[1] - py
+    z = grasp_height(world)
+    q, waypoints = q0, []
+    for k in range(1, steps + 1):
+        a = math.radians(m.degrees * k / steps)
+        c, s = math.cos(a), math.sin(a)
+        target = GripperTarget(px + c * dx - s * dy, py + s * dx + c * dy, z, yaw + math.degrees(a))
+        solution = kin.solve(target, q)
+        if solution.status is not IkStatus.SOLVED:
+            return None
+        q = solution.q
+        waypoints.append(q)
+    return waypoints
