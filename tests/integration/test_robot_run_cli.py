@@ -47,7 +47,7 @@ def test_trials_plot_both_models(tmp_path: Path, capsys: pytest.CaptureFixture[s
         (["--trials", "3", "--noise", "1,-2"], "--noise must be ≥ 0"),
         (["--model", "relative"], "unknown model"),
         (["--planner", "nope"], "unknown planner 'nope'"),
-        (["--backend", "mujoco"], "unknown robot backend 'mujoco' (known: kinematic)"),
+        (["--backend", "mujoco"], "unknown robot backend 'mujoco' (known: kinematic, physics)"),
     ],
 )
 def test_bad_arguments_one_line_no_files(

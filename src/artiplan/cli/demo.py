@@ -88,7 +88,7 @@ def run(args: argparse.Namespace) -> int:
     result = run_loop(config, planner)
     instance, steps = _first_task(result, config.model)
     with staged_directory(args.output) as stage:
-        write_run(result, config.workspace, stage)
+        written = write_run(result, config.workspace, stage)
         made = formulation(instance.model, instance.variant)
         (stage / "domain.pddl").write_text(made.domain_text(), encoding="utf-8")
         (stage / "problem.pddl").write_text(made.problem_text(instance), encoding="utf-8")
@@ -103,6 +103,6 @@ def run(args: argparse.Namespace) -> int:
     _report(result.events)
     print(summary(result))
     wall = time.perf_counter() - start
-    print(f"{args.output}/: execution.gif final.png trace.json domain.pddl problem.pddl plan.ipc")
+    print(f"{args.output}/: {' '.join(written)} domain.pddl problem.pddl plan.ipc")
     print(f"demo wall time: {wall:.1f} s")
     return 0 if result.success and result.replans >= 1 else 1

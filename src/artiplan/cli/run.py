@@ -9,6 +9,7 @@ run N seeded tasks per noise level of ``--noise a,b,…``, and ``robustness.png`
 from __future__ import annotations
 
 import argparse
+import math
 from typing import Any
 
 from artiplan.errors import InputError
@@ -65,6 +66,11 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
         "--backend",
         default="kinematic",
         help=f"robot backend: {' or '.join(BACKENDS)} (default kinematic)",
+    )
+    parser.add_argument(
+        "--lay-at",
+        metavar="X,Y",
+        help="lay the object's work at X,Y on the table, metres (default: where both arms reach)",
     )
 
 
@@ -133,11 +139,22 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         seed=int(number(args.seed, "--seed", whole=True)),
         max_replans=int(number(args.max_replans, "--max-replans", whole=True)),
         backend=args.backend,
+        lay_at=_point(args.lay_at, "--lay-at") if args.lay_at is not None else None,
     )
 
 
-def write_run(result: Any, workspace: Any, directory: Any) -> None:
-    """``trace.json``, ``execution.gif`` and ``final.png`` of one run into ``directory``."""
+def _point(text: str, option: str) -> tuple[float, float]:
+    parts = text.split(",")
+    if len(parts) != 2:
+        raise InputError(f"{option} takes X,Y in metres, got {text!r}")
+    x, y = (number(part, option, lo=-math.inf) for part in parts)
+    return (x, y)
+
+
+def write_run(result: Any, workspace: Any, directory: Any) -> list[str]:
+    """``trace.json``, the execution (``execution.mp4`` when the backend rendered camera
+    pictures, else ``execution.gif``) and ``final.png`` of one run into ``directory``;
+    the names written."""
     import json
 
     from artiplan.render.animation import execution_gif
@@ -146,6 +163,12 @@ def write_run(result: Any, workspace: Any, directory: Any) -> None:
     (directory / "trace.json").write_text(
         json.dumps(result.trace, indent=1, ensure_ascii=False) + "\n", encoding="utf-8"
     )
+    pictures = [frame.picture for frame in result.frames if frame.picture is not None]
+    if pictures:
+        from artiplan.render.video import execution_mp4
+
+        execution_mp4(pictures, directory / "execution.mp4", directory / "final.png")
+        return ["trace.json", "execution.mp4", "final.png"]
     execution_gif(result.obj, result.frames, result.goal, workspace, directory / "execution.gif")
     verdict = "goal reached" if result.success else f"failed: {result.reason}"
     outcome_png(
@@ -157,6 +180,7 @@ def write_run(result: Any, workspace: Any, directory: Any) -> None:
         path=directory / "final.png",
         title=f"{result.obj.name}: {verdict}; final error {result.final_error_deg:.1f}°",
     )
+    return ["trace.json", "execution.gif", "final.png"]
 
 
 def summary(result: Any) -> str:
@@ -214,7 +238,7 @@ def run(args: argparse.Namespace) -> int:
     planner = registry.create(args.planner or "builtin")
     result = run_loop(cfg, planner)
     with staged_directory(args.output) as stage:
-        write_run(result, cfg.workspace, stage)
+        written = write_run(result, cfg.workspace, stage)
     print(summary(result))
-    print(f"{args.output}/: trace.json execution.gif final.png")
+    print(f"{args.output}/: {' '.join(written)}")
     return 0 if result.success else 1

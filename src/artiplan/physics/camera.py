@@ -8,8 +8,10 @@ hiding tags; an optional pixel-noise and blur knob (:class:`ImageNoise`) degrade
 
 from __future__ import annotations
 
+import atexit
 import math
 import os
+import weakref
 from dataclasses import dataclass
 from typing import Any
 
@@ -27,6 +29,23 @@ def use_headless_rendering() -> None:
     Must run before :mod:`mujoco` first creates a context; the physics entry points call it.
     """
     os.environ.setdefault("MUJOCO_GL", "egl")
+
+
+_REGISTERED: set[int] = set()
+
+
+def _close_before_egl_exits(finalizer: weakref.finalize) -> None:  # type: ignore[type-arg]
+    """Close the contexts at exit before MuJoCo terminates EGL: its exit hook is registered
+    when the first context is made, and exit hooks run last-registered first."""
+    if id(finalizer) not in _REGISTERED:
+        _REGISTERED.add(id(finalizer))
+        atexit.register(finalizer)
+
+
+def _close_all(renderers: dict[tuple[int, int], Any]) -> None:
+    for renderer in renderers.values():
+        renderer.close()
+    renderers.clear()
 
 
 @dataclass(frozen=True, slots=True)
@@ -69,12 +88,11 @@ class Cameras:
         self._sizes = dict(sizes)
         self._renderers: dict[tuple[int, int], Any] = {}
         self.width, self.height = self._sizes["overhead"]
+        self._finalizer = weakref.finalize(self, _close_all, self._renderers)
 
     def close(self) -> None:
-        """Release the GL contexts (call before the interpreter exits)."""
-        for renderer in self._renderers.values():
-            renderer.close()
-        self._renderers.clear()
+        """Release the GL contexts now (otherwise when collected, or at exit)."""
+        self._finalizer()
 
     def render(self, data: Any, camera: str, *, arms: bool = True) -> np.ndarray:
         """An RGB frame (height × width × 3, uint8) from ``camera``."""
@@ -83,6 +101,7 @@ class Cameras:
         if renderer is None:
             renderer = mujoco.Renderer(self._model, height=size[1], width=size[0])
             self._renderers[size] = renderer
+            _close_before_egl_exits(self._finalizer)
         option = mujoco.MjvOption()
         option.geomgroup[ARM_GROUP] = 1 if arms else 0
         renderer.update_scene(data, camera=camera, scene_option=option)

@@ -38,6 +38,7 @@ from artiplan.physics.world import ContactEvent, ContactKind, PhysicsWorld
 FrameHook = Callable[[PhysicsWorld], None]
 
 _SECONDS_PER_90_DEG = 2.0
+_SETTLE_SECONDS = 0.3
 _FRAME_EVERY = 0.2  # simulated seconds between video frames (rendering is the cost)
 
 
@@ -68,6 +69,9 @@ class Executor:
         # From here the fingers touching their link are intended, not contacts to report.
         self._grasped = {g.arm: g.link for g in grasps}
         self._move({g.arm: plan.at[g.arm] for g in grasps}, 0.6, Primitive.DESCEND)
+        # Let the arms settle on the grasp pose: a UR10 under way still lags its set-point
+        # by a few millimetres, enough for a finger to land on the link's top edge.
+        self._tick(round(_SETTLE_SECONDS / self.world.config.timestep))
         outcome = self._close(grasps, faults)
         if outcome is None:
             outcome = self._rotate(manipulation, plan, faults)

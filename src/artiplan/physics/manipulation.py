@@ -38,6 +38,7 @@ class Outcome(enum.Enum):
     JAMMED = "jammed"  # links touched during the rotation; the motion stopped there
     UNREACHABLE = "unreachable"  # a grasp pose is outside an arm's reach
     IK_FAILURE = "ik failure"  # a pose along the rotation arc has no IK solution
+    COLLISION = "collision"  # the IK has solutions, but the motion would make the arms collide
 
 
 @dataclass(frozen=True, slots=True)
@@ -97,10 +98,29 @@ class ManipulationResult:
     seconds: float = 0.0
 
 
-#: Where the hands take the links, as a fraction of the link's length from the joint being
-#: turned: the turning hand far out (a longer lever, and clear of the holding hand when
-#: the links come to a right angle), the holding hand in the middle of its link.
-TURN_GRASP, HOLD_GRASP = 0.75, 0.5
+@dataclass(frozen=True, slots=True)
+class GraspSpots:
+    """Where the hands take the links, as fractions of a link's length measured from the
+    joint being turned: ``turn`` on the turned link, ``hold`` on the held one."""
+
+    turn: float = 0.75
+    hold: float = 0.5
+
+
+#: The default spots: the turning hand far out (a longer lever, and clear of the holding
+#: hand when the links come to a right angle), the holding hand in the middle of its link.
+DEFAULT_SPOTS = GraspSpots()
+
+#: Spots to try when the default has no collision-free motion, in order of preference:
+#: the holding hand nearer to or farther from the joint, then the turning hand nearer.
+SPOT_CHOICES = (
+    DEFAULT_SPOTS,
+    GraspSpots(0.75, 0.7),
+    GraspSpots(0.75, 0.3),
+    GraspSpots(0.55, 0.5),
+    GraspSpots(0.55, 0.7),
+    GraspSpots(0.55, 0.3),
+)
 
 
 def manipulation_for(
@@ -109,22 +129,26 @@ def manipulation_for(
     rotation: tuple[int, Side, float],
     turn_arm: str,
     hold_arm: str | None,
+    *,
+    spots: GraspSpots = DEFAULT_SPOTS,
 ) -> Manipulation:
     """The manipulation turning ``side`` of joint ``j_joint`` by ``degrees`` (the
-    ``rotation`` triple), with grasp points and pivot taken from the ``believed`` pose."""
+    ``rotation`` triple), with grasp points at ``spots`` and the pivot taken from the
+    ``believed`` pose."""
     joint, side, degrees = rotation
     points = believed.points(obj)
     pivot = points[joint - 1]
+    # Fractions along each link from its own upstream end.
     if side is Side.DOWNSTREAM:
-        turned, turned_at, held = joint, TURN_GRASP, joint - 1
+        turned, turned_at, held, held_at = joint, spots.turn, joint - 1, 1.0 - spots.hold
     else:
-        turned, turned_at, held = joint - 1, 1.0 - TURN_GRASP, joint
+        turned, turned_at, held, held_at = joint - 1, 1.0 - spots.turn, joint, spots.hold
     turn = Grasp(
         turn_arm, turned, believed.along(obj, turned, turned_at), believed.orientations[turned - 1]
     )
     hold = None
     if held >= 1 and hold_arm is not None:
         hold = Grasp(
-            hold_arm, held, believed.along(obj, held, HOLD_GRASP), believed.orientations[held - 1]
+            hold_arm, held, believed.along(obj, held, held_at), believed.orientations[held - 1]
         )
     return Manipulation(turn, hold, pivot, degrees)

@@ -6,16 +6,22 @@ hand also the arc about the joint, every ``ARC_STEP_DEG``. If any of them has no
 solution the manipulation is refused with the world untouched: ``UNREACHABLE`` when a
 grasp pose itself is out of reach, ``IK_FAILURE`` when the grasp is reachable but the arc
 is not.
+
+The waypoints are then checked against collisions on a scratch copy of the world: the arms
+touching each other or the table, or an arm touching the object anywhere but the grasping
+fingers on their link, along the joint-space path (sampled) and the arc. Such a plan is refused as
+``COLLISION``: the IK has solutions, but no collision-free joint trajectory was found.
 """
 
 from __future__ import annotations
 
+import itertools
 import math
 from dataclasses import dataclass, field
 
 from artiplan.physics.ik import GripperTarget, IkStatus
 from artiplan.physics.manipulation import Grasp, Manipulation, ManipulationResult, Outcome
-from artiplan.physics.world import PhysicsWorld
+from artiplan.physics.world import ContactKind, PhysicsWorld
 
 APPROACH_HEIGHT = 0.12  # metres above the grasp point
 ARC_STEP_DEG = 5.0
@@ -65,7 +71,41 @@ def plan_motion(world: PhysicsWorld, m: Manipulation) -> MotionPlan | Manipulati
         plan.high[grasp.arm], plan.above[grasp.arm], plan.at[grasp.arm], arc_q = best
         if grasp is m.turn:
             plan.arc = arc_q
+    clash = _collision(world, m, plan)
+    if clash is not None:
+        return ManipulationResult(Outcome.COLLISION, clash, IkStatus.SOLVED)
     return plan
+
+
+_SAMPLES = 4  # configurations checked per joint-space segment
+
+
+def _collision(world: PhysicsWorld, m: Manipulation, plan: MotionPlan) -> str | None:
+    """The first unintended contact along the plan, in words (``None``: there is none)."""
+    grasps = [g for g in (m.hold, m.turn) if g is not None]
+    grasped = {g.arm: g.link for g in grasps}
+    home = {g.arm: world.kinematics[g.arm].home for g in grasps}
+    path = [home, plan.high, plan.above, plan.at]
+    configurations: list[dict[str, Joints]] = []
+    for start, end in itertools.pairwise(path):
+        for k in range(1, _SAMPLES + 1):
+            s = k / _SAMPLES
+            configurations.append(
+                {
+                    arm: tuple(a + s * (b - a) for a, b in zip(start[arm], end[arm], strict=True))
+                    for arm in start
+                }
+            )
+    configurations += [{**plan.at, m.turn.arm: q} for q in plan.arc]
+    for arms in configurations:
+        events = [
+            e
+            for e in world.contacts_at(arms, grasped)
+            if e.kind in (ContactKind.ARM_ARM, ContactKind.ARM_OBJECT, ContactKind.ARM_TABLE)
+        ]
+        if events:
+            return f"the motion would collide: {events[0].first} touches {events[0].second}"
+    return None
 
 
 def _unreachable(world: PhysicsWorld, grasp: Grasp, m: Manipulation) -> ManipulationResult:

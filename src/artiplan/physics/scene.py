@@ -53,10 +53,10 @@ class SceneConfig:
     link_thickness: float = 0.02
     wood_density: float = 600.0  # kg/m³, a medium hardwood
     table_friction: float = 0.4  # wood on a laminated table top
-    table_half_size: tuple[float, float] = (0.95, 0.8)
+    table_half_size: tuple[float, float] = (1.2, 0.8)  # a 2.4 m × 1.6 m table
     tag_size: float = 0.046  # side of the printed tag, its white margin included
     camera_height: float = 2.2  # overhead camera above the table top
-    camera_pixels: tuple[int, int] = (2000, 1600)
+    camera_pixels: tuple[int, int] = (2400, 1600)  # the whole table top, ~1 mm a pixel
     timestep: float = 0.002
 
 
@@ -145,6 +145,11 @@ def _add_object(
             joint = body.add_joint(name=hinge(i), type=mujoco.mjtJoint.mjJNT_HINGE, axis=[0, 0, 1])
             joint.damping = [character.damping, 0.0, 0.0]
             joint.frictionloss = character.frictionloss
+            # MuJoCo's dry friction is a soft constraint that creeps under a load below
+            # its limit; a hard one (impedance near 1, fast time constant) makes a stiff
+            # joint hold when dragged links pull on it, as wood clamped by a bolt does.
+            joint.solimp_friction = [0.99, 0.999, 0.001, 0.5, 2.0]
+            joint.solref_friction = [2 * config.timestep, 1.0]
         shade = 0.62 + 0.1 * (i % 2)
         body.add_geom(
             name=f"{link_body(i)}/wood",
@@ -198,7 +203,7 @@ def _add_arm(spec: Any, arm_model: str, mount: Mount) -> None:
         name=f"{mount.prefix}post",
         type=mujoco.mjtGeom.mjGEOM_BOX,
         pos=[mount.x, mount.y, (mount.z - 0.75) / 2 - 0.001],
-        size=[0.1, 0.1, (mount.z + 0.75) / 2],
+        size=[0.06, 0.06, (mount.z + 0.75) / 2],
         rgba=[0.25, 0.25, 0.28, 1.0],
         contype=0,  # the arm's own mount: never in the way of the object
         conaffinity=0,
@@ -214,11 +219,11 @@ def _add_cameras(spec: Any, config: SceneConfig) -> None:
     spec.worldbody.add_camera(
         name="overhead", pos=[0.0, 0.0, config.camera_height], quat=[1, 0, 0, 0], fovy=fovy
     )
-    # The video camera: in front of the table, looking over it at both arms and the object.
+    # The video camera: beyond the table's short end, looking down over it, the two arms
+    # (facing each other across the table) left and right in the picture.
     spec.worldbody.add_camera(
         name="front",
-        pos=[0.0, -2.0, 1.7],
-        xyaxes=[1, 0, 0, 0, 0.68, 0.73],
-        fovy=45.0,
+        pos=[hx + 0.45, 0.0, 1.45],
+        xyaxes=[0, 1, 0, -0.62, 0, 0.785],
+        fovy=50.0,
     )
-    del hx

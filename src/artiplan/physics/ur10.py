@@ -5,7 +5,7 @@ The arm is ``ur_description/urdf/ur10_robot.urdf`` of PyPI's
 gripper is the Franka Hand of :mod:`artiplan.physics.panda`, attached at the UR10's
 ``tool0`` flange (no adapter plate is modelled). Why this pair: with the tool pointing
 down at table height a Panda reaches ~0.78 m and a Baxter arm ~0.8 m, too little for the
-1.4 m seven-link object; the UR10 reaches ~1.25 m (README "Physics", reach study).
+1.4 m seven-link object; the UR10 reaches ~1.3 m (README "Physics", reach study).
 
 The UR10's visual meshes are Collada (``.dae``), which MuJoCo cannot read; its
 collision meshes are STL and are what is drawn. They are the published collision shapes,
@@ -28,6 +28,7 @@ from artiplan.physics.arm_model import ArmModel, Mount, compiler_tag, position_a
 _ROBOTS = "cmeel.prefix/share/example-robot-data/robots"
 _URDF = "ur_description/urdf/ur10_robot.urdf"
 _PACKAGE = "package://example-robot-data/robots/ur_description/"
+_HAND = "hand/"  # the Franka Hand's names inside the UR10 model
 _KP = (5000.0, 5000.0, 3000.0, 1000.0, 1000.0, 1000.0)
 _FORCE = (330.0, 330.0, 150.0, 54.0, 54.0, 54.0)  # the URDF's effort limits, N·m
 
@@ -45,22 +46,24 @@ UR10 = ArmModel(
         "wrist_2_joint",
         "wrist_3_joint",
     ),
-    finger_joints=panda.FINGER_JOINTS,
-    finger_bodies=panda.FINGER_BODIES,
-    tcp_site=panda.TCP_SITE,
-    hand_body=panda.HAND_BODY,
+    finger_joints=tuple(_HAND + name for name in panda.FINGER_JOINTS),
+    finger_bodies=tuple(_HAND + name for name in panda.FINGER_BODIES),
+    tcp_site=_HAND + panda.TCP_SITE,
+    hand_body=_HAND + panda.HAND_BODY,
     base_body="base_link",
     home=(0.0, -1.2, 1.8, -2.17, -1.5708, 0.0),
     reaching=(0.0, -0.6, 1.2, -2.17, -1.5708, 0.0),
     finger_open=panda.FINGER_OPEN,
     tips_below_tcp=panda.TIPS_BELOW_TCP,
-    # Bolted side by side at the robot's edge of the table, 0.6 m apart, facing it (+y):
-    # close enough that most grasp pairs split between them (README "Physics").
+    # On either side of the table, facing each other across it, on posts just beyond its
+    # long edges with the bases 0.2 m above the top: side by side the forearms collide
+    # whenever both hands work close together, and 0.2 m up gives the most reach at table
+    # height (README "Physics", reach study).
     layout=(
-        Mount("left", -0.3, -0.75, 0.0, yaw_deg=90.0),
-        Mount("right", 0.3, -0.75, 0.0, yaw_deg=90.0),
+        Mount("left", 0.0, -0.85, 0.2, yaw_deg=90.0),
+        Mount("right", 0.0, 0.85, 0.2, yaw_deg=-90.0),
     ),
-    work_centre=(0.0, -0.1),
+    work_centre=(0.0, 0.0),
 )
 
 
@@ -87,8 +90,9 @@ def load_ur10() -> Any:
     text = ET.tostring(root, encoding="unicode").replace(_PACKAGE, "")
     spec = mujoco.MjSpec.from_string(text)
     # The hand's subtree comes with its finger actuators and TCP site.
-    spec.body("tool0").add_frame().attach_body(panda.load_panda().body(panda.HAND_BODY), "", "")
-    hand = spec.body(panda.HAND_BODY)
+    hand_spec = panda.load_panda().body(panda.HAND_BODY)
+    spec.body("tool0").add_frame().attach_body(hand_spec, _HAND, "")
+    hand = spec.body(UR10.hand_body)
     hand.pos, hand.quat = [0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0]
     for body in spec.bodies:
         body.gravcomp = 1.0

@@ -105,6 +105,7 @@ class PhysicsWorld:
         self.model.eq_solref[:] = [2 * config.timestep, 1.0]
         self.model.eq_solimp[:] = [0.95, 0.99, 0.001, 0.5, 2.0]
         self.data: Any = mujoco.MjData(self.model)
+        self._scratch: Any = mujoco.MjData(self.model)
         self._body_owner = [self._owner(self.model.body(b).name) for b in range(self.model.nbody)]
         self._arm_qpos = {m.name: self._addresses(m, self.arm.arm_joints) for m in mounts}
         self._finger_qpos = {m.name: self._addresses(m, self.arm.finger_joints) for m in mounts}
@@ -228,11 +229,28 @@ class PhysicsWorld:
             if self.data.eq_active[self.model.equality(_weld_name(m.name, link)).id]
         ]
 
+    def contacts_at(
+        self, arms: dict[str, tuple[float, ...]], grasped: dict[str, int]
+    ) -> list[ContactEvent]:
+        """The contacts :meth:`contacts` would report with the arms at joint angles
+        ``arms`` and everything else as it is now, computed on a scratch copy of the state
+        (for checking a motion before making it)."""
+        scratch = self._scratch
+        scratch.qpos[:] = self.data.qpos
+        for arm, q in arms.items():
+            for adr, value in zip(self._arm_qpos[arm], q, strict=True):
+                scratch.qpos[adr] = value
+        mujoco.mj_fwdPosition(self.model, scratch)
+        return self._events(scratch, grasped)
+
     def contacts(self, grasped: dict[str, int]) -> list[ContactEvent]:
         """Contacts other than the intended ones (fingers on their grasped link, the
         object on the table, adjacent links at their joint)."""
+        return self._events(self.data, grasped)
+
+    def _events(self, data: Any, grasped: dict[str, int]) -> list[ContactEvent]:
         events = []
-        for contact in self.data.contact[: self.data.ncon]:
+        for contact in data.contact[: data.ncon]:
             g1, g2 = int(contact.geom1), int(contact.geom2)
             b1, b2 = int(self.model.geom_bodyid[g1]), int(self.model.geom_bodyid[g2])
             kind = self._classify(b1, b2, grasped)

@@ -13,12 +13,12 @@ from __future__ import annotations
 
 import enum
 import random
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
 from artiplan.errors import InputError
-from artiplan.formulations import AngleFrame
+from artiplan.formulations import AngleFrame, Model
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive
 from artiplan.robot.geometry import Contact
@@ -65,7 +65,10 @@ class Faults:
 
 @dataclass(frozen=True, slots=True)
 class BackendSetup:
-    """What a backend is made for: the object and its joints, faults, tag noise, the table.
+    """What a backend is made for: the object and its joints, faults, tag noise, the table,
+    the loop's formulation model and angle step δ (degrees), whether frames are kept, and
+    (``lay_at``, metres) a point to lay the object's work at instead of where the arms
+    reach best, to try a task out of reach.
 
     ``noise_deg`` (σ of a tag reading) and ``dropout`` (probability a tag is not detected
     in a look) are the simulated sensor's; an image-based sensor may ignore them.
@@ -76,6 +79,10 @@ class BackendSetup:
     noise_deg: float = 0.0
     dropout: float = 0.0
     workspace: Workspace = field(default_factory=Workspace)
+    model: Model = Model.CONDITIONAL
+    step: int = 90
+    record_frames: bool = True
+    lay_at: Point | None = None  # where to lay the object instead of where both arms reach
 
     def __post_init__(self) -> None:
         if not self.noise_deg >= 0:
@@ -85,23 +92,45 @@ class BackendSetup:
 
 
 @dataclass(frozen=True, slots=True)
+class TagSighting:
+    """One tag found in a camera image: its link, the link's orientation in the table
+    frame (degrees) and the tag's centre on the table (metres)."""
+
+    link: int
+    orientation_deg: float
+    centre: Point
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready form for the trace."""
+        return {
+            "link": f"l{self.link}",
+            "orientation_deg": round(self.orientation_deg, 2),
+            "centre": [round(self.centre[0], 4), round(self.centre[1], 4)],
+        }
+
+
+@dataclass(frozen=True, slots=True)
 class TagLook:
     """One look of the camera: where ``j1`` is, and each link's reading in the requested
-    frame, in degrees (``None``: that tag was not detected)."""
+    frame, in degrees (``None``: that tag was not detected); an image-based sensor also
+    gives the tags it found."""
 
     base: Point
     readings: tuple[float | None, ...]
+    sightings: tuple[TagSighting, ...] = ()
 
 
 @dataclass(frozen=True, slots=True)
 class Frame:
-    """One picture of the execution: the true pose, highlighted links, gripper positions."""
+    """One picture of the execution: the true pose, highlighted links, gripper positions;
+    a backend that renders a camera also gives the image (PNG bytes)."""
 
     pose: Pose
     caption: str
     held: int | None = None
     turned: int | None = None
     grippers: tuple[tuple[str, Point], ...] = ()
+    picture: bytes | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -144,14 +173,16 @@ Record = PrimitiveRecord | ContactRecord
 
 @dataclass(frozen=True, slots=True)
 class Execution:
-    """What executing one manipulation did: the new true pose, records, frames, and the arm
-    whose gripper failed (the loop takes it out of service)."""
+    """What executing one manipulation did: the new true pose, records, frames, the arm
+    whose gripper failed (the loop takes it out of service), and what else the backend
+    measured, JSON-ready for the trace (physics: IK status, contact events, times)."""
 
     pose: Pose
     outcome: Outcome = Outcome.DONE
     records: tuple[Record, ...] = ()
     frames: tuple[Frame, ...] = ()
     failed_arm: str | None = None
+    details: Mapping[str, object] = field(default_factory=dict)
 
 
 class RobotBackend(Protocol):
@@ -168,8 +199,9 @@ class RobotBackend(Protocol):
         """The true state: for judging success and for traces, never for decisions."""
         ...
 
-    def reset(self, configuration: Configuration) -> None:
-        """Lay the object in ``configuration`` where both arms reach."""
+    def reset(self, configuration: Configuration, goal: Configuration) -> None:
+        """Lay the object in ``configuration`` where both arms reach, as a person would who
+        knows the task is to bring it to ``goal``."""
         ...
 
     def look(self, frame: AngleFrame) -> TagLook:

@@ -133,8 +133,10 @@ class ActionEvent:
             "expected_deg": list(self.expected.degrees()),
             "observed_deg": list(self.percept.configuration.degrees()),
             "true_deg": degrees(self.execution.pose),
+            "true_base": [round(v, 4) for v in self.execution.pose.base],
             "perception": self.percept.to_dict(),
             "match": self.match,
+            **({"execution": dict(self.execution.details)} if self.execution.details else {}),
         }
 
 

@@ -51,6 +51,7 @@ class KinematicWorld:
         self._tags = SimulatedTags(setup.noise_deg, setup.dropout, rng)
         self._reach = WorkspaceReach(self._obj, setup.workspace)
         self._pose = Pose(self._obj.base, (0.0,) * self._obj.joints)
+        self._lay_at = setup.lay_at
 
     @property
     def obj(self) -> ArticulatedObject:
@@ -62,9 +63,15 @@ class KinematicWorld:
         """The true pose."""
         return self._pose
 
-    def reset(self, configuration: Configuration) -> None:
-        """Lay the object in ``configuration``, its extent centred in front of the robot."""
-        self._pose = centred_pose(self._obj, configuration)
+    def reset(self, configuration: Configuration, goal: Configuration) -> None:
+        """Lay the object in ``configuration``, its extent centred in front of the robot
+        (the arms' bands have no depth: the goal does not matter), or at ``lay_at``."""
+        del goal
+        pose = centred_pose(self._obj, configuration)
+        if self._lay_at is not None:
+            base = (pose.base[0] + self._lay_at[0], pose.base[1] + self._lay_at[1])
+            pose = Pose(base, pose.orientations)
+        self._pose = pose
 
     def place(self, pose: Pose) -> None:
         """Put the object at exactly ``pose`` (for experiments on the sensor)."""

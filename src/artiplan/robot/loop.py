@@ -37,7 +37,7 @@ from artiplan.robot.events import (
 from artiplan.robot.knowledge import KnowledgeBase
 from artiplan.robot.perception import Percept, Perception, belief_readings
 from artiplan.robot.registry import make_backend
-from artiplan.robot.scene import Pose, Preset, Workspace, final_error
+from artiplan.robot.scene import Point, Pose, Preset, Workspace, final_error
 from artiplan.robot.tasks import lying_task
 
 BLOCKED = "blocked: no remaining rotation can be executed"
@@ -63,6 +63,7 @@ class RunConfig:
     initial: Configuration | None = None
     goal: Configuration | None = None
     backend: str = "kinematic"
+    lay_at: Point | None = None
 
 
 class Stop(enum.Enum):
@@ -121,7 +122,15 @@ class RobotLoop:
         self.grid = Grid(config.step)
         self.formulation = formulation(config.model)
         setup = BackendSetup(
-            config.preset, config.faults, config.noise_deg, config.dropout, config.workspace
+            config.preset,
+            config.faults,
+            config.noise_deg,
+            config.dropout,
+            config.workspace,
+            model=config.model,
+            step=config.step,
+            record_frames=config.record_frames,
+            lay_at=config.lay_at,
         )
         self.backend = make_backend(config.backend, setup, self.rng)
         self.obj = self.backend.obj
@@ -168,6 +177,8 @@ class RobotLoop:
             return Ending(Stop.REPLAN_LIMIT, f"replan limit ({self.config.max_replans}) reached")
         self.replans += 1
         self.events.append(ReplanEvent(self.replans, why))
+        if self.config.record_frames:
+            self.frames.append(self.backend.snapshot(f"replan {self.replans}: {why}"))
         return self._plan(kb)
 
     # -- acting ---------------------------------------------------------------------
@@ -221,7 +232,7 @@ class RobotLoop:
         config = self.config
         initial, goal = lying_task(self.obj, self.grid, self.rng)
         initial, goal = config.initial or initial, config.goal or goal
-        self.backend.reset(initial)
+        self.backend.reset(initial, goal)
         start = self.backend.pose
         if config.record_frames:
             self.frames.append(self.backend.snapshot("initial configuration"))

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 from artiplan.formulations import AngleFrame
 from artiplan.model import Configuration, Grid
-from artiplan.robot.backend import TagLook
+from artiplan.robot.backend import TagLook, TagSighting
 from artiplan.robot.scene import Point, Pose
 
 #: One look of a tag sensor, readings in the given frame.
@@ -43,6 +43,7 @@ class Percept:
     stale: tuple[bool, ...]
     looks: int
     base: Point  # where j1 was seen
+    sightings: tuple[TagSighting, ...] = ()  # the tags found in the last look, if imaged
 
     @property
     def orientations(self) -> tuple[float, ...]:
@@ -63,6 +64,8 @@ class Percept:
             "ambiguous": [i + 1 for i, a in enumerate(self.ambiguous) if a],
             "stale": [i + 1 for i, s in enumerate(self.stale) if s],
             "looks": self.looks,
+            "base": [round(self.base[0], 4), round(self.base[1], 4)],
+            **({"tags": [t.to_dict() for t in self.sightings]} if self.sightings else {}),
         }
 
 
@@ -124,4 +127,5 @@ class Perception:
             tuple(stale),
             looks,
             seen_now.base,
+            seen_now.sightings,
         )

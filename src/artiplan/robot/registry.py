@@ -24,9 +24,17 @@ def kinematic(setup: BackendSetup, rng: random.Random) -> RobotBackend:
     return KinematicWorld(setup, rng)
 
 
+def physics(setup: BackendSetup, rng: random.Random) -> RobotBackend:
+    """MuJoCo, two published arms, camera and ArUco tags (:mod:`artiplan.robot.physical`)."""
+    from artiplan.robot.physical import PhysicalWorld
+
+    return PhysicalWorld(setup, rng)
+
+
 #: Backend name → factory.
 BACKENDS: dict[str, BackendFactory] = {
     "kinematic": kinematic,
+    "physics": physics,
 }
 
 

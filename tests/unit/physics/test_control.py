@@ -14,7 +14,7 @@ def _joint2(pose: ChainPose) -> float:
 
 
 def _start(world: PhysicsWorld) -> ChainPose:
-    world.place(ChainPose((-0.15, -0.3), (0.0, 0.0, 0.0)))
+    world.place(ChainPose((-0.3, 0.0), (0.0, 0.0, 0.0)))
     world.step(100)
     return world.pose()
 
@@ -38,7 +38,7 @@ def test_grasp_rotate_release_turns_the_joint_by_one_step(three_stiff: PhysicsWo
 def test_a_slip_leaves_the_link_short_of_the_target(three_stiff: PhysicsWorld) -> None:
     before = _start(three_stiff)
     manipulation = manipulation_for(
-        three_stiff.obj, before, (2, Side.DOWNSTREAM, -90.0), "right", "left"
+        three_stiff.obj, before, (2, Side.DOWNSTREAM, -90.0), "left", "right"
     )
     result = Executor(three_stiff).execute(manipulation, Faults(slip_at=0.4))
     turned = _joint2(three_stiff.pose()) - _joint2(before)
@@ -61,7 +61,7 @@ def test_a_failing_gripper_is_an_outcome(three_stiff: PhysicsWorld) -> None:
 def test_an_object_out_of_reach_is_unreachable_and_nothing_moves(
     three_stiff: PhysicsWorld,
 ) -> None:
-    three_stiff.place(ChainPose((-0.3, 0.72), (0.0, 0.0, 0.0)))
+    three_stiff.place(ChainPose((1.3, 0.0), (0.0, 0.0, 0.0)))  # beyond the table end
     before = three_stiff.pose()
     start = three_stiff.time
     manipulation = manipulation_for(

@@ -21,7 +21,8 @@ GRID = Grid(90)
 
 def _world() -> RobotBackend:
     world = make_backend("kinematic", SETUP, random.Random(1))
-    world.reset(Configuration.from_degrees((0, 90, 90), GRID))
+    start = Configuration.from_degrees((0, 90, 90), GRID)
+    world.reset(start, start)
     return world
 
 

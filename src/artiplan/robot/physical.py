@@ -1,0 +1,393 @@
+"""The physics backend: the robot loop's world in MuJoCo (README, "Physics").
+
+A thin adapter over :mod:`artiplan.physics`: the object is a MuJoCo body chain, two
+published arms (:data:`artiplan.physics.arms.ARM_MODELS`) reach by their kinematics (IK),
+the tag sensor is the overhead camera read by ``cv2.aruco``, and a manipulation runs as the
+six primitives through contact dynamics. Frames are pictures from the ``front`` camera,
+captioned with the action and its outcome.
+
+The object is laid as a person who knows the task would lay it: the grasp points of an
+optimal plan of the task (the exact solver's, on the true initial configuration) centred
+on the arms' shared workspace. Reach is still the arms' own: the loop's plans come from
+its perception and may differ.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import random
+import time
+from collections.abc import Sequence
+
+import numpy as np
+
+from artiplan.errors import InputError
+from artiplan.formulations import AngleFrame, Model, Variant, formulation
+from artiplan.instances import Instance
+from artiplan.model import ArticulatedObject, Configuration
+from artiplan.physics.arm_model import Mount
+from artiplan.physics.arms import DEFAULT_ARM
+from artiplan.physics.camera import Cameras
+from artiplan.physics.control import Executor
+from artiplan.physics.manipulation import (
+    DEFAULT_SPOTS,
+    SPOT_CHOICES,
+    Grasp,
+    GraspSpots,
+    ManipulationResult,
+    manipulation_for,
+)
+from artiplan.physics.manipulation import Faults as PhysicsFaults
+from artiplan.physics.manipulation import Manipulation as PhysicsManipulation
+from artiplan.physics.manipulation import Outcome as PhysicsOutcome
+from artiplan.physics.motion import plan_motion
+from artiplan.physics.scene import JointCharacter
+from artiplan.physics.video import VIDEO_PIXELS, captioned
+from artiplan.physics.world import ChainPose, PhysicsWorld
+from artiplan.robot.backend import (
+    BackendSetup,
+    Execution,
+    Frame,
+    Outcome,
+    PrimitiveRecord,
+    TagLook,
+    TagSighting,
+)
+from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, Primitive
+from artiplan.robot.scene import JointKind, Point, Pose
+from artiplan.robot.tasks import centred_pose
+
+#: The robot's joint kinds as the physics scene's joint characters.
+CHARACTERS = {JointKind.STIFF: JointCharacter.STIFF, JointKind.LOOSE: JointCharacter.LOOSE}
+
+_OUTCOMES = {
+    PhysicsOutcome.DONE: Outcome.DONE,
+    PhysicsOutcome.SLIPPED: Outcome.SLIPPED,
+    PhysicsOutcome.MISSED_GRASP: Outcome.MISSED,
+    PhysicsOutcome.GRIPPER_FAILED: Outcome.GRIPPER_FAILED,
+    PhysicsOutcome.JAMMED: Outcome.BLOCKED,
+    PhysicsOutcome.UNREACHABLE: Outcome.UNREACHABLE,
+    PhysicsOutcome.IK_FAILURE: Outcome.IK_FAILED,
+    PhysicsOutcome.COLLISION: Outcome.IK_FAILED,  # no collision-free joint trajectory
+}
+
+
+def chain_pose(pose: Pose) -> ChainPose:
+    """The physics layer's form of a robot pose (the same numbers)."""
+    return ChainPose(pose.base, pose.orientations)
+
+
+def plan_grasp_points(
+    obj: ArticulatedObject, start: Pose, initial: Configuration, goal: Configuration, model: Model
+) -> list[Point]:
+    """Every grasp point (and arc end) of the exact solver's optimal plan from ``initial``
+    to ``goal``, the object starting at ``start``."""
+    from artiplan.exact import chain_plan, instance_chain
+
+    grid = initial.grid
+    instance = Instance("lay", obj, grid, initial, goal, model, Variant.EXACT)
+    made = formulation(model)
+    points: list[Point] = []
+    pose = start
+    for step in chain_plan(instance_chain(instance)):
+        r = made.physical_rotation(obj, step)
+        degrees = float(r.direction * grid.step)
+        m = manipulation_for(obj, chain_pose(pose), (r.joint, r.side, degrees), "a", "b")
+        points += [m.turn.point, _arc_end(m)]
+        if r.held is not None and m.hold is not None:
+            points.append(m.hold.point)
+        pose = pose.turned(obj, r.joint, r.side, degrees)
+    return points
+
+
+def _arc_end(m: PhysicsManipulation) -> Point:
+    a = math.radians(m.degrees)
+    (px, py), (x, y) = m.pivot, m.turn.point
+    return (
+        px + math.cos(a) * (x - px) - math.sin(a) * (y - py),
+        py + math.sin(a) * (x - px) + math.cos(a) * (y - py),
+    )
+
+
+def laid_for_task(
+    obj: ArticulatedObject,
+    initial: Configuration,
+    goal: Configuration,
+    model: Model,
+    *,
+    centre: Point,
+    table: Point,
+    strict: bool = False,
+) -> Pose:
+    """``initial`` laid with the grasp points of an optimal plan centred on ``centre``
+    (the object's extent centred there when the task needs no motion), then moved the
+    least that keeps it on the table (half-sizes ``table``, 5 cm from the edges); with
+    ``strict``, a placement off the table is an :class:`InputError` instead."""
+    start = centred_pose(obj, initial)
+    points = plan_grasp_points(obj, start, initial, goal, model) or start.points(obj)
+    xs, ys = [x for x, _ in points], [y for _, y in points]
+    shift = [centre[0] - (min(xs) + max(xs)) / 2, centre[1] - (min(ys) + max(ys)) / 2]
+    chain = start.points(obj)
+    for axis in (0, 1):
+        low = min(p[axis] for p in chain) + shift[axis]
+        high = max(p[axis] for p in chain) + shift[axis]
+        edge = table[axis] - 0.05
+        correction = max(0.0, -edge - low) - max(0.0, high - edge)
+        if strict and correction:
+            raise InputError(
+                f"the object laid at ({centre[0]:g}, {centre[1]:g}) would hang off the "
+                f"table ({2 * table[0]:g} m × {2 * table[1]:g} m, centred at 0, 0)"
+            )
+        shift[axis] += correction
+    return Pose((start.base[0] + shift[0], start.base[1] + shift[1]), start.orientations)
+
+
+class PhysicalWorld:
+    """The physics backend (the :class:`~artiplan.robot.backend.RobotBackend` protocol):
+    the arm model ``arm`` at ``mounts`` (its default layout unless given)."""
+
+    def __init__(
+        self,
+        setup: BackendSetup,
+        rng: random.Random,
+        arm: str = DEFAULT_ARM,
+        mounts: tuple[Mount, ...] | None = None,
+    ) -> None:
+        self._setup, self._rng = setup, rng
+        self._obj = setup.preset.object()
+        self.world = PhysicsWorld(self._obj, CHARACTERS[setup.preset.kind], arm, mounts)
+        pixels = self.world.config.camera_pixels
+        self.cameras = Cameras(self.world.model, {"overhead": pixels, "front": VIDEO_PIXELS})
+        self._raw: list[np.ndarray] = []  # this action's frames, captioned when it ends
+        self._caption = ""
+        hook = self._capture if setup.record_frames else None
+        self.executor = Executor(self.world, on_frame=hook)
+        self._orientations: list[float | None] = [None] * self._obj.joints
+        self._base: Point = self._obj.base
+        self._spots: dict[tuple[Manipulation, str, str | None], GraspSpots] = {}
+
+    @property
+    def obj(self) -> ArticulatedObject:
+        """The object manipulated."""
+        return self._obj
+
+    @property
+    def pose(self) -> Pose:
+        """The true pose, read off the simulator."""
+        true = self.world.pose()
+        return Pose(true.base, true.orientations)
+
+    def reset(self, configuration: Configuration, goal: Configuration) -> None:
+        """Lay the object for the task (module docstring) and let it settle."""
+        world, lay_at = self.world, self._setup.lay_at
+        table = world.config.table_half_size
+        centre = world.arm.work_centre if lay_at is None else lay_at
+        pose = laid_for_task(
+            self._obj,
+            configuration,
+            goal,
+            self._setup.model,
+            centre=centre,
+            table=table,
+            strict=lay_at is not None,
+        )
+        self.world.place(chain_pose(pose))
+        self.world.step(100)
+
+    # -- sensing ----------------------------------------------------------------------
+    def look(self, frame: AngleFrame) -> TagLook:
+        """One overhead frame, its tags detected: readings in ``frame``, ``None`` for a tag
+        not found (or, relative, whose upstream neighbour was not found)."""
+        image = self.cameras.render(self.world.data, "overhead")
+        tag_height = self.world.config.link_thickness + 0.001
+        seen = {o.link: o for o in self.cameras.observe(self.world.data, image, tag_height)}
+        orientations: list[float | None] = []
+        for link in range(1, self._obj.joints + 1):
+            observation = seen.get(link)
+            if observation is None:
+                orientations.append(None)
+                continue
+            theta = _unwrapped(observation.orientation_deg, self._orientations[link - 1])
+            self._orientations[link - 1] = theta
+            orientations.append(theta)
+        first = seen.get(1)
+        if first is not None and orientations[0] is not None:
+            half = self._obj.lengths[0] / 2
+            rad = math.radians(orientations[0])
+            self._base = (
+                first.centre[0] - half * math.cos(rad),
+                first.centre[1] - half * math.sin(rad),
+            )
+        sightings = tuple(
+            TagSighting(o.link, o.orientation_deg, o.centre)
+            for o in seen.values()
+            if o.link <= self._obj.joints
+        )
+        return TagLook(self._base, _in_frame(frame, orientations), sightings)
+
+    # -- reach and execution ----------------------------------------------------------
+    def reach(
+        self, manipulation: Manipulation, estimate: Pose, available: Sequence[str]
+    ) -> ArmChoice | None:
+        """The first arm pair (arms on their own side first) and grasp spots for which every
+        IK target of the manipulation, arc included, has a solution and the motion is free
+        of collisions; the spots are kept for :meth:`execute`."""
+        degrees = float(manipulation.direction * self._setup.step)
+        pairs = _pairs(manipulation, estimate, self._obj, available)
+        for spots, (turn, hold) in itertools.product(SPOT_CHOICES, pairs):
+            m = self._physical(manipulation, estimate, degrees, turn, hold, spots=spots)
+            if not isinstance(plan_motion(self.world, m), ManipulationResult):
+                self._spots[(manipulation, turn, hold)] = spots
+                return ArmChoice(turn, hold)
+        return None
+
+    def execute(
+        self,
+        manipulation: Manipulation,
+        primitives: Sequence[Primitive],
+        *,
+        estimate: Pose,
+        command_deg: float,
+        action_number: int,
+    ) -> Execution:
+        """Run the six primitives in the simulator; the outcome, records and frames."""
+        turn = next(p.arm for p in primitives if p.kind is Kind.GRASP)
+        hold = next((p.arm for p in primitives if p.kind is Kind.HOLD), None)
+        spots = self._spots.pop((manipulation, turn, hold), DEFAULT_SPOTS)
+        m = self._physical(manipulation, estimate, command_deg, turn, hold, spots=spots)
+        faults = self._faults(action_number)
+        before, wall = self.pose, time.perf_counter()
+        self._caption = f"action {action_number}: {manipulation} — {turn} arm turns"
+        result = self.executor.execute(m, faults)
+        wall = time.perf_counter() - wall
+        after = self.pose
+        outcome = _OUTCOMES[result.outcome]
+        frames = self._captioned_frames(after, result)
+        actual = _turned_by(before, after, manipulation)
+        records = tuple(_record(p, m, command_deg, actual, outcome) for p in primitives)
+        failed = None
+        if outcome is Outcome.GRIPPER_FAILED:
+            failed = next(iter(faults.failed_grippers), None)
+        details: dict[str, object] = {
+            "ik_status": result.ik_status.value,
+            "message": result.message,
+            "contacts": [
+                {"kind": c.kind.name.lower(), "between": [c.first, c.second], "t": round(c.time, 3)}
+                for c in result.contacts
+            ],
+            "primitives": [
+                {"primitive": r.primitive.value, "arms": list(r.arms), "t": round(r.time, 3)}
+                for r in result.primitives
+            ],
+            "simulated_seconds": round(result.seconds, 3),
+            "wall_seconds": round(wall, 3),
+        }
+        return Execution(after, outcome, records, frames, failed, details)
+
+    def snapshot(self, caption: str) -> Frame:
+        """A picture of the front camera now, captioned."""
+        image = self.cameras.render(self.world.data, "front")
+        alert = caption.startswith(("replan", "stopped"))
+        return Frame(self.pose, caption, picture=captioned(image, caption, alert=alert))
+
+    def close(self) -> None:
+        """Release the renderers' GL contexts."""
+        self.cameras.close()
+
+    # -- helpers ----------------------------------------------------------------------
+    def _physical(
+        self,
+        m: Manipulation,
+        estimate: Pose,
+        degrees: float,
+        turn: str,
+        hold: str | None,
+        *,
+        spots: GraspSpots,
+    ) -> PhysicsManipulation:
+        rotation = (m.joint, m.side, degrees)
+        held = hold if m.held is not None else None
+        return manipulation_for(self._obj, chain_pose(estimate), rotation, turn, held, spots=spots)
+
+    def _faults(self, action_number: int) -> PhysicsFaults:
+        faults = self._setup.faults
+        slip_at = None
+        if action_number in faults.forced_slips:
+            slip_at = 0.5
+        elif faults.slip > 0 and self._rng.random() < faults.slip:
+            slip_at = self._rng.uniform(0.3, 0.7)
+        failed: frozenset[str] = frozenset()
+        if faults.failing_gripper is not None and action_number >= faults.gripper_fails_at:
+            failed = frozenset({faults.failing_gripper})
+        return PhysicsFaults(slip_at, failed)
+
+    def _capture(self, world: PhysicsWorld) -> None:
+        self._raw.append(self.cameras.render(world.data, "front"))
+
+    def _captioned_frames(self, pose: Pose, result: ManipulationResult) -> tuple[Frame, ...]:
+        """The action's frames, captioned once its outcome is known (an outcome other than
+        done is stamped in red on all of them: the video then shows where it happened)."""
+        caption, alert = self._caption, result.outcome is not PhysicsOutcome.DONE
+        if alert:
+            caption = f"{caption} >> {result.outcome.value.upper()}: {result.message}"
+        frames = tuple(
+            Frame(pose, caption, picture=captioned(image, caption, alert=alert))
+            for image in self._raw
+        )
+        self._raw = []
+        return frames
+
+
+def _unwrapped(theta: float, previous: float | None) -> float:
+    """``theta`` (degrees, any turn) as the value nearest ``previous``, so that averaged
+    looks and successive readings stay continuous."""
+    if previous is None:
+        return theta
+    return previous + (theta - previous + 180.0) % 360.0 - 180.0
+
+
+def _in_frame(frame: AngleFrame, orientations: Sequence[float | None]) -> tuple[float | None, ...]:
+    if frame is AngleFrame.ABSOLUTE:
+        return tuple(orientations)
+    readings: list[float | None] = []
+    previous: float | None = 0.0
+    for theta in orientations:
+        readings.append(None if theta is None or previous is None else theta - previous)
+        previous = theta
+    return tuple(readings)
+
+
+def _pairs(
+    m: Manipulation, estimate: Pose, obj: ArticulatedObject, available: Sequence[str]
+) -> list[tuple[str, str | None]]:
+    """Arm assignments to try, uncrossed first (the turning arm on its link's side)."""
+    points = estimate.midpoints(obj)
+    turn_x = points[m.turned - 1][0]
+    if m.held is None:
+        return sorted(
+            ((a, None) for a in available), key=lambda p: (turn_x < 0) != (p[0] == "left")
+        )
+    hold_x = points[m.held - 1][0]
+    pairs: list[tuple[str, str | None]] = list(itertools.permutations(available, 2))
+    return sorted(pairs, key=lambda p: (turn_x < hold_x) != (p[0] == "left"))
+
+
+def _turned_by(before: Pose, after: Pose, m: Manipulation) -> float:
+    """How far the turned link turned relative to the held one (degrees)."""
+    turned = after.orientations[m.turned - 1] - before.orientations[m.turned - 1]
+    if m.held is not None:
+        turned -= after.orientations[m.held - 1] - before.orientations[m.held - 1]
+    return turned
+
+
+def _record(
+    p: Primitive, m: PhysicsManipulation, commanded: float, actual: float, outcome: Outcome
+) -> PrimitiveRecord:
+    grasp: Grasp | None = m.turn if p.arm == m.turn.arm else m.hold
+    if p.kind is Kind.ROTATE:
+        ended = None if outcome is Outcome.DONE else outcome
+        return PrimitiveRecord(p, grasp.point if grasp else None, commanded, actual, ended)
+    if p.kind in (Kind.HOLD, Kind.GRASP) and grasp is not None:
+        return PrimitiveRecord(p, grasp.point)
+    return PrimitiveRecord(p)
