@@ -209,10 +209,15 @@ class RobotBackend(Protocol):
         ...
 
     def reach(
-        self, manipulation: Manipulation, estimate: Pose, available: Sequence[str]
+        self,
+        manipulation: Manipulation,
+        estimate: Pose,
+        available: Sequence[str],
+        command_deg: float,
     ) -> ArmChoice | None:
         """The arms (among ``available``) that can turn and hold the grasp points of
-        ``manipulation`` on the estimated pose; ``None`` if no pair reaches."""
+        ``manipulation`` on the estimated pose, turning by ``command_deg``; ``None`` if no
+        pair reaches."""
         ...
 
     def execute(

@@ -146,8 +146,9 @@ def primitives(rotation: Manipulation, arms: ArmChoice, step_deg: int) -> list[P
     return sequence
 
 
-#: Which arms (among the available ones) reach a manipulation's grasp points on a pose.
-Reach = Callable[[Manipulation, Pose, Sequence[str]], ArmChoice | None]
+#: Which arms (among the available ones) reach a manipulation's grasp points on a pose,
+#: turning by the rotation commanded (degrees).
+Reach = Callable[[Manipulation, Pose, Sequence[str], float], ArmChoice | None]
 
 
 @dataclass(frozen=True, slots=True)
@@ -158,8 +159,9 @@ class WorkspaceReach:
     workspace: Workspace
 
     def __call__(
-        self, m: Manipulation, estimate: Pose, available: Sequence[str]
+        self, m: Manipulation, estimate: Pose, available: Sequence[str], command_deg: float
     ) -> ArmChoice | None:
+        del command_deg  # a band reaches the whole arc of any rotation it reaches
         return choose_arms(m, estimate.midpoints(self.obj), self.workspace, available)
 
 
@@ -248,7 +250,7 @@ class Dispatcher:
             if contact is not None:
                 refusals.append(Refusal(step, RefusalKind.SELF_CONTACT, contact))
                 continue
-            arms = self.reach(m, estimate, available)
+            arms = self.reach(m, estimate, available, command)
             if arms is None:
                 refusals.append(Refusal(step, RefusalKind.NO_ARM_PAIR))
                 continue

@@ -82,10 +82,14 @@ class KinematicWorld:
         return self._tags.look(self._pose, frame)
 
     def reach(
-        self, manipulation: Manipulation, estimate: Pose, available: Sequence[str]
+        self,
+        manipulation: Manipulation,
+        estimate: Pose,
+        available: Sequence[str],
+        command_deg: float,
     ) -> ArmChoice | None:
         """Arms by the workspace bands, on the estimated grasp points."""
-        return self._reach(manipulation, estimate, available)
+        return self._reach(manipulation, estimate, available, command_deg)
 
     def execute(
         self,

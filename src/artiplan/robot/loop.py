@@ -217,10 +217,12 @@ class RobotLoop:
         )
         if selection.chosen is None:
             self.events.append(BlockedEvent(selection.refusals))
+            why = sorted({r.kind.value for r in selection.refusals})
+            reason = f"{BLOCKED} ({'; '.join(why)})" if why else BLOCKED
             if kb.belief == self.blocked_on:
-                return Ending(Stop.BLOCKED, BLOCKED)
+                return Ending(Stop.BLOCKED, reason)
             self.blocked_on = kb.belief
-            return self._replan(kb, BLOCKED)
+            return self._replan(kb, reason)
         event = self._act(kb, selection.chosen, selection.refusals)
         if not event.match:
             return self._replan(kb, event.mismatch())

@@ -228,15 +228,18 @@ class PhysicalWorld:
 
     # -- reach and execution ----------------------------------------------------------
     def reach(
-        self, manipulation: Manipulation, estimate: Pose, available: Sequence[str]
+        self,
+        manipulation: Manipulation,
+        estimate: Pose,
+        available: Sequence[str],
+        command_deg: float,
     ) -> ArmChoice | None:
         """The first arm pair (arms on their own side first) and grasp spots for which every
         IK target of the manipulation, arc included, has a solution and the motion is free
         of collisions; the spots are kept for :meth:`execute`."""
-        degrees = float(manipulation.direction * self._setup.step)
         pairs = _pairs(manipulation, estimate, self._obj, available)
         for spots, (turn, hold) in itertools.product(SPOT_CHOICES, pairs):
-            m = self._physical(manipulation, estimate, degrees, turn, hold, spots=spots)
+            m = self._physical(manipulation, estimate, command_deg, turn, hold, spots=spots)
             if not isinstance(plan_motion(self.world, m), ManipulationResult):
                 self._spots[(manipulation, turn, hold)] = spots
                 return ArmChoice(turn, hold)

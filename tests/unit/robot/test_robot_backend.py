@@ -46,9 +46,9 @@ def test_reset_centres_the_object_and_looks_read_the_requested_frame() -> None:
 def test_reach_and_execution_report_typed_outcomes() -> None:
     world = _world()
     turn = Manipulation(3, Side.DOWNSTREAM, 1, 3, 2)  # hold l2, turn l3 by +90°
-    arms = world.reach(turn, world.pose, ("left", "right"))
+    arms = world.reach(turn, world.pose, ("left", "right"), 90.0)
     assert arms is not None and arms.turn != arms.hold
-    assert world.reach(turn, world.pose, ("right",)) is None  # one arm cannot do both
+    assert world.reach(turn, world.pose, ("right",), 90.0) is None  # one arm cannot do both
     done = world.execute(
         turn, primitives(turn, arms, 90), estimate=world.pose, command_deg=90.0, action_number=1
     )

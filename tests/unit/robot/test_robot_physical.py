@@ -1,0 +1,52 @@
+"""The physics backend in the robot loop: a slip is seen by the camera and replanned."""
+
+from __future__ import annotations
+
+import pytest
+
+import artiplan.physics  # noqa: F401  (selects EGL before mujoco is first imported)
+
+pytest.importorskip("mujoco", reason="the physics extra is not installed")
+pytest.importorskip("mink", reason="the physics extra is not installed")
+
+from artiplan.engines import registry
+from artiplan.robot.backend import Faults, Outcome
+from artiplan.robot.events import ActionEvent, ReplanEvent
+from artiplan.robot.loop import RunConfig, RunResult, run_loop
+from artiplan.robot.scene import JointKind, Preset
+
+#: Three 20 cm links with stiff joints: small enough for a fast test, on the arms' table.
+THREE = Preset("three-stiff", 3, 0.2, JointKind.STIFF)
+
+
+@pytest.fixture(scope="module")
+def slipped_run() -> RunResult:
+    config = RunConfig(
+        THREE,
+        seed=1,
+        noise_deg=0.0,
+        faults=Faults(slip=0.0, forced_slips=(1,)),
+        backend="physics",
+        record_frames=False,
+    )
+    return run_loop(config, registry.create("exact"))
+
+
+def test_the_loop_replans_after_an_injected_slip(slipped_run: RunResult) -> None:
+    actions = [e for e in slipped_run.events if isinstance(e, ActionEvent)]
+    assert actions[0].execution.outcome is Outcome.SLIPPED
+    assert not actions[0].match  # the camera saw the link short of the expected angle
+    replan = slipped_run.events.index(actions[0]) + 1
+    assert isinstance(slipped_run.events[replan], ReplanEvent)
+    assert slipped_run.success, slipped_run.reason
+    assert slipped_run.final_error_deg < 10.0
+
+
+def test_each_step_of_the_trace_has_the_physics_details(slipped_run: RunResult) -> None:
+    steps = [e for e in slipped_run.trace["events"] if e["event"] == "action"]  # type: ignore[union-attr, index]
+    for step in steps:
+        assert set(step["execution"]) >= {"ik_status", "contacts", "simulated_seconds"}
+        assert step["execution"]["ik_status"] == "solved"
+        assert len(step["true_deg"]) == 3 and len(step["true_base"]) == 2
+        tags = step["perception"]["tags"]
+        assert sorted(tag["link"] for tag in tags) == ["l1", "l2", "l3"]
