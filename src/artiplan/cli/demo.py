@@ -16,6 +16,9 @@ from typing import Any
 #: The demo task: seven 20 cm links with stiff joints, 90° steps, the conditional model;
 #: seed 28 draws a 7-step task, and the slip is injected on the 2nd action.
 PRESET, STEP, SEED, NOISE_DEG, SLIP_ON_ACTION = "seven-stiff", 90, 28, 2.0, 2
+#: With ``--physics`` (README "Physics"): seed 4 draws a 4-step task the two UR10s reach;
+#: the camera's own error replaces the simulated σ.
+PHYSICS_SEED = 4
 
 
 def add_parser(subparsers: Any) -> None:
@@ -26,6 +29,11 @@ def add_parser(subparsers: Any) -> None:
     )
     parser.add_argument("-o", "--output", default="artiplan-demo", metavar="DIR")
     parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
+    parser.add_argument(
+        "--physics",
+        action="store_true",
+        help="in MuJoCo with two UR10 arms and camera perception (writes execution.mp4)",
+    )
     parser.set_defaults(func=run)
 
 
@@ -79,10 +87,11 @@ def run(args: argparse.Namespace) -> int:
         preset(PRESET),
         step=STEP,
         model=Model.CONDITIONAL,
-        noise_deg=NOISE_DEG,
+        noise_deg=0.0 if args.physics else NOISE_DEG,
         faults=Faults(slip=0.0, forced_slips=(SLIP_ON_ACTION,)),
-        seed=SEED,
+        seed=PHYSICS_SEED if args.physics else SEED,
         validate_plans=True,
+        backend="physics" if args.physics else "kinematic",
     )
     planner = registry.create(args.planner)
     result = run_loop(config, planner)
@@ -93,9 +102,10 @@ def run(args: argparse.Namespace) -> int:
         (stage / "domain.pddl").write_text(made.domain_text(), encoding="utf-8")
         (stage / "problem.pddl").write_text(made.problem_text(instance), encoding="utf-8")
         (stage / "plan.ipc").write_text("\n".join(steps) + "\n", encoding="utf-8")
+    sensing = "camera + ArUco tags" if args.physics else f"perception σ = {NOISE_DEG:g}°"
     print(
         f"object: {PRESET} ({result.obj.joints} × {result.obj.lengths[0] * 100:.0f} cm links), "
-        f"δ = {STEP}°, conditional model, perception σ = {NOISE_DEG:g}°, "
+        f"δ = {STEP}°, conditional model, backend {config.backend}, {sensing}, "
         f"slip injected on action {SLIP_ON_ACTION}"
     )
     print(f"initial (deg): {list(result.initial.degrees())}")
@@ -105,4 +115,6 @@ def run(args: argparse.Namespace) -> int:
     wall = time.perf_counter() - start
     print(f"{args.output}/: {' '.join(written)} domain.pddl problem.pddl plan.ipc")
     print(f"demo wall time: {wall:.1f} s")
+    if not args.physics:
+        print("in physics (MuJoCo, two UR10 arms, camera): artiplan demo --physics")
     return 0 if result.success and result.replans >= 1 else 1

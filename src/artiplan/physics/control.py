@@ -39,7 +39,7 @@ FrameHook = Callable[[PhysicsWorld], None]
 
 _SECONDS_PER_90_DEG = 2.0
 _SETTLE_SECONDS = 0.3
-_FRAME_EVERY = 0.2  # simulated seconds between video frames (rendering is the cost)
+_FRAME_EVERY = 0.4  # simulated seconds between video frames (rendering is the cost)
 
 
 class Executor:

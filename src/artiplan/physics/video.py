@@ -16,9 +16,9 @@ import cv2
 import imageio.v2 as imageio
 import numpy as np
 
-VIDEO_PIXELS = (960, 720)
-FPS = 10  # frames are 0.2 simulated seconds apart: the video plays at twice real time
-_BAND = 64  # caption band height, pixels
+VIDEO_PIXELS = (640, 480)
+FPS = 5  # frames are 0.4 simulated seconds apart: the video plays at twice real time
+_BAND = 48  # caption band height, pixels
 #: OpenCV's fonts are ASCII: the notation the captions borrow from the README, spelled out.
 _ASCII = {"δ": "d", "−": "-", "≠": "!=", "°": " deg", "▶": ">>", "—": "-", "→": "->", "θ": "th"}
 
@@ -35,10 +35,10 @@ def captioned(image: np.ndarray, caption: str, *, alert: bool = False) -> bytes:
     out = cv2.cvtColor(image, cv2.COLOR_RGB2BGR)
     out[:_BAND] = (out[:_BAND] * 0.25).astype(np.uint8)
     colour = (60, 60, 255) if alert else (255, 255, 255)
-    lines = _wrapped(_ascii(caption), 70)[:2]
+    lines = _wrapped(_ascii(caption), 62)[:2]
     for row, line in enumerate(lines):
         cv2.putText(
-            out, line, (12, 26 + 28 * row), cv2.FONT_HERSHEY_SIMPLEX, 0.7, colour, 2, cv2.LINE_AA
+            out, line, (10, 19 + 20 * row), cv2.FONT_HERSHEY_SIMPLEX, 0.5, colour, 1, cv2.LINE_AA
         )
     ok, encoded = cv2.imencode(".jpg", out, [cv2.IMWRITE_JPEG_QUALITY, 90])
     if not ok:

@@ -13,6 +13,7 @@ from artiplan.bench.suites import (
     cap,
     exact,
     paper,
+    physics,
     planner,
     planners,
     spatial,
@@ -38,4 +39,6 @@ SUITES: dict[str, Suite[Any]] = {
                       planners.PlannersOptions, planners.run),
     "spatial": Suite("3D chains at 90 degrees: builtin, FD, BFWS vs the BFS optimum",
                      spatial.SpatialOptions, spatial.run),
+    "physics": Suite("the physics backend: reach per arm model, perception, loop figures",
+                     physics.PhysicsOptions, physics.run),
 }
