@@ -163,11 +163,10 @@ def write_run(result: Any, workspace: Any, directory: Any) -> list[str]:
     (directory / "trace.json").write_text(
         json.dumps(result.trace, indent=1, ensure_ascii=False) + "\n", encoding="utf-8"
     )
-    pictures = [frame.picture for frame in result.frames if frame.picture is not None]
-    if pictures:
+    if any(frame.picture is not None for frame in result.frames):
         from artiplan.render.video import execution_mp4
 
-        execution_mp4(pictures, directory / "execution.mp4", directory / "final.png")
+        execution_mp4(result.frames, directory / "execution.mp4", directory / "final.png")
         return ["trace.json", "execution.mp4", "final.png"]
     execution_gif(result.obj, result.frames, result.goal, workspace, directory / "execution.gif")
     verdict = "goal reached" if result.success else f"failed: {result.reason}"

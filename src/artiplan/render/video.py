@@ -2,7 +2,8 @@
 
 The physics backend (README "Physics") renders captioned frames from its front camera;
 this writes them with ``imageio-ffmpeg`` (extra ``physics``), and the last one, the final
-state, as ``final.png``.
+state, as ``final.png``. A frame that stands alone — a snapshot between actions: the
+initial state, a replan, the end — is held for two seconds so that its caption can be read.
 """
 
 from __future__ import annotations
@@ -10,14 +11,25 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from artiplan.robot.backend import Frame
 
-def execution_mp4(pictures: Sequence[bytes], video: Path, final: Path) -> None:
-    """Write encoded frames as ``video`` (H.264) and the last one as ``final`` (PNG)."""
+HOLD_SECONDS = 2.0
+
+
+def execution_mp4(frames: Sequence[Frame], video: Path, final: Path) -> None:
+    """Write the frames' pictures as ``video`` (H.264) and the last one as ``final`` (PNG)."""
     import imageio.v2 as imageio
 
-    from artiplan.physics.video import decoded, write_video
+    from artiplan.physics.video import FPS, decoded, write_video
 
-    if not pictures:
+    shown = [(f.caption, picture) for f in frames if (picture := f.picture) is not None]
+    if not shown:
         raise ValueError("no pictures to write")
+    pictures: list[bytes] = []
+    for k, (caption, picture) in enumerate(shown):
+        before = shown[k - 1][0] if k > 0 else None
+        after = shown[k + 1][0] if k + 1 < len(shown) else None
+        alone = caption not in (before, after)
+        pictures += [picture] * (round(HOLD_SECONDS * FPS) if alone else 1)
     write_video(pictures, video)
-    imageio.imwrite(final, decoded(pictures[-1]))
+    imageio.imwrite(final, decoded(shown[-1][1]))
