@@ -6,9 +6,8 @@ the tag sensor is the overhead camera read by ``cv2.aruco``, and a manipulation 
 six primitives through contact dynamics. Frames are pictures from the ``front`` camera,
 captioned with the action and its outcome.
 
-The object is laid as a person who knows the task would lay it: the grasp points of an
-optimal plan of the task (the exact solver's, on the true initial configuration) centred
-on the arms' shared workspace. Reach is still the arms' own: the loop's plans come from
+The object is laid as a person who knows the task would lay it
+(:mod:`artiplan.robot.laying`). Reach is still the arms' own: the loop's plans come from
 its perception and may differ.
 """
 
@@ -22,9 +21,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from artiplan.errors import InputError
-from artiplan.formulations import AngleFrame, Model, Variant, formulation
-from artiplan.instances import Instance
+from artiplan.formulations import AngleFrame
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.physics.arm_model import Mount
 from artiplan.physics.arms import DEFAULT_ARM
@@ -44,7 +41,7 @@ from artiplan.physics.manipulation import Outcome as PhysicsOutcome
 from artiplan.physics.motion import plan_motion
 from artiplan.physics.scene import JointCharacter
 from artiplan.physics.video import VIDEO_PIXELS, captioned
-from artiplan.physics.world import ChainPose, PhysicsWorld
+from artiplan.physics.world import PhysicsWorld
 from artiplan.robot.backend import (
     BackendSetup,
     Execution,
@@ -55,8 +52,8 @@ from artiplan.robot.backend import (
     TagSighting,
 )
 from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, Primitive
+from artiplan.robot.laying import chain_pose, laid_for_task
 from artiplan.robot.scene import JointKind, Point, Pose
-from artiplan.robot.tasks import centred_pose
 
 #: The robot's joint kinds as the physics scene's joint characters.
 CHARACTERS = {JointKind.STIFF: JointCharacter.STIFF, JointKind.LOOSE: JointCharacter.LOOSE}
@@ -71,76 +68,6 @@ _OUTCOMES = {
     PhysicsOutcome.IK_FAILURE: Outcome.IK_FAILED,
     PhysicsOutcome.COLLISION: Outcome.IK_FAILED,  # no collision-free joint trajectory
 }
-
-
-def chain_pose(pose: Pose) -> ChainPose:
-    """The physics layer's form of a robot pose (the same numbers)."""
-    return ChainPose(pose.base, pose.orientations)
-
-
-def plan_grasp_points(
-    obj: ArticulatedObject, start: Pose, initial: Configuration, goal: Configuration, model: Model
-) -> list[Point]:
-    """Every grasp point (and arc end) of the exact solver's optimal plan from ``initial``
-    to ``goal``, the object starting at ``start``."""
-    from artiplan.exact import chain_plan, instance_chain
-
-    grid = initial.grid
-    instance = Instance("lay", obj, grid, initial, goal, model, Variant.EXACT)
-    made = formulation(model)
-    points: list[Point] = []
-    pose = start
-    for step in chain_plan(instance_chain(instance)):
-        r = made.physical_rotation(obj, step)
-        degrees = float(r.direction * grid.step)
-        m = manipulation_for(obj, chain_pose(pose), (r.joint, r.side, degrees), "a", "b")
-        points += [m.turn.point, _arc_end(m)]
-        if r.held is not None and m.hold is not None:
-            points.append(m.hold.point)
-        pose = pose.turned(obj, r.joint, r.side, degrees)
-    return points
-
-
-def _arc_end(m: PhysicsManipulation) -> Point:
-    a = math.radians(m.degrees)
-    (px, py), (x, y) = m.pivot, m.turn.point
-    return (
-        px + math.cos(a) * (x - px) - math.sin(a) * (y - py),
-        py + math.sin(a) * (x - px) + math.cos(a) * (y - py),
-    )
-
-
-def laid_for_task(
-    obj: ArticulatedObject,
-    initial: Configuration,
-    goal: Configuration,
-    model: Model,
-    *,
-    centre: Point,
-    table: Point,
-    strict: bool = False,
-) -> Pose:
-    """``initial`` laid with the grasp points of an optimal plan centred on ``centre``
-    (the object's extent centred there when the task needs no motion), then moved the
-    least that keeps it on the table (half-sizes ``table``, 5 cm from the edges); with
-    ``strict``, a placement off the table is an :class:`InputError` instead."""
-    start = centred_pose(obj, initial)
-    points = plan_grasp_points(obj, start, initial, goal, model) or start.points(obj)
-    xs, ys = [x for x, _ in points], [y for _, y in points]
-    shift = [centre[0] - (min(xs) + max(xs)) / 2, centre[1] - (min(ys) + max(ys)) / 2]
-    chain = start.points(obj)
-    for axis in (0, 1):
-        low = min(p[axis] for p in chain) + shift[axis]
-        high = max(p[axis] for p in chain) + shift[axis]
-        edge = table[axis] - 0.05
-        correction = max(0.0, -edge - low) - max(0.0, high - edge)
-        if strict and correction:
-            raise InputError(
-                f"the object laid at ({centre[0]:g}, {centre[1]:g}) would hang off the "
-                f"table ({2 * table[0]:g} m × {2 * table[1]:g} m, centred at 0, 0)"
-            )
-        shift[axis] += correction
-    return Pose((start.base[0] + shift[0], start.base[1] + shift[1]), start.orientations)
 
 
 class PhysicalWorld:

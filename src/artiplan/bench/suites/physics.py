@@ -52,7 +52,8 @@ def _reach_row(arm: str, preset: Preset, tasks: int) -> list[str]:
     from artiplan.model import Grid
     from artiplan.robot.backend import BackendSetup
     from artiplan.robot.dispatch import Manipulation
-    from artiplan.robot.physical import PhysicalWorld, chain_pose
+    from artiplan.robot.laying import chain_pose
+    from artiplan.robot.physical import PhysicalWorld
     from artiplan.robot.tasks import lying_task
 
     grid, model = Grid(90), Model.CONDITIONAL
