@@ -6,7 +6,6 @@ reads either (by the file's ``format``), :func:`load_instance` only a planar one
 
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Iterable
 from pathlib import Path
@@ -16,7 +15,7 @@ from artiplan.fileio import atomic_write_text, staged_directory
 from artiplan.formulations import domain_pddl, problem_pddl, spatial_formulation
 from artiplan.instances import spatial
 from artiplan.instances.instance import Instance
-from artiplan.instances.jsonio import instance_from_json
+from artiplan.instances.jsonio import instance_from_json, read_json
 from artiplan.instances.spatial import SpatialInstance, spatial_from_json
 
 #: Any task the generator writes: on the table, or in space.
@@ -44,10 +43,7 @@ def load_instance(path: str | os.PathLike[str]) -> Instance:
 def load_task(path: str | os.PathLike[str]) -> AnyInstance:
     """Read a planar or a 3D instance file, whichever its ``format`` says."""
     text = _read(path)
-    try:
-        document = json.loads(text)
-    except json.JSONDecodeError:
-        document = None  # the planar reader reports the syntax error with its line
+    document = read_json(text, str(path))
     if isinstance(document, dict) and document.get("format") == spatial.FORMAT:
         return spatial_from_json(text, str(path))
     return instance_from_json(text, str(path))

@@ -133,14 +133,22 @@ class FieldReader:
         return config
 
 
-def instance_from_json(text: str, source: str = "<string>") -> Instance:
-    """Parse instance JSON; malformed text or fields raise InputError naming ``source``."""
+def read_json(text: str, source: str = "<string>") -> Any:
+    """The JSON document of ``text``; malformed text is an InputError naming ``source``."""
     try:
-        document = json.loads(text)
+        return json.loads(text)
     except json.JSONDecodeError as exc:
         raise InputError(
             f"malformed JSON: {exc.msg} (column {exc.colno})", file=source, line=exc.lineno
         ) from None
+    except RecursionError:
+        # json's decoder recurses per nested array or object; no instance nests beyond 3.
+        raise InputError("malformed JSON: nested too deeply", file=source) from None
+
+
+def instance_from_json(text: str, source: str = "<string>") -> Instance:
+    """Parse instance JSON; malformed text or fields raise InputError naming ``source``."""
+    document = read_json(text, source)
     read = FieldReader(source)
     if read.get(document, "format", str, "") != FORMAT:
         raise read.fail(f"not an artiplan instance (format must be {FORMAT!r})")

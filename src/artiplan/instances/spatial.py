@@ -21,7 +21,6 @@ point) is authoritative; ``joint_rotations`` (relative) is for people and must a
 
 from __future__ import annotations
 
-import json
 import random
 from dataclasses import dataclass
 from typing import Any
@@ -29,7 +28,7 @@ from typing import Any
 from artiplan.errors import InputError
 from artiplan.formulations import SpatialModel
 from artiplan.instances.instance import check_instance_name
-from artiplan.instances.jsonio import FieldReader, compact_json
+from artiplan.instances.jsonio import FieldReader, compact_json, read_json
 from artiplan.model import CUBE_GROUP, ArticulatedObject, SpatialConfiguration
 
 FORMAT = "artiplan-instance-3d"
@@ -146,11 +145,7 @@ def _read_configuration(read: FieldReader, document: Any, key: str) -> SpatialCo
 
 def spatial_from_json(text: str, source: str = "<string>") -> SpatialInstance:
     """Parse 3D instance JSON; malformed text or fields raise InputError naming ``source``."""
-    try:
-        document = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise InputError(f"malformed JSON: {exc.msg} (column {exc.colno})", file=source,
-                         line=exc.lineno) from None
+    document = read_json(text, source)
     read = FieldReader(source)
     if read.get(document, "format", str, "") != FORMAT:
         raise read.fail(f"not a 3D artiplan instance (format must be {FORMAT!r})")

@@ -4,6 +4,11 @@ One regular expression scans each line (``;`` comments cut off); the reader turn
 tokens into :class:`SList` nodes holding :class:`Token` leaves, each with its 1-based line,
 so that the PDDL reader can name the line of every error. Nodes are named tuples because
 the reader builds tens of thousands of them for a large problem.
+
+Lists nest at most :data:`MAX_DEPTH` deep. The reader itself is iterative, but every later
+pass (formula reading, normalization, grounding, the validator, the writer) walks formula
+trees recursively; the bound keeps them far from Python's recursion limit, so that a deeply
+nested file is one ``file:line`` error instead of a crash (README, *Validating plans*).
 """
 
 from __future__ import annotations
@@ -33,6 +38,11 @@ class SList(NamedTuple):
 
 SExpr: TypeAlias = "Token | SList"
 
+#: The deepest list nesting accepted. Real domains stay under 20 (the deepest of the
+#: authors' TERIYAKI files and of IPC-style ADL domains is about 8); at 100 levels every
+#: recursive pass uses at most a few hundred frames of Python's default limit of 1000.
+MAX_DEPTH = 100
+
 
 def read_sexpr(text: str, source: str) -> SList:
     """The single top-level list of ``text``; PDDLSyntaxError on unbalanced parentheses."""
@@ -47,6 +57,13 @@ def read_sexpr(text: str, source: str) -> SList:
                 if result is not None:
                     raise PDDLSyntaxError(
                         "unexpected text after the closing ')' of the definition",
+                        file=source,
+                        line=line,
+                    )
+                if len(stack) >= MAX_DEPTH:
+                    raise PDDLSyntaxError(
+                        f"parentheses nest deeper than {MAX_DEPTH} levels (the limit; "
+                        "real domains nest under 20)",
                         file=source,
                         line=line,
                     )
