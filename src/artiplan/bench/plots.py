@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import os
 import statistics
-import tempfile
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -26,15 +24,12 @@ def pyplot() -> Any:
 
 
 def save_figure(figure: Any, path: Path) -> None:
-    """Write through a temporary sibling and a rename, so no half-written PNG is left."""
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as handle:
-            figure.savefig(handle, format="png", dpi=120)
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    """Write by the output-file rules (:func:`artiplan.fileio.output_path`): no
+    half-written PNG is left, and a symlink or device is written, not replaced."""
+    from artiplan.fileio import output_path
+
+    with output_path(path) as tmp:
+        figure.savefig(tmp, format="png", dpi=120)
 
 
 def _integer_x(axes: Any) -> None:

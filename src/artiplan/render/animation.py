@@ -11,6 +11,7 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
+from artiplan.fileio import output_path
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.render.draw import ARM_COLOURS, setup_axes
 from artiplan.robot.backend import Frame
@@ -111,5 +112,7 @@ def execution_gif(
         )
     durations = [frame_ms] * len(images)
     durations[0] = durations[-1] = frame_ms * 4  # linger on the initial and final pictures
-    images[0].save(path, save_all=True, append_images=images[1:], duration=durations, loop=0)
+    with output_path(path) as tmp:
+        images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
+                       duration=durations, loop=0)
     return len(images)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
+from artiplan.fileio import output_path
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.render.draw import draw_chain, setup_axes
 from artiplan.robot.scene import Pose, Workspace
@@ -29,7 +30,8 @@ def configuration_png(
     setup_axes(ax, workspace, title or obj.name)
     draw_chain(ax, obj, pose, names=True)
     fig.tight_layout()
-    fig.savefig(path)
+    with output_path(path) as tmp:
+        fig.savefig(tmp)
     plt.close(fig)
 
 
@@ -54,5 +56,6 @@ def outcome_png(
     draw_chain(ax, obj, final, colour="black", label="final (true)", names=True)
     ax.legend(loc="upper right", fontsize=7)
     fig.tight_layout()
-    fig.savefig(path)
+    with output_path(path) as tmp:
+        fig.savefig(tmp)
     plt.close(fig)

@@ -5,6 +5,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from artiplan.fileio import output_path
 from artiplan.formulations import Model
 from artiplan.robot.trials import TrialRow
 
@@ -57,5 +58,6 @@ def robustness_png(rows: Sequence[TrialRow], path: Path, title: str) -> None:
         ax.legend(fontsize=7)
     fig.suptitle(title, fontsize=9)
     fig.tight_layout()
-    fig.savefig(path)
+    with output_path(path) as tmp:
+        fig.savefig(tmp)
     plt.close(fig)
