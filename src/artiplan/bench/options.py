@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Generic, TextIO, TypeVar
 
+from artiplan import values
+
 T = TypeVar("T")
 OptionsT = TypeVar("OptionsT")
 
@@ -70,6 +72,16 @@ def int_list(text: str) -> tuple[int, ...]:
     return values
 
 
+def joints_list(text: str) -> tuple[int, ...]:
+    """``3,4,5`` → (3, 4, 5), each a number of joints ≥ 1."""
+    return tuple(values.count(str(value)) for value in int_list(text))
+
+
+def step_list(text: str) -> tuple[int, ...]:
+    """``90,60`` → (90, 60), each an angle step (:func:`artiplan.values.angle_step`)."""
+    return tuple(values.angle_step(str(value)) for value in int_list(text))
+
+
 def name_list(text: str) -> tuple[str, ...]:
     """``a, b`` → ('a', 'b')."""
     return tuple(part.strip() for part in text.split(",") if part.strip())
@@ -82,8 +94,9 @@ class SweepOptions:
     output: Path = option(Path("bench"), "output directory", short="-o")
     planners: tuple[str, ...] | None = option(None, "comma-separated registry names",
                                               parse=name_list)
-    timeout: float | None = option(None, "cutoff in CPU seconds")
-    jobs: int | None = option(None, "parallel runs on this machine (default: number of cores)")
+    timeout: float | None = option(None, "cutoff in CPU seconds", parse=values.seconds)
+    jobs: int | None = option(None, "parallel runs on this machine (default: number of cores)",
+                              parse=values.count)
     dask: str | None = option(None, "run on a Dask cluster, e.g. tcp://host:8786",
                               metavar="ADDRESS")
     resume: bool = option(False, "keep finished runs in DIR/results.csv and run only the rest")

@@ -44,6 +44,19 @@ def check_sweep(options: SweepOptions) -> int:
     return jobs
 
 
+def check_known(requested: Sequence[str], option: str = "--planners") -> None:
+    """Every name in ``requested`` is a registered planner, and there is at least one."""
+    from artiplan.engines.registry import planner_names
+
+    known = planner_names()
+    unknown = [p for p in requested if p not in known]
+    if unknown:
+        raise InputError(f"{option}: unknown planner(s) {', '.join(unknown)} "
+                         f"(known: {', '.join(known) or 'none'})")
+    if not requested:
+        raise InputError(f"{option} is empty")
+
+
 def resolve_planners(requested: tuple[str, ...] | None, default: tuple[str, ...],
                      log: TextIO) -> tuple[str, ...]:
     """The planners to run: those requested (all must exist and be usable here), or the
@@ -64,12 +77,7 @@ def resolve_planners(requested: tuple[str, ...] | None, default: tuple[str, ...]
         if not chosen:
             raise InputError(f"none of the default planners can run ({', '.join(default)})")
         return tuple(chosen)
-    unknown = [p for p in requested if p not in known]
-    if unknown:
-        raise InputError(f"unknown planner(s) {', '.join(unknown)} "
-                         f"(known: {', '.join(known) or 'none'})")
-    if not requested:
-        raise InputError("--planners is empty")
+    check_known(requested)
     for name in requested:
         verdict = planner_availability(name)
         if not verdict.usable:

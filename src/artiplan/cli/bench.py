@@ -24,14 +24,9 @@ _PLAIN_TYPES: tuple[type, ...] = (int, float, str, Path)
 def _converter(name: str, hint: Any, parse: Callable[[str], Any] | None) -> Callable[[str], Any]:
     """The argparse ``type`` of a field: its parser (ValueError → a usage error) or its type."""
     if parse is not None:
-        def convert(text: str) -> Any:
-            try:
-                return parse(text)
-            except ValueError as exc:
-                raise argparse.ArgumentTypeError(str(exc)) from None
+        from artiplan.cli.values import argtype
 
-        convert.__name__ = parse.__name__
-        return convert
+        return argtype(parse)
     members = [t for t in typing.get_args(hint) if t is not type(None)]
     plain = members[0] if isinstance(hint, types.UnionType) and len(members) == 1 else hint
     if plain in _PLAIN_TYPES:

@@ -8,8 +8,10 @@ per instance), or the PDDL of an existing instance file (``--from INSTANCE.json`
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
+from artiplan import values
 from artiplan.errors import InputError
 
 if TYPE_CHECKING:
@@ -51,13 +53,12 @@ def _model_names() -> list[str]:
     return [*(m.value for m in FORMULATIONS), *(m.value for m in SPATIAL_FORMULATIONS)]
 
 
-def _integer(text: str | None, option: str) -> int:
+def _integer(text: str | None, option: str, parse: Callable[[str], int]) -> int:
+    from artiplan.cli.values import checked
+
     if text is None:
         raise InputError(f"{option} is required with a model")
-    try:
-        return int(text)
-    except ValueError:
-        raise InputError(f"{option} must be a whole number, got {text!r}") from None
+    return checked(parse, text, option)
 
 
 def _generated(args: argparse.Namespace, variant: Variant | None) -> AnyInstance:
@@ -65,16 +66,17 @@ def _generated(args: argparse.Namespace, variant: Variant | None) -> AnyInstance
     from artiplan.formulations import SPATIAL_FORMULATIONS, Model, SpatialModel, Variant
     from artiplan.instances import SPATIAL_STEP, generate_instance, generate_spatial_instance
 
-    joints = _integer(args.joints, "--joints")
-    seed = _integer(args.seed if args.seed is not None else "1", "--seed")
+    joints = _integer(args.joints, "--joints", values.count)
+    seed = _integer(args.seed if args.seed is not None else "1", "--seed", values.whole)
     if args.model.strip().lower() in (m.value for m in SPATIAL_FORMULATIONS):
         if variant is not None:
             raise InputError("--variant does not apply to a 3D model (it has one meaning)")
-        step = _integer(args.step if args.step is not None else str(SPATIAL_STEP), "--step")
+        step = _integer(args.step if args.step is not None else str(SPATIAL_STEP), "--step",
+                        values.whole)
         return generate_spatial_instance(SpatialModel.parse(args.model), joints, seed, step)
     model = Model.parse(args.model)
-    return generate_instance(model, joints, _integer(args.step, "--step"), seed,
-                             variant or Variant.EXACT)
+    return generate_instance(model, joints, _integer(args.step, "--step", values.angle_step),
+                             seed, variant or Variant.EXACT)
 
 
 def _renamed(instance: Instance, variant: Variant) -> Instance:

@@ -35,11 +35,13 @@ def add_parser(subparsers: Any) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Spin the node until interrupted (or ``--duration`` elapses)."""
+    from artiplan import values
     from artiplan.cli.run import number
+    from artiplan.cli.values import checked
     from artiplan.formulations import Model
     from artiplan.model import ArticulatedObject, Configuration, Grid
 
-    grid = Grid(int(number(args.step, "--step", whole=True, lo=1)))
+    grid = Grid(checked(values.angle_step, args.step, "--step"))
     try:
         goal_deg = [int(part) % 360 for part in args.goal.split(",")]
     except ValueError:
@@ -49,7 +51,7 @@ def run(args: argparse.Namespace) -> int:
     goal = Configuration.from_degrees(goal_deg, grid)
     length = number(args.link_length, "--link-length")
     obj = ArticulatedObject.uniform(len(goal_deg), length, name="ros-object")
-    duration = number(args.duration, "--duration") if args.duration else None
+    duration = checked(values.seconds, args.duration, "--duration") if args.duration else None
     from artiplan.engines import registry
 
     if args.planner not in registry.PLANNERS:

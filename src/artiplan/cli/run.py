@@ -75,14 +75,16 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
 
 
 def number(text: str, option: str, *, whole: bool = False, lo: float = 0.0) -> float:
-    """``text`` as a number ≥ ``lo``; anything else is a one-line :class:`InputError`."""
+    """``text`` as a finite number ≥ ``lo``; anything else is a one-line :class:`InputError`."""
     try:
         value = float(int(text)) if whole else float(text)
     except ValueError:
         kind = "a whole number" if whole else "a number"
-        raise InputError(f"{option} must be {kind}, got {text!r}") from None
+        raise InputError(f"{option} must be {kind} ≥ {lo:g}, got {text!r}") from None
     if not value >= lo:  # also rejects nan
         raise InputError(f"{option} must be ≥ {lo:g}, got {text}")
+    if not math.isfinite(value):
+        raise InputError(f"{option} must be finite, got {text}")
     return value
 
 
@@ -97,6 +99,8 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
     """The :class:`RunConfig` the options describe (validated before anything is written)."""
     from dataclasses import replace
 
+    from artiplan import values
+    from artiplan.cli.values import checked
     from artiplan.formulations import Model
     from artiplan.robot.backend import Faults
     from artiplan.robot.loop import RunConfig
@@ -112,10 +116,7 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         joints = int(number(args.joints, "--joints", whole=True, lo=1))
         if joints != chosen.joints:
             chosen = replace(chosen, joints=joints, name=f"{joints}-link-{chosen.kind.value}")
-    step = int(number(args.step, "--step", whole=True, lo=1))
-    from artiplan.model import Grid
-
-    Grid(step)  # a step that does not divide 360 is an InputError here
+    step = checked(values.angle_step, args.step, "--step")
     slip = number(args.slip, "--slip")
     if slip > 1:
         raise InputError(f"--slip must be a probability in [0, 1], got {args.slip}")

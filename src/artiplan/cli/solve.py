@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from artiplan.cli.choices import RegistryChoices
+from artiplan.cli.values import MEGABYTES, SECONDS
 from artiplan.engines.protocol import PlanResult, Status
 
 #: Status -> exit code (documented in the README's ``## Solving``); ERROR is an internal
@@ -67,8 +68,9 @@ def add_parser(subparsers: Any) -> None:
         "--heuristic", choices=RegistryChoices(_heuristics), metavar="NAME",
         help="builtin heuristic instead of the engine's own: %(choices)s",
     )
-    parser.add_argument("--timeout", type=float, default=300.0, help="seconds (default 300)")
-    parser.add_argument("--memory", type=int, help="memory limit in MB")
+    parser.add_argument("--timeout", type=SECONDS, default=300.0,
+                        help="seconds, > 0 and finite (default 300)")
+    parser.add_argument("--memory", type=MEGABYTES, help="memory limit in MB (≥ 1)")
     parser.add_argument("-o", "--output", help="also write the plan to this file (atomically)")
     parser.add_argument("--json", action="store_true", help="print status, plan and stats as JSON")
     parser.add_argument("--quiet", action="store_true", help="no progress lines on stderr")

@@ -12,7 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
-from artiplan.bench.options import SweepOptions, int_list, name_list, option
+from artiplan import values
+from artiplan.bench.options import SweepOptions, joints_list, name_list, option, step_list
 from artiplan.errors import InputError
 
 if TYPE_CHECKING:
@@ -29,11 +30,11 @@ class CapOptions(SweepOptions):
     models: tuple[str, ...] = option(("basic", "conditional"),
                                      "comma-separated models (default basic,conditional)",
                                      parse=name_list)
-    seeds: int = option(3, "instances per cell (default 3)")
+    seeds: int = option(3, "instances per cell (default 3)", parse=values.count)
     joints: tuple[int, ...] | None = option(None, "keep only these j* of the grid",
-                                            parse=int_list)
+                                            parse=joints_list)
     steps: tuple[int, ...] | None = option(None, "keep only these g* (degrees) of the grid",
-                                           parse=int_list)
+                                           parse=step_list)
     variant: str = option("exact", choices=("exact", "paper"))
 
 

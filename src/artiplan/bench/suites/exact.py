@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
+from artiplan import values
 from artiplan.bench.options import option
 
 if TYPE_CHECKING:
@@ -29,7 +30,7 @@ class ExactOptions:
 
     sizes: str = option(DEFAULT_SIZES,
                         f"comma-separated JOINTSxSTEP sizes (default {DEFAULT_SIZES})")
-    repeats: int = option(15, "timed repeats per size")
+    repeats: int = option(15, "timed repeats per size", parse=values.count)
     seed: int = option(0, "seed of the random tasks")
     out: Path | None = option(None, "also write the report here")
     no_files: bool = option(False, "skip the file-to-validated-plan runs of the exact planner")

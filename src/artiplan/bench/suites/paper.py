@@ -11,8 +11,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
+from artiplan import values
 from artiplan.bench.experiments import EXPERIMENTS, PaperConfig, prepare_instances, run_keys
-from artiplan.bench.options import SweepOptions, int_list, name_list, option
+from artiplan.bench.options import SweepOptions, joints_list, name_list, option, step_list
 from artiplan.errors import InputError
 
 
@@ -26,10 +27,10 @@ class PaperOptions(SweepOptions):
     variant: str = option("exact", "formulation variant of the conditional model (default "
                           "exact)", choices=("exact", "paper"))
     joints: tuple[int, ...] | None = option(None, "override the j* values of E1/E2 (and of E3)",
-                                            parse=int_list)
+                                            parse=joints_list)
     steps: tuple[int, ...] | None = option(None, "override the g* values of E3, in degrees",
-                                           parse=int_list)
-    seeds: int | None = option(None, "instances per cell (seeds 1..N)")
+                                           parse=step_list)
+    seeds: int | None = option(None, "instances per cell (seeds 1..N)", parse=values.count)
     experiments: tuple[str, ...] | None = option(None, f"subset of {','.join(EXPERIMENTS)}",
                                                  parse=name_list)
 

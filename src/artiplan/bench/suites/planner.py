@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
+from artiplan import values
 from artiplan.bench.options import option
 from artiplan.bench.spec import RunKey, Task
 
@@ -36,11 +37,11 @@ class PlannerOptions:
 
     quick: bool = option(False, "a small subset of every part")
     grid: str = option("both", choices=("paper", "cap", "both", "none"))
-    seeds: int = option(1, "instances per cell, seeds 1..N")
-    timeout: float = option(300.0, "seconds per run")
+    seeds: int = option(1, "instances per cell, seeds 1..N", parse=values.count)
+    timeout: float = option(300.0, "seconds per run", parse=values.seconds)
     search: str = option("default", "builtin search (default)")
     no_fd: bool = option(False, "builtin only (no ratios)")
-    max_joints: int | None = option(None, "skip larger cells")
+    max_joints: int | None = option(None, "skip larger cells", parse=values.count)
     out: Path | None = option(None, "also write the report here")
 
 

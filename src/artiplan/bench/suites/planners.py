@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
+from artiplan import values
 from artiplan.bench.options import option
 
 if TYPE_CHECKING:
@@ -29,12 +30,12 @@ class PlannersOptions:
 
     model: str = option("conditional", choices=("basic", "conditional"))
     variant: str = option("exact", choices=("exact", "paper"))
-    joints: int = option(5, "joints (default 5)")
-    step: int = option(90, "angle step in degrees (default 90)")
-    seeds: int = option(5, "instances, seeds 1..N (default 5)")
+    joints: int = option(5, "joints (default 5)", parse=values.count)
+    step: int = option(90, "angle step in degrees (default 90)", parse=values.angle_step)
+    seeds: int = option(5, "instances, seeds 1..N (default 5)", parse=values.count)
     planners: str = option(DEFAULT_PLANNERS, "comma-separated names")
     reference: str = option("fd-lama-first", "the ratios' denominator")
-    cpu_limit: float = option(60.0, "CPU seconds per run")
+    cpu_limit: float = option(60.0, "CPU seconds per run", parse=values.seconds)
     out: Path | None = option(None, "also write the report here")
 
 
@@ -74,6 +75,7 @@ def run(options: PlannersOptions, log: TextIO) -> str:
 
     from artiplan.bench.spec import RunKey, Task
     from artiplan.bench.stats import median
+    from artiplan.bench.sweep import check_known
     from artiplan.bench.worker import run_task
     from artiplan.engines.availability import planner_availability
     from artiplan.fileio import atomic_write_text
@@ -81,6 +83,8 @@ def run(options: PlannersOptions, log: TextIO) -> str:
     from artiplan.instances import generate_instance, write_instance_files
 
     names = [name.strip() for name in options.planners.split(",") if name.strip()]
+    check_known(names)
+    check_known([options.reference], "--reference")
     if options.reference not in names:
         names.insert(0, options.reference)
     usable = [name for name in names if planner_availability(name).usable]

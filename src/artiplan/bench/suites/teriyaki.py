@@ -11,6 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
+from artiplan import values
 from artiplan.bench.options import SweepOptions, option
 from artiplan.bench.records import COLUMNS
 from artiplan.errors import InputError
@@ -33,7 +34,8 @@ class TeriyakiOptions(SweepOptions):
                           short="-o")
     data: Path = option(DEFAULT_DATA,
                         "the data set directory (default ../shared/external/teriyaki)")
-    limit: int | None = option(None, "only the first N problems (in name order)")
+    limit: int | None = option(None, "only the first N problems (in name order)",
+                               parse=values.count)
 
 
 def probe_length(data: Path, problem: str) -> int | None:

@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
+from artiplan import values
 from artiplan.bench.options import option
 
 if TYPE_CHECKING:
@@ -27,11 +28,11 @@ if TYPE_CHECKING:
 class ValidatorOptions:
     """The options of ``bench validator``."""
 
-    joints: int = option(20, "joints of the task (default 20)")
-    step: int = option(30, "angle step in degrees (default 30)")
-    steps: int = option(100, "plan length (default 100)")
-    repeats: int = option(7, "timed repeats of ours")
-    val_repeats: int = option(3, "timed repeats of VAL")
+    joints: int = option(20, "joints of the task (default 20)", parse=values.count)
+    step: int = option(30, "angle step in degrees (default 30)", parse=values.angle_step)
+    steps: int = option(100, "plan length (default 100)", parse=values.count)
+    repeats: int = option(7, "timed repeats of ours", parse=values.count)
+    val_repeats: int = option(3, "timed repeats of VAL", parse=values.count)
     seed: int = option(0, "seed of the task and the walk")
     no_pddl: bool = option(False, "skip the parser comparison")
     out: Path | None = option(None, "also write the report here")
