@@ -2,8 +2,10 @@
 
 ``--planner-cmd 'probe -d {domain} -i {problem} -o {plan}' --plan-glob '{plan}*'``: the
 template is split like a shell would (``shlex``) but run without one; placeholders
-``{domain} {problem} {plan} {dir}`` are filled in each word. The last plan file matching the
-glob, in natural order (``plan.2`` before ``plan.10``), is the result.
+``{domain} {problem} {plan} {dir}`` are filled in each word. A relative program path
+(``./myplanner.sh``) is taken from the caller's working directory; the command runs in a
+scratch directory. The last plan file matching the glob, in natural order (``plan.2``
+before ``plan.10``), is the result.
 """
 
 from __future__ import annotations
@@ -47,6 +49,11 @@ class CommandPlanner(ExternalPlanner):
                 raise InputError(f"cannot split --planner-cmd: {exc}") from None
             if not self.words:
                 raise InputError("--planner-cmd is empty")
+            program = self.words[0]
+            if "/" in program and not Path(program).is_absolute():
+                # The planner runs in a scratch directory: ./myplanner.sh means the one in
+                # the caller's working directory, now.
+                self.words = (str(Path(program).absolute()), *self.words[1:])
         self.plan_glob = plan_glob
 
     def availability(self) -> Availability:

@@ -181,10 +181,15 @@ class ExternalPlanner(abc.ABC):
         return f"no plan file written: {reason}"
 
     def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        """Run the planner and return its plan, validated; failures are a status."""
+        """Run the planner and return its plan, validated; failures are a status.
+
+        Options that cannot make a run (:meth:`configuration_error`) raise InputError.
+        """
         misconfigured = self.configuration_error()
         if misconfigured is not None:
-            return PlanResult(Status.ERROR, self.name, message=misconfigured)
+            # The options cannot make a run (``fd`` without a search string): the user's
+            # error, as an unknown option is, not a planner failure.
+            raise InputError(misconfigured)
         availability = self.availability()
         if not availability.usable:
             return PlanResult(Status.UNSUPPORTED, self.name, message=availability.reason)

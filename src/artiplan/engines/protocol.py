@@ -73,5 +73,6 @@ class Planner(Protocol):
         ...
 
     def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-        """Plan for the task given as PDDL files, within ``limits``; never raises on failure."""
+        """Plan for the task given as PDDL files, within ``limits``; never raises on failure
+        (options that cannot make any run, such as ``fd`` without a search, are InputError)."""
         ...

@@ -137,7 +137,8 @@ def test_timeout_kills_forked_grandchild(tmp_path: Path) -> None:
 def test_missing_program_is_unusable() -> None:
     planner = create("command", cmd="no-such-planner-xyz -o {plan}")
     assert not planner.availability().usable  # type: ignore[attr-defined]
-    assert create("command").solve(DOMAIN, PROBLEM, LIMITS).status is Status.ERROR
+    with pytest.raises(InputError, match="needs a command template"):
+        create("command").solve(DOMAIN, PROBLEM, LIMITS)  # the user's error, not a failure
 
 
 def test_bad_template_is_input_error() -> None:

@@ -9,7 +9,7 @@ import pytest
 
 from artiplan.cli.main import main
 from artiplan.engines.availability import planner_availability
-from artiplan.engines.protocol import Limits, Status
+from artiplan.engines.protocol import Limits
 from artiplan.engines.registry import PLANNERS, create
 from artiplan.errors import InputError
 
@@ -57,11 +57,10 @@ def test_factories_reject_foreign_options() -> None:
         create("lpg", cmd="probe {domain}")
 
 
-def test_fd_without_search_string_is_an_error_not_a_crash() -> None:
+def test_fd_without_search_string_is_the_users_error_not_a_crash() -> None:
     fixtures = Path(__file__).resolve().parents[2] / "fixtures" / "pddl" / "arm-basic"
-    result = create("fd").solve(fixtures / "domain.pddl", fixtures / "p01.pddl", Limits())
-    assert result.status is Status.ERROR
-    assert "--search" in result.message
+    with pytest.raises(InputError, match="--search"):
+        create("fd").solve(fixtures / "domain.pddl", fixtures / "p01.pddl", Limits())
 
 
 def test_factories_take_the_cli_option_names_too() -> None:
