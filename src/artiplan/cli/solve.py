@@ -133,6 +133,7 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     from artiplan.engines.protocol import Limits
     from artiplan.errors import InternalError
     from artiplan.fileio import atomic_write_text
+    from artiplan.pddl.checks import domain_mismatch
     from artiplan.pddl.parser import load_domain, load_problem
     from artiplan.validate.costs import plan_cost
 
@@ -140,6 +141,9 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     # (planners report it as a status, which would lose the line).
     parsed_domain = load_domain(domain)
     parsed_problem = load_problem(problem, parsed_domain)
+    mismatch = domain_mismatch(parsed_domain, parsed_problem)
+    if mismatch is not None:  # first, so that a surprising status below is explained
+        print(f"artiplan: warning: {problem}: {mismatch}", file=sys.stderr)
     planner = registry.create(args.planner, **_planner_options(args))
     limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.timeout, memory_mb=args.memory)
     result = planner.solve(domain, problem, limits)
@@ -176,17 +180,36 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     return EXIT_CODES.get(result.status, 70)
 
 
+def _is_instance(path: Path) -> bool:
+    """Whether ``path`` looks like an instance file (JSON) rather than PDDL."""
+    if path.suffix.lower() == ".json":
+        return True
+    try:
+        with path.open("rb") as handle:
+            head = handle.read(4096).lstrip(b"\xef\xbb\xbf \t\r\n")
+    except OSError:
+        return False  # reading it again will give the one-line error
+    return head.startswith(b"{")
+
+
 def run(args: argparse.Namespace) -> int:
-    """Solve the task given as two PDDL files or an instance file."""
+    """Solve the task given as two PDDL files, a domain and an instance file, or an
+    instance file alone."""
     from artiplan.errors import InputError
 
-    if len(args.task) == 2:
-        return _solve(args, Path(args.task[0]), Path(args.task[1]))
-    if len(args.task) != 1:
+    if len(args.task) not in (1, 2):
         raise InputError("give DOMAIN PROBLEM, or one INSTANCE.json")
+    given = [Path(name) for name in args.task]
+    if not _is_instance(given[-1]):
+        if len(given) == 1:
+            raise InputError("a PDDL file alone is not a task: a problem file or "
+                             "instance.json is expected after the domain", file=str(given[0]))
+        return _solve(args, given[0], given[1])
     from artiplan.instances import load_task, write_instance_files
 
-    instance = load_task(args.task[0])
+    instance = load_task(given[-1])
     with tempfile.TemporaryDirectory(prefix="artiplan-solve-") as tmp:
         directory = write_instance_files(instance, Path(tmp) / "task")
-        return _solve(args, directory / "domain.pddl", directory / "problem.pddl")
+        # DOMAIN instance.json: the user's domain with the instance's problem.
+        domain = given[0] if len(given) == 2 else directory / "domain.pddl"
+        return _solve(args, domain, directory / "problem.pddl")

@@ -231,7 +231,7 @@ class ExternalPlanner(abc.ABC):
         if index is not None:
             return self._plan(run, index, task, stopped)
         if stopped is not None:
-            return self.failure(stopped, outcome, f"{stopped.value} (limits {limits})")
+            return self.failure(stopped, outcome, f"{stopped.value} (limits: {limits.describe()})")
         known = self.exit_status(run)
         if known is not None:
             return self.failure(known.status, outcome, known.message)

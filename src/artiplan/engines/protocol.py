@@ -34,6 +34,13 @@ class Limits:
     wall_seconds: float | None = None
     memory_mb: int | None = None
 
+    def describe(self) -> str:
+        """The limits for a message: ``CPU 2 s, wall 2 s, memory 500 MB`` (or ``none``)."""
+        parts = [f"{label} {value:g} {unit}" for label, value, unit in (
+            ("CPU", self.cpu_seconds, "s"), ("wall", self.wall_seconds, "s"),
+            ("memory", self.memory_mb, "MB")) if value is not None]
+        return ", ".join(parts) or "none"
+
 
 @dataclass(frozen=True, slots=True)
 class PlanResult:

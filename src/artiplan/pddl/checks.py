@@ -25,6 +25,13 @@ from artiplan.pddl.syntax import (
 )
 
 
+def domain_mismatch(domain: Domain, problem: Problem) -> str | None:
+    """The warning when the problem's ``(:domain …)`` names another domain, else None."""
+    if problem.domain_name == domain.name:
+        return None
+    return f"problem names domain '{problem.domain_name}' but the domain is '{domain.name}'"
+
+
 def _check_terms(
     terms: tuple[Term, ...], names: set[str], bound: frozenset[str], problem: Problem, line: int
 ) -> None:

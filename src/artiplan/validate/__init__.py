@@ -10,7 +10,7 @@ from __future__ import annotations
 from dataclasses import replace
 from pathlib import Path
 
-from artiplan.pddl.checks import check_problem
+from artiplan.pddl.checks import check_problem, domain_mismatch
 from artiplan.pddl.parser import load_domain, load_problem
 from artiplan.pddl.syntax import Domain, Problem
 from artiplan.plan import Plan
@@ -25,11 +25,8 @@ def validate(
 ) -> ValidationReport:
     """Validate ``plan``; pass ``simulator`` to reuse one across many plans of one task."""
     check_problem(domain, problem)
-    warnings = []
-    if problem.domain_name != domain.name:
-        warnings.append(
-            f"problem names domain '{problem.domain_name}' but the domain is '{domain.name}'"
-        )
+    mismatch = domain_mismatch(domain, problem)
+    warnings = [] if mismatch is None else [mismatch]
     sim = simulator if simulator is not None else Simulator(domain, problem)
     metric = problem.metric is not None
     sources = (domain.source, problem.source, "<plan>")
