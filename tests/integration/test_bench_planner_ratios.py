@@ -13,7 +13,7 @@ pytestmark = pytest.mark.integration
 
 def test_bench_planners_table(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "planners.md"
-    argv = ["bench", "planners", "--joints", "2", "--seeds", "1", "--out", str(out)]
+    argv = ["bench", "planners", "--joints", "2", "--seeds", "1", "-o", str(out)]
     assert main([*argv, "--planners", "fd-lama-first,lpg,exact"]) == 0
     printed = capsys.readouterr().out
     assert out.read_text() == printed

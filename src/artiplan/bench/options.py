@@ -28,17 +28,19 @@ class Option:
     parse: Callable[[str], Any] | None = None
     choices: tuple[str, ...] | None = None
     metavar: str | None = None
+    aliases: tuple[str, ...] = ()
 
 
 def option(default: T, help: str | None = None, *, short: str | None = None,
            parse: Callable[[str], Any] | None = None, choices: tuple[str, ...] | None = None,
-           metavar: str | None = None) -> T:
+           metavar: str | None = None, aliases: tuple[str, ...] = ()) -> T:
     """A field of a suite's options dataclass, with what the CLI needs to offer it.
 
     A ``bool`` field is a flag; ``int``, ``float``, ``str`` and ``Path`` fields (or ``None``
-    able) are read as such; any other type needs ``parse``.
+    able) are read as such; any other type needs ``parse``. ``aliases`` are older spellings
+    of the flag that still work.
     """
-    declared = Option(help, short, parse, choices, metavar)
+    declared = Option(help, short, parse, choices, metavar, aliases)
     return field(default=default, metadata={"option": declared})
 
 
@@ -101,3 +103,5 @@ class SweepOptions:
                               metavar="ADDRESS")
     resume: bool = option(False, "keep finished runs in DIR/results.csv and run only the rest")
     retry_errors: bool = option(False, "with --resume, also re-run the runs that ended in error")
+    force: bool = option(False, "start over in a DIR that holds an earlier sweep's results "
+                         "(its runs are discarded)")

@@ -22,6 +22,9 @@ from artiplan.bench.spec import RunKey, Task
 from artiplan.engines.protocol import Status
 from artiplan.errors import InputError
 
+#: The journals a sweep writes in its output directory.
+JOURNALS = ("results.csv", "optima.csv")
+
 
 def check_sweep(options: SweepOptions) -> int:
     """Validate the shared options before anything is written; returns the job count."""
@@ -29,6 +32,8 @@ def check_sweep(options: SweepOptions) -> int:
         raise InputError(f"--timeout must be positive, got {options.timeout:g}")
     if options.retry_errors and not options.resume:
         raise InputError("--retry-errors needs --resume")
+    if options.resume and options.force:
+        raise InputError("--resume keeps the earlier runs and --force discards them: give one")
     jobs = options.jobs if options.jobs is not None else (os.cpu_count() or 1)
     if jobs < 1:
         raise InputError(f"--jobs must be at least 1, got {jobs}")
@@ -37,6 +42,11 @@ def check_sweep(options: SweepOptions) -> int:
         raise InputError("output path exists and is not a directory", file=str(output))
     if not output.parent.exists():
         raise InputError("parent directory does not exist", file=str(output))
+    earlier = [name for name in JOURNALS if (output / name).exists()]
+    if earlier and not (options.resume or options.force):
+        raise InputError(f"holds an earlier sweep's {earlier[0]}: add --resume to keep its runs "
+                         "and do only the missing ones, or --force to start over",
+                         file=str(output))
     if options.dask:
         from artiplan.bench.runner import check_dask
 

@@ -42,7 +42,7 @@ def add_options(parser: argparse.ArgumentParser, options_type: type[Any]) -> Non
     hints = typing.get_type_hints(options_type)
     for field in dataclasses.fields(options_type):
         declared = option_of(field.metadata)
-        flags = [f"--{field.name.replace('_', '-')}"]
+        flags = [f"--{field.name.replace('_', '-')}", *declared.aliases]
         if declared.short:
             flags.insert(0, declared.short)
         if hints[field.name] is bool:

@@ -32,7 +32,8 @@ class ExactOptions:
                         f"comma-separated JOINTSxSTEP sizes (default {DEFAULT_SIZES})")
     repeats: int = option(15, "timed repeats per size", parse=values.count)
     seed: int = option(0, "seed of the random tasks")
-    out: Path | None = option(None, "also write the report here")
+    output: Path | None = option(None, "also write the report to this file", short="-o",
+                                 aliases=("--out",))
     no_files: bool = option(False, "skip the file-to-validated-plan runs of the exact planner")
 
 
@@ -215,6 +216,6 @@ def run(options: ExactOptions, log: TextIO) -> str:
             ["model", "j*", "δ", "status", "length", "parse", "solve", "validate"], _file_rows(rng)
         )
     text = "\n".join(out) + "\n"
-    if options.out is not None:
-        atomic_write_text(options.out, text)
+    if options.output is not None:
+        atomic_write_text(options.output, text)
     return text

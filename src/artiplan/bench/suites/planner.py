@@ -42,7 +42,8 @@ class PlannerOptions:
     search: str = option("default", "builtin search (default)")
     no_fd: bool = option(False, "builtin only (no ratios)")
     max_joints: int | None = option(None, "skip larger cells", parse=values.count)
-    out: Path | None = option(None, "also write the report here")
+    output: Path | None = option(None, "also write the report to this file", short="-o",
+                                 aliases=("--out",))
 
 
 #: One instance: the exact optimum, the builtin's run, FD's run (None with ``--no-fd``).
@@ -200,6 +201,6 @@ def run(options: PlannerOptions, log: TextIO) -> str:
     lines += _grounding(options.quick)
     lines += _basic(options)
     report = "\n".join(lines)
-    if options.out is not None:
-        atomic_write_text(options.out, report)
+    if options.output is not None:
+        atomic_write_text(options.output, report)
     return report

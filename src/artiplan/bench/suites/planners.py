@@ -36,7 +36,8 @@ class PlannersOptions:
     planners: str = option(DEFAULT_PLANNERS, "comma-separated names")
     reference: str = option("fd-lama-first", "the ratios' denominator")
     cpu_limit: float = option(60.0, "CPU seconds per run", parse=values.seconds)
-    out: Path | None = option(None, "also write the report here")
+    output: Path | None = option(None, "also write the report to this file", short="-o",
+                                 aliases=("--out",))
 
 
 def _ratio(value: float | None, reference: float | None) -> str:
@@ -116,6 +117,6 @@ def run(options: PlannersOptions, log: TextIO) -> str:
     if skipped:
         lines += ["", f"not usable here: {', '.join(skipped)}"]
     report = "\n".join(lines) + "\n"
-    if options.out is not None:
-        atomic_write_text(options.out, report)
+    if options.output is not None:
+        atomic_write_text(options.output, report)
     return report

@@ -35,7 +35,8 @@ class ValidatorOptions:
     val_repeats: int = option(3, "timed repeats of VAL", parse=values.count)
     seed: int = option(0, "seed of the task and the walk")
     no_pddl: bool = option(False, "skip the parser comparison")
-    out: Path | None = option(None, "also write the report here")
+    output: Path | None = option(None, "also write the report to this file", short="-o",
+                                 aliases=("--out",))
 
 
 def _ratio(theirs: float, ours: float) -> float:
@@ -112,8 +113,8 @@ def run(options: ValidatorOptions, log: TextIO) -> str:
     if not options.no_pddl:
         lines += _parser_lines(options.repeats)
     text = "\n".join(lines) + "\n"
-    if options.out is not None:
-        atomic_write_text(options.out, text)
+    if options.output is not None:
+        atomic_write_text(options.output, text)
     return text
 
 

@@ -13,7 +13,7 @@ def test_bench_exact_reports_the_peer_ratio(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "exact.md"
-    argv = ["bench", "exact", "--sizes", "50x30", "--repeats", "1", "--no-files", "--out", str(out)]
+    argv = ["bench", "exact", "--sizes", "50x30", "--repeats", "1", "--no-files", "-o", str(out)]
     assert main(argv) == 0
     text = capsys.readouterr().out
     assert text == out.read_text()

@@ -14,7 +14,7 @@ def test_quick_grounding_and_basic_parts(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
     out = tmp_path / "report.md"
-    assert main(["bench", "planner", "--quick", "--grid", "none", "--out", str(out)]) == 0
+    assert main(["bench", "planner", "--quick", "--grid", "none", "-o", str(out)]) == 0
     printed = capsys.readouterr().out
     assert out.read_text() == printed
     assert "20 joints × 36 orientations" in printed
