@@ -60,6 +60,10 @@ class NotArticulatedError(InputError):
         self.why = why
 
 
+class TooLargeError(InputError):
+    """A size request refused before anything is made: it would exhaust the machine."""
+
+
 class PlanFileError(InputError):
     """A plan file that does not parse."""
 

@@ -78,6 +78,16 @@ def instance_name(key: RunKey) -> str:
     return generated_name(Model(key.model), Variant(key.variant), key.joints, key.step, key.seed)
 
 
+def check_sizes(keys: Iterable[RunKey]) -> None:
+    """Refuse, before anything is written, a sweep with an instance beyond the size guard
+    (:mod:`artiplan.instances.size`)."""
+    from artiplan.formulations import Model, Variant
+    from artiplan.instances.size import BENCH_HINT, check_task_size
+
+    for cell in sorted({(k.model, k.variant, k.joints, k.step) for k in keys}):
+        check_task_size(Model(cell[0]), Variant(cell[1]), cell[2], cell[3], hint=BENCH_HINT)
+
+
 def prepare_instances(keys: Iterable[RunKey], directory: Path) -> dict[str, tuple[str, str]]:
     """Generate each distinct instance with the seeded generator (README, *Generating
     instances*) and write it; name → (domain, problem) text."""

@@ -44,6 +44,8 @@ def add_parser(subparsers: Any) -> None:
         "--from", dest="source", metavar="INSTANCE.json", help="write the PDDL of this instance"
     )
     parser.add_argument("-o", "--output", metavar="DIR", required=True, help="output directory")
+    parser.add_argument("--force", action="store_true",
+                        help="make a task beyond the size limit (README, Limits)")
     parser.set_defaults(func=run)
 
 
@@ -65,6 +67,7 @@ def _generated(args: argparse.Namespace, variant: Variant | None) -> AnyInstance
     """The random instance of a model (planar or 3D) that the options describe."""
     from artiplan.formulations import SPATIAL_FORMULATIONS, Model, SpatialModel, Variant
     from artiplan.instances import SPATIAL_STEP, generate_instance, generate_spatial_instance
+    from artiplan.instances.size import check_spatial_size, check_task_size
 
     joints = _integer(args.joints, "--joints", values.count)
     seed = _integer(args.seed if args.seed is not None else "1", "--seed", values.whole)
@@ -73,10 +76,13 @@ def _generated(args: argparse.Namespace, variant: Variant | None) -> AnyInstance
             raise InputError("--variant does not apply to a 3D model (it has one meaning)")
         step = _integer(args.step if args.step is not None else str(SPATIAL_STEP), "--step",
                         values.whole)
-        return generate_spatial_instance(SpatialModel.parse(args.model), joints, seed, step)
+        spatial = SpatialModel.parse(args.model)
+        check_spatial_size(spatial, joints, force=args.force)
+        return generate_spatial_instance(spatial, joints, seed, step)
     model = Model.parse(args.model)
-    return generate_instance(model, joints, _integer(args.step, "--step", values.angle_step),
-                             seed, variant or Variant.EXACT)
+    step = _integer(args.step, "--step", values.angle_step)
+    check_task_size(model, variant or Variant.EXACT, joints, step, force=args.force)
+    return generate_instance(model, joints, step, seed, variant or Variant.EXACT)
 
 
 def _renamed(instance: Instance, variant: Variant) -> Instance:
@@ -102,6 +108,7 @@ def run(args: argparse.Namespace) -> int:
         write_instance_files,
         write_suite,
     )
+    from artiplan.instances.size import check_instance_size
 
     forms = [x for x in (args.model, args.suite, args.source) if x is not None]
     if len(forms) != 1:
@@ -122,6 +129,7 @@ def run(args: argparse.Namespace) -> int:
         if args.joints is not None or args.step is not None or args.seed is not None:
             raise InputError("--joints, --step and --seed do not apply to --from")
         instance = load_task(args.source)
+        check_instance_size(instance, force=args.force)
         if variant is not None and isinstance(instance, SpatialInstance):
             raise InputError("--variant does not apply to a 3D instance (it has one meaning)")
         if variant is not None and not isinstance(instance, SpatialInstance):

@@ -10,7 +10,9 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import signal
 import sys
+import threading
 from collections.abc import Sequence
 from typing import NoReturn
 
@@ -52,6 +54,16 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+class Terminated(BaseException):
+    """SIGTERM, raised where the program is, so that every ``finally`` and every staged
+    output's clean-up runs as it does for Ctrl-C (no ``.stage.*`` directory is left)."""
+
+
+def _terminate(signum: int, frame: object) -> None:
+    del signum, frame
+    raise Terminated
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the process exit code (see the README's table)."""
     parser = build_parser()
@@ -59,6 +71,17 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help(sys.stderr)
         return 2
+    if threading.current_thread() is not threading.main_thread():
+        return _run(args)  # only the main thread may set signal handlers
+    previous = signal.signal(signal.SIGTERM, _terminate)
+    try:
+        return _run(args)
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
+def _run(args: argparse.Namespace) -> int:
+    """Run the chosen subcommand and map what it raises to one line and an exit code."""
     try:
         code: int = args.func(args)
     except ArtiplanError as exc:
@@ -67,6 +90,15 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("artiplan: interrupted", file=sys.stderr)
         return 130
+    except Terminated:
+        print("artiplan: terminated", file=sys.stderr)
+        return 143
+    except MemoryError:
+        # Exit 5 is the memory limit's code everywhere (README, Solving); nothing was
+        # written, as every output is staged or atomic.
+        print("artiplan: error: out of memory (--memory or the machine's limit)",
+              file=sys.stderr)
+        return 5
     except BrokenPipeError:
         return 141
     except OSError as exc:

@@ -73,6 +73,9 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
         help="lay the object's work at X,Y on the table, metres (default: where both arms reach)",
     )
 
+    parser.add_argument("--force", action="store_true",
+                        help="run an object beyond the size limit (README, Limits)")
+
 
 def number(text: str, option: str, *, whole: bool = False, lo: float = 0.0) -> float:
     """``text`` as a finite number ≥ ``lo``; anything else is a one-line :class:`InputError`."""
@@ -101,11 +104,13 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
 
     from artiplan import values
     from artiplan.cli.values import checked
-    from artiplan.formulations import Model
+    from artiplan.formulations import Model, Variant
+    from artiplan.instances.size import check_task_size
     from artiplan.robot.backend import Faults
     from artiplan.robot.loop import RunConfig
     from artiplan.robot.registry import BACKENDS
     from artiplan.robot.scene import preset
+    from artiplan.robot.size import check_run_size
 
     if args.backend not in BACKENDS:  # before anything runs, like every other option
         known = ", ".join(BACKENDS)
@@ -117,6 +122,10 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         if joints != chosen.joints:
             chosen = replace(chosen, joints=joints, name=f"{joints}-link-{chosen.kind.value}")
     step = checked(values.angle_step, args.step, "--step")
+    model = Model.parse(args.model)
+    check_run_size(chosen.joints, chosen.link_length, force=args.force)
+    # Every planning call regenerates the task's PDDL.
+    check_task_size(model, Variant.EXACT, chosen.joints, step, force=args.force)
     slip = number(args.slip, "--slip")
     if slip > 1:
         raise InputError(f"--slip must be a probability in [0, 1], got {args.slip}")
@@ -133,7 +142,7 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
     return RunConfig(
         preset=chosen,
         step=step,
-        model=Model.parse(args.model),
+        model=model,
         noise_deg=noise,
         dropout=dropout,
         faults=faults,

@@ -77,6 +77,8 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--planner-cmd", help="command template (planner 'command')")
     parser.add_argument("--plan-glob", help="where the external planner writes its plan(s)")
     parser.add_argument("--fd-search", help="Fast Downward search string (planner 'fd')")
+    parser.add_argument("--force", action="store_true",
+                        help="generate an instance's PDDL beyond the size limit (README, Limits)")
     parser.set_defaults(func=run)
 
 
@@ -206,8 +208,10 @@ def run(args: argparse.Namespace) -> int:
                              "instance.json is expected after the domain", file=str(given[0]))
         return _solve(args, given[0], given[1])
     from artiplan.instances import load_task, write_instance_files
+    from artiplan.instances.size import check_instance_size
 
     instance = load_task(given[-1])
+    check_instance_size(instance, force=args.force)
     with tempfile.TemporaryDirectory(prefix="artiplan-solve-") as tmp:
         directory = write_instance_files(instance, Path(tmp) / "task")
         # DOMAIN instance.json: the user's domain with the instance's problem.

@@ -142,6 +142,10 @@ class ConditionalFormulation(Formulation):
         """The ``affected`` facts, in a fixed order."""
         return _affected(spec.obj.link_names(), spec.obj.joint_names(), self.variant)
 
+    def extra_static_count(self, joints: int) -> int:
+        """n² ``affected`` facts (exact: n per joint; paper: n − 1 per joint)."""
+        return joints * joints
+
     def turning_side(self, step: PlanStep, turning: int, joint: int) -> Side:
         """``?link1`` turns: downstream if it is ``l_i``, upstream if ``l_{i−1}`` (not ``l0``)."""
         if turning == joint:

@@ -120,6 +120,10 @@ class Conditional3DFormulation(SpatialFormulation):
                                     ("connected", f"j{i}", f"l{i}"))]
         return [*connections, *affected_links(obj)]
 
+    def extra_static_count(self, joints: int) -> int:
+        """2n ``connected`` facts and at most n² ``affected`` facts."""
+        return 2 * joints + joints * joints
+
     def state_objects(self, obj: ArticulatedObject) -> list[str]:
         """The real links ``l1 … ln``."""
         return obj.link_names()[1:]

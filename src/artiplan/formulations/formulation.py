@@ -171,6 +171,18 @@ class Formulation(abc.ABC):
         """Static facts beyond the angle order and the topology."""
         return []
 
+    def problem_size(self, joints: int, orientations: int) -> int:
+        """Atoms and objects of a problem with ``joints`` joints on a grid of
+        ``orientations`` angles, counted without making it (an upper estimate)."""
+        # angle-before and angle objects; connected ×2, init, goal, link and joint objects.
+        return 2 * orientations + 6 * joints + 2 + self.extra_static_count(joints)
+
+    def extra_static_count(self, joints: int) -> int:
+        """How many facts :meth:`extra_static_atoms` gives for ``joints`` joints (at most),
+        counted without making them: the size guard's estimate (README, *Limits*)."""
+        del joints
+        return 0
+
     # -- the domain --------------------------------------------------------------------
     @property
     def name(self) -> str:

@@ -131,6 +131,19 @@ class SpatialFormulation(abc.ABC):
         """Static facts beyond the ``compose`` table."""
         return []
 
+    def extra_static_count(self, joints: int) -> int:
+        """How many facts :meth:`extra_static_atoms` gives for ``joints`` joints (at most),
+        counted without making them: the size guard's estimate (README, *Limits*)."""
+        del joints
+        return 0
+
+    def problem_size(self, joints: int) -> int:
+        """Atoms and objects of a ``joints``-joint problem, counted without making it (an
+        upper estimate): the ``compose`` table, the objects, the states, the extra facts."""
+        table = len(QuarterTurn) * len(CUBE_GROUP)
+        return table + len(CUBE_GROUP) + len(QuarterTurn) + 6 * joints + 2 + (
+            self.extra_static_count(joints))
+
     # -- the domain ----------------------------------------------------------------------
     @property
     def name(self) -> str:

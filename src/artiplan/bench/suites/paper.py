@@ -12,7 +12,13 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from artiplan import values
-from artiplan.bench.experiments import EXPERIMENTS, PaperConfig, prepare_instances, run_keys
+from artiplan.bench.experiments import (
+    EXPERIMENTS,
+    PaperConfig,
+    check_sizes,
+    prepare_instances,
+    run_keys,
+)
 from artiplan.bench.options import SweepOptions, joints_list, name_list, option, step_list
 from artiplan.errors import InputError
 
@@ -77,9 +83,10 @@ def run(options: PaperOptions, log: TextIO) -> str:
     jobs = check_sweep(options)
     config = config_from(options, log)
     output = options.output
+    keys = run_keys(config)
+    check_sizes(keys)
     output.mkdir(exist_ok=True)
     (output / "instances").mkdir(exist_ok=True)
-    keys = run_keys(config)
     texts = prepare_instances(keys, output / "instances")
     runs = sweep_with_optima(keys, texts, output, config.timeout, resume=options.resume,
                              jobs=jobs, dask_address=options.dask, stream=log,

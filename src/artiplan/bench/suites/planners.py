@@ -82,10 +82,13 @@ def run(options: PlannersOptions, log: TextIO) -> str:
     from artiplan.fileio import atomic_write_text
     from artiplan.formulations import Model, Variant
     from artiplan.instances import generate_instance, write_instance_files
+    from artiplan.instances.size import BENCH_HINT, check_task_size
 
     names = [name.strip() for name in options.planners.split(",") if name.strip()]
     check_known(names)
     check_known([options.reference], "--reference")
+    check_task_size(Model(options.model), Variant(options.variant), options.joints,
+                    options.step, hint=BENCH_HINT)
     if options.reference not in names:
         names.insert(0, options.reference)
     usable = [name for name in names if planner_availability(name).usable]

@@ -57,10 +57,12 @@ def write_task(directory: Path, joints: int, step: int, length: int, seed: int) 
 
     from artiplan.formulations import Model, Variant, decode_state
     from artiplan.instances import generate_instance, write_instance_files
+    from artiplan.instances.size import BENCH_HINT, check_task_size
     from artiplan.pddl.parser import load_domain, load_problem
     from artiplan.plan import Plan
     from artiplan.validate.semantics import Simulator
 
+    check_task_size(Model.CONDITIONAL, Variant.EXACT, joints, step, hint=BENCH_HINT)
     instance = generate_instance(Model.CONDITIONAL, joints, step, seed, Variant.EXACT)
     folder = write_instance_files(instance, directory / "walk")
     domain = load_domain(folder / "domain.pddl")
