@@ -12,6 +12,7 @@ validating the plan (README ``## Planners``, "How a run is done").
 from __future__ import annotations
 
 import abc
+import dataclasses
 import os
 import re
 import shutil
@@ -28,6 +29,7 @@ from artiplan.plan import Plan
 if TYPE_CHECKING:
     # The sandbox (and psutil) is imported when a planner runs, not when the registry loads.
     from artiplan.engines.process import RunOutcome
+    from artiplan.pddl.names import Renaming
 
 #: Seconds VAL may take to check one plan of a task outside artiplan's fragment.
 VAL_TIMEOUT = 120
@@ -197,10 +199,32 @@ class ExternalPlanner(abc.ABC):
         refused = self.refusal(domain, problem)
         if refused is not None:
             return PlanResult(refused.status, self.name, message=refused.message)
-        return self.run((domain, problem), (domain, problem), limits)
+        return self.run_ascii((domain, problem), limits)
 
-    def run(self, files: tuple[Path, Path], task: tuple[Path, Path], limits: Limits) -> PlanResult:
-        """Run on the PDDL ``files``; the plan is validated against ``task`` (the user's)."""
+    def run_ascii(self, task: tuple[Path, Path], limits: Limits) -> PlanResult:
+        """Run on ``task``; names outside ASCII (``λ1``) are renamed for the planner and its
+        plan is read back with the original names (:mod:`artiplan.pddl.names`)."""
+        from artiplan.pddl.names import ascii_renaming
+
+        try:
+            texts = [path.read_text(encoding="utf-8-sig") for path in task]
+        except (OSError, UnicodeDecodeError):
+            return self.run(task, task, limits)  # the planner reports it its own way
+        renaming = ascii_renaming(*texts)
+        if renaming is None:
+            return self.run(task, task, limits)
+        with tempfile.TemporaryDirectory(prefix=f"artiplan-{self.name}-ascii-") as scratch:
+            files = (Path(scratch) / "domain.pddl", Path(scratch) / "problem.pddl")
+            for path, text in zip(files, texts, strict=True):
+                path.write_text(renaming.rename(text), encoding="utf-8")
+            result = self.run(files, task, limits, renaming)
+        renamed = len(renaming.aliases)
+        return dataclasses.replace(result, stats={**result.stats, "renamed_names": renamed})
+
+    def run(self, files: tuple[Path, Path], task: tuple[Path, Path], limits: Limits,
+            renaming: Renaming | None = None) -> PlanResult:
+        """Run on the PDDL ``files``; the plan is validated against ``task`` (the user's),
+        after ``renaming`` gave its names back."""
         from artiplan.engines.process import run_limited
 
         log_path = new_log_path(self.log_dir, self.name)
@@ -217,6 +241,8 @@ class ExternalPlanner(abc.ABC):
             found = self.plan_files(files[0], files[1], scratch)
             paths = sorted({p for p in found if p.is_file()}, key=natural_key)
             texts = tuple(p.read_text(encoding="utf-8", errors="replace") for p in paths)
+            if renaming is not None:
+                texts = tuple(renaming.restore(text) for text in texts)
         finally:
             shutil.rmtree(scratch, ignore_errors=True)
         return self._read(Finished(outcome, tuple(paths), texts), task, limits)

@@ -159,6 +159,7 @@ class FastDownward(ExternalPlanner):
     ) -> PlanResult:
         """FD's translator rejected the text (the authors' ``?j -joint``, say): if artiplan's
         parser reads it, run FD once more on the same task written by artiplan's writer."""
+        from artiplan.pddl.names import ascii_renaming
         from artiplan.pddl.parser import load_domain, load_problem
         from artiplan.pddl.writer import format_domain, format_problem
 
@@ -167,11 +168,15 @@ class FastDownward(ExternalPlanner):
             task = load_problem(problem, parsed)
         except ArtiplanError:
             return first
+        texts = (format_domain(parsed), format_problem(task))
+        renaming = ascii_renaming(*texts)
+        if renaming is not None:  # both at once: the authors' layout and Unicode names
+            texts = (renaming.rename(texts[0]), renaming.rename(texts[1]))
         with tempfile.TemporaryDirectory(prefix="artiplan-fd-reformat-") as scratch:
             files = (Path(scratch) / "domain.pddl", Path(scratch) / "problem.pddl")
-            files[0].write_text(format_domain(parsed), encoding="utf-8")
-            files[1].write_text(format_problem(task), encoding="utf-8")
-            retry = self.run(files, (domain, problem), limits)
+            files[0].write_text(texts[0], encoding="utf-8")
+            files[1].write_text(texts[1], encoding="utf-8")
+            retry = self.run(files, (domain, problem), limits, renaming)
         note = "FD's translator rejected the PDDL text; ran on artiplan's re-formatting of it"
         return dataclasses.replace(
             retry,

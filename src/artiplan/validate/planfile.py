@@ -24,7 +24,6 @@ _STEP = re.compile(
     r"\(\s*(?P<body>[^()]*?)\s*\)"
     rf"\s*(?:\[\s*(?P<duration>{_NUMBER})\s*\])?\s*$"
 )
-_NAME = re.compile(r"[a-z][a-z0-9_\-]*")
 
 
 def _cause(line: str) -> str:
@@ -55,13 +54,9 @@ def parse_plan(text: str, source: str = "<string>") -> Plan:
             raise PlanFileError(
                 "empty step '()': expected an action name", file=source, line=number
             )
-        for word in words:
-            if not _NAME.fullmatch(word):
-                raise PlanFileError(
-                    f"{word!r} is not a PDDL name (a letter, then letters, digits, '-' or '_')",
-                    file=source,
-                    line=number,
-                )
+        # A word is any symbol the PDDL reader takes as a name (``λ1``, ``1x``), so that
+        # every plan ``solve`` prints reads back; one the task does not declare is the
+        # validator's "unknown object" at its step.
         steps.append(PlanStep(words[0], tuple(words[1:]), number))
     return Plan(tuple(steps))
 

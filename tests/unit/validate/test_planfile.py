@@ -45,7 +45,6 @@ def test_steps_keep_file_lines() -> None:
         ("(a) extra\n", 1, "after ')'"),
         ("step 1: (a)\n", 1, "before '('"),
         ("()\n", 1, "empty step"),
-        ("(a 1x)\n", 1, "not a PDDL name"),
     ],
 )
 def test_errors_have_lines(text: str, line: int, cause: str) -> None:
