@@ -7,7 +7,7 @@ Three seeds per cell. Every instance also gets one ``exact`` run for the optimum
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -128,12 +128,15 @@ def tasks_for(
     texts: dict[str, tuple[str, str]],
     timeout: float,
     optima: dict[str, int] | None = None,
+    options: Mapping[str, tuple[tuple[str, str], ...]] | None = None,
 ) -> list[Task]:
-    """Self-contained tasks for ``keys``, with the optimum filled in where known."""
+    """Self-contained tasks for ``keys``, with the optimum filled in where known and each
+    planner's registry ``options`` (a named command planner's template)."""
     result = []
     for key in keys:
         name = instance_name(key)
         domain, problem = texts[name]
         optimum = (optima or {}).get(name)
-        result.append(Task(key, domain, problem, timeout, optimum=optimum))
+        result.append(Task(key, domain, problem, timeout, optimum=optimum,
+                           options=(options or {}).get(key.planner, ())))
     return result

@@ -29,18 +29,20 @@ class Option:
     choices: tuple[str, ...] | None = None
     metavar: str | None = None
     aliases: tuple[str, ...] = ()
+    repeat: bool = False
 
 
 def option(default: T, help: str | None = None, *, short: str | None = None,
            parse: Callable[[str], Any] | None = None, choices: tuple[str, ...] | None = None,
-           metavar: str | None = None, aliases: tuple[str, ...] = ()) -> T:
+           metavar: str | None = None, aliases: tuple[str, ...] = (), repeat: bool = False) -> T:
     """A field of a suite's options dataclass, with what the CLI needs to offer it.
 
     A ``bool`` field is a flag; ``int``, ``float``, ``str`` and ``Path`` fields (or ``None``
     able) are read as such; any other type needs ``parse``. ``aliases`` are older spellings
-    of the flag that still work.
+    of the flag that still work. A ``repeat`` field is a tuple of the values of every use of
+    the flag.
     """
-    declared = Option(help, short, parse, choices, metavar, aliases)
+    declared = Option(help, short, parse, choices, metavar, aliases, repeat)
     return field(default=default, metadata={"option": declared})
 
 
@@ -90,7 +92,20 @@ def name_list(text: str) -> tuple[str, ...]:
 
 
 @dataclass(frozen=True, slots=True)
-class SweepOptions:
+class CommandPlannerOptions:
+    """Named command planners, usable in ``--planners`` like registry names (README,
+    *Reproducing the paper*): ``--planner-cmd probe='probe -d {domain} …'``."""
+
+    planner_cmd: tuple[str, ...] = option(
+        (), "NAME='TEMPLATE': a command planner called NAME (repeatable)", repeat=True,
+        metavar="NAME=TEMPLATE")
+    plan_glob: tuple[str, ...] = option(
+        (), "NAME=GLOB: where NAME writes its plan(s) (repeatable; default {plan}*)",
+        repeat=True, metavar="NAME=GLOB")
+
+
+@dataclass(frozen=True, slots=True)
+class SweepOptions(CommandPlannerOptions):
     """Options shared by every sweep: output, planners, cutoff, parallelism, resume."""
 
     output: Path = option(Path("bench"), "output directory", short="-o")

@@ -8,19 +8,23 @@ sweeps (README, *Reproducing the paper*).
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
+from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
-from typing import Any, TextIO
+from typing import TYPE_CHECKING, Any, TextIO
 
 from artiplan.bench.experiments import instance_name, optimum_key, tasks_for
 from artiplan.bench.journal import COLUMNS, Journal, done_keys
-from artiplan.bench.options import SweepOptions
+from artiplan.bench.options import CommandPlannerOptions, SweepOptions
 from artiplan.bench.progress import Progress
 from artiplan.bench.records import RunRecord
 from artiplan.bench.runner import execute
 from artiplan.bench.spec import RunKey, Task
 from artiplan.engines.protocol import Status
 from artiplan.errors import InputError
+
+if TYPE_CHECKING:
+    from artiplan.engines.command import NamedCommand
+    from artiplan.engines.protocol import Availability
 
 #: The journals a sweep writes in its output directory.
 JOURNALS = ("results.csv", "optima.csv")
@@ -54,11 +58,40 @@ def check_sweep(options: SweepOptions) -> int:
     return jobs
 
 
-def check_known(requested: Sequence[str], option: str = "--planners") -> None:
-    """Every name in ``requested`` is a registered planner, and there is at least one."""
+def named_planners(options: CommandPlannerOptions) -> dict[str, NamedCommand]:
+    """The named command planners of ``--planner-cmd NAME=…`` (a bench has no use for the
+    unnamed ``command`` template: every planner of a sweep is a column of its own)."""
+    from artiplan.engines.command import command_options
     from artiplan.engines.registry import planner_names
 
-    known = planner_names()
+    commands = command_options(options.planner_cmd, options.plan_glob, planner_names())
+    if commands.template is not None or commands.plan_glob is not None:
+        raise InputError("--planner-cmd and --plan-glob take NAME=… in a benchmark, e.g. "
+                         "--planner-cmd probe='probe -d {domain} -i {problem} -o {plan}'")
+    return commands.named
+
+
+def planner_options(named: Mapping[str, NamedCommand]) -> dict[str, tuple[tuple[str, str], ...]]:
+    """Each named planner's registry options, as a Task carries them."""
+    return {name: command.options() for name, command in named.items()}
+
+
+def availability(name: str, named: Mapping[str, NamedCommand]) -> Availability:
+    """Whether registry planner or named command planner ``name`` can run here."""
+    from artiplan.engines.availability import planner_availability
+    from artiplan.engines.registry import create
+
+    if name in named:
+        return create(name, **dict(named[name].options())).availability()
+    return planner_availability(name)
+
+
+def check_known(requested: Sequence[str], option: str = "--planners",
+                named: Iterable[str] = ()) -> None:
+    """Every name in ``requested`` is a registered or named planner, and there is one."""
+    from artiplan.engines.registry import planner_names
+
+    known = [*planner_names(), *named]
     unknown = [p for p in requested if p not in known]
     if unknown:
         raise InputError(f"{option}: unknown planner(s) {', '.join(unknown)} "
@@ -68,12 +101,15 @@ def check_known(requested: Sequence[str], option: str = "--planners") -> None:
 
 
 def resolve_planners(requested: tuple[str, ...] | None, default: tuple[str, ...],
-                     log: TextIO) -> tuple[str, ...]:
-    """The planners to run: those requested (all must exist and be usable here), or the
-    defaults that are registered and usable (the others are named on ``log``)."""
+                     log: TextIO, named: Mapping[str, NamedCommand] | None = None
+                     ) -> tuple[str, ...]:
+    """The planners to run: those requested (all must exist and be usable here; ``named``
+    command planners too), or the defaults that are registered and usable (the others are
+    named on ``log``)."""
     from artiplan.engines.availability import planner_availability
     from artiplan.engines.registry import planner_names
 
+    named = named or {}
     known = planner_names()
     if requested is None:
         chosen = []
@@ -86,10 +122,11 @@ def resolve_planners(requested: tuple[str, ...] | None, default: tuple[str, ...]
                 log.write(f"artiplan bench: skipping planner {name}: {why}\n")
         if not chosen:
             raise InputError(f"none of the default planners can run ({', '.join(default)})")
-        return tuple(chosen)
-    check_known(requested)
+        # A planner defined with --planner-cmd NAME=… is meant to run.
+        return (*chosen, *(name for name in named if name not in chosen))
+    check_known(requested, named=named)
     for name in requested:
-        verdict = planner_availability(name)
+        verdict = availability(name, named)
         if not verdict.usable:
             raise InputError(f"planner {name} cannot run here: {verdict.reason}")
     return requested
@@ -134,6 +171,7 @@ def sweep_with_optima(
     texts: dict[str, tuple[str, str]],
     output: Path,
     timeout: float,
+    options: Mapping[str, tuple[tuple[str, str], ...]] | None = None,
     **common: Any,
 ) -> list[RunRecord]:
     """Phase 1: one exact run per instance into ``optima.csv``; phase 2: every run of ``keys``
@@ -147,5 +185,5 @@ def sweep_with_optima(
                          label="optima", **common)
     optima = {instance_name(run.key): run.length for run in optimum_runs
               if run.status is Status.SOLVED and run.length is not None}
-    return sweep(tasks_for(keys, texts, timeout, optima), output / "results.csv",
+    return sweep(tasks_for(keys, texts, timeout, optima, options), output / "results.csv",
                  label="runs", **common)

@@ -21,6 +21,14 @@ from typing import Any
 _PLAIN_TYPES: tuple[type, ...] = (int, float, str, Path)
 
 
+class _AppendTuple(argparse.Action):
+    """Like ``append``, into a tuple: the options dataclass's value, default ``()``."""
+
+    def __call__(self, parser: argparse.ArgumentParser, namespace: argparse.Namespace,
+                 values: Any, option_string: str | None = None) -> None:
+        setattr(namespace, self.dest, (*getattr(namespace, self.dest), values))
+
+
 def _converter(name: str, hint: Any, parse: Callable[[str], Any] | None) -> Callable[[str], Any]:
     """The argparse ``type`` of a field: its parser (ValueError → a usage error) or its type."""
     if parse is not None:
@@ -50,6 +58,12 @@ def add_options(parser: argparse.ArgumentParser, options_type: type[Any]) -> Non
                                 help=declared.help)
             continue
         extra: dict[str, Any] = {"metavar": declared.metavar} if declared.metavar else {}
+        if declared.repeat:  # a tuple field: each use of the flag adds one value
+            parser.add_argument(*flags, dest=field.name, action=_AppendTuple,
+                                default=field.default,
+                                type=_converter(field.name, str, declared.parse),
+                                help=declared.help, **extra)
+            continue
         parser.add_argument(*flags, dest=field.name, default=field.default,
                             type=_converter(field.name, hints[field.name], declared.parse),
                             choices=declared.choices, help=declared.help, **extra)

@@ -74,8 +74,13 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("-o", "--output", help="also write the plan to this file (atomically)")
     parser.add_argument("--json", action="store_true", help="print status, plan and stats as JSON")
     parser.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
-    parser.add_argument("--planner-cmd", help="command template (planner 'command')")
-    parser.add_argument("--plan-glob", help="where the external planner writes its plan(s)")
+    parser.add_argument(
+        "--planner-cmd", action="append", metavar="[NAME=]TEMPLATE",
+        help="command template of planner 'command', or NAME=TEMPLATE: a planner called NAME "
+        "(repeatable)")
+    parser.add_argument(
+        "--plan-glob", action="append", metavar="[NAME=]GLOB",
+        help="where the command planner (or NAME) writes its plan(s) (repeatable)")
     parser.add_argument("--fd-search", help="Fast Downward search string (planner 'fd')")
     parser.add_argument("--force", action="store_true",
                         help="generate an instance's PDDL beyond the size limit (README, Limits)")
@@ -97,14 +102,19 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
         if not args.quiet:
             options["progress"] = _progress
     else:
+        from artiplan.engines.command import command_options
+        from artiplan.engines.registry import planner_names
         from artiplan.errors import InputError
 
         if args.search or args.heuristic:
             raise InputError("--search and --heuristic apply to the builtin planner only")
+        commands = command_options(args.planner_cmd or (), args.plan_glob or (),
+                                   planner_names())
+        if args.planner in commands.named:
+            return dict(commands.named[args.planner].options())
         # Unset ones are None, which the registry drops.
-        options.update(
-            planner_cmd=args.planner_cmd, plan_glob=args.plan_glob, fd_search=args.fd_search
-        )
+        options.update(planner_cmd=commands.template, plan_glob=commands.plan_glob,
+                       fd_search=args.fd_search)
     return options
 
 

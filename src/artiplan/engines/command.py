@@ -10,8 +10,11 @@ before ``plan.10``), is the result.
 
 from __future__ import annotations
 
+import re
 import shlex
 import shutil
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from artiplan.engines.external import ExternalPlanner, Finished
@@ -99,7 +102,75 @@ class CommandPlanner(ExternalPlanner):
 
 
 def create(
-    *, cmd: str | None = None, plan_glob: str = DEFAULT_PLAN_GLOB, log_dir: Path | str | None = None
+    *, cmd: str | None = None, plan_glob: str = DEFAULT_PLAN_GLOB, name: str = "command",
+    log_dir: Path | str | None = None,
 ) -> CommandPlanner:
-    """``command``: options ``cmd`` (the template), ``plan_glob``, ``log_dir``."""
-    return CommandPlanner(cmd, plan_glob=plan_glob, log_dir=log_dir)
+    """``command``: options ``cmd`` (the template), ``plan_glob``, ``name`` (what results
+    call it: a named command planner's own name), ``log_dir``."""
+    return CommandPlanner(cmd, plan_glob=plan_glob, name=name, log_dir=log_dir)
+
+
+#: ``NAME=VALUE`` of ``--planner-cmd probe='probe …'``: a planner name, then ``=``.
+_ASSIGNMENT = re.compile(r"([a-z][a-z0-9_.-]*)=(.*)\Z", re.DOTALL)
+
+
+@dataclass(frozen=True, slots=True)
+class NamedCommand:
+    """A command planner under its own name (``--planner-cmd probe='probe -d {domain} …'``),
+    usable wherever a registry name is (README, *Reproducing the paper*)."""
+
+    name: str
+    template: str
+    plan_glob: str = DEFAULT_PLAN_GLOB
+
+    def options(self) -> tuple[tuple[str, str], ...]:
+        """The registry options that make it: ``registry.create(name, **dict(options))``."""
+        return (("cmd", self.template), ("plan_glob", self.plan_glob))
+
+
+@dataclass(frozen=True, slots=True)
+class CommandOptions:
+    """What ``--planner-cmd`` and ``--plan-glob`` say: named planners, and the template and
+    glob without a name (those of the planner ``command``)."""
+
+    named: dict[str, NamedCommand]
+    template: str | None = None
+    plan_glob: str | None = None
+
+
+def split_assignment(text: str) -> tuple[str | None, str]:
+    """``probe=probe -d …`` → (``probe``, ``probe -d …``); text without ``NAME=`` → (None, it)."""
+    match = _ASSIGNMENT.match(text)
+    return (match.group(1), match.group(2)) if match else (None, text)
+
+
+def command_options(commands: Sequence[str], globs: Sequence[str],
+                    registered: Iterable[str]) -> CommandOptions:
+    """Read the repeated ``--planner-cmd`` and ``--plan-glob`` values; a named planner may not
+    take a registered name or be given twice, and a named glob needs its named command."""
+    taken = set(registered)
+    templates: dict[str, str] = {}
+    plan_globs: dict[str, str] = {}
+    unnamed: dict[str, str] = {}
+    for flag, values, into in (("--planner-cmd", commands, templates),
+                               ("--plan-glob", globs, plan_globs)):
+        for text in values:
+            name, value = split_assignment(text)
+            if name is None:
+                if flag in unnamed:
+                    raise InputError(f"{flag} without a NAME= is given twice")
+                unnamed[flag] = value
+            elif name in into:
+                raise InputError(f"{flag}: {name} is given twice")
+            else:
+                into[name] = value
+    for name in templates:
+        if name in taken:
+            raise InputError(f"--planner-cmd: {name} is a registered planner; choose another "
+                             "name")
+    for name in plan_globs:
+        if name not in templates:
+            raise InputError(f"--plan-glob: {name} has no --planner-cmd {name}='…'")
+    named = {name: NamedCommand(name, template, plan_globs.get(name, DEFAULT_PLAN_GLOB))
+             for name, template in templates.items()}
+    return CommandOptions(named, unnamed.get("--planner-cmd"), unnamed.get("--plan-glob"))

@@ -46,14 +46,18 @@ def create(name: str, **options: Any) -> Planner:
     """Instantiate planner ``name`` with ``options``; an unknown name or option is an InputError.
 
     Options whose value is ``None`` are dropped (unset CLI options), and the CLI's option
-    names are accepted for the factories' keywords (:data:`OPTION_ALIASES`).
+    names are accepted for the factories' keywords (:data:`OPTION_ALIASES`). An unregistered
+    ``name`` given a ``cmd`` template is a named command planner
+    (:class:`~artiplan.engines.command.NamedCommand`).
     """
-    try:
-        factory = PLANNERS[name]
-    except KeyError:
-        known = ", ".join(PLANNERS) or "none"
-        raise InputError(f"unknown planner {name!r} (known: {known})") from None
     chosen = {OPTION_ALIASES.get(k, k): v for k, v in options.items() if v is not None}
+    factory = PLANNERS.get(name)
+    if factory is None and chosen.get("cmd") is not None:
+        # A named command planner (``--planner-cmd NAME=…``): the command planner, named so.
+        factory, chosen = command_planner, {**chosen, "name": name}
+    if factory is None:
+        known = ", ".join(PLANNERS) or "none"
+        raise InputError(f"unknown planner {name!r} (known: {known})")
     signature = inspect.signature(factory)
     try:
         signature.bind(**chosen)

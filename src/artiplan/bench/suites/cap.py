@@ -67,13 +67,20 @@ def render(runs: Sequence[RunRecord], cutoff: float) -> str:
 def run(options: CapOptions, log: TextIO) -> str:
     """Run the grid, then write ``report.md`` (nothing for stdout)."""
     from artiplan.bench.experiments import key_of, write_instances
-    from artiplan.bench.sweep import check_sweep, resolve_planners, sweep_with_optima
+    from artiplan.bench.sweep import (
+        check_sweep,
+        named_planners,
+        planner_options,
+        resolve_planners,
+        sweep_with_optima,
+    )
     from artiplan.fileio import atomic_write_text
     from artiplan.formulations import Model, Variant
     from artiplan.instances import cap_suite
 
     jobs = check_sweep(options)
-    planners = resolve_planners(options.planners, DEFAULT_PLANNERS, log)
+    named = named_planners(options)
+    planners = resolve_planners(options.planners, DEFAULT_PLANNERS, log, named)
     if options.seeds < 1:
         raise InputError(f"--seeds must be at least 1, got {options.seeds}")
     try:
@@ -93,7 +100,8 @@ def run(options: CapOptions, log: TextIO) -> str:
     (output / "instances").mkdir(exist_ok=True)
     texts = write_instances(instances, output / "instances")
     keys = [key_of(i, "cap", p) for i in instances for p in planners]
-    runs = sweep_with_optima(keys, texts, output, timeout, resume=options.resume, jobs=jobs,
+    runs = sweep_with_optima(keys, texts, output, timeout, planner_options(named),
+                             resume=options.resume, jobs=jobs,
                              dask_address=options.dask, stream=log,
                              retry_errors=options.retry_errors)
     atomic_write_text(output / "report.md", render(runs, timeout))

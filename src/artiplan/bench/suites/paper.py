@@ -43,12 +43,11 @@ class PaperOptions(SweepOptions):
 
 def config_from(options: PaperOptions, log: TextIO) -> PaperConfig:
     """The configuration the options describe."""
-    from artiplan.bench.sweep import resolve_planners
+    from artiplan.bench.sweep import named_planners, resolve_planners
 
     config = PaperConfig.quick() if options.quick else PaperConfig()
-    changes: dict[str, Any] = {"variant": options.variant,
-                               "planners": resolve_planners(options.planners, config.planners,
-                                                            log)}
+    planners = resolve_planners(options.planners, config.planners, log, named_planners(options))
+    changes: dict[str, Any] = {"variant": options.variant, "planners": planners}
     if options.timeout is not None:
         changes["timeout"] = options.timeout
     if options.joints is not None:
@@ -77,7 +76,12 @@ def config_from(options: PaperOptions, log: TextIO) -> PaperConfig:
 def run(options: PaperOptions, log: TextIO) -> str:
     """Run the sweep, then write ``report.md`` and the figures (nothing for stdout)."""
     from artiplan.bench import plots, report
-    from artiplan.bench.sweep import check_sweep, sweep_with_optima
+    from artiplan.bench.sweep import (
+        check_sweep,
+        named_planners,
+        planner_options,
+        sweep_with_optima,
+    )
     from artiplan.fileio import atomic_write_text
 
     jobs = check_sweep(options)
@@ -88,7 +92,9 @@ def run(options: PaperOptions, log: TextIO) -> str:
     output.mkdir(exist_ok=True)
     (output / "instances").mkdir(exist_ok=True)
     texts = prepare_instances(keys, output / "instances")
-    runs = sweep_with_optima(keys, texts, output, config.timeout, resume=options.resume,
+    options_of = planner_options(named_planners(options))
+    runs = sweep_with_optima(keys, texts, output, config.timeout, options_of,
+                             resume=options.resume,
                              jobs=jobs, dask_address=options.dask, stream=log,
                              retry_errors=options.retry_errors)
     # Tables and colours follow the planners' order on the command line, not run order.

@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
 
 from artiplan import values
-from artiplan.bench.options import option
+from artiplan.bench.options import CommandPlannerOptions, option
 
 if TYPE_CHECKING:
     from artiplan.bench.records import RunRecord
@@ -25,7 +25,7 @@ DEFAULT_PLANNERS = "fd-lama-first,fd-lama,lpg,bfws,siw,builtin,exact"
 
 
 @dataclass(frozen=True, slots=True)
-class PlannersOptions:
+class PlannersOptions(CommandPlannerOptions):
     """The options of ``bench planners``."""
 
     model: str = option("conditional", choices=("basic", "conditional"))
@@ -76,22 +76,23 @@ def run(options: PlannersOptions, log: TextIO) -> str:
 
     from artiplan.bench.spec import RunKey, Task
     from artiplan.bench.stats import median
-    from artiplan.bench.sweep import check_known
+    from artiplan.bench.sweep import availability, check_known, named_planners, planner_options
     from artiplan.bench.worker import run_task
-    from artiplan.engines.availability import planner_availability
     from artiplan.fileio import atomic_write_text
     from artiplan.formulations import Model, Variant
     from artiplan.instances import generate_instance, write_instance_files
     from artiplan.instances.size import BENCH_HINT, check_task_size
 
+    named = named_planners(options)
     names = [name.strip() for name in options.planners.split(",") if name.strip()]
-    check_known(names)
-    check_known([options.reference], "--reference")
+    check_known(names, named=named)
+    check_known([options.reference], "--reference", named)
     check_task_size(Model(options.model), Variant(options.variant), options.joints,
                     options.step, hint=BENCH_HINT)
     if options.reference not in names:
         names.insert(0, options.reference)
-    usable = [name for name in names if planner_availability(name).usable]
+    usable = [name for name in names if availability(name, named).usable]
+    options_of = planner_options(named)
     runs: dict[str, list[RunRecord]] = {name: [] for name in usable}
     with tempfile.TemporaryDirectory(prefix="artiplan-bench-planners-") as scratch:
         for seed in range(1, options.seeds + 1):
@@ -103,7 +104,8 @@ def run(options: PlannersOptions, log: TextIO) -> str:
             for name in usable:
                 key = RunKey("planners", options.model, options.variant, options.joints,
                              options.step, seed, name)
-                runs[name].append(run_task(Task(key, domain, problem, options.cpu_limit)))
+                runs[name].append(run_task(Task(key, domain, problem, options.cpu_limit,
+                                                options=options_of.get(name, ()))))
     lines = [
         f"# planners: {options.model} ({options.variant}), {options.joints} joints at "
         f"{options.step}°, seeds 1..{options.seeds}, CPU limit {options.cpu_limit:g} s; "

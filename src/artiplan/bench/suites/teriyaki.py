@@ -6,7 +6,7 @@ Each run also carries the length of Probe's plan from the data set
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
@@ -94,7 +94,7 @@ def render(runs: Sequence[RunRecord], cutoff: float) -> str:
 
 
 def _tasks(data: Path, problem_files: Sequence[Path], planners: Sequence[str],
-           timeout: float) -> list[Task]:
+           timeout: float, options: Mapping[str, tuple[tuple[str, str], ...]]) -> list[Task]:
     from artiplan.bench.spec import RunKey, Task
 
     domain_text = (data / "domains" / "domain_m_0.pddl").read_text(encoding="utf-8")
@@ -107,17 +107,24 @@ def _tasks(data: Path, problem_files: Sequence[Path], planners: Sequence[str],
         for planner in planners:
             key = RunKey("teriyaki", "m_0", "authors", 3, 15, number, planner)
             tasks.append(Task(key, domain_text, path.read_text(encoding="utf-8"), timeout,
-                              extra=extra))
+                              extra=extra, options=options.get(planner, ())))
     return tasks
 
 
 def run(options: TeriyakiOptions, log: TextIO) -> str:
     """Run the planners on every domain_m_0 problem; write results.csv and report.md."""
-    from artiplan.bench.sweep import check_sweep, resolve_planners, sweep
+    from artiplan.bench.sweep import (
+        check_sweep,
+        named_planners,
+        planner_options,
+        resolve_planners,
+        sweep,
+    )
     from artiplan.fileio import atomic_write_text
 
     jobs = check_sweep(options)
-    planners = resolve_planners(options.planners, DEFAULT_PLANNERS, log)
+    named = named_planners(options)
+    planners = resolve_planners(options.planners, DEFAULT_PLANNERS, log, named)
     data = options.data
     if not (data / "domains" / "domain_m_0.pddl").exists():
         raise InputError("the data set has no domains/domain_m_0.pddl", file=str(data))
@@ -129,7 +136,7 @@ def run(options: TeriyakiOptions, log: TextIO) -> str:
     if not problem_files:
         raise InputError("the data set has no problems/p*.pddl", file=str(data))
     timeout = options.timeout if options.timeout is not None else 60.0
-    tasks = _tasks(data, problem_files, planners, timeout)
+    tasks = _tasks(data, problem_files, planners, timeout, planner_options(named))
     output = options.output
     output.mkdir(exist_ok=True)
     runs = sweep(tasks, output / "results.csv", resume=options.resume, jobs=jobs,
