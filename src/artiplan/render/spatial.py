@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
+from artiplan.fileio import output_path
 from artiplan.model import CUBE_GROUP, ArticulatedObject, Side, SpatialConfiguration, SpatialTurn
 from artiplan.model.spatial import spatial_joint_positions
 
@@ -150,7 +151,8 @@ def shapes_png(obj: ArticulatedObject, initial: SpatialConfiguration,
     fig.text(0.5, 0.915, "j1 is the square; the spike on each link is its top face's normal "
              "(its roll); the grey square is the table plane z = 0", ha="center", fontsize=9,
              color="0.3")
-    fig.savefig(path)
+    with output_path(path) as tmp:
+        fig.savefig(tmp)
     plt.close(fig)
 
 
@@ -215,5 +217,7 @@ def plan_gif(obj: ArticulatedObject, initial: SpatialConfiguration,
     plt.close(fig)
     durations = [frame_ms] * len(images)
     durations[0] = durations[-1] = frame_ms * 5  # linger on the initial and final pictures
-    images[0].save(path, save_all=True, append_images=images[1:], duration=durations, loop=0)
+    with output_path(path) as tmp:
+        images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:],
+                       duration=durations, loop=0)
     return len(images)

@@ -12,12 +12,13 @@ unsolved run counted at the cutoff), the mean plan length and its mean ratio to 
 from __future__ import annotations
 
 import statistics
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
-from artiplan.bench.options import SweepOptions, int_list, name_list, option
+from artiplan import values
+from artiplan.bench.options import SweepOptions, joints_list, name_list, option
 from artiplan.errors import InputError
 
 if TYPE_CHECKING:
@@ -45,8 +46,10 @@ class SpatialGrid:
         """CI size: j* 2..4, one seed, a 20 s cutoff."""
         return cls(joints=(2, 3, 4), seeds=(1,), timeout=20.0)
 
-    def tasks(self) -> list[Task]:
-        """One task per planner and instance, the optimum filled in where it is known."""
+    def tasks(self, options: Mapping[str, tuple[tuple[str, str], ...]] | None = None
+              ) -> list[Task]:
+        """One task per planner and instance, the optimum filled in where it is known, with
+        each planner's registry ``options`` (a named command planner's template)."""
         from artiplan.bench.spec import RunKey, Task
         from artiplan.exact.spatial import spatial_optimum, upper_bound
         from artiplan.formulations import SpatialModel
@@ -63,7 +66,8 @@ class SpatialGrid:
                              ("upper_bound", str(upper_bound(instance))))
                     tasks += [Task(RunKey(EXPERIMENT, model, "exact", joints, 90, seed, planner),
                                    domain, problem, self.timeout,
-                                   optimum=optimum.length if optimum else None, extra=extra)
+                                   optimum=optimum.length if optimum else None, extra=extra,
+                                   options=(options or {}).get(planner, ()))
                               for planner in self.planners]
         return tasks
 
@@ -164,8 +168,10 @@ class SpatialOptions(SweepOptions):
     output: Path = option(Path("bench-spatial"), "output directory (default bench-spatial)",
                           short="-o")
     quick: bool = option(False, "CI size: j* 2..4, one seed, 20 s cutoff")
-    joints: tuple[int, ...] | None = option(None, "the j* values (default 2..8)", parse=int_list)
-    seeds: int | None = option(None, "instances per cell, seeds 1..N (default 3)")
+    joints: tuple[int, ...] | None = option(None, "the j* values (default 2..8)",
+                                            parse=joints_list)
+    seeds: int | None = option(None, "instances per cell, seeds 1..N (default 3)",
+                               parse=values.count)
     models: tuple[str, ...] | None = option(None, "basic3d,conditional3d (default both)",
                                             parse=name_list)
 
@@ -174,11 +180,13 @@ def grid_from(options: SpatialOptions, log: TextIO) -> SpatialGrid:
     """The grid the options describe."""
     import dataclasses
 
-    from artiplan.bench.sweep import resolve_planners
+    from artiplan.bench.sweep import named_planners, resolve_planners
+    from artiplan.formulations import SpatialModel
+    from artiplan.instances.size import BENCH_HINT, check_spatial_size
 
     grid = SpatialGrid.quick() if options.quick else SpatialGrid()
-    changes: dict[str, Any] = {"planners": resolve_planners(options.planners, grid.planners,
-                                                            log)}
+    planners = resolve_planners(options.planners, grid.planners, log, named_planners(options))
+    changes: dict[str, Any] = {"planners": planners}
     if options.timeout is not None:
         changes["timeout"] = options.timeout
     if options.joints is not None:
@@ -194,19 +202,23 @@ def grid_from(options: SpatialOptions, log: TextIO) -> SpatialGrid:
         if unknown or not options.models:
             raise InputError("--models: choose among basic3d, conditional3d")
         changes["models"] = options.models
-    return dataclasses.replace(grid, **changes)
+    grid = dataclasses.replace(grid, **changes)
+    for model in grid.models:
+        for joints in grid.joints:
+            check_spatial_size(SpatialModel(model), joints, hint=BENCH_HINT)
+    return grid
 
 
 def run(options: SpatialOptions, log: TextIO) -> str:
     """Run the grid; write ``results.csv``, ``report.md`` and ``spatial.png`` (nothing for
     stdout)."""
     from artiplan.bench.journal import COLUMNS
-    from artiplan.bench.sweep import check_sweep, sweep
+    from artiplan.bench.sweep import check_sweep, named_planners, planner_options, sweep
     from artiplan.fileio import atomic_write_text
 
     jobs = check_sweep(options)
     grid = grid_from(options, log)
-    tasks = grid.tasks()
+    tasks = grid.tasks(planner_options(named_planners(options)))
     options.output.mkdir(exist_ok=True)
     runs = sweep(tasks, options.output / "results.csv", resume=options.resume, jobs=jobs,
                  dask_address=options.dask, stream=log, label="3d runs",
