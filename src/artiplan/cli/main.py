@@ -24,6 +24,7 @@ COMMANDS: dict[str, str] = {
     "bench": "artiplan.cli.bench",
     "demo": "artiplan.cli.demo",
     "draw": "artiplan.cli.draw",
+    "fuzz": "artiplan.cli.fuzz",
     "generate": "artiplan.cli.generate",
     "planners": "artiplan.cli.planners",
     "ros": "artiplan.cli.ros",
@@ -41,16 +42,18 @@ class _Parser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The full argument parser, with every subcommand registered."""
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """The full argument parser, with every subcommand registered (or only ``only``: a
+    command line that names its subcommand needs no other module imported)."""
     parser = _Parser(
         prog="artiplan",
         description="Plan robot manipulation of articulated objects with PDDL planners.",
     )
     parser.add_argument("--version", action="version", version=f"artiplan {__version__}")
     subparsers = parser.add_subparsers(dest="command", metavar="COMMAND")
-    for module_name in COMMANDS.values():
-        importlib.import_module(module_name).add_parser(subparsers)
+    for name, module_name in COMMANDS.items():
+        if only is None or name == only:
+            importlib.import_module(module_name).add_parser(subparsers)
     return parser
 
 
@@ -66,8 +69,11 @@ def _terminate(signum: int, frame: object) -> None:
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the process exit code (see the README's table)."""
-    parser = build_parser()
-    args = parser.parse_args(argv)
+    given = list(sys.argv[1:] if argv is None else argv)
+    # Every run of a subcommand would otherwise import every subcommand's module (bench
+    # suites, formulations, robot backends) just to build its parser.
+    parser = build_parser(given[0] if given and given[0] in COMMANDS else None)
+    args = parser.parse_args(given)
     if not getattr(args, "func", None):
         parser.print_help(sys.stderr)
         return 2
