@@ -9,7 +9,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 PYTEST_WORKERS ?= 2
 EGL_PACKAGES := libegl1 libgl1-mesa-dri
 
-.PHONY: setup demo test lint typecheck unit
+.PHONY: setup demo test lint typecheck unit fuzz
 
 $(STAMP): pyproject.toml Makefile
 	@# gringo for the ASP checks; libegl1 and libgl1-mesa-dri for MuJoCo's headless (EGL) rendering.
@@ -35,3 +35,14 @@ unit: setup
 	$(BIN)/pytest -n $(PYTEST_WORKERS) tests
 
 test: lint typecheck unit
+
+# The long fuzz run (README, "Fuzzing"); the short one (200 cases) is part of `make test`.
+FUZZ_CASES  ?= 5000
+FUZZ_SEED   ?= 1
+FUZZ_BUDGET ?= 10800
+TERIYAKI    := ../shared/external/teriyaki
+
+fuzz: setup
+	$(BIN)/artiplan fuzz --cases $(FUZZ_CASES) --seed $(FUZZ_SEED) --budget $(FUZZ_BUDGET) \
+	    --jobs $(PYTEST_WORKERS) --timeout 20 --memory 2000 --corpus tests/fixtures/pddl \
+	    $(if $(wildcard $(TERIYAKI)/domains),--teriyaki $(TERIYAKI)) -o fuzz-report

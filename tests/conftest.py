@@ -17,3 +17,9 @@ def teriyaki() -> Path:
     if not TERIYAKI.is_dir():
         pytest.skip("../shared/external/teriyaki is absent: the authors' data set is not here")
     return TERIYAKI
+
+
+@pytest.fixture(scope="session")
+def teriyaki_if_present() -> Path | None:
+    """The authors' data set when it is here, else None (for tests that only add it)."""
+    return TERIYAKI if TERIYAKI.is_dir() else None
