@@ -15,7 +15,9 @@ Interface (all names under ``/artiplan``):
   the next action or replans; on anything else it replans.
 * ``plan_status`` (``std_msgs/String``, published): JSON status changes (``planned``,
   ``replanned``, ``goal reached``, ``failed``, and ``blocked`` with the refusals when no
-  remaining rotation can be executed — no arm pair reaches, or the motion would touch).
+  remaining rotation can be executed — no arm pair reaches, or the motion would touch);
+  ``rejected`` with the topic and reason for a malformed or stray message
+  (:mod:`artiplan.robot.ros_inbox`).
 
 The logic is :class:`~artiplan.robot.ros_session.PlanningSession`; this module only wires
 it to rclpy.
@@ -23,17 +25,16 @@ it to rclpy.
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from typing import Any
 
 from artiplan.engines import registry
+from artiplan.robot.ros_inbox import Inbox, RawPose
 from artiplan.robot.ros_session import (
     ActionMessage,
     NodeConfig,
     Outgoing,
     PlanningSession,
-    TagPoses,
     perceived_configuration,
     yaw_degrees,
 )
@@ -43,10 +44,8 @@ TOPIC = "/artiplan"
 __all__ = ["TOPIC", "NodeConfig", "make_node", "perceived_configuration", "yaw_degrees"]
 
 
-def _tag_poses(msg: Any) -> TagPoses:
-    poses = msg.poses
-    yaws = tuple(yaw_degrees(p.orientation.z, p.orientation.w) for p in poses)
-    return TagPoses(yaws, tuple((p.position.x, p.position.y) for p in poses))
+def _raw_poses(msg: Any) -> list[RawPose]:
+    return [(p.position.x, p.position.y, p.orientation.z, p.orientation.w) for p in msg.poses]
 
 
 class _Wiring:
@@ -58,6 +57,7 @@ class _Wiring:
         from std_srvs.srv import Trigger
 
         self.node, self.session, self.string = node, session, String
+        self.inbox = Inbox(session)
         node.create_subscription(PoseArray, f"{TOPIC}/link_poses", self.on_poses, 10)
         node.create_subscription(String, f"{TOPIC}/action_feedback", self.on_feedback, 10)
         self.dispatch_pub = node.create_publisher(String, f"{TOPIC}/action_dispatch", 10)
@@ -71,15 +71,10 @@ class _Wiring:
             topic.publish(self.string(data=message.to_json()))
 
     def on_poses(self, msg: Any) -> None:
-        joints = self.session.config.obj.joints
-        if len(msg.poses) != joints:
-            self.node.get_logger().warn(f"expected {joints} link poses")
-            return
-        self.publish(self.session.on_poses(_tag_poses(msg)))
+        self.publish(self.inbox.poses(_raw_poses(msg)))
 
     def on_feedback(self, msg: Any) -> None:
-        feedback = json.loads(msg.data)
-        self.publish(self.session.on_feedback(feedback.get("id"), feedback.get("status")))
+        self.publish(self.inbox.feedback(msg.data))
 
     def _respond(self, response: Any, answer: tuple[bool, str, list[Outgoing]]) -> Any:
         response.success, response.message, messages = answer

@@ -47,6 +47,7 @@ class NodeStatus(enum.Enum):
     GOAL_REACHED = "goal reached"
     FAILED = "failed"
     BLOCKED = "blocked"  # no remaining rotation can be executed: nothing is dispatched
+    REJECTED = "rejected"  # a malformed or stray message (artiplan.robot.ros_inbox)
 
 
 @dataclass(frozen=True, slots=True)
@@ -144,6 +145,10 @@ class PlanningSession:
             return []
         (action_id, status), self.waiting = self.waiting, None
         return self.on_feedback(action_id, status)
+
+    def in_flight(self) -> int | None:
+        """The id of the action dispatched and not yet judged, if any."""
+        return None if self.current is None else self.current[0]
 
     def _perceived(self, tags: TagPoses) -> Configuration:
         return perceived_configuration(self.config.model, self.config.grid, tags.yaws)
