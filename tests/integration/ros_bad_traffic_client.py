@@ -15,10 +15,9 @@ import sys
 import time
 
 import rclpy
-from geometry_msgs.msg import Pose as PoseMsg
 from geometry_msgs.msg import PoseArray
+from ros_clients import call, pose_array
 from std_msgs.msg import String
-from std_srvs.srv import Trigger
 
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.robot.scene import Pose
@@ -39,26 +38,11 @@ def main() -> int:
     )
 
     def poses(count: int | None = None, bad: float | None = None) -> PoseArray:
-        msg = PoseArray()
-        for (x, y), theta in zip(pose.midpoints(obj), pose.orientations, strict=True):
-            p = PoseMsg()
-            p.position.x, p.position.y = x, y
-            p.orientation.z = math.sin(math.radians(theta) / 2)
-            p.orientation.w = math.cos(math.radians(theta) / 2)
-            msg.poses.append(p)
+        msg = pose_array(obj, pose)
         if bad is not None:
             msg.poses[1].orientation.z = bad
         msg.poses = msg.poses[:count]
         return msg
-
-    def call(name: str) -> bool:
-        client = node.create_client(Trigger, name)
-        if not client.wait_for_service(timeout_sec=20.0):
-            return False
-        future = client.call_async(Trigger.Request())
-        rclpy.spin_until_future_complete(node, future, timeout_sec=30.0)
-        result = future.result()
-        return bool(result.success) if result else False
 
     def settle(seconds: float) -> None:
         end = time.monotonic() + seconds
@@ -69,7 +53,7 @@ def main() -> int:
     while time.monotonic() < deadline and not planned:
         poses_pub.publish(poses())
         settle(0.3)
-        planned = call("/artiplan/plan")
+        planned = call(node, "/artiplan/plan")[0]
 
     def flood() -> None:
         started = time.monotonic()
@@ -103,7 +87,7 @@ def main() -> int:
         settle(1.0)
         poses_pub.publish(poses())
         settle(0.3)
-        report[name] = {"statuses": statuses[before:], "serving": call("/artiplan/plan")}
+        report[name] = {"statuses": statuses[before:], "serving": call(node, "/artiplan/plan")[0]}
     print(json.dumps(report))
     node.destroy_node()
     rclpy.shutdown()

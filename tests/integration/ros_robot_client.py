@@ -9,15 +9,13 @@ Prints one JSON line with what happened; exit status 0 iff the true object reach
 from __future__ import annotations
 
 import json
-import math
 import sys
 import time
 
 import rclpy
-from geometry_msgs.msg import Pose as PoseMsg
 from geometry_msgs.msg import PoseArray
+from ros_clients import call, pose_array
 from std_msgs.msg import String
-from std_srvs.srv import Trigger
 
 from artiplan.model import ArticulatedObject, Configuration, Grid, Side
 from artiplan.robot.scene import Pose
@@ -37,14 +35,7 @@ def main() -> int:
     pending: list[tuple[float, int]] = []
 
     def publish_poses() -> None:
-        msg = PoseArray()
-        for (x, y), theta in zip(pose.midpoints(obj), pose.orientations, strict=True):
-            p = PoseMsg()
-            p.position.x, p.position.y = x, y
-            p.orientation.z = math.sin(math.radians(theta) / 2)
-            p.orientation.w = math.cos(math.radians(theta) / 2)
-            msg.poses.append(p)
-        poses_pub.publish(msg)
+        poses_pub.publish(pose_array(obj, pose))
 
     def on_dispatch(msg: String) -> None:
         nonlocal pose
@@ -61,22 +52,13 @@ def main() -> int:
         String, "/artiplan/plan_status", lambda m: statuses.append(json.loads(m.data)), 10
     )
 
-    def call(name: str) -> tuple[bool, str]:
-        client = node.create_client(Trigger, name)
-        if not client.wait_for_service(timeout_sec=20.0):
-            return False, f"{name}: no service"
-        future = client.call_async(Trigger.Request())
-        rclpy.spin_until_future_complete(node, future, timeout_sec=30.0)
-        result = future.result()
-        return (bool(result.success), str(result.message)) if result else (False, "timeout")
-
     deadline = time.monotonic() + 60.0
     planned = (False, "")
     while time.monotonic() < deadline and not planned[0]:
         publish_poses()
         rclpy.spin_once(node, timeout_sec=0.3)
-        planned = call("/artiplan/plan")
-    dispatch = call("/artiplan/dispatch")
+        planned = call(node, "/artiplan/plan")
+    dispatch = call(node, "/artiplan/dispatch")
     while time.monotonic() < deadline:
         rclpy.spin_once(node, timeout_sec=0.05)
         for due, action_id in list(pending):
