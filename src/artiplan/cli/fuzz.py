@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -43,6 +44,14 @@ def add_parser(subparsers: Any) -> None:
     parser.set_defaults(func=run)
 
 
+def _hypothesis_home(directory: str) -> None:
+    try:
+        from hypothesis.configuration import set_hypothesis_home_dir
+    except ImportError:
+        return  # draw_cases says that hypothesis is missing
+    set_hypothesis_home_dir(directory)
+
+
 def run(args: argparse.Namespace) -> int:
     """Run the cases; print the summary."""
     from artiplan.errors import InputError
@@ -59,7 +68,9 @@ def run(args: argparse.Namespace) -> int:
     corpus = load_corpus(args.corpus, args.teriyaki)
     config = FuzzConfig(args.cases, args.seed, args.jobs,
                         Limits(args.timeout, args.memory), args.output, args.budget)
-    report = run_fuzz(config, corpus, sys.stderr)
+    with tempfile.TemporaryDirectory(prefix="artiplan-hypothesis-") as home:
+        _hypothesis_home(home)  # its caches go there, not into the caller's directory
+        report = run_fuzz(config, corpus, sys.stderr)
     summary = report.summary()
     if args.output is not None:
         write_output(args.output / "summary.md", summary)

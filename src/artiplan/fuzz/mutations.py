@@ -189,7 +189,7 @@ def _step(text: bytes, m: Mutation, problem: bytes) -> bytes:
     step = _pick(steps, m.a)
     if step is None:
         return text + b"\n(" + (m.data or b"zzz") + b")\n"
-    words = step.group(1).split()
+    words = step.group(1).split() or [b"()"]  # an empty step gets a word to edit
     if m.kind is Kind.PLAN_UNKNOWN_ACTION:
         words[:1] = [b"no-such-action"]
     elif m.kind is Kind.PLAN_ARITY:

@@ -171,7 +171,10 @@ def judge(number: int, case: Case, corpus: Sequence[Seed], limits: Limits,
     (directory / "out").mkdir()
     output = directory / "out" / "plan.ipc"
     try:
-        paths = write_files(directory, case_files(case, corpus))
+        try:
+            paths = write_files(directory, case_files(case, corpus))
+        except Exception as exc:  # a bug of the harness: reported as a failing case
+            return Verdict(number, (), -1, 0.0, f"harness error: {type(exc).__name__}: {exc}")
         argv = _argv(case, paths, output, limits)
         wall = limits.timeout + GRACE if argv[0] == "solve" else 60 + GRACE
         code, seconds, stdout, stderr = run(argv, limits, wall)

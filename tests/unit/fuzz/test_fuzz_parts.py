@@ -40,6 +40,14 @@ def test_every_mutation_changes_something(kind: Kind) -> None:
     assert mutated != files, kind
 
 
+@pytest.mark.parametrize("kind", [k for k in Kind if k.value.startswith("plan-")])
+def test_plan_edits_take_empty_steps_and_plans(kind: Kind) -> None:
+    for plan in (b"()\n", b"", b"0 : ()\n(a)\n"):
+        for b in range(4):
+            assert isinstance(mutate({"plan": plan}, Mutation(kind, "plan", b=b), {})["plan"],
+                              bytes)
+
+
 def test_deep_nesting_goes_past_the_bound() -> None:
     files = {"domain": TEXT}
     deepest = 0
