@@ -144,6 +144,8 @@ def read_json(text: str, source: str = "<string>") -> Any:
     except RecursionError:
         # json's decoder recurses per nested array or object; no instance nests beyond 3.
         raise InputError("malformed JSON: nested too deeply", file=source) from None
+    except ValueError as exc:  # an integer of over 4300 digits, which Python will not read
+        raise InputError(f"malformed JSON: {exc}".split(";")[0], file=source) from None
 
 
 def instance_from_json(text: str, source: str = "<string>") -> Instance:

@@ -42,14 +42,23 @@ def _numeric_fluents(what: str, line: int, scope: Scope) -> UnsupportedError:
     )
 
 
+#: The longest number literal read: costs beyond 10¹⁸ mean nothing to any planner, and
+#: Python refuses to convert integers of over 4300 digits.
+MAX_DIGITS = 18
+
+
 def read_number(node: SExpr, scope: Scope, what: str) -> int:
     """A non-negative integer literal (Fast Downward refuses fractions and negatives)."""
     if isinstance(node, SList):
         raise scope.syntax(f"expected a number as {what} but found a '(' list", node.line)
     text = node.text
-    if text.isdigit():
+    if text.isascii() and text.lstrip("-").replace(".", "", 1).isdigit() and len(
+            text) > MAX_DIGITS:
+        raise scope.semantic(f"{what} has {len(text)} characters; numbers have at most "
+                             f"{MAX_DIGITS} digits", node.line)
+    if text.isascii() and text.isdigit():
         return int(text)
-    if text.lstrip("-").replace(".", "", 1).isdigit():
+    if text.isascii() and text.lstrip("-").replace(".", "", 1).isdigit():
         if text.startswith("-"):
             raise scope.semantic(f"{what} must not be negative, but is {text}", node.line)
         number = float(text)
