@@ -203,6 +203,10 @@ class _Explorer:
             for ei in range(len(a.effects))
         }
         self.triggers: dict[str, list[tuple[Rule, int]]] = {}
+        # One join can enumerate millions of bindings (a forall over many objects), so the
+        # deadline is also checked as the joins work, not only between facts.
+        self.deadline: float | None = None
+        self.work = 0
         for rule in rules:
             for i, (pred, _) in enumerate(rule.body):
                 self.triggers.setdefault(pred, []).append((rule, i))
@@ -233,6 +237,10 @@ class _Explorer:
         else:
             candidates = self.by_pred.get(step.predicate, [])
         for fact in candidates:
+            self.work += 1
+            if not self.work & 0xFFF and self.deadline is not None and (
+                    time.perf_counter() > self.deadline):
+                raise GroundingTimeout
             if any(fact[p + 1] != val for p, val in required):
                 continue
             assigned: list[int] = []
@@ -262,6 +270,7 @@ class _Explorer:
         return True
 
     def run(self, rules: list[Rule], deadline: float | None = None) -> Reachability:
+        self.deadline = deadline
         for rule in rules:
             # A rule without body atoms (no parameters, no positive precondition) fires once.
             if not rule.body and self.passes(rule.filters, []):

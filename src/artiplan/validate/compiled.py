@@ -10,10 +10,12 @@ macro domain's ``forall (?js ?a5 ?a6 ?a7 ?a8)`` costs a few lookups, not 24⁴ b
 from __future__ import annotations
 
 import itertools
+import math
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
+from artiplan.errors import TooLargeError
 from artiplan.pddl.syntax import (
     And,
     AndEffect,
@@ -198,6 +200,11 @@ class _Level:
     binds: tuple[tuple[int, str, TypeRef, bool], ...]  # (position, variable, type, first use)
 
 
+#: The most bindings a quantifier tries per evaluation when no state atom narrows them (a
+#: few seconds of Python); ``forall (?a ?b ?c ?d)`` over 60 objects would try 13 million.
+MAX_BINDINGS = 1_000_000
+
+
 class Binder:
     """Enumerates bindings of quantified variables: joins over generator atoms, then types.
 
@@ -283,6 +290,12 @@ class Binder:
             yield env
             return
         domains = [self.world.objects_of_type.get(v.type, ()) for v in self._rest]
+        if math.prod(len(d) for d in domains) > MAX_BINDINGS:
+            names = " ".join(v.name for v in self._rest)
+            raise TooLargeError(
+                f"refused: the quantifier over {names} (line {self._rest[0].line}) would try "
+                f"{math.prod(len(d) for d in domains):,} bindings that the state does not "
+                f"narrow down; the limit is {MAX_BINDINGS:,}")
         for values in itertools.product(*domains):
             extended = dict(env)
             extended.update(zip((v.name for v in self._rest), values, strict=True))
