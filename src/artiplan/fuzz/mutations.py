@@ -48,6 +48,8 @@ class Kind(enum.Enum):
     HUGE_NUMBER = "huge-number"
     NUMBER_EDIT = "number-edit"
     DEEP_NESTING = "deep-nesting"
+    MANY_OBJECTS = "many-objects"
+    QUANTIFY = "quantify"
     TRUNCATE = "truncate"
     EMPTY = "empty"
     SWAP_FILES = "swap-files"
@@ -60,6 +62,7 @@ class Kind(enum.Enum):
     PLAN_GARBAGE = "plan-garbage"
     PLAN_REVERSE = "plan-reverse"
     PLAN_REPEAT_STEP = "plan-repeat-step"
+    PLAN_LONG = "plan-long"
 
 
 @dataclass(frozen=True, slots=True)
@@ -154,6 +157,33 @@ def _nest(text: bytes, m: Mutation) -> bytes:
     return text[:start] + wrapper * count + text[start:end] + closing * count + text[end:]
 
 
+#: How many objects MANY_OBJECTS adds, and how many variables QUANTIFY binds.
+OBJECT_COUNTS: tuple[int, ...] = (60, 500, 5_000)
+QUANTIFIED: tuple[int, ...] = (2, 3, 4)
+
+
+def _many_objects(text: bytes, m: Mutation) -> bytes:
+    """New objects of the first declared type, after ``(:objects``."""
+    at = text.find(b"(:objects")
+    if at < 0:
+        return text
+    count = OBJECT_COUNTS[m.b % len(OBJECT_COUNTS)]
+    names = b" ".join(b"fz%d" % i for i in range(count))
+    end = at + len(b"(:objects")
+    return text[:end] + b" " + names + text[end:]
+
+
+def _quantify(text: bytes, m: Mutation) -> bytes:
+    """A list wrapped in ``forall`` over variables it does not use (nothing narrows them)."""
+    opens = [match.start() for match in re.finditer(rb"\(", text)]
+    if not opens:
+        return text
+    start = opens[m.a % len(opens)]
+    end = _matching(text, start)
+    names = b" ".join(b"?fz%d" % i for i in range(QUANTIFIED[m.b % len(QUANTIFIED)]))
+    return text[:start] + b"(forall (" + names + b") " + text[start:end] + b")" + text[end:]
+
+
 def _bytes(text: bytes, m: Mutation) -> bytes:
     at = m.a % (len(text) + 1)
     if m.kind is Kind.RANDOM_BYTES:
@@ -210,6 +240,10 @@ def _reverse(text: bytes, m: Mutation) -> bytes:
     return b"\n".join(reversed(text.split(b"\n")))
 
 
+def _long(text: bytes, m: Mutation) -> bytes:
+    return text * (10 + m.b % 1000)
+
+
 _WHOLE_TEXT: dict[Kind, Callable[[bytes], bytes]] = {
     Kind.BOM: lambda text: b"\xef\xbb\xbf" + text,
     Kind.CRLF: lambda text: text.replace(b"\n", b"\r\n"),
@@ -225,7 +259,10 @@ _EDITS: dict[Kind, Callable[[bytes, Mutation], bytes]] = {
     Kind.PAREN_DELETE: _paren_delete,
     Kind.NUMBER_EDIT: _number,
     Kind.DEEP_NESTING: _nest,
+    Kind.MANY_OBJECTS: _many_objects,
+    Kind.QUANTIFY: _quantify,
     Kind.PLAN_REVERSE: _reverse,
+    Kind.PLAN_LONG: _long,
 }
 _PLAN_STEPS = (Kind.PLAN_UNKNOWN_ACTION, Kind.PLAN_ARITY, Kind.PLAN_TYPES, Kind.PLAN_GARBAGE,
                Kind.PLAN_REPEAT_STEP)
@@ -236,7 +273,7 @@ def mutate(files: Files, m: Mutation, others: Mapping[str, bytes]) -> Files:
     result = dict(files)
     names = sorted(result)
     target = m.target if m.target in result else names[m.a % len(names)]
-    if m.kind in (*_PLAN_STEPS, Kind.PLAN_REVERSE) and "plan" in result:
+    if m.kind in (*_PLAN_STEPS, Kind.PLAN_REVERSE, Kind.PLAN_LONG) and "plan" in result:
         target = "plan"
     content = result[target]
     if m.kind is Kind.DIRECTORY:

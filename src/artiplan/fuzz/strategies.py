@@ -29,7 +29,8 @@ PLANNERS = ("builtin", "builtin", "builtin", "exact")
 #: The kinds drawn, edits that keep a file readable more often than those that break it, so
 #: that cases reach grounding, search and validation, not only the reader.
 KINDS = (*Kind, *(Kind.TOKEN_REPLACE,) * 4, *(Kind.NUMBER_EDIT,) * 2, *(Kind.LINE_SWAP,) * 2,
-         *(Kind.OTHER_SEED,) * 2, *(Kind.PLAN_TYPES, Kind.PLAN_ARITY, Kind.PLAN_REPEAT_STEP) * 2)
+         *(Kind.OTHER_SEED,) * 2, *(Kind.PLAN_TYPES, Kind.PLAN_ARITY, Kind.PLAN_REPEAT_STEP) * 2,
+         *(Kind.MANY_OBJECTS, Kind.QUANTIFY) * 2)
 #: The files a case of each seed kind has.
 PDDL_FILES = ("domain", "problem", "plan")
 

@@ -13,7 +13,8 @@ from artiplan.fuzz.strategies import Case, Command, draw_cases
 from artiplan.pddl.sexpr import MAX_DEPTH
 
 FIXTURES = Path(__file__).resolve().parents[2] / "fixtures" / "pddl"
-TEXT = b"(define (domain d)\n  (:predicates (p2 ?x))\n  (:action a :parameters (?x)))\n"
+TEXT = (b"(define (domain d)\n  (:objects o) (:predicates (p2 ?x))\n"
+        b"  (:action a :parameters (?x)))\n")
 PLAN = b"(a x)\n(a y)\n"
 
 
