@@ -20,7 +20,29 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from artiplan.errors import InputError
+from artiplan.errors import InputError, TooLargeError
+
+#: The largest input file read (PDDL, plans, instances): four times the largest problem
+#: the size guard lets the generator write; a device such as /dev/zero would otherwise
+#: fill the memory.
+MAX_INPUT_BYTES = 256 * 1024 * 1024
+
+
+def _too_large(path: str | os.PathLike[str], held: str) -> TooLargeError:
+    return TooLargeError(f"refused: holds {held}; an input file may hold at most "
+                         f"{MAX_INPUT_BYTES:,} bytes", file=os.fspath(path))
+
+
+def _bounded_bytes(path: str | os.PathLike[str]) -> bytes:
+    """The bytes of ``path``, at most :data:`MAX_INPUT_BYTES` (a pipe is read up to that)."""
+    with open(path, "rb") as handle:
+        known = os.fstat(handle.fileno())
+        if stat.S_ISREG(known.st_mode) and known.st_size > MAX_INPUT_BYTES:
+            raise _too_large(path, f"{known.st_size:,} bytes")
+        data = handle.read(MAX_INPUT_BYTES + 1)
+    if len(data) > MAX_INPUT_BYTES:
+        raise _too_large(path, "more")
+    return data
 
 
 def read_text(
@@ -32,7 +54,7 @@ def read_text(
     for bytes that are not UTF-8.
     """
     try:
-        return Path(path).read_text(encoding="utf-8-sig")
+        return _bounded_bytes(path).decode("utf-8-sig")
     except FileNotFoundError:
         raise InputError("no such file", file=str(path)) from None
     except IsADirectoryError:

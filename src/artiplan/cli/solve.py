@@ -140,25 +140,38 @@ def _stats_lines(result: PlanResult) -> list[str]:
     return lines
 
 
+def _readable_again(path: Path, text: str, copy: Path) -> Path:
+    """``path`` if the planner can read it again, else a copy of ``text`` (a pipe such as
+    ``<(…)`` was read once already, by the check above)."""
+    if path.is_file():
+        return path
+    copy.write_text(text, encoding="utf-8")
+    return copy
+
+
 def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     from artiplan.engines import registry
     from artiplan.engines.protocol import Limits
     from artiplan.errors import InternalError
-    from artiplan.fileio import atomic_write_text
+    from artiplan.fileio import atomic_write_text, read_text
     from artiplan.pddl.checks import domain_mismatch
-    from artiplan.pddl.parser import load_domain, load_problem
+    from artiplan.pddl.parser import parse_domain, parse_problem
     from artiplan.validate.costs import plan_cost
 
     # Parse first, so bad input is one `file:line: cause` line (exit 2) for every planner
     # (planners report it as a status, which would lose the line).
-    parsed_domain = load_domain(domain)
-    parsed_problem = load_problem(problem, parsed_domain)
+    texts = (read_text(domain, "PDDL file"), read_text(problem, "PDDL file"))
+    parsed_domain = parse_domain(texts[0], str(domain))
+    parsed_problem = parse_problem(texts[1], str(problem), parsed_domain)
     mismatch = domain_mismatch(parsed_domain, parsed_problem)
     if mismatch is not None:  # first, so that a surprising status below is explained
         print(f"artiplan: warning: {problem}: {mismatch}", file=sys.stderr)
     planner = registry.create(args.planner, **_planner_options(args))
     limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.timeout, memory_mb=args.memory)
-    result = planner.solve(domain, problem, limits)
+    with tempfile.TemporaryDirectory(prefix="artiplan-solve-input-") as tmp:
+        files = [_readable_again(path, text, Path(tmp) / name) for path, text, name in
+                 zip((domain, problem), texts, ("domain.pddl", "problem.pddl"), strict=True)]
+        result = planner.solve(files[0], files[1], limits)
     if result.status is Status.ERROR:
         raise InternalError(f"planner {result.planner} failed: {result.message}")
     plan_text = ""
@@ -196,6 +209,8 @@ def _is_instance(path: Path) -> bool:
     """Whether ``path`` looks like an instance file (JSON) rather than PDDL."""
     if path.suffix.lower() == ".json":
         return True
+    if not path.is_file():
+        return False  # a pipe (<(…)) is read once, by the PDDL reader
     try:
         with path.open("rb") as handle:
             head = handle.read(4096).lstrip(b"\xef\xbb\xbf \t\r\n")

@@ -11,7 +11,7 @@ from collections.abc import Iterable
 from pathlib import Path
 
 from artiplan.errors import InputError
-from artiplan.fileio import atomic_write_text, staged_directory
+from artiplan.fileio import atomic_write_text, read_text, staged_directory
 from artiplan.formulations import domain_pddl, problem_pddl, spatial_formulation
 from artiplan.instances import spatial
 from artiplan.instances.instance import Instance
@@ -27,12 +27,7 @@ INSTANCE_FILE = "instance.json"
 
 
 def _read(path: str | os.PathLike[str]) -> str:
-    try:
-        return Path(path).read_text(encoding="utf-8")
-    except UnicodeDecodeError:
-        raise InputError("not UTF-8 text", file=str(path)) from None
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", file=str(path)) from None
+    return read_text(path, "instance file")
 
 
 def load_instance(path: str | os.PathLike[str]) -> Instance:

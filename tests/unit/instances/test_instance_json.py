@@ -81,5 +81,5 @@ def test_schema_errors_name_the_file(tmp_path: Path, edit: object, message: str)
 
 
 def test_missing_file_is_an_input_error(tmp_path: Path) -> None:
-    with pytest.raises(InputError, match="cannot read"):
+    with pytest.raises(InputError, match="no such file"):
         load_instance(tmp_path / "absent.json")
