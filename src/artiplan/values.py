@@ -56,6 +56,15 @@ def count(text: str) -> int:
     return whole(text, 1)
 
 
+#: The most parallel runs accepted: each is a whole process (a planner, a fuzz case).
+MAX_JOBS = 256
+
+
+def jobs(text: str) -> int:
+    """A number of parallel processes: 1..:data:`MAX_JOBS`."""
+    return whole(text, 1, MAX_JOBS)
+
+
 def angle_step(text: str) -> int:
     """An angle step δ in degrees: 1..180 and dividing 360, so the grid has ≥ 2 angles."""
     span = "whole degrees in 1..180 that divide 360"

@@ -58,7 +58,9 @@ def test_bench_planners_unknown_reference(capsys: pytest.CaptureFixture[str]) ->
 @pytest.mark.parametrize("argv", [["bench", "paper", "--timeout", "nan"],
                                   ["bench", "cap", "--seeds", "0"],
                                   ["bench", "paper", "--steps", "90,360"],
-                                  ["bench", "paper", "--jobs", "-2"]])
+                                  ["bench", "paper", "--jobs", "-2"],
+                                  ["bench", "paper", "--jobs", "1000"],
+                                  ["fuzz", "--jobs", "1000"]])
 def test_bench_sweeps(argv: list[str], capsys: pytest.CaptureFixture[str]) -> None:
     code, line = _exit_and_message(argv, capsys)
     assert code == 2 and "must be" in line

@@ -85,6 +85,11 @@ def test_a_huge_robot_run_is_refused_at_once(tmp_path: Path,
     assert list(tmp_path.iterdir()) == []
 
 
+def test_a_huge_ros_goal_is_refused(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["ros", "--goal", ",".join(["0"] * 100)]) == 2
+    assert "refused: a robot run with 100 links" in _one_line(capsys)
+
+
 def _capped(megabytes: int) -> None:
     size = megabytes * 1024 * 1024
     resource.setrlimit(resource.RLIMIT_AS, (size, size))

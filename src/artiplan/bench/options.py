@@ -113,7 +113,7 @@ class SweepOptions(CommandPlannerOptions):
                                               parse=name_list)
     timeout: float | None = option(None, "cutoff in CPU seconds", parse=values.seconds)
     jobs: int | None = option(None, "parallel runs on this machine (default: number of cores)",
-                              parse=values.count)
+                              parse=values.jobs)
     dask: str | None = option(None, "run on a Dask cluster, e.g. tcp://host:8786",
                               metavar="ADDRESS")
     resume: bool = option(False, "keep finished runs in DIR/results.csv and run only the rest")

@@ -27,7 +27,7 @@ def add_parser(subparsers: Any) -> None:
                         help="cases to run (default 200)")
     parser.add_argument("--seed", type=argtype(values.whole), default=0,
                         help="hypothesis seed: the same seed gives the same cases (default 0)")
-    parser.add_argument("--jobs", type=argtype(values.count), default=2,
+    parser.add_argument("--jobs", type=argtype(values.jobs), default=2,
                         help="cases run at once (default 2)")
     parser.add_argument("--timeout", type=SECONDS, default=10.0,
                         help="solve --timeout of each case (default 10)")

@@ -30,6 +30,8 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--link-length", default="0.2", metavar="M", help="metres (default 0.2)")
     parser.add_argument("--planner", default="builtin", help="registered planner")
     parser.add_argument("--duration", metavar="S", help="stop after S seconds (default: never)")
+    parser.add_argument("--force", action="store_true",
+                        help="an object beyond the robot loop's size limit (README, Limits)")
     parser.set_defaults(func=run)
 
 
@@ -40,6 +42,7 @@ def run(args: argparse.Namespace) -> int:
     from artiplan.cli.values import checked
     from artiplan.formulations import Model
     from artiplan.model import ArticulatedObject, Configuration, Grid
+    from artiplan.robot.size import check_run_size
 
     grid = Grid(checked(values.angle_step, args.step, "--step"))
     try:
@@ -50,6 +53,7 @@ def run(args: argparse.Namespace) -> int:
         ) from None
     goal = Configuration.from_degrees(goal_deg, grid)
     length = number(args.link_length, "--link-length")
+    check_run_size(len(goal_deg), length, force=args.force)  # the node runs the loop's steps
     obj = ArticulatedObject.uniform(len(goal_deg), length, name="ros-object")
     duration = checked(values.seconds, args.duration, "--duration") if args.duration else None
     from artiplan.engines import registry
