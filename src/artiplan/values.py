@@ -87,6 +87,15 @@ def probability(text: str, *, below_one: bool = False) -> float:
     return value
 
 
+def finite(text: str) -> float:
+    """A finite number (a coordinate in metres, say)."""
+    span = "a finite number"
+    value = _number(text, span)
+    if not math.isfinite(value):
+        raise ValueError(f"must be {span}, got {text!r}")
+    return value
+
+
 def nonnegative(text: str) -> float:
     """A finite number ≥ 0 (a noise σ in degrees, say)."""
     span = "a finite number ≥ 0"

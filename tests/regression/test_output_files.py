@@ -182,3 +182,28 @@ def test_generate_into_a_fifo_is_refused(tmp_path: Path,
     assert main(argv) == 2
     assert "exists and is not a directory" in capsys.readouterr().err
     assert stat.S_ISFIFO(fifo.stat().st_mode)
+
+
+def test_the_execution_video_follows_the_same_rules(tmp_path: Path) -> None:
+    pytest.importorskip("imageio", reason="the 'physics' extra (imageio-ffmpeg) is not here")
+    from artiplan.physics.video import decoded
+    from artiplan.render.video import execution_mp4
+    from artiplan.robot.backend import Frame
+
+    cv2 = pytest.importorskip("cv2")
+    import numpy as np
+
+    ok, png = cv2.imencode(".png", np.zeros((48, 64, 3), dtype=np.uint8))
+    assert ok
+    from artiplan.robot.scene import Pose
+
+    frames = [Frame(Pose((0.0, 0.0), (0.0,)), f"frame {k}", picture=png.tobytes())
+              for k in range(3)]
+    target = tmp_path / "real.mp4"
+    video, final = tmp_path / "execution.mp4", tmp_path / "final.png"
+    video.symlink_to(target)
+    execution_mp4(frames, video, final)
+    assert video.is_symlink() and target.stat().st_size > 0
+    assert decoded(final.read_bytes()).shape == (48, 64, 3)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["execution.mp4", "final.png",
+                                                           "real.mp4"]

@@ -72,7 +72,6 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
         metavar="X,Y",
         help="lay the object's work at X,Y on the table, metres (default: where both arms reach)",
     )
-
     parser.add_argument("--force", action="store_true",
                         help="run an object beyond the size limit (README, Limits)")
 
@@ -157,7 +156,10 @@ def _point(text: str, option: str) -> tuple[float, float]:
     parts = text.split(",")
     if len(parts) != 2:
         raise InputError(f"{option} takes X,Y in metres, got {text!r}")
-    x, y = (number(part, option, lo=-math.inf) for part in parts)
+    from artiplan import values
+    from artiplan.cli.values import checked
+
+    x, y = (checked(values.finite, part, option) for part in parts)
     return (x, y)
 
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import tempfile
 import time
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TextIO
@@ -82,31 +82,43 @@ def _keep(report: Path, verdict: Verdict, case: Case, corpus: Sequence[Seed]) ->
         f"case: {case!r}\n\nstderr:\n{verdict.stderr}\n", encoding="utf-8")
 
 
+def _collect(futures: Sequence[Future[Verdict]], config: FuzzConfig, started: float,
+             log: TextIO) -> list[Verdict]:
+    """The verdicts in case order, with progress on ``log``; past the budget, the cases
+    not started yet are cancelled."""
+    verdicts: list[Verdict] = []
+    for future in futures:
+        if future.cancelled():
+            continue
+        verdict = future.result()
+        verdicts.append(verdict)
+        if verdict.failure is not None:
+            log.write(f"artiplan fuzz: case {verdict.number} fails: {verdict.failure}\n")
+        if len(verdicts) % 100 == 0:
+            log.write(f"artiplan fuzz: {len(verdicts)}/{len(futures)} cases, "
+                      f"{sum(v.failure is not None for v in verdicts)} failing, "
+                      f"{time.monotonic() - started:.0f} s\n")
+            log.flush()
+        if config.budget is not None and time.monotonic() - started > config.budget:
+            for later in futures:
+                later.cancel()  # those not started yet; the running ones finish
+    return verdicts
+
+
 def run_fuzz(config: FuzzConfig, corpus: Sequence[Seed], log: TextIO) -> FuzzReport:
     """Draw ``config.cases`` cases from ``config.seed`` and run them; progress on ``log``."""
     started = time.monotonic()
     cases = draw_cases(len(corpus), config.cases, config.seed)
-    verdicts: list[Verdict] = []
     with tempfile.TemporaryDirectory(prefix="artiplan-fuzz-") as tmp, \
             ThreadPoolExecutor(max_workers=max(1, config.jobs)) as pool:
         futures = [pool.submit(judge, number, case, corpus, config.limits, Path(tmp))
                    for number, case in enumerate(cases)]
-        for future in futures:
-            if future.cancelled():
-                continue
-            verdict = future.result()
-            verdicts.append(verdict)
-            done = len(verdicts)
-            if verdict.failure is not None:
-                log.write(f"artiplan fuzz: case {verdict.number} fails: {verdict.failure}\n")
-            if done % 100 == 0:
-                log.write(f"artiplan fuzz: {done}/{len(cases)} cases, "
-                          f"{sum(v.failure is not None for v in verdicts)} failing, "
-                          f"{time.monotonic() - started:.0f} s\n")
-                log.flush()
-            if config.budget is not None and time.monotonic() - started > config.budget:
-                for later in futures:
-                    later.cancel()  # those not started yet; the running ones finish
+        try:
+            verdicts = _collect(futures, config, started, log)
+        except BaseException:  # Ctrl-C or SIGTERM: the cases not started are dropped
+            for future in futures:
+                future.cancel()
+            raise
     report = FuzzReport(config, len(corpus), tuple(verdicts), time.monotonic() - started)
     if config.report is not None:
         for verdict in report.failures:

@@ -11,6 +11,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from pathlib import Path
 
+from artiplan.fileio import output_path
 from artiplan.robot.backend import Frame
 
 HOLD_SECONDS = 2.0
@@ -31,5 +32,9 @@ def execution_mp4(frames: Sequence[Frame], video: Path, final: Path) -> None:
         after = shown[k + 1][0] if k + 1 < len(shown) else None
         alone = caption not in (before, after)
         pictures += [picture] * (round(HOLD_SECONDS * FPS) if alone else 1)
-    write_video(pictures, video)
-    imageio.imwrite(final, decoded(shown[-1][1]))
+    # By the output-file rules (README, Output files): no half-written video is left, and a
+    # symlink or device is written, not replaced.
+    with output_path(video) as tmp:
+        write_video(pictures, tmp)
+    with output_path(final) as tmp:
+        imageio.imwrite(tmp, decoded(shown[-1][1]))

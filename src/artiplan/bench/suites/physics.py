@@ -23,6 +23,7 @@ import statistics
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, TextIO
 
+from artiplan import values
 from artiplan.bench.options import name_list, option
 
 if TYPE_CHECKING:
@@ -39,9 +40,9 @@ class PhysicsOptions:
                                     parse=name_list)
     presets: tuple[str, ...] = option(("seven-stiff", "three-loose"), "comma-separated presets",
                                       parse=name_list)
-    tasks: int = option(100, "tasks per preset for reach")
-    trials: int = option(20, "runs per preset and model for loop")
-    poses: int = option(20, "random poses for perception")
+    tasks: int = option(100, "tasks per preset for reach", parse=values.count)
+    trials: int = option(20, "runs per preset and model for loop", parse=values.count)
+    poses: int = option(20, "random poses for perception", parse=values.count)
     arms: tuple[str, ...] = option((), "arm models for reach (default: all)", parse=name_list)
 
 
