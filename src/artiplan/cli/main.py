@@ -18,6 +18,7 @@ from typing import NoReturn
 
 from artiplan import __version__
 from artiplan.errors import ArtiplanError
+from artiplan.pddl.sexpr import RECURSION_LIMIT
 
 #: Subcommand name -> module. Explicit, so nothing is discovered by scanning.
 COMMANDS: dict[str, str] = {
@@ -70,6 +71,9 @@ def _terminate(signum: int, frame: object) -> None:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the process exit code (see the README's table)."""
     given = list(sys.argv[1:] if argv is None else argv)
+    # Formula passes walk trees recursively, a few frames per level: lists may nest
+    # MAX_DEPTH deep, which needs more than Python's default of 1000 frames.
+    sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
     # Every run of a subcommand would otherwise import every subcommand's module (bench
     # suites, formulations, robot backends) just to build its parser.
     parser = build_parser(given[0] if given and given[0] in COMMANDS else None)

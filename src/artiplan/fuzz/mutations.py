@@ -95,7 +95,7 @@ NUMBERS: tuple[bytes, ...] = (
     b"0.5", b"true", b"null", b"1" * 5000,
 )
 #: Nesting depths around the reader's bound, and far beyond it.
-DEPTHS: tuple[int, ...] = (MAX_DEPTH - 10, MAX_DEPTH - 3, MAX_DEPTH + 1, 1_000, 10_000)
+DEPTHS: tuple[int, ...] = (400, MAX_DEPTH - 10, MAX_DEPTH - 3, MAX_DEPTH + 1, 10 * MAX_DEPTH)
 
 
 def _pick(items: list[re.Match[bytes]], index: int) -> re.Match[bytes] | None:

@@ -7,7 +7,7 @@ the reader builds tens of thousands of them for a large problem.
 
 Lists nest at most :data:`MAX_DEPTH` deep. The reader itself is iterative, but every later
 pass (formula reading, normalization, grounding, the validator, the writer) walks formula
-trees recursively; the bound keeps them far from Python's recursion limit, so that a deeply
+trees recursively; the bound keeps them below :data:`RECURSION_LIMIT`, so that a deeply
 nested file is one ``file:line`` error instead of a crash (README, *Validating plans*).
 """
 
@@ -39,9 +39,14 @@ class SList(NamedTuple):
 SExpr: TypeAlias = "Token | SList"
 
 #: The deepest list nesting accepted. Real domains stay under 20 (the deepest of the
-#: authors' TERIYAKI files and of IPC-style ADL domains is about 8); at 100 levels every
-#: recursive pass uses at most a few hundred frames of Python's default limit of 1000.
-MAX_DEPTH = 100
+#: authors' TERIYAKI files and of IPC-style ADL domains is about 8); generated or
+#: machine-written formulas may go far deeper, and 400 levels always worked.
+MAX_DEPTH = 1000
+
+#: The Python frames that the recursive passes need at :data:`MAX_DEPTH` (measured: under
+#: four a level through solve and validate), with room to spare; ``artiplan.cli`` raises
+#: the interpreter's limit to it. Since Python 3.11 such frames live on the heap.
+RECURSION_LIMIT = 12 * MAX_DEPTH
 
 
 def read_sexpr(text: str, source: str) -> SList:
