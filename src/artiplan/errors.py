@@ -64,6 +64,10 @@ class TooLargeError(InputError):
     """A size request refused before anything is made: it would exhaust the machine."""
 
 
+class SizeLimitError(TooLargeError):
+    """A task inside a solver's class but beyond its documented size limit (exit code 2)."""
+
+
 class PlanFileError(InputError):
     """A plan file that does not parse."""
 

@@ -1,8 +1,9 @@
-"""The ``exact`` planner: the provably shortest plan of an articulated-object task.
+"""The ``exact`` planner: a provably optimal plan of a commutative task.
 
-It recognises the chain in the PDDL (:func:`artiplan.exact.recognise`), solves the model's
-dynamic programme, writes the ground plan and validates it with :mod:`artiplan.validate`
-before reporting SOLVED. An instance.json may stand in for the problem (or the domain).
+It recognises the task (:func:`artiplan.exact.solve.solve_task`: the paper's chain on the
+lifted PDDL, else the class on the ground task), solves it exactly, and validates the plan
+with :mod:`artiplan.validate` before reporting SOLVED. An instance.json may stand in for
+the problem (or the domain).
 """
 
 from __future__ import annotations
@@ -12,24 +13,34 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
-from artiplan.errors import ArtiplanError, InternalError, NotArticulatedError, UnsolvableError
+from artiplan.errors import (
+    ArtiplanError,
+    InternalError,
+    NotArticulatedError,
+    SizeLimitError,
+    UnsolvableError,
+)
 from artiplan.plan import Plan
 from artiplan.usage import peak_memory_mb
 
+#: Longest the ground route's reachability fixpoint may run (the limits may say less).
+GROUND_SECONDS = 60.0
 
-def optimal_comment(plan: Plan) -> str:
-    """The IPC cost line of an optimal plan: ``; cost = N (optimal)``."""
-    return f"; cost = {len(plan)} (optimal)"
+
+def optimal_comment(plan: Plan, cost: int | None = None) -> str:
+    """The IPC cost line of an optimal plan: ``; cost = N (optimal)`` (N: length by default)."""
+    return f"; cost = {len(plan) if cost is None else cost} (optimal)"
 
 
 @dataclass(frozen=True, slots=True)
 class _Solved:
     plan: Plan
     stats: dict[str, float | int | str]
+    cost: int | None = None
 
 
-def _solve_pddl(domain: Path, problem: Path) -> _Solved:
-    from artiplan.exact import chain_plan, recognise
+def _solve_pddl(domain: Path, problem: Path, deadline: float) -> _Solved:
+    from artiplan.exact.solve import solve_task
     from artiplan.pddl.parser import load_domain, load_problem
     from artiplan.validate import validate
 
@@ -37,23 +48,20 @@ def _solve_pddl(domain: Path, problem: Path) -> _Solved:
     parsed_domain = load_domain(domain)
     parsed_problem = load_problem(problem, parsed_domain)
     parsed = time.perf_counter()
-    chain = recognise(parsed_domain, parsed_problem)
-    plan = chain_plan(chain)
+    solution = solve_task(parsed_domain, parsed_problem, deadline)
     solved = time.perf_counter()
-    report = validate(parsed_domain, parsed_problem, plan)
+    report = validate(parsed_domain, parsed_problem, solution.plan)
     if not report.valid:
         first = report.to_text().strip().splitlines()
         raise InternalError(f"exact plan rejected by the validator: {first[0] if first else ''}")
     stats: dict[str, float | int | str] = {
-        "model": chain.model.value,
-        "variant": chain.variant.value if chain.variant else "any",
-        "joints": len(chain.joints),
-        "orientations": chain.size,
+        **solution.stats,
+        "route": solution.route.value,
         "parse_seconds": parsed - start,
         "solve_seconds": solved - parsed,
         "validate_seconds": time.perf_counter() - solved,
     }
-    return _Solved(plan, stats)
+    return _Solved(solution.plan, stats, solution.cost)
 
 
 def _solve_instance(path: Path) -> _Solved:
@@ -84,10 +92,11 @@ def _solve_instance(path: Path) -> _Solved:
 
 
 class ExactPlanner:
-    """Optimal plans for articulated chains in O(n·g²); other tasks are UNSUPPORTED.
+    """Optimal plans of commutative tasks; tasks outside the class are UNSUPPORTED.
 
-    ``limits`` are not enforced: the dynamic programme needs milliseconds even for
-    1000 joints, and parsing and validation are linear in the task size.
+    ``limits`` only bound the ground route's grounding (with :data:`GROUND_SECONDS`): the
+    chain route's DP needs milliseconds even for 1000 joints, the group search has its own
+    size limit, and parsing and validation are linear in the task size.
     """
 
     @property
@@ -101,18 +110,27 @@ class ExactPlanner:
 
     def solve(self, domain: Path, problem: Path, limits: Limits) -> PlanResult:
         """The shortest plan, validated; never raises (failures become a status)."""
-        del limits  # see the class docstring
         wall, cpu = time.perf_counter(), time.process_time()
+        budget = min(
+            [GROUND_SECONDS]
+            + [s for s in (limits.cpu_seconds, limits.wall_seconds) if s is not None]
+        )
         status, plan, message = Status.ERROR, None, ""
         stats: dict[str, float | int | str] = {}
         try:
             json = [p for p in (problem, domain) if Path(p).suffix.lower() == ".json"]
-            solved = _solve_instance(Path(json[0])) if json else _solve_pddl(domain, problem)
+            solved = (
+                _solve_instance(Path(json[0]))
+                if json
+                else _solve_pddl(domain, problem, wall + budget)
+            )
             status, plan, stats = Status.SOLVED, solved.plan, solved.stats
-            stats |= {"plan_length": len(plan), "comment": optimal_comment(plan)}
+            stats |= {"plan_length": len(plan), "comment": optimal_comment(plan, solved.cost)}
             message = f"optimal plan of {len(plan)} steps"
         except NotArticulatedError as exc:
             status, message = Status.UNSUPPORTED, str(exc)
+        except SizeLimitError as exc:
+            status, message = Status.UNSUPPORTED, f"too large for the exact solver: {exc}"
         except UnsolvableError as exc:
             status, message = Status.UNSOLVABLE, str(exc)
         except ArtiplanError as exc:

@@ -1,4 +1,5 @@
-"""Turning optimal shifts into ground PDDL actions, tracking the state for ``?a1``/``?a2``."""
+"""Turning optimal moves into ground PDDL actions: a chain's shifts (tracking the state for
+``?a1``/``?a2``) and a commutative task's transformation counts."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ from collections.abc import Sequence
 import numpy as np
 
 from artiplan.exact.chain import Chain, operator_links
+from artiplan.exact.commutative import CommutativeTask
 from artiplan.exact.moves import Shift
 from artiplan.plan import Plan, PlanStep
 
@@ -39,4 +41,20 @@ def plan_steps(chain: Chain, moves: Sequence[Shift]) -> Plan:
             steps.append(PlanStep(shape.name, tuple(args)))
         state[move.first - 1 : move.last] += shape.direction * abs(move.amount)
         state %= size
+    return Plan(tuple(steps))
+
+
+def commutative_plan(task: CommutativeTask, counts: Sequence[int]) -> Plan:
+    """A plan applying each transformation ``counts[t]`` times, in order (any order is valid).
+
+    Each step takes the member operator whose precondition holds in the current state.
+    """
+    values = list(task.initial)
+    steps: list[PlanStep] = []
+    for transformation, count in zip(task.transformations, counts, strict=True):
+        for _ in range(count):
+            op = transformation.operator_at(values)
+            steps.append(PlanStep(op.name, op.args))
+            for var, amount in transformation.shift:
+                values[var] = (values[var] + amount) % task.sizes[var]
     return Plan(tuple(steps))

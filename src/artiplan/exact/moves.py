@@ -174,28 +174,87 @@ def _split(tables: IntArray, residues: IntArray, size: int) -> IntArray:
     return np.stack([taken, (residues - taken) % size], axis=1).reshape(-1)
 
 
-def _hub_recursion(hub: IntArray, inner: IntArray, size: int) -> tuple[IntArray, list[IntArray]]:
-    """Row-wise ``cd(hub − R) + F(R)`` for every ``R``, and each level's input tables.
+def _reduce(
+    f: IntArray, bound: int, size: int
+) -> tuple[IntArray, list[IntArray]]:
+    """The min-plus convolution of the ``m`` tables of every row, and each level's input.
 
-    ``hub`` has shape ``(B,)``, ``inner`` ``(B, m)``. ``F`` is the min-plus convolution of
-    the inner nodes' ``f_k`` (commutative and associative), reduced pairwise in a balanced
-    tree so that the work stays ``O(m g²)`` in ``O(log m)`` array operations.
+    ``f`` has shape ``(B, m, g)``; entries at or above the chosen dtype's infinity mean
+    "impossible". ``bound`` is an upper bound on any finite total, which picks the dtype:
+    int32 halves the memory traffic when it fits. The tables are reduced pairwise in a
+    balanced tree (commutative and associative), so the work stays ``O(m g²)`` in
+    ``O(log m)`` array operations.
     """
-    rows, count = inner.shape
-    # Any finite total is at most (m + 1) g; int32 halves the memory traffic when it fits.
-    small = (count + 1) * size < 1 << 28
+    rows, count, _ = f.shape
+    small = bound < 1 << 28
     dtype, infinity = (np.int32, 1 << 29) if small else (np.int64, _INFINITY)
-    rho = np.arange(size, dtype=np.int64)
     width = 1 << max(0, (count - 1).bit_length()) if count else 1
     tables = np.full((rows, width, size), infinity, dtype=dtype)
     tables[:, :, 0] = 0  # padding: the identity of min-plus convolution
-    tables[:, :count] = _cd(rho, size) + _cd(inner[:, :, None] + rho, size)  # f_k(ρ)
+    tables[:, :count] = np.minimum(f, infinity)
     levels: list[IntArray] = []
     while tables.shape[1] > 1:
         levels.append(tables)
         tables = _pair_up(tables, size, infinity)
-    totals: IntArray = tables[:, 0].astype(np.int64) + _cd(hub[:, None] - rho[None, :], size)
+    root: IntArray = tables[:, 0].astype(np.int64)
+    root[root >= infinity] = _INFINITY
+    return root, levels
+
+
+def _hub_recursion(hub: IntArray, inner: IntArray, size: int) -> tuple[IntArray, list[IntArray]]:
+    """Row-wise ``cd(hub − R) + F(R)`` for every ``R``, and each level's input tables.
+
+    ``hub`` has shape ``(B,)``, ``inner`` ``(B, m)``. ``F`` is the min-plus convolution of
+    the inner nodes' ``f_k`` (see :func:`_reduce`).
+    """
+    count = inner.shape[1]
+    rho = np.arange(size, dtype=np.int64)
+    f = _cd(rho, size) + _cd(inner[:, :, None] + rho, size)  # f_k(ρ)
+    # Any finite total is at most (m + 1) g.
+    root, levels = _reduce(f, (count + 1) * size, size)
+    totals: IntArray = root + _cd(hub[:, None] - rho[None, :], size)
     return totals, levels
+
+
+def _unwind(levels: list[IntArray], total_flow: int, size: int) -> IntArray:
+    """Each inner node's ``ρ_k`` under the best total ``R`` (arg-mins down the tree)."""
+    residues = np.array([total_flow], dtype=np.int64)
+    for tables in reversed(levels):  # split each table's residue between its two halves
+        residues = _split(tables, residues, size)
+    return residues
+
+
+def interval_residues(
+    difference: Sequence[int], suffix: IntArray, prefix: IntArray, size: int
+) -> tuple[int, list[int], list[int]] | None:
+    """The cheapest residues on the interval lines ``S_i = [i..n]`` and ``P_m = [1..m]``.
+
+    The recursion above with a cost table per line instead of ``cd``: ``suffix[i − 1][r]``
+    is the cost of adding ``r`` (mod g) to entries ``i … n``, ``prefix[m − 1][r]`` that of
+    adding ``r`` to ``1 … m`` (m < n); any entry ``≥ 2^40`` means impossible, row 0 of
+    every table must be ``0``. ``f_k(ρ) = prefix_{k−1}(ρ) + suffix_k(e_k + ρ)`` and the hub
+    edge costs ``suffix_1(e_1 − R)``; the minimisation is the same, so the result is exact
+    for any such tables (a missing line is the table ``0, ∞, …, ∞``). Every entry of
+    ``difference`` is constrained. Returns ``(cost, suffix residues, prefix residues)``,
+    or None if no combination of the lines reaches ``difference``.
+    """
+    n = len(difference)
+    d = np.asarray(difference, dtype=np.int64) % size
+    e = np.diff(d, prepend=0)
+    rho = np.arange(size, dtype=np.int64)
+    suffix = np.minimum(np.asarray(suffix, dtype=np.int64), _INFINITY)
+    prefix = np.minimum(np.asarray(prefix, dtype=np.int64), _INFINITY).reshape(n - 1, size)
+    f = prefix + suffix[1:][np.arange(n - 1)[:, None], (e[1:, None] + rho) % size]
+    finite = [int(t[t < _INFINITY].max()) for t in (*suffix, *prefix)]
+    root, levels = _reduce(f[None], sum(finite) + 1, size)
+    totals = root[0] + suffix[0][(e[0] - rho) % size]
+    total_flow = int(totals.argmin())
+    if totals[total_flow] >= _INFINITY:
+        return None
+    flows = _unwind(levels, total_flow, size)[: n - 1]
+    suffix_residues = [int(e[0] - total_flow) % size]
+    suffix_residues += [int(r) for r in (e[1:] + flows) % size]
+    return int(totals[total_flow]), suffix_residues, [int(r) for r in flows]
 
 
 def conditional_lengths(differences: npt.ArrayLike, size: int, chunk: int = 8192) -> IntArray:
@@ -246,9 +305,7 @@ def conditional_shifts(
     imbalances = np.array([[e for _, e in inner]], dtype=np.int64).reshape(1, len(inner))
     totals, levels = _hub_recursion(np.array([hub]), imbalances, size)
     total_flow = int(totals[0].argmin())
-    residues = np.array([total_flow], dtype=np.int64)
-    for tables in reversed(levels):  # split each table's residue between its two halves
-        residues = _split(tables, residues, size)
+    residues = _unwind(levels, total_flow, size)
     nodes = np.array([node for node, _ in inner], dtype=np.int64)
     rho = residues[: nodes.size]
     prefix = _signed_array(rho, size)  # on P_{node-1}

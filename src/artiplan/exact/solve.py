@@ -1,11 +1,27 @@
-"""The exact solver's entry points: optimal moves, plans and lengths for a recognised chain."""
+"""The exact solver's entry points: optimal plans of a recognised chain or commutative task.
+
+Two routes (README, "Exact optimal solver"). The *chain* route reads the paper's operator
+pattern on the lifted PDDL and runs the DP of :mod:`artiplan.exact.moves` without
+grounding: it is the fast path for the paper's models (grounding a conditional chain is
+quadratic in its length). Every other task, and every task with a metric, takes the
+*ground* route: ground, recognise the class (:mod:`artiplan.exact.commutative`), solve
+over the group (:mod:`artiplan.exact.abelian`).
+"""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from enum import Enum
+
+from artiplan.errors import InputError, NotArticulatedError, SizeLimitError
+from artiplan.exact.abelian import Generator, Method, solve_group
 from artiplan.exact.chain import Chain, recognise
-from artiplan.exact.emit import plan_steps
+from artiplan.exact.commutative import CommutativeTask, recognise_commutative
+from artiplan.exact.emit import commutative_plan, plan_steps
 from artiplan.exact.moves import Shift, basic_shifts, conditional_shifts
 from artiplan.exact.operators import read_operator
+from artiplan.exact.transitions import Refusal
 from artiplan.formulations import Model, ProblemSpec, domain_pddl
 from artiplan.pddl.syntax import Domain, Problem
 from artiplan.plan import Plan
@@ -22,18 +38,99 @@ def chain_plan(chain: Chain) -> Plan:
     return plan_steps(chain, optimal_moves(chain))
 
 
-def solve_exact(domain: Domain, problem: Problem) -> Plan:
-    """A provably shortest plan for a parsed articulated-object task.
+class Route(Enum):
+    """Which recogniser accepted the task."""
 
-    Raises :class:`NotArticulatedError` if the task is not such a chain, and
-    :class:`UnsolvableError` if its goal is contradictory.
+    CHAIN = "chain"
+    GROUND = "ground"
+
+
+@dataclass(frozen=True, slots=True)
+class ExactSolution:
+    """An optimal plan, its cost (total-cost under a metric, else its length) and how."""
+
+    plan: Plan
+    cost: int
+    route: Route
+    methods: tuple[Method, ...] = ()
+    stats: Mapping[str, float | int | str] = field(default_factory=dict)
+
+
+def commutative_task(
+    domain: Domain, problem: Problem, deadline: float | None = None
+) -> CommutativeTask:
+    """The ground task read as a commutative task, or :class:`NotArticulatedError` saying why.
+
+    ``deadline`` (a ``time.perf_counter()`` value) bounds grounding's reachability fixpoint;
+    past it, :class:`SizeLimitError`.
     """
-    return chain_plan(recognise(domain, problem))
+    from artiplan.grounding.ground import ground
+    from artiplan.grounding.reachability import GroundingTimeout
+
+    try:
+        task = ground(domain, problem, deadline)
+    except GroundingTimeout as exc:
+        raise SizeLimitError(
+            "grounding did not finish before the exact solver's deadline"
+        ) from exc
+    found = recognise_commutative(task)
+    if isinstance(found, Refusal):
+        raise NotArticulatedError(found.why)
+    return found
+
+
+def solve_ground(
+    domain: Domain, problem: Problem, deadline: float | None = None
+) -> ExactSolution:
+    """An optimal plan by the ground route (any commutative task, action costs honoured)."""
+    found = commutative_task(domain, problem, deadline)
+    generators = [Generator(t.shift, t.cost) for t in found.transformations]
+    solution = solve_group(found.sizes, found.initial, found.goal, generators, found.variables)
+    stats: dict[str, float | int | str] = {
+        "variables": len(found.sizes),
+        "transformations": len(generators),
+        "methods": ", ".join(sorted({m.value for m in solution.methods})) or "none",
+    }
+    plan = commutative_plan(found, solution.counts)
+    return ExactSolution(plan, solution.cost, Route.GROUND, solution.methods, stats)
+
+
+def solve_task(domain: Domain, problem: Problem, deadline: float | None = None) -> ExactSolution:
+    """An optimal plan: the chain route if it recognises the task, else the ground route.
+
+    The chain route ignores action costs, so a task with a metric goes straight to the
+    ground route. Raises :class:`NotArticulatedError` (with the ground test's reason) for a
+    task outside the class, :class:`SizeLimitError` past a size limit and
+    :class:`UnsolvableError` if no plan exists.
+    """
+    if problem.metric is None:
+        try:
+            chain = recognise(domain, problem)
+        except NotArticulatedError:
+            chain = None
+        if chain is not None:
+            plan = chain_plan(chain)
+            stats = {"model": chain.model.value, "joints": len(chain.joints),
+                     "orientations": chain.size}
+            return ExactSolution(plan, len(plan), Route.CHAIN, (Method.INTERVALS,), stats)
+    return solve_ground(domain, problem, deadline)
+
+
+def solve_exact(domain: Domain, problem: Problem) -> Plan:
+    """A provably optimal plan for a parsed task in the class (see :func:`solve_task`)."""
+    return solve_task(domain, problem).plan
+
+
+def optimal_cost(domain: Domain, problem: Problem) -> int:
+    """The cost of an optimal plan (its length when the task has no metric)."""
+    return solve_task(domain, problem).cost
 
 
 def optimal_length(domain: Domain, problem: Problem) -> int:
-    """The length of a shortest plan for a parsed articulated-object task."""
-    return sum(abs(m.amount) for m in optimal_moves(recognise(domain, problem)))
+    """The length of a shortest plan of a unit-cost task (no metric) in the class."""
+    if problem.metric is not None:
+        raise InputError("the task minimises a metric: use optimal_cost")
+    return optimal_cost(domain, problem)
 
 
 def instance_chain(instance: ProblemSpec) -> Chain:

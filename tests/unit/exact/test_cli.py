@@ -38,4 +38,5 @@ def test_a_gripper_task_exits_2_with_the_reason(
     assert main(["solve", "--planner", "exact", str(domain), str(problem)]) == 2
     captured = capsys.readouterr()
     assert captured.out == ""
-    assert "not an articulated-object problem: domain has 5 operators" in captured.err
+    assert "not an articulated-object problem: operator (move-link-to-central" in captured.err
+    assert "(free gleft)" in captured.err and "no value of a multi-valued variable" in captured.err

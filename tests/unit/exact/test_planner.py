@@ -40,7 +40,9 @@ def test_a_gripper_domain_is_unsupported_with_the_reason(teriyaki: Path) -> None
         teriyaki / "domains" / "domain_m_0.pddl", teriyaki / "problems" / "p00001.pddl", Limits()
     )
     assert result.status is Status.UNSUPPORTED and result.plan is None
-    assert result.message.startswith("not an articulated-object problem: domain has 5 operators")
+    # The ground test names the operator and the fact that makes it state-dependent.
+    assert result.message.startswith("not an articulated-object problem: operator (")
+    assert "reads (free gleft)" in result.message
 
 
 def test_a_missing_file_is_an_error_not_an_exception(tmp_path: Path) -> None:
