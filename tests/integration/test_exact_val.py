@@ -15,6 +15,7 @@ from artiplan.exact.moves import basic_length, conditional_length
 from artiplan.formulations import Model, Variant
 from artiplan.instances import generate_instance, write_instance_files
 from artiplan.plan import Plan
+from commutative_tasks import CAP_DOMAIN, FIXTURES, cap_problem, with_costs
 
 pytestmark = pytest.mark.integration
 
@@ -55,3 +56,34 @@ def test_val_accepts_plans_of_the_dp_length(
     if len(plan):
         short = Plan(plan.steps[:-1])
         assert "Plan valid" not in run_val(folder, short.to_ipc())
+
+
+@pytest.mark.parametrize(
+    ("task", "costs"),
+    [("cap-simplified", None), ("one-operator", None), ("random-cap", None),
+     ("random-cap", (1, 3))],
+)
+def test_val_accepts_the_ground_routes_plans(
+    tmp_path: Path, task: str, costs: tuple[int, int] | None
+) -> None:
+    folder = tmp_path / "task"
+    folder.mkdir()
+    if task == "random-cap":
+        domain, problem = CAP_DOMAIN, cap_problem(5, 20, [0, 3, 9, 17, 4], [11, None, 2, 8, 16],
+                                                  metric=costs is not None)
+    else:
+        domain = (FIXTURES / task / "domain.pddl").read_text()
+        problem = (FIXTURES / task / "p01.pddl").read_text()
+    if costs is not None:
+        domain = with_costs(domain, *costs)
+    (folder / "domain.pddl").write_text(domain)
+    (folder / "problem.pddl").write_text(problem)
+    result = create("exact").solve(folder / "domain.pddl", folder / "problem.pddl", Limits())
+    assert result.status is Status.SOLVED and result.plan is not None
+    assert result.stats["route"] == "ground"
+    output = run_val(folder, result.plan.to_ipc(comment=str(result.stats["comment"])))
+    assert "Plan valid" in output
+    if costs is not None:
+        assert f"Final value: {result.stats['comment'].split()[3]}" in output
+    short = Plan(result.plan.steps[:-1])
+    assert "Plan valid" not in run_val(folder, short.to_ipc())
