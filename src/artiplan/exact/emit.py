@@ -4,13 +4,16 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from artiplan.exact.chain import Chain, operator_links
-from artiplan.exact.commutative import CommutativeTask
 from artiplan.exact.moves import Shift
 from artiplan.plan import Plan, PlanStep
+
+if TYPE_CHECKING:  # the ground route's modules load only when it runs
+    from artiplan.exact.commutative import CommutativeTask
 
 
 def plan_steps(chain: Chain, moves: Sequence[Shift]) -> Plan:

@@ -13,18 +13,20 @@ from __future__ import annotations
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from enum import Enum
+from typing import TYPE_CHECKING
 
 from artiplan.errors import InputError, NotArticulatedError, SizeLimitError
 from artiplan.exact.abelian import Generator, Method, solve_group
 from artiplan.exact.chain import Chain, recognise
-from artiplan.exact.commutative import CommutativeTask, recognise_commutative
 from artiplan.exact.emit import commutative_plan, plan_steps
 from artiplan.exact.moves import Shift, basic_shifts, conditional_shifts
 from artiplan.exact.operators import read_operator
-from artiplan.exact.transitions import Refusal
 from artiplan.formulations import Model, ProblemSpec, domain_pddl
 from artiplan.pddl.syntax import Domain, Problem
 from artiplan.plan import Plan
+
+if TYPE_CHECKING:
+    from artiplan.exact.commutative import CommutativeTask
 
 
 def optimal_moves(chain: Chain) -> list[Shift]:
@@ -64,6 +66,9 @@ def commutative_task(
     ``deadline`` (a ``time.perf_counter()`` value) bounds grounding's reachability fixpoint;
     past it, :class:`SizeLimitError`.
     """
+    # Imported here: grounding is not needed on the chain route (start-up time).
+    from artiplan.exact.commutative import recognise_commutative
+    from artiplan.exact.transitions import Refusal
     from artiplan.grounding.ground import ground
     from artiplan.grounding.reachability import GroundingTimeout
 

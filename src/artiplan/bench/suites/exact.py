@@ -10,6 +10,8 @@ full file-to-validated-plan path of the ``exact`` planner is reported for two ta
 
 from __future__ import annotations
 
+import functools
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -22,6 +24,7 @@ if TYPE_CHECKING:
     import random
 
 DEFAULT_SIZES = "10x90,100x30,1000x10,1000x5,5000x10"
+DEFAULT_GROUND = "basic:20,basic:100,conditional:10,conditional:20"
 
 
 @dataclass(frozen=True, slots=True)
@@ -35,6 +38,9 @@ class ExactOptions:
     output: Path | None = option(None, "also write the report to this file", short="-o",
                                  aliases=("--out",))
     no_files: bool = option(False, "skip the file-to-validated-plan runs of the exact planner")
+    ground: str = option(DEFAULT_GROUND, "comma-separated MODEL:JOINTS tasks for the ground-route "
+                         f"rows, at 10° (default {DEFAULT_GROUND}; 'none' skips them and the "
+                         "group search)")
 
 
 def _sizes(text: str) -> list[tuple[int, int]]:
@@ -171,6 +177,87 @@ def _file_rows(rng: random.Random) -> list[list[str]]:
     return rows
 
 
+def _ground_tasks(text: str) -> list[tuple[str, int]]:
+    from artiplan.errors import InputError
+    from artiplan.formulations import Model
+
+    if text == "none":
+        return []
+    tasks = []
+    for item in text.split(","):
+        model, _, joints = item.strip().partition(":")
+        if model not in {m.value for m in Model} or not joints.isdigit() or int(joints) < 1:
+            raise InputError(f"--ground: {item!r} is not MODEL:JOINTS, e.g. conditional:20")
+        tasks.append((model, int(joints)))
+    return tasks
+
+
+def _ground_rows(tasks: list[tuple[str, int]], rng: random.Random) -> list[list[str]]:
+    """The chain route (median of 3) against one run of each ground-route stage (CPU)."""
+    import time
+
+    from artiplan.bench.measure import median_times
+    from artiplan.exact.abelian import Generator, solve_group
+    from artiplan.exact.commutative import recognise_commutative
+    from artiplan.exact.emit import commutative_plan
+    from artiplan.exact.solve import solve_task
+    from artiplan.exact.transitions import Refusal
+    from artiplan.formulations import Model, domain_pddl, problem_pddl
+    from artiplan.grounding.ground import ground
+    from artiplan.instances import generate_instance
+    from artiplan.pddl.parser import parse_domain, parse_problem
+
+    rows = []
+    for name, joints in tasks:
+        model = Model(name)
+        instance = generate_instance(model, joints, 10, rng.randrange(10**9))
+        domain = parse_domain(domain_pddl(model, instance.variant), "<domain>")
+        problem = parse_problem(problem_pddl(instance), "<problem>", domain)
+        chain = median_times(functools.partial(solve_task, domain, problem), 3)
+        marks = [time.process_time()]
+        task = ground(domain, problem)
+        marks.append(time.process_time())
+        found = recognise_commutative(task)
+        marks.append(time.process_time())
+        if isinstance(found, Refusal):
+            raise AssertionError(f"the ground route refuses a paper task: {found.why}")
+        gens = [Generator(t.shift, t.cost) for t in found.transformations]
+        solution = solve_group(found.sizes, found.initial, found.goal, gens)
+        marks.append(time.process_time())
+        commutative_plan(found, solution.counts)
+        marks.append(time.process_time())
+        if solution.cost != solve_task(domain, problem).cost:
+            raise AssertionError("the two routes disagree")
+        ground_s, recognise_s, solve_s, plan_s = (b - a for a, b in itertools.pairwise(marks))
+        rows.append([
+            model.value, f"{joints}", f"{solution.cost}", f"{chain.cpu * 1e3:.1f}",
+            f"{ground_s:.2f}", f"{recognise_s:.2f}", f"{solve_s * 1e3:.1f}", f"{plan_s * 1e3:.1f}",
+            f"{(marks[-1] - marks[0]) / max(chain.cpu, 1e-9):.0f}×",
+        ])
+    return rows
+
+
+def _group_rows(rng: random.Random, repeats: int) -> list[list[str]]:
+    """The uniform-cost group search on rings ``±(v_i + v_{i+1})`` (no interval order)."""
+    from artiplan.bench.measure import median_times
+    from artiplan.exact.abelian import Generator, solve_group
+
+    rows = []
+    for n, g in [(4, 12), (5, 12), (4, 36)]:
+        gens = [Generator(tuple(sorted(((v, s % g), ((v + 1) % n, s % g)))), 1)
+                for v in range(n) for s in (1, -1)]
+        goal = [0] * n  # a random reachable goal: the ring keeps the parity of the sum
+        for gen in gens:
+            count = rng.randrange(g)
+            for v, k in gen.shift:
+                goal[v] = (goal[v] + count * k) % g
+        cost = solve_group([g] * n, [0] * n, goal, gens).cost
+        call = functools.partial(solve_group, [g] * n, [0] * n, goal, gens)
+        timed = median_times(call, max(1, repeats // 5))
+        rows.append([f"{n}", f"{g}", f"{g**n}", f"{cost}", f"{timed.cpu * 1e3:.0f}"])
+    return rows
+
+
 def _table(header: list[str], rows: list[list[str]]) -> list[str]:
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     return lines + ["| " + " | ".join(row) + " |" for row in rows]
@@ -183,6 +270,7 @@ def run(options: ExactOptions, log: TextIO) -> str:
     from artiplan.fileio import atomic_write_text
 
     sizes = _sizes(options.sizes)
+    _ground_tasks(options.ground)  # bad input stops before any timing
     rng = random.Random(options.seed)
     out = [
         "# Exact solver benchmark (in-process)",
@@ -215,6 +303,15 @@ def run(options: ExactOptions, log: TextIO) -> str:
         out += _table(
             ["model", "j*", "δ", "status", "length", "parse", "solve", "validate"], _file_rows(rng)
         )
+    ground = _ground_tasks(options.ground)
+    if ground:
+        out += ["", "Ground route (ground s, recognise s, solve ms, plan ms; CPU) against the "
+                "chain route (CPU ms, median of 3) on one task each, δ = 10°:", ""]
+        out += _table(["model", "j*", "optimum", "chain", "ground", "recognise", "solve", "plan",
+                       "ground / chain"], _ground_rows(ground, rng))
+        out += ["", "Group search (uniform-cost, whole group) on rings of generators, CPU ms:", ""]
+        out += _table(["variables", "g", "states", "optimum", "search"],
+                      _group_rows(rng, options.repeats))
     text = "\n".join(out) + "\n"
     if options.output is not None:
         atomic_write_text(options.output, text)
