@@ -1,5 +1,6 @@
-"""PDDL texts of CAP-style chains for the exact solver's tests: renamed, reordered,
-with action costs, with arbitrary ``Affected`` facts, or joint-limited.
+"""PDDL texts of CAP-style chains for the exact solver's tests (renamed, reordered,
+with action costs, with arbitrary ``Affected`` facts, or joint-limited), and optimal costs
+through the validator's simulator.
 
 The domain is ``tests/fixtures/pddl/cap-simplified/domain.pddl``; problems are written
 here for any number of moving links, any step and any start and goal (in steps; None

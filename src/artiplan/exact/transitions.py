@@ -11,7 +11,7 @@ that belongs to no variable, ends the recognition with a :class:`Refusal`.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from enum import Enum
 
@@ -98,7 +98,7 @@ class TransitionReader:
     def _box(self, op: Operator) -> dict[int, frozenset[int]] | Refusal | None:
         """The allowed values per variable; None if a constant precondition fails."""
         allowed: dict[int, frozenset[int]] = {}
-        for fact, wanted in [(f, True) for f in bits(op.pre)] + [(f, False) for f in bits(op.neg)]:
+        for fact, wanted in _literals(op.pre, op.neg):
             if fact in self.value_of:
                 var, value = self.value_of[fact]
                 values = allowed.get(var, self._all(var))
@@ -194,9 +194,7 @@ class TransitionReader:
     ) -> tuple[tuple[int, int, bool], ...] | Refusal | None:
         """``(variable, value, required true)`` triples; None if a constant part fails."""
         condition: list[tuple[int, int, bool]] = []
-        for fact, wanted in [(f, True) for f in bits(effect.pre)] + [
-            (f, False) for f in bits(effect.neg)
-        ]:
+        for fact, wanted in _literals(effect.pre, effect.neg):
             if fact in self.value_of:
                 condition.append((*self.value_of[fact], wanted))
             elif self._changed >> fact & 1:
@@ -265,6 +263,14 @@ class _Reading:
 
     by_var: dict[int, list[_Part]]
     self_only: set[int]
+
+
+def _literals(pre: int, neg: int) -> Iterator[tuple[int, bool]]:
+    """``(fact, required true)`` for a condition's positive and negative masks."""
+    for fact in bits(pre):
+        yield fact, True
+    for fact in bits(neg):
+        yield fact, False
 
 
 def _group_changes(group: EffectGroup) -> int:

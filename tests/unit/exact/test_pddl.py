@@ -6,7 +6,6 @@ from __future__ import annotations
 import dataclasses
 import random
 import re
-from collections import deque
 from pathlib import Path
 
 import pytest
@@ -25,7 +24,7 @@ from artiplan.instances import generate_instance
 from artiplan.pddl.parser import parse_domain, parse_problem
 from artiplan.pddl.syntax import And, Atom, Constant, Domain, Not, Problem
 from artiplan.validate import validate
-from artiplan.validate.semantics import Simulator
+from commutative_tasks import simulator_distances
 
 COMBOS = [(m, v) for m in Model for v in Variant]
 
@@ -55,17 +54,7 @@ def test_dp_equals_bfs_over_the_simulator_state_space(
     model: Model, variant: Variant, joints: int, step: int
 ) -> None:
     domain, problem = parse(*texts(model, variant, joints, step, seed=joints * step))
-    sim = Simulator(domain, problem)
-    start = sim.initial_state()
-    dist = {start: 0}
-    queue = deque([start])
-    while queue:
-        state = queue.popleft()
-        for step_ in sim.applicable(state):
-            following = sim.successor(state, step_)
-            if following not in dist:
-                dist[following] = dist[state] + 1
-                queue.append(following)
+    dist = simulator_distances(domain, problem)
     assert len(dist) == (360 // step) ** joints  # the whole group is reachable
     chain = recognise(domain, problem)
     for state, distance in dist.items():  # every goal, through the chain's own indices
@@ -136,15 +125,7 @@ def test_hand_edited_pddl_is_recognised(model: Model, variant: Variant) -> None:
 @pytest.mark.parametrize(("model", "variant"), COMBOS)
 def test_joints_without_a_goal_are_free(model: Model, variant: Variant) -> None:
     domain, problem = parse(*texts(model, variant, 3, 90, seed=8))
-    sim = Simulator(domain, problem)
-    dist = {sim.initial_state(): 0}
-    queue = deque(dist)
-    while queue:
-        state = queue.popleft()
-        for step_ in sim.applicable(state):
-            if (following := sim.successor(state, step_)) not in dist:
-                dist[following] = dist[state] + 1
-                queue.append(following)
+    dist = simulator_distances(domain, problem)
     goal = angles_of(next(s for s in dist if dist[s] == max(dist.values())))
     for keep in ([0], [1], [2], [0, 2], []):
         partial = [goal[k] for k in keep]
