@@ -11,6 +11,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from artiplan.engines.protocol import Availability, Limits, PlanResult, Status
 from artiplan.errors import (
@@ -22,6 +23,9 @@ from artiplan.errors import (
 )
 from artiplan.plan import Plan
 from artiplan.usage import peak_memory_mb
+
+if TYPE_CHECKING:
+    from artiplan.pddl.syntax import Domain, Problem
 
 #: Longest the ground route's reachability fixpoint may run (the limits may say less).
 GROUND_SECONDS = 60.0
@@ -39,14 +43,37 @@ class _Solved:
     cost: int | None = None
 
 
-def _solve_pddl(domain: Path, problem: Path, deadline: float) -> _Solved:
+def _load(domain: Path, problem: Path) -> tuple[Domain, Problem]:
+    """The parsed task; an instance.json stands in for either file (as in ``solve``)."""
+    from artiplan.instances.files import load_task, task_texts
+    from artiplan.instances.spatial import SpatialInstance
+    from artiplan.pddl.parser import load_domain, load_problem, parse_domain, parse_problem
+
+    json = [p for p in (problem, domain) if Path(p).suffix.lower() == ".json"]
+    if not json:
+        parsed = load_domain(domain)
+        return parsed, load_problem(problem, parsed)
+    instance = load_task(json[0])
+    if isinstance(instance, SpatialInstance):
+        raise NotArticulatedError(
+            "a 3D task: rotations in space do not commute (README, \"Multi-dimensional "
+            "joints (3D)\", says how its optima are found)", file=str(json[0]))
+    # Through the PDDL, not the instance's fields: whatever the instance adds to its task
+    # is then seen by the recogniser, which refuses what is outside the class.
+    domain_text, problem_text = task_texts(instance)
+    parsed = (
+        load_domain(domain) if Path(domain).suffix.lower() != ".json"
+        else parse_domain(domain_text, f"{json[0]} (domain)")
+    )
+    return parsed, parse_problem(problem_text, f"{json[0]} (problem)", parsed)
+
+
+def _solve(domain: Path, problem: Path, deadline: float) -> _Solved:
     from artiplan.exact.solve import solve_task
-    from artiplan.pddl.parser import load_domain, load_problem
     from artiplan.validate import validate
 
     start = time.perf_counter()
-    parsed_domain = load_domain(domain)
-    parsed_problem = load_problem(problem, parsed_domain)
+    parsed_domain, parsed_problem = _load(domain, problem)
     parsed = time.perf_counter()
     solution = solve_task(parsed_domain, parsed_problem, deadline)
     solved = time.perf_counter()
@@ -62,33 +89,6 @@ def _solve_pddl(domain: Path, problem: Path, deadline: float) -> _Solved:
         "validate_seconds": time.perf_counter() - solved,
     }
     return _Solved(solution.plan, stats, solution.cost)
-
-
-def _solve_instance(path: Path) -> _Solved:
-    from artiplan.exact import chain_plan, instance_chain
-    from artiplan.formulations import domain_pddl, problem_pddl
-    from artiplan.instances import load_instance
-    from artiplan.pddl.parser import parse_domain, parse_problem
-    from artiplan.validate import validate
-
-    instance = load_instance(path)
-    start = time.perf_counter()
-    chain = instance_chain(instance)
-    plan = chain_plan(chain)
-    solved = time.perf_counter()
-    domain = parse_domain(domain_pddl(instance.model, instance.variant), f"{path} (domain)")
-    problem = parse_problem(problem_pddl(instance), f"{path} (problem)", domain)
-    if not validate(domain, problem, plan).valid:
-        raise InternalError(f"exact plan for {path} rejected by the validator")
-    stats: dict[str, float | int | str] = {
-        "model": instance.model.value,
-        "variant": instance.variant.value,
-        "joints": instance.obj.joints,
-        "orientations": instance.grid.size,
-        "solve_seconds": solved - start,
-        "validate_seconds": time.perf_counter() - solved,
-    }
-    return _Solved(plan, stats)
 
 
 class ExactPlanner:
@@ -118,12 +118,7 @@ class ExactPlanner:
         status, plan, message = Status.ERROR, None, ""
         stats: dict[str, float | int | str] = {}
         try:
-            json = [p for p in (problem, domain) if Path(p).suffix.lower() == ".json"]
-            solved = (
-                _solve_instance(Path(json[0]))
-                if json
-                else _solve_pddl(domain, problem, wall + budget)
-            )
+            solved = _solve(domain, problem, wall + budget)
             status, plan, stats = Status.SOLVED, solved.plan, solved.stats
             stats |= {"plan_length": len(plan), "comment": optimal_comment(plan, solved.cost)}
             message = f"optimal plan of {len(plan)} steps"
