@@ -2,68 +2,32 @@
 with action costs, with arbitrary ``Affected`` facts, or joint-limited), and optimal costs
 through the validator's simulator.
 
-The domain is ``tests/fixtures/pddl/cap-simplified/domain.pddl``; problems are written
-here for any number of moving links, any step and any start and goal (in steps; None
-leaves a link free).
+The domain is ``tests/fixtures/pddl/cap-simplified/domain.pddl`` (the text of
+:data:`artiplan.bench.cap_style.CAP_DOMAIN`); problems come from
+:func:`artiplan.bench.cap_style.cap_problem`, for any number of moving links, any step and
+any start and goal (in steps; None leaves a link free).
 """
 
 from __future__ import annotations
 
-import itertools
 import random
 import re
 from collections import deque
 from collections.abc import Sequence
 from pathlib import Path
 
+from artiplan.bench.cap_style import BASE, cap_problem
 from artiplan.pddl.parser import parse_domain, parse_problem
 from artiplan.pddl.syntax import Domain, Problem
 from artiplan.validate.semantics import Simulator
 
 FIXTURES = Path(__file__).resolve().parent / "fixtures" / "pddl"
 CAP_DOMAIN = (FIXTURES / "cap-simplified" / "domain.pddl").read_text()
-BASE = "base"
 
 
 def link_names(links: int) -> list[str]:
-    """``base`` and the moving links ``m1 … mN``."""
+    """``base`` and the moving links ``m1 … mN`` (as :func:`cap_problem` names them)."""
     return [BASE] + [f"m{i}" for i in range(1, links + 1)]
-
-
-def cap_problem(
-    links: int,
-    step: int,
-    initial: Sequence[int],
-    goal: Sequence[int | None],
-    *,
-    affected: Sequence[tuple[int, int]] | None = None,
-    metric: bool = False,
-) -> str:
-    """A problem: link ``i`` (1-based) starts at ``initial[i-1]·step`` degrees.
-
-    ``affected`` lists ``(moved, by)`` link numbers (default: every link after ``by``).
-    """
-    names = link_names(links)
-    angles = [f"a{d}" for d in range(0, 360, step)]
-    size = len(angles)
-    if affected is None:
-        affected = [(m, b) for b in range(1, links + 1) for m in range(b + 1, links + 1)]
-    init = [f"(IsChildOf {c} {p})" for p, c in itertools.pairwise(names)]
-    init += [f"(Affected {names[m]} {names[b]})" for m, b in affected]
-    init += [f"(NextAngle {angles[k]} {angles[(k + 1) % size]})" for k in range(size)]
-    init += [f"(AngleOf {names[i]} {angles[v % size]})" for i, v in enumerate(initial, 1)]
-    goals = [f"(AngleOf {names[i]} {angles[v % size]})" for i, v in enumerate(goal, 1)
-             if v is not None]
-    if metric:
-        init.append("(= (total-cost) 0)")
-    return "\n".join([
-        "(define (problem cap-style)",
-        "  (:domain cap-simplified)",
-        f"  (:objects {' '.join(names)} - link {' '.join(angles)} - angle)",
-        "  (:init " + "\n    ".join(init) + ")",
-        "  (:goal (and " + " ".join(goals) + "))",
-        "  (:metric minimize (total-cost)))" if metric else ")",
-    ]) + "\n"
 
 
 def with_costs(domain: str, increase: int, decrease: int) -> str:

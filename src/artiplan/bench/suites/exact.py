@@ -25,6 +25,7 @@ if TYPE_CHECKING:
 
 DEFAULT_SIZES = "10x90,100x30,1000x10,1000x5,5000x10"
 DEFAULT_GROUND = "basic:20,basic:100,conditional:10,conditional:20"
+DEFAULT_CAP = "3x30,4x30,5x45,3x10,4x20,6x60,8x10,12x10"
 
 
 @dataclass(frozen=True, slots=True)
@@ -41,6 +42,11 @@ class ExactOptions:
     ground: str = option(DEFAULT_GROUND, "comma-separated MODEL:JOINTS tasks for the ground-route "
                          f"rows, at 10° (default {DEFAULT_GROUND}; 'none' skips them and the "
                          "group search)")
+    cap: str = option(DEFAULT_CAP, "comma-separated LINKSxSTEP CAP-style chains: exact against "
+                      f"admissible A*, each as its own process (default {DEFAULT_CAP}; 'none' "
+                      "skips them)")
+    timeout: float = option(60.0, "seconds per run of a CAP-style row", parse=values.seconds)
+    memory: int = option(3000, "megabytes per run of a CAP-style row", parse=values.megabytes)
 
 
 def _sizes(text: str) -> list[tuple[int, int]]:
@@ -267,10 +273,13 @@ def run(options: ExactOptions, log: TextIO) -> str:
     """Time the exact solver at each size; returns the Markdown report (also to ``--out``)."""
     import random
 
+    from artiplan.bench.cap_style import cap_rows, cap_sizes
+    from artiplan.engines.protocol import Limits
     from artiplan.fileio import atomic_write_text
 
     sizes = _sizes(options.sizes)
     _ground_tasks(options.ground)  # bad input stops before any timing
+    cap = cap_sizes(options.cap)
     rng = random.Random(options.seed)
     out = [
         "# Exact solver benchmark (in-process)",
@@ -312,6 +321,15 @@ def run(options: ExactOptions, log: TextIO) -> str:
         out += ["", "Group search (uniform-cost, whole group) on rings of generators, CPU ms:", ""]
         out += _table(["variables", "g", "states", "optimum", "search"],
                       _group_rows(rng, options.repeats))
+    if cap:
+        out += ["", f"CAP-style chains (`{options.cap}`): `exact` against the built-in "
+                "`--search astar` (admissible), each run as `artiplan solve` in its own process "
+                f"(limits {options.timeout:g} s, {options.memory} MB); medians of "
+                f"{min(options.repeats, 3)} wall s, A* / exact in the same run:", ""]
+        limits = Limits(cpu_seconds=options.timeout, wall_seconds=options.timeout,
+                        memory_mb=options.memory)
+        out += _table(["links", "δ", "states", "optimum", "exact", "A*", "A* / exact"],
+                      cap_rows(cap, min(options.repeats, 3), limits, rng))
     text = "\n".join(out) + "\n"
     if options.output is not None:
         atomic_write_text(options.output, text)

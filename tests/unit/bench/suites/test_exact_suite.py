@@ -14,7 +14,7 @@ def test_bench_exact_reports_the_peer_ratio(
 ) -> None:
     out = tmp_path / "exact.md"
     argv = ["bench", "exact", "--sizes", "50x30", "--repeats", "1", "--no-files",
-            "--ground", "basic:3,conditional:2", "-o", str(out)]
+            "--ground", "basic:3,conditional:2", "--cap", "2x90", "-o", str(out)]
     assert main(argv) == 0
     text = capsys.readouterr().out
     assert text == out.read_text()
@@ -24,6 +24,9 @@ def test_bench_exact_reports_the_peer_ratio(
     # The ground route agrees with the chain route (the suite checks) and is reported.
     assert next(line for line in text.splitlines() if line.startswith("| conditional | 2 |"))
     assert "| 5 | 12 | 248832 |" in text  # the group search on a ring of generators
+    # A CAP-style chain: exact and admissible A* (own processes) agree on the optimum.
+    cap = next(line for line in text.splitlines() if line.startswith("| 2 | 90° | 16 |"))
+    assert cap.endswith("× |")
 
 
 def test_bench_exact_rejects_a_bad_size(capsys: pytest.CaptureFixture[str]) -> None:
@@ -31,3 +34,5 @@ def test_bench_exact_rejects_a_bad_size(capsys: pytest.CaptureFixture[str]) -> N
     assert "does not divide 360" in capsys.readouterr().err
     assert main(["bench", "exact", "--ground", "spiral:3"]) == 2
     assert "is not MODEL:JOINTS" in capsys.readouterr().err
+    assert main(["bench", "exact", "--cap", "4x7"]) == 2
+    assert "is not LINKSxSTEP" in capsys.readouterr().err
