@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-
 import pytest
 
 from artiplan.bench.cap_style import CAP_DOMAIN, cap_problem, cap_sizes
