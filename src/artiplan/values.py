@@ -77,6 +77,20 @@ def angle_step(text: str) -> int:
     return value
 
 
+def joint_sizes(text: str) -> list[tuple[int, int]]:
+    """Comma-separated ``NxSTEP`` pairs (``1000x10``): a :func:`count` and an :func:`angle_step`."""
+    sizes = []
+    for item in text.split(","):
+        number, sep, step = item.strip().partition("x")
+        if not sep:
+            raise ValueError(f"must be comma-separated NxSTEP pairs such as 1000x10, got {item!r}")
+        try:
+            sizes.append((count(number), angle_step(step)))
+        except ValueError as exc:
+            raise ValueError(f"{item.strip()!r}: {exc}") from None
+    return sizes
+
+
 def probability(text: str, *, below_one: bool = False) -> float:
     """A probability in [0, 1] (or [0, 1) with ``below_one``)."""
     span = "a probability in " + ("[0, 1)" if below_one else "[0, 1]")

@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from artiplan import values
 from artiplan.errors import InputError, InternalError
 
 if TYPE_CHECKING:
@@ -99,15 +100,10 @@ def cap_sizes(text: str) -> list[tuple[int, int]]:
     """``LINKSxSTEP,…`` (``none``: no rows)."""
     if text == "none":
         return []
-    sizes = []
-    for item in text.split(","):
-        links, _, step = item.strip().partition("x")
-        if not (links.isdigit() and step.isdigit()) or int(links) < 1 or int(step) < 1 \
-                or 360 % int(step):
-            raise InputError(f"--cap: {item!r} is not LINKSxSTEP with a step dividing 360, "
-                             "e.g. 4x10")
-        sizes.append((int(links), int(step)))
-    return sizes
+    try:
+        return values.joint_sizes(text)
+    except ValueError as exc:
+        raise InputError(f"--cap: {exc}") from None
 
 
 def _runs(planner: str, options: dict[str, str], files: tuple[Path, Path], repeats: int,

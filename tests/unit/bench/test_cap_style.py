@@ -25,6 +25,7 @@ def test_a_written_problem_has_the_fixture_optimum() -> None:
 def test_sizes_are_read_or_refused() -> None:
     assert cap_sizes("3x10, 12x90") == [(3, 10), (12, 90)]
     assert cap_sizes("none") == []
-    for bad in ("3x7", "0x10", "x10", "3"):
-        with pytest.raises(InputError, match="LINKSxSTEP"):
+    for bad, why in [("3x7", "divide 360"), ("0x10", "at least 1"), ("x10", "at least 1"),
+                     ("3", "NxSTEP pairs"), ("3x10,", "NxSTEP pairs")]:
+        with pytest.raises(InputError, match=f"^--cap: .*{why}"):
             cap_sizes(bad)

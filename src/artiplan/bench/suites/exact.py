@@ -52,15 +52,10 @@ class ExactOptions:
 def _sizes(text: str) -> list[tuple[int, int]]:
     from artiplan.errors import InputError
 
-    sizes = []
-    for item in text.split(","):
-        joints, _, step = item.strip().partition("x")
-        if not (joints.isdigit() and step.isdigit()) or int(joints) < 1 or int(step) < 1:
-            raise InputError(f"--sizes: {item!r} is not JOINTSxSTEP, e.g. 1000x10")
-        if 360 % int(step):
-            raise InputError(f"--sizes: step {step} does not divide 360")
-        sizes.append((int(joints), int(step)))
-    return sizes
+    try:
+        return values.joint_sizes(text)
+    except ValueError as exc:
+        raise InputError(f"--sizes: {exc}") from None
 
 
 def python_length(initial: Sequence[int], goal: Sequence[int], size: int) -> int:

@@ -35,4 +35,4 @@ def test_bench_exact_rejects_a_bad_size(capsys: pytest.CaptureFixture[str]) -> N
     assert main(["bench", "exact", "--ground", "spiral:3"]) == 2
     assert "is not MODEL:JOINTS" in capsys.readouterr().err
     assert main(["bench", "exact", "--cap", "4x7"]) == 2
-    assert "is not LINKSxSTEP" in capsys.readouterr().err
+    assert "--cap: '4x7': must be whole degrees" in capsys.readouterr().err
