@@ -97,21 +97,35 @@ class TransitionReader:
 
     def _box(self, op: Operator) -> dict[int, frozenset[int]] | Refusal | None:
         """The allowed values per variable; None if a constant precondition fails."""
+        literals = self._variable_literals(op.pre, op.neg, f"operator {op}")
+        if not isinstance(literals, list):
+            return literals
         allowed: dict[int, frozenset[int]] = {}
-        for fact, wanted in _literals(op.pre, op.neg):
+        for var, value, wanted in literals:
+            values = allowed.get(var, self._all(var))
+            allowed[var] = values & {value} if wanted else values - {value}
+        return allowed
+
+    def _variable_literals(
+        self, pre: int, neg: int, reader: str
+    ) -> list[tuple[int, int, bool]] | Refusal | None:
+        """A condition as ``(variable, value, required true)``; None if a constant part fails.
+
+        A fact outside every variable is constant unless operators change it (a refusal).
+        """
+        found: list[tuple[int, int, bool]] = []
+        for fact, wanted in _literals(pre, neg):
             if fact in self.value_of:
-                var, value = self.value_of[fact]
-                values = allowed.get(var, self._all(var))
-                allowed[var] = values & {value} if wanted else values - {value}
+                found.append((*self.value_of[fact], wanted))
             elif self._changed >> fact & 1:
                 return Refusal(
                     Reason.NOT_A_VARIABLE,
-                    f"operator {op} reads {self.describe(fact)}, which operators change but "
+                    f"{reader} reads {self.describe(fact)}, which operators change but "
                     "which is no value of a multi-valued variable",
                 )
             elif bool(self.task.init >> fact & 1) != wanted:
                 return None
-        return allowed
+        return found
 
     def _all(self, var: int) -> frozenset[int]:
         return frozenset(range(len(self.variables[var].facts)))
@@ -193,19 +207,8 @@ class TransitionReader:
         self, effect: CondEffect, op: Operator
     ) -> tuple[tuple[int, int, bool], ...] | Refusal | None:
         """``(variable, value, required true)`` triples; None if a constant part fails."""
-        condition: list[tuple[int, int, bool]] = []
-        for fact, wanted in _literals(effect.pre, effect.neg):
-            if fact in self.value_of:
-                condition.append((*self.value_of[fact], wanted))
-            elif self._changed >> fact & 1:
-                return Refusal(
-                    Reason.NOT_A_VARIABLE,
-                    f"an effect of operator {op} reads {self.describe(fact)}, which operators "
-                    "change but which is no value of a multi-valued variable",
-                )
-            elif bool(self.task.init >> fact & 1) != wanted:
-                return None
-        return tuple(condition)
+        found = self._variable_literals(effect.pre, effect.neg, f"an effect of operator {op}")
+        return tuple(found) if isinstance(found, list) else found
 
     def _combine(
         self, op: Operator, var: int, parts: list[_Part], values: frozenset[int],
