@@ -45,14 +45,16 @@ class _Solved:
 
 def _load(domain: Path, problem: Path) -> tuple[Domain, Problem]:
     """The parsed task; an instance.json stands in for either file (as in ``solve``)."""
-    from artiplan.instances.files import load_task, task_texts
-    from artiplan.instances.spatial import SpatialInstance
     from artiplan.pddl.parser import load_domain, load_problem, parse_domain, parse_problem
 
     json = [p for p in (problem, domain) if Path(p).suffix.lower() == ".json"]
     if not json:
         parsed = load_domain(domain)
         return parsed, load_problem(problem, parsed)
+    # Imported here: a PDDL task does not need the instance modules (start-up time).
+    from artiplan.instances.files import load_task, task_texts
+    from artiplan.instances.spatial import SpatialInstance
+
     instance = load_task(json[0])
     if isinstance(instance, SpatialInstance):
         raise NotArticulatedError(
