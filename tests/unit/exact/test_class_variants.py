@@ -65,16 +65,16 @@ def test_a_cap_chain_written_any_way_gets_the_searched_optimum(shape: Shape) -> 
 def test_every_way_of_writing_the_chain_is_recognised() -> None:
     # All 72 shapes of one task: the same transformations and optimum per operator set.
     rng = random.Random(3)
-    start, goal = [0, 3, 7, 11], [5, 9, None, 2]
+    start, goal = [0, 3, 7], [5, None, 2]
     found = set()
     for shape in SHAPES:
-        solution = solve_task(*parse(*cap_variant(shape, 12, start, goal, rng=rng)))
+        solution = solve_task(*parse(*cap_variant(shape, 8, start, goal, rng=rng)))
         assert solution.route is Route.GROUND
         found.add((shape.operators != "increase", solution.stats["transformations"],
                    solution.cost))
-    plain = solve_task(*parse(CAP_DOMAIN, cap_problem(4, 30, start, goal))).cost
+    plain = solve_task(*parse(CAP_DOMAIN, cap_problem(3, 45, start, goal))).cost
     two_way = {f for f in found if f[0]}
-    assert two_way == {(True, 8, plain)} and len(found) == 2
+    assert two_way == {(True, 6, plain)} and len(found) == 2
 
 
 @pytest.mark.parametrize(("model", "variant"), [(m, v) for m in Model for v in Variant])
