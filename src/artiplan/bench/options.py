@@ -30,19 +30,22 @@ class Option:
     metavar: str | None = None
     aliases: tuple[str, ...] = ()
     repeat: bool = False
+    positional: bool = False
 
 
 def option(default: T, help: str | None = None, *, short: str | None = None,
            parse: Callable[[str], Any] | None = None, choices: tuple[str, ...] | None = None,
-           metavar: str | None = None, aliases: tuple[str, ...] = (), repeat: bool = False) -> T:
+           metavar: str | None = None, aliases: tuple[str, ...] = (), repeat: bool = False,
+           positional: bool = False) -> T:
     """A field of a suite's options dataclass, with what the CLI needs to offer it.
 
     A ``bool`` field is a flag; ``int``, ``float``, ``str`` and ``Path`` fields (or ``None``
     able) are read as such; any other type needs ``parse``. ``aliases`` are older spellings
     of the flag that still work. A ``repeat`` field is a tuple of the values of every use of
-    the flag.
+    the flag. A ``positional`` field is a required argument without a flag (``artiplan bench
+    ipc DIR``); its default serves only callers that build the options in code.
     """
-    declared = Option(help, short, parse, choices, metavar, aliases, repeat)
+    declared = Option(help, short, parse, choices, metavar, aliases, repeat, positional)
     return field(default=default, metadata={"option": declared})
 
 

@@ -7,7 +7,16 @@ a Dask worker on another machine needs no shared file system.
 
 from __future__ import annotations
 
+import enum
 from dataclasses import dataclass
+
+
+class Referee(enum.Enum):
+    """Who re-checks a returned plan in the worker: artiplan's validator, or the real VAL
+    (whose final value then becomes the run's ``cost`` column)."""
+
+    ARTIPLAN = "artiplan"
+    VAL = "val"
 
 
 @dataclass(frozen=True, slots=True, order=True)
@@ -58,7 +67,8 @@ class Task:
     """One planner run, self-contained: PDDL text, limits, and the known optimum (if any).
 
     ``options`` are the planner's registry options (e.g. ``search`` of ``builtin``);
-    ``extra`` are a suite's additional results columns, copied into the run's record.
+    ``extra`` are a suite's additional results columns, copied into the run's record;
+    ``referee`` says who re-checks the plan.
     """
 
     key: RunKey
@@ -69,3 +79,4 @@ class Task:
     optimum: int | None = None
     extra: tuple[tuple[str, str], ...] = ()
     options: tuple[tuple[str, str], ...] = ()
+    referee: Referee = Referee.ARTIPLAN

@@ -1,19 +1,30 @@
 """Perform one :class:`~artiplan.bench.spec.Task`: plan, re-validate, return its record.
 
 The record is built here, in the worker, so that the parent only journals it. The plan is
-checked again with artiplan's validator (README, *Validating plans*), independently of the
-planner's own check. The planner is timed as a whole process (:mod:`artiplan.bench.measure`).
+checked again with artiplan's validator (README, *Validating plans*), or with the real VAL
+when the task says so (its final value becomes the record's ``cost`` column), independently
+of the planner's own check. The planner is timed as a whole process
+(:mod:`artiplan.bench.measure`).
 """
 
 from __future__ import annotations
 
+import dataclasses
+import re
 import tempfile
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from artiplan.bench.records import RunRecord, failed_record
-from artiplan.bench.spec import Task
+from artiplan.bench.spec import Referee, Task
 from artiplan.engines.protocol import Limits, PlanResult, Status
 from artiplan.usage import peak_memory_mb
+
+if TYPE_CHECKING:
+    from artiplan.plan import Plan
+
+#: VAL's line with the plan's metric value (the plan length without a metric).
+_FINAL_VALUE = re.compile(r"Final value:\s*(-?[0-9.]+)")
 
 
 def _validate(domain: Path, problem: Path, result: PlanResult) -> bool | None:
@@ -27,6 +38,20 @@ def _validate(domain: Path, problem: Path, result: PlanResult) -> bool | None:
     except Exception:  # a crash of the validator is a 'not valid' verdict for the report
         return False
     return report.valid
+
+
+def _val_verdict(domain: Path, problem: Path, plan: Plan) -> tuple[bool, str]:
+    """VAL's verdict on ``plan`` and its final value ('' when VAL gives none)."""
+    from artiplan.validate.val import Verdict, run_val
+
+    plan_file = domain.parent / "plan"
+    plan_file.write_text(plan.to_ipc(), encoding="utf-8")
+    try:
+        verdict = run_val(domain, problem, plan_file)
+    except Exception:  # VAL missing, hung or crashed: the plan is not confirmed valid
+        return False, ""
+    value = _FINAL_VALUE.search(verdict.output)
+    return verdict.verdict is Verdict.VALID, value.group(1) if value else ""
 
 
 def limits_for(task: Task) -> Limits:
@@ -53,7 +78,16 @@ def run_task(task: Task) -> RunRecord:
                                          dict(task.options))
         except Exception as exc:  # a planner bug is a data point, not the end of a sweep
             return failed_record(task, Status.ERROR, f"{type(exc).__name__}: {exc}")
-        valid = _validate(domain, problem, result) if result.status is Status.SOLVED else None
+        cost = ""
+        if result.status is not Status.SOLVED or result.plan is None:
+            valid = None
+        elif task.referee is Referee.VAL:
+            valid, cost = _val_verdict(domain, problem, result.plan)
+        else:
+            valid = _validate(domain, problem, result)
         # A run that never started a process (e.g. unsupported) has no figure of its own.
         memory = result.peak_memory_mb or peak_memory_mb(children=True)
-        return RunRecord.of(task, result, valid, memory)
+        record = RunRecord.of(task, result, valid, memory)
+        if task.referee is Referee.VAL:
+            record = dataclasses.replace(record, extra=(*record.extra, ("cost", cost)))
+        return record

@@ -44,7 +44,7 @@ def _converter(name: str, hint: Any, parse: Callable[[str], Any] | None) -> Call
 
 
 def add_options(parser: argparse.ArgumentParser, options_type: type[Any]) -> None:
-    """One argument per field of ``options_type``, as ``--field-name``."""
+    """One argument per field of ``options_type``, as ``--field-name`` (or positional)."""
     from artiplan.bench.options import option_of
 
     hints = typing.get_type_hints(options_type)
@@ -58,6 +58,11 @@ def add_options(parser: argparse.ArgumentParser, options_type: type[Any]) -> Non
                                 help=declared.help)
             continue
         extra: dict[str, Any] = {"metavar": declared.metavar} if declared.metavar else {}
+        if declared.positional:
+            parser.add_argument(field.name, type=_converter(field.name, hints[field.name],
+                                                            declared.parse),
+                                help=declared.help, **extra)
+            continue
         if declared.repeat:  # a tuple field: each use of the flag adds one value
             parser.add_argument(*flags, dest=field.name, action=_AppendTuple,
                                 default=field.default,

@@ -12,6 +12,7 @@ from artiplan.bench.options import Suite
 from artiplan.bench.suites import (
     cap,
     exact,
+    ipc,
     paper,
     physics,
     planner,
@@ -37,6 +38,8 @@ SUITES: dict[str, Suite[Any]] = {
                      planner.PlannerOptions, planner.run),
     "planners": Suite("every usable planner, ratios to one, same run",
                       planners.PlannersOptions, planners.run),
+    "ipc": Suite("builtin vs FD lama-first on a directory of classical tasks, VAL-checked",
+                 ipc.IpcOptions, ipc.run),
     "spatial": Suite("3D chains at 90 degrees: builtin, FD, BFWS vs the BFS optimum",
                      spatial.SpatialOptions, spatial.run),
     "physics": Suite("the physics backend: reach per arm model, perception, loop figures",
