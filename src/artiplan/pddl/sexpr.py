@@ -18,7 +18,9 @@ from typing import NamedTuple, TypeAlias
 
 from artiplan.errors import PDDLSyntaxError
 
-_TOKEN = re.compile(r"[()]|[^\s()]+")
+#: A '?' always starts a token, as in Fast Downward's reader: IPC zenotravel writes
+#: ``(aircraft?a)`` for ``(aircraft ?a)``.
+_TOKEN = re.compile(r"[()]|\??[^\s()?]+|\?")
 
 
 class Token(NamedTuple):

@@ -139,3 +139,12 @@ def test_numeric_fluents_beyond_action_costs_stay_unsupported() -> None:
     with pytest.raises(UnsupportedError) as info:
         parse_domain(text)
     assert info.value.requirement == ":numeric-fluents"
+
+
+def test_a_question_mark_starts_a_variable_inside_a_word() -> None:
+    from artiplan.pddl.sexpr import Token, read_sexpr
+
+    node = read_sexpr("(and (aircraft?a) (at ?x?y))", "<test>")
+    first, second = node.items[1], node.items[2]
+    assert [t.text for t in first.items if isinstance(t, Token)] == ["aircraft", "?a"]
+    assert [t.text for t in second.items if isinstance(t, Token)] == ["at", "?x", "?y"]
