@@ -121,10 +121,11 @@ class AlternationOpenList:
 
 @dataclass(frozen=True, slots=True)
 class Expansion:
-    """How the loop treats nodes: where the goal is tested, reopening, and a length bound.
+    """How the loop treats nodes: where the goal is tested, reopening, and a cost bound.
 
-    ``bound`` keeps only plans shorter than it; with an admissible heuristic a successor is
-    also pruned when g + h reaches it. Exhausting a bounded search is
+    g is the sum of the operators' costs (the plan length on a unit-cost task). ``bound``
+    keeps only plans cheaper than it; with an admissible heuristic a successor is also
+    pruned when g + h reaches it. Exhausting a bounded search is
     :attr:`SearchStatus.NO_PLAN_BELOW_BOUND`, not a proof that the task has no plan.
     """
 
@@ -149,6 +150,8 @@ class _Run:
         self.expansions = self.generated = 0
         self.evaluations = 1
         self.best_h = h0
+        #: The cheapest step: a node with g + this at the bound has no successor below it.
+        self.min_cost = min((op.cost for op in task.operators), default=1)
 
     def expand(
         self, generator: SuccessorGenerator, state: int, g: int, open_list: OpenList
@@ -157,6 +160,7 @@ class _Run:
         task, heuristic, g_of, h_of = self.task, self.heuristic, self.g_of, self.h_of
         reopen, on_generation = self.expansion.reopen, self.expansion.goal_on_generation
         h_bound, parents, closed = self.h_bound, self.parents, self.closed
+        bound = self.expansion.bound
         successors: list[tuple[int, int, int]] = []
         generated = evaluations = 0
         best_h = self.best_h
@@ -164,8 +168,11 @@ class _Run:
         for op in generator.applicable(state):
             child = op.apply(state)
             generated += 1
+            child_g = g + op.cost
+            if bound is not None and child_g >= bound:
+                continue
             old = g_of.get(child)
-            if old is not None and (not reopen or old <= g + 1):
+            if old is not None and (not reopen or old <= child_g):
                 continue
             hc = None if h_of is None else h_of.get(child)
             if hc is None:
@@ -176,9 +183,9 @@ class _Run:
                     continue
                 if h_of is not None:
                     h_of[child] = hc
-            if h_bound is not None and g + 1 + hc >= h_bound:
+            if h_bound is not None and child_g + hc >= h_bound:
                 continue
-            g_of[child] = g + 1
+            g_of[child] = child_g
             parents[child] = (state, op)
             if on_generation and task.goal_reached(child):
                 found = child
@@ -186,7 +193,7 @@ class _Run:
             best_h = min(best_h, hc)
             if reopen:
                 closed.discard(child)
-            successors.append((child, g + 1, hc))
+            successors.append((child, child_g, hc))
         open_list.extend(successors)
         self.generated += generated
         self.evaluations += evaluations
@@ -247,7 +254,7 @@ def best_first(
         )
         if status is not None:
             return run.result(status)
-        if bound is not None and g + 1 >= bound:
+        if bound is not None and g + run.min_cost >= bound:
             continue
         goal = run.expand(generator, state, g, open_list)
         if goal is not None:

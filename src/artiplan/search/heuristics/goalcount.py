@@ -3,9 +3,10 @@
 from __future__ import annotations
 
 from artiplan.grounding.task import Task
+from artiplan.search.heuristics.base import NoPreferredOperators
 
 
-class GoalCount:
+class GoalCount(NoPreferredOperators):
     """Number of goal literals not satisfied."""
 
     name = "goalcount"
@@ -20,7 +21,7 @@ class GoalCount:
         return (self.goal & ~state).bit_count() + (self.goal_neg & state).bit_count()
 
 
-class Blind:
+class Blind(NoPreferredOperators):
     """Admissible and uninformed: 0 in goal states, 1 elsewhere."""
 
     name = "blind"

@@ -2,7 +2,8 @@
 
 The SAS+ variables come from :mod:`artiplan.grounding.invariants`. For each variable with a
 goal value the domain transition graph (every effect that changes its value, other
-conditions ignored) gives a goal distance per value; the heuristic is the sum over goal
+conditions ignored, each transition costing its cheapest operator) gives a goal distance
+per value, in operator costs (steps on a unit-cost task); the heuristic is the sum over goal
 variables plus one per unsatisfied goal literal outside every goal variable. Under that sum the
 value of a state is LINEAR in its true facts: one evaluation is a few big-int ANDs and
 popcounts. Inadmissible when one operator changes several variables (the conditional
@@ -11,46 +12,67 @@ model); exact when every operator changes one (the basic one).
 
 from __future__ import annotations
 
-from collections import deque
+import heapq
 
 from artiplan.grounding.invariants import Variable, sas_variables
 from artiplan.grounding.task import Task, bits
+from artiplan.search.heuristics.base import NoPreferredOperators
 
 #: A weight meaning "this value can never reach the goal value": a dead end.
 DEAD = 1 << 40
 
 
-def _transitions(task: Task, variables: list[Variable]) -> list[dict[int, set[int]]]:
-    """Predecessor lists of every variable's domain transition graph (fact -> sources).
+def _transitions(task: Task, variables: list[Variable]) -> list[dict[int, dict[int, int]]]:
+    """Predecessors of every variable's domain transition graph: fact -> {source: cost}.
 
-    One pass over the operators and the shared effect groups for all variables.
+    A transition costs the cheapest operator that makes it (an effect group's effects cost
+    the cheapest operator owning the group). One pass over the operators and the shared
+    effect groups for all variables.
     """
-    preds: list[dict[int, set[int]]] = [{f: set() for f in v.facts} for v in variables]
+    preds: list[dict[int, dict[int, int]]] = [{f: {} for f in v.facts} for v in variables]
     var_of = {f: i for i, v in enumerate(variables) for f in v.facts}
     watched = 0
     for v in variables:
         watched |= v.mask
 
-    def unit(pre: int, add: int) -> None:
+    def unit(pre: int, add: int, cost: int) -> None:
         for target in bits(add & watched):
             i = var_of[target]
             req = pre & variables[i].mask
-            sources = list(bits(req)) if req else list(variables[i].facts)
-            preds[i][target].update(s for s in sources if s != target)
+            sources = preds[i][target]
+            for s in bits(req) if req else variables[i].facts:
+                if s != target and cost < sources.get(s, DEAD):
+                    sources[s] = cost
 
-    seen_groups: set[int] = set()
+    group_cost: dict[int, int] = {}
+    groups = {}
     for op in task.operators:
-        unit(op.pre, op.add)
+        unit(op.pre, op.add, op.cost)
         for group in op.groups:
-            if id(group) in seen_groups:
-                continue
-            seen_groups.add(id(group))
-            for eff in group.effects():
-                unit(eff.pre, eff.add)
+            groups[id(group)] = group
+            group_cost[id(group)] = min(op.cost, group_cost.get(id(group), DEAD))
+    for key, group in groups.items():
+        for eff in group.effects():
+            unit(eff.pre, eff.add, group_cost[key])
     return preds
 
 
-class ProjectionSum:
+def _distances(target: int, preds: dict[int, dict[int, int]]) -> dict[int, int]:
+    """Cheapest cost from every value to ``target`` (Dijkstra backwards over the DTG)."""
+    distance = {target: 0}
+    heap = [(0, target)]
+    while heap:
+        d, f = heapq.heappop(heap)
+        if d > distance[f]:
+            continue
+        for src, cost in preds[f].items():
+            if d + cost < distance.get(src, DEAD):
+                distance[src] = d + cost
+                heapq.heappush(heap, (d + cost, src))
+    return distance
+
+
+class ProjectionSum(NoPreferredOperators):
     """h(s) = Σ goal-variable DTG distances + unsatisfied goal facts outside variables."""
 
     name = "projection"
@@ -67,14 +89,7 @@ class ProjectionSum:
             covered |= var.mask
         for var, preds in zip(goal_vars, _transitions(task, goal_vars), strict=True):
             target = (task.goal & var.mask).bit_length() - 1
-            distance = {target: 0}
-            queue = deque([target])
-            while queue:
-                f = queue.popleft()
-                for src in preds[f]:
-                    if src not in distance:
-                        distance[src] = distance[f] + 1
-                        queue.append(src)
+            distance = _distances(target, preds)
             for f in var.facts:
                 weight[f] = distance.get(f, DEAD)
         for f in bits(task.goal & ~covered):
@@ -95,6 +110,8 @@ class ProjectionSum:
                 self.preferred_mask |= 1 << f
         self.constant = constant
         self.goal_variables = sum(1 for v in self.variables if task.goal & v.mask)
+        #: Every goal literal is a value of an SAS+ variable: the sum is more than goal count.
+        self.covers_goal = constant == 0 and not task.goal_neg
 
         # The value is linear in the true facts: Σ_k 2^k · |state ∩ plane_k| over the binary
         # digits of the weights, so one evaluation is a few big-int ANDs and popcounts.
@@ -116,11 +133,12 @@ class ProjectionSum:
         return value
 
 
-class ProjectionMax:
-    """Admissible: the largest goal distance of one variable (or 1 for a missing goal fact).
+class ProjectionMax(NoPreferredOperators):
+    """Admissible: the largest goal distance of one variable (or, for a missing goal fact,
+    the cheapest operator's cost: 1 on a unit-cost task).
 
     Each variable's distance in its domain transition graph is a lower bound on the plan
-    length, so their maximum is too; h_max with far fewer operations per state.
+    cost, so their maximum is too; h_max with far fewer operations per state.
     """
 
     name = "pmax"
@@ -130,6 +148,7 @@ class ProjectionMax:
     def __init__(self, task: Task) -> None:
         self.sum = ProjectionSum(task)
         self.task = task
+        self.floor = min((op.cost for op in task.operators), default=1)
 
     def __call__(self, state: int) -> int | None:
         best = 0
@@ -143,5 +162,5 @@ class ProjectionMax:
                 return None
             best = max(best, w)
         if best == 0 and not self.task.goal_reached(state):
-            best = 1
+            best = self.floor
         return best

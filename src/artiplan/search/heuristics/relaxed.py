@@ -1,10 +1,12 @@
-"""Delete-relaxation heuristics extended to conditional effects: h_max, h_add, h_FF.
+"""Delete-relaxation heuristics extended to conditional effects: h_max and h_add.
 
-The relaxed graph keeps the sharing of the ground task: each operator is a node costing 1
-plus its precondition; each shared :class:`EffectGroup` is a node costing the cheapest
-operator that owns it; each conditional effect costs its group plus its own condition.
-That is exactly the per-(operator, effect) cost, min-ed over the operators sharing the
-group, without materialising one relaxed action per pair.
+The relaxed graph keeps the sharing of the ground task: each operator is a node costing
+its cost plus its precondition; each shared :class:`EffectGroup` is a node costing the
+cheapest operator that owns it; each conditional effect costs its group plus its own
+condition. That is exactly the per-(operator, effect) cost, min-ed over the operators
+sharing the group, without materialising one relaxed action per pair. Costs are the
+task's operator costs (adjust them with :func:`artiplan.search.costs.adapt_costs`); h_FF
+is :mod:`artiplan.search.heuristics.ff`.
 """
 
 from __future__ import annotations
@@ -13,12 +15,17 @@ import heapq
 from collections.abc import Sequence
 
 from artiplan.grounding.task import EffectGroup, Operator, Task, bits
+from artiplan.search.heuristics.base import NoPreferredOperators
 
-INF = float("inf")
+#: The value of an unreached node (integer arithmetic throughout: costs are integers).
+INF = 1 << 62
 
 
 class RelaxedGraph:
-    """Unit-cost relaxed actions over facts: operators, effect groups and effects."""
+    """Relaxed actions over facts: operators (their costs), effect groups and effects (free).
+
+    Node ``i < len(task.facts)`` is fact ``i``; the nodes above are the effect groups.
+    """
 
     def __init__(self, task: Task) -> None:
         self.task = task
@@ -40,7 +47,7 @@ class RelaxedGraph:
                 nodes.append(group_node[id(group)])
             pre.append(list(bits(op.pre)))
             eff.append(list(bits(op.add)) + nodes)
-            cost.append(1)
+            cost.append(op.cost)
             owner.append(oi)
         self.group_supporters: dict[int, list[int]] = {}
         for oi, op in enumerate(task.operators):
@@ -73,48 +80,55 @@ class RelaxedGraph:
         self.goal = list(bits(task.goal))
         self.goal_set = set(self.goal)
 
-    def explore(self, state: int, additive: bool) -> tuple[list[float], list[int]]:
-        """Generalised Dijkstra: node costs and each node's best supporter (action index)."""
+    def explore(self, state: int, additive: bool) -> tuple[list[int], list[int]]:
+        """Generalised Dijkstra: node costs and each node's best supporter (action index).
+
+        It stops once every goal fact is settled: the supporters of everything a relaxed
+        plan for the goal uses are final by then.
+        """
         value = [INF] * self.nnodes
         support = [-1] * self.nnodes
         remaining = list(self.precount)
-        acc = [0.0] * len(self.pre)
-        heap: list[tuple[float, int]] = []
+        acc = [0] * len(self.pre)
+        costs, effects, trigger = self.cost, self.eff, self.trigger
+        heap: list[tuple[int, int]] = []
         for f in bits(state):
-            value[f] = 0.0
-            heap.append((0.0, f))
+            value[f] = 0
+            heap.append((0, f))
         for j in self.free:
-            c = float(self.cost[j])
-            for node in self.eff[j]:
+            c = costs[j]
+            for node in effects[j]:
                 if c < value[node]:
                     value[node] = c
                     support[node] = j
-                    heapq.heappush(heap, (c, node))
+                    heap.append((c, node))
         heapq.heapify(heap)
         goal_left = len(self.goal_set)
         done = [False] * self.nnodes
         goal_set = self.goal_set
+        pop, push = heapq.heappop, heapq.heappush
         while heap and goal_left:
-            v, node = heapq.heappop(heap)
-            if done[node] or v > value[node]:
+            v, node = pop(heap)
+            if done[node]:
                 continue
             done[node] = True
             if node in goal_set:
                 goal_left -= 1
-            for j in self.trigger[node]:
-                acc[j] = acc[j] + v if additive else max(acc[j], v)
+            for j in trigger[node]:
+                a = acc[j] + v if additive else max(acc[j], v)
+                acc[j] = a
                 remaining[j] -= 1
                 if remaining[j] == 0:
-                    c = acc[j] + self.cost[j]
-                    for target in self.eff[j]:
+                    c = a + costs[j]
+                    for target in effects[j]:
                         if c < value[target]:
                             value[target] = c
                             support[target] = j
-                            heapq.heappush(heap, (c, target))
+                            push(heap, (c, target))
         return value, support
 
 
-class HMax:
+class HMax(NoPreferredOperators):
     """h_max: admissible; the costliest goal fact in the relaxation."""
 
     name = "hmax"
@@ -126,11 +140,11 @@ class HMax:
 
     def __call__(self, state: int) -> int | None:
         value, _ = self.graph.explore(state, additive=False)
-        h = max((value[g] for g in self.graph.goal), default=0.0)
-        return None if h == INF else int(h)
+        h = max((value[g] for g in self.graph.goal), default=0)
+        return None if h >= INF else h
 
 
-class HAdd:
+class HAdd(NoPreferredOperators):
     """h_add: the sum of the goal facts' relaxed costs (inadmissible, informative)."""
 
     name = "hadd"
@@ -143,50 +157,4 @@ class HAdd:
     def __call__(self, state: int) -> int | None:
         value, _ = self.graph.explore(state, additive=True)
         h = sum(value[g] for g in self.graph.goal)
-        return None if h == INF else int(h)
-
-
-class HFF:
-    """h_FF: the number of operators in a relaxed plan extracted from h_add supporters."""
-
-    name = "hff"
-    admissible = False
-    preferred_mask = 0
-
-    def __init__(self, task: Task) -> None:
-        self.graph = RelaxedGraph(task)
-
-    def __call__(self, state: int) -> int | None:
-        graph = self.graph
-        value, support = graph.explore(state, additive=True)
-        if any(value[g] == INF for g in graph.goal):
-            return None
-        chosen_ops: set[int] = set()
-        seen: set[int] = set()
-        stack = [g for g in graph.goal if not state >> g & 1]
-        while stack:
-            node = stack.pop()
-            if node in seen:
-                continue
-            seen.add(node)
-            j = support[node]
-            if j < 0:
-                continue
-            if graph.owner[j] >= 0:
-                chosen_ops.add(graph.owner[j])
-            else:
-                # An effect: its group node's cheapest owner is the operator it counts.
-                pass
-            for p in graph.pre[j]:
-                if p >= len(graph.task.facts):
-                    best = min(
-                        graph.group_supporters[p], key=lambda o: (self._op_cost(value, o), o)
-                    )
-                    chosen_ops.add(best)
-                    stack.extend(q for q in graph.pre[best] if not state >> q & 1)
-                elif not state >> p & 1:
-                    stack.append(p)
-        return len(chosen_ops)
-
-    def _op_cost(self, value: list[float], op_index: int) -> float:
-        return sum(value[p] for p in self.graph.pre[op_index])
+        return None if h >= INF else h
