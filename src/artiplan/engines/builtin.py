@@ -94,6 +94,7 @@ class BuiltinPlanner:
         """Ground, search and validate a parsed task (the contract of :meth:`solve`)."""
         from artiplan.grounding.ground import ground
         from artiplan.grounding.reachability import GroundingTimeout
+        from artiplan.search.costs import adapt_costs
 
         seconds = [s for s in (limits.cpu_seconds, limits.wall_seconds) if s is not None]
         search_limits = SearchLimits(
@@ -106,8 +107,9 @@ class BuiltinPlanner:
             deadline = None if search_limits.seconds is None else started + search_limits.seconds
             task = ground(domain, problem, deadline)
             stats.update(task.stats)
-            heuristic = HEURISTICS[self.heuristic](task)
-            result = SEARCHES[self.search].engine(task, heuristic, search_limits, self.progress)
+            spec = SEARCHES[self.search]
+            heuristic = HEURISTICS[self.heuristic](adapt_costs(task, spec.costs))
+            result = spec.engine(task, heuristic, search_limits, self.progress)
         except UnsolvableError as exc:
             return self._result(
                 Status.UNSOLVABLE, started, cpu_started, message=str(exc), stats=stats

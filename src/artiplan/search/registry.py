@@ -10,8 +10,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from artiplan.grounding.task import Task
-from artiplan.search import alternation, anytime, astar, satisficing
+from artiplan.search import alternation, anytime, astar, general, lazy, satisficing
 from artiplan.search.common import Progress, SearchLimits, SearchResult
+from artiplan.search.costs import CostType
 from artiplan.search.heuristics import Heuristic
 
 #: The one signature every engine has.
@@ -20,11 +21,20 @@ SearchEngine = Callable[[Task, Heuristic, SearchLimits, Progress], SearchResult]
 
 @dataclass(frozen=True, slots=True)
 class SearchSpec:
-    """A registered engine: the function, its default heuristic, a one-line description."""
+    """A registered engine: the function, its default heuristic, a one-line description,
+    and the costs the heuristic is built on (:mod:`artiplan.search.costs`)."""
 
     engine: SearchEngine
     heuristic: str
     description: str
+    costs: CostType = CostType.NORMAL
+
+
+def lazy_first(
+    task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
+) -> SearchResult:
+    """Lazy greedy best-first search with the heuristic's preferred operators."""
+    return lazy.search(task, heuristic, limits, progress)
 
 
 #: Search name -> engine. Add one line per engine.
@@ -32,7 +42,12 @@ SEARCHES: dict[str, SearchSpec] = {
     "default": SearchSpec(
         satisficing.search,
         "projection",
-        "alternation (g + 3h | novelty), then a short bounded weighted-A* improvement",
+        "by the task: the articulated pipeline where the projection guides, else general",
+    ),
+    "articulated": SearchSpec(
+        satisficing.articulated,
+        "projection",
+        "alternation (g + 3h | novelty), then a short cost-bounded weighted-A* improvement",
     ),
     "alternation": SearchSpec(
         alternation.search, "projection", "alternation (g + 3h | novelty) only"
@@ -46,5 +61,14 @@ SEARCHES: dict[str, SearchSpec] = {
     "astar-hmax": SearchSpec(astar.search, "hmax", "optimal A* with h_max (conditional effects)"),
     "alternation-ff": SearchSpec(
         alternation.search, "hff", "alternation (g + 3h | novelty) with h_FF"
+    ),
+    "lazy": SearchSpec(
+        lazy_first, "hff", "lazy greedy best-first with preferred operators (first plan)",
+        general.GUIDANCE,
+    ),
+    "general": SearchSpec(
+        general.search, "hff",
+        "lazy greedy with preferred operators, then cost-bounded lazy weighted A*",
+        general.GUIDANCE,
     ),
 }

@@ -1,7 +1,19 @@
-"""The default satisficing search: a first plan, then a short bounded improvement.
+"""The default satisficing search: a first plan, a short cost-bounded improvement, action
+elimination — on one of two pipelines, chosen by the task.
+
+The rule (README, "Solving"): when every goal literal is a value of an SAS+ variable (the
+exactly-one groups the projections need) and the projection sum at the initial state is at
+least h_FF's, the projection guides (:func:`articulated`); otherwise the task gets the
+general pipeline of :mod:`artiplan.search.general` (lazy greedy search with h_FF and
+preferred operators). On the articulated tasks under conditional effects one relaxed turn
+reaches many goals, so h_FF collapses (2 at the initial state where the projection says
+14-24) and costs milliseconds per state; on most IPC domains the goals are not SAS+ values
+and the projection degenerates to goal count.
+
+:func:`articulated`:
 
 1. :mod:`artiplan.search.alternation` (g + 3·h alternating with novelty) finds a first plan;
-2. weighted A* (w = 2) bounded by that plan's length looks for a shorter one, for at most
+2. weighted A* (w = 2) bounded by that plan's cost looks for a cheaper one, for at most
    twice the time the first search took (between 0.1 s and 1 s, within the limits);
 3. action elimination drops redundant steps.
 Measured on the conditional model (29 instances, 3..20 joints): mean length 1.09 × the
@@ -14,38 +26,55 @@ import time
 from dataclasses import replace
 
 from artiplan.grounding.task import Task
-from artiplan.search import alternation, astar
+from artiplan.search import alternation, astar, general
 from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
+from artiplan.search.costs import plan_cost
 from artiplan.search.heuristics import Heuristic
+from artiplan.search.heuristics.ff import HFF
+from artiplan.search.heuristics.projection import ProjectionSum
 from artiplan.search.postprocess import eliminate_actions
 
 IMPROVEMENT_WEIGHT = 2.0
-IMPROVEMENT_SECONDS = (0.1, 1.0)
+
+
+def projection_guides(task: Task, heuristic: Heuristic) -> bool:
+    """The default's rule: the projection covers the goal and is at least as informed as
+    h_FF at the initial state (``heuristic`` itself is the projection by default)."""
+    projection = heuristic if isinstance(heuristic, ProjectionSum) else ProjectionSum(task)
+    if not projection.covers_goal:
+        return False
+    ours, theirs = projection(task.init), HFF(task)(task.init)
+    return ours is None or theirs is None or ours >= theirs
 
 
 def search(
     task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
 ) -> SearchResult:
-    """A first plan, improved for a moment; the status is the first search's."""
+    """The projection pipeline or the general one, by :func:`projection_guides`."""
+    if projection_guides(task, heuristic):
+        return articulated(task, heuristic, limits, progress)
+    return general.search(task, general.guidance(task), limits, progress)
+
+
+def articulated(
+    task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
+) -> SearchResult:
+    """A first plan from the alternation search, improved for a moment; the status is the
+    first search's."""
     started = time.perf_counter()
     first = alternation.search(task, heuristic, limits, progress)
     if first.status is not SearchStatus.SOLVED or first.plan is None:
         return first
     best = eliminate_actions(task, first.plan, seconds=0.5)
-    spent = time.perf_counter() - started
-    low, high = IMPROVEMENT_SECONDS
-    budget = min(high, max(low, 2.0 * spent))
-    if limits.seconds is not None:
-        budget = min(budget, limits.seconds - (time.perf_counter() - limits.started))
     expansions, evaluations = first.expansions, first.evaluations
-    if best and budget > 0:
-        window = SearchLimits(budget, limits.memory_mb)
+    window = general.improvement_window(started, limits)
+    if best and window is not None:
         better = astar.weighted_search(
-            task, heuristic, window, progress, weight=IMPROVEMENT_WEIGHT, bound=len(best)
+            task, heuristic, window, progress, weight=IMPROVEMENT_WEIGHT, bound=plan_cost(best)
         )
         expansions += better.expansions
         evaluations += better.evaluations
-        if better.plan is not None and len(better.plan) < len(best):
+        if better.plan is not None and plan_cost(better.plan) < plan_cost(best):
             best = eliminate_actions(task, better.plan, seconds=0.5)
     return replace(
         first, plan=best, expansions=expansions, evaluations=evaluations,

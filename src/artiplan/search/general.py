@@ -1,0 +1,96 @@
+"""The satisficing search for general classical tasks: LAMA's first iteration, then a
+short cost-bounded improvement.
+
+1. lazy greedy best-first search (:mod:`artiplan.search.lazy`) with h_FF and its helpful
+   actions as preferred operators, h on costs plus one (``GUIDANCE``: zero-cost actions are
+   not free for the heuristic, and a unit-cost task is unchanged), as in Richter &
+   Westphal's LAMA;
+2. lazy weighted A* (w = 5, then 3, 2, 1, restarting on each new plan, g in the real
+   costs) bounded by the incumbent's cost, for at most twice the time the first search
+   took (between 0.1 s and 1 s, within the limits);
+3. action elimination (never raises the cost: it keeps a subsequence).
+
+The status is the first search's; the plan is the cheapest found.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+from artiplan.grounding.task import Operator, SuccessorGenerator, Task
+from artiplan.search import lazy
+from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
+from artiplan.search.costs import CostType, adapt_costs, plan_cost
+from artiplan.search.heuristics import Heuristic
+from artiplan.search.heuristics.ff import HFF
+from artiplan.search.postprocess import eliminate_actions
+
+#: The costs h_FF is computed in (LAMA's ``plusone`` after its first iteration).
+GUIDANCE = CostType.PLUSONE
+#: Weights of the restarting improvement phases.
+WEIGHTS = (5.0, 3.0, 2.0, 1.0)
+#: The improvement phase's share of the time: twice the first search's, clamped to this.
+IMPROVEMENT_SECONDS = (0.1, 1.0)
+
+
+def guidance(task: Task) -> Heuristic:
+    """The heuristic the default builds for a general task: h_FF on ``GUIDANCE`` costs."""
+    return HFF(adapt_costs(task, GUIDANCE))
+
+
+def improve(
+    task: Task,
+    heuristic: Heuristic,
+    plan: tuple[Operator, ...],
+    window: SearchLimits,
+    progress: Progress,
+) -> tuple[tuple[Operator, ...], int, int]:
+    """A plan no costlier than ``plan`` from restarting bounded lazy weighted A* within
+    ``window``; with the expansions and evaluations spent."""
+    best = plan
+    expansions = evaluations = 0
+    generator = SuccessorGenerator(task)
+    for weight in WEIGHTS:
+        if not best:
+            break
+        settings = lazy.LazySettings(weight=weight, bound=plan_cost(best), reopen=True)
+        found = lazy.search(task, heuristic, window, progress, settings=settings,
+                            generator=generator)
+        expansions += found.expansions
+        evaluations += found.evaluations
+        if found.status in (SearchStatus.TIMEOUT, SearchStatus.MEMOUT):
+            break
+        if found.plan is not None and plan_cost(found.plan) < plan_cost(best):
+            best = eliminate_actions(task, found.plan, seconds=0.2)
+    return best, expansions, evaluations
+
+
+def improvement_window(started: float, limits: SearchLimits) -> SearchLimits | None:
+    """The improvement phase's limits: twice the time spent since ``started``, clamped to
+    :data:`IMPROVEMENT_SECONDS` and to what the limits leave; None when nothing is left."""
+    low, high = IMPROVEMENT_SECONDS
+    budget = min(high, max(low, 2.0 * (time.perf_counter() - started)))
+    if limits.seconds is not None:
+        budget = min(budget, limits.seconds - (time.perf_counter() - limits.started))
+    return SearchLimits(budget, limits.memory_mb) if budget > 0 else None
+
+
+def search(
+    task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
+) -> SearchResult:
+    """A first plan from lazy greedy search with ``heuristic``, improved for a moment."""
+    started = time.perf_counter()
+    first = lazy.search(task, heuristic, limits, progress)
+    if first.status is not SearchStatus.SOLVED or first.plan is None:
+        return first
+    best = eliminate_actions(task, first.plan, seconds=0.5)
+    expansions, evaluations = first.expansions, first.evaluations
+    window = improvement_window(started, limits)
+    if best and window is not None:
+        best, more_expansions, more_evaluations = improve(task, heuristic, best, window,
+                                                          progress)
+        expansions += more_expansions
+        evaluations += more_evaluations
+    return replace(first, plan=best, expansions=expansions, evaluations=evaluations,
+                   stats={"first_plan_cost": plan_cost(first.plan)})
