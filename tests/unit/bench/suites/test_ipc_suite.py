@@ -52,8 +52,9 @@ def test_cost_ratio_against_zero_cost_plans() -> None:
     assert cost_ratio(2, 0) == 3.0
 
 
-def _run(domain: str, problem: str, planner: str, status: str, wall: str, cost: str,
+def _run(cell: str, planner: str, status: str, wall: str, cost: str, *,
          valid: str = "true") -> RunRecord:
+    domain, problem = cell.split("/")
     return RunRecord.from_row({
         "experiment": "ipc", "model": domain, "variant": problem, "joints": "0", "step": "0",
         "seed": "1", "planner": planner, "status": status, "cpu": wall, "wall": wall,
@@ -64,12 +65,12 @@ def _run(domain: str, problem: str, planner: str, status: str, wall: str, cost: 
 
 def test_report_counts_coverage_invalid_plans_crashes_and_ratios() -> None:
     runs = [
-        _run("d1", "p01", "builtin", "solved", "1.0", "10"),
-        _run("d1", "p01", "fd-lama-first", "solved", "0.5", "8"),
-        _run("d1", "p02", "builtin", "solved", "3.0", "12", valid="false"),
-        _run("d1", "p02", "fd-lama-first", "solved", "1.0", "12"),
-        _run("d2", "p01", "builtin", "error", "0.1", ""),
-        _run("d2", "p01", "fd-lama-first", "timeout", "30", ""),
+        _run("d1/p01", "builtin", "solved", "1.0", "10"),
+        _run("d1/p01", "fd-lama-first", "solved", "0.5", "8"),
+        _run("d1/p02", "builtin", "solved", "3.0", "12", valid="false"),
+        _run("d1/p02", "fd-lama-first", "solved", "1.0", "12"),
+        _run("d2/p01", "builtin", "error", "0.1", ""),
+        _run("d2/p01", "fd-lama-first", "timeout", "30", ""),
     ]
     text = render(runs, ["builtin", "fd-lama-first"], 30.0, 4000)
     # d1: builtin solved 1 (the rejected plan does not count), 1 invalid; ratios from p01.
