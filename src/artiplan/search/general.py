@@ -6,8 +6,8 @@ short cost-bounded improvement.
    not free for the heuristic, and a unit-cost task is unchanged), as in Richter &
    Westphal's LAMA;
 2. lazy weighted A* (w = 5, then 3, 2, 1, restarting on each new plan, g in the real
-   costs) bounded by the incumbent's cost, for at most twice the time the first search
-   took (between 0.1 s and 1 s, within the limits);
+   costs) bounded by the incumbent's cost, for as long as the first search took (between
+   0.02 s and 1 s, within the limits);
 3. action elimination (never raises the cost: it keeps a subsequence).
 
 The status is the first search's; the plan is the cheapest found.
@@ -30,8 +30,9 @@ from artiplan.search.postprocess import eliminate_actions
 GUIDANCE = CostType.PLUSONE
 #: Weights of the restarting improvement phases.
 WEIGHTS = (5.0, 3.0, 2.0, 1.0)
-#: The improvement phase's share of the time: twice the first search's, clamped to this.
-IMPROVEMENT_SECONDS = (0.1, 1.0)
+#: The improvement phase gets as long as the first search took, clamped to these seconds
+#: (on a small task its start-up, not its search, is what the user waits for).
+IMPROVEMENT = (1.0, 0.02, 1.0)
 
 
 def guidance(task: Task) -> Heuristic:
@@ -66,11 +67,13 @@ def improve(
     return best, expansions, evaluations
 
 
-def improvement_window(started: float, limits: SearchLimits) -> SearchLimits | None:
-    """The improvement phase's limits: twice the time spent since ``started``, clamped to
-    :data:`IMPROVEMENT_SECONDS` and to what the limits leave; None when nothing is left."""
-    low, high = IMPROVEMENT_SECONDS
-    budget = min(high, max(low, 2.0 * (time.perf_counter() - started)))
+def improvement_window(started: float, limits: SearchLimits,
+                       share: tuple[float, float, float] = IMPROVEMENT) -> SearchLimits | None:
+    """The improvement phase's limits: ``factor`` times the time spent since ``started``,
+    clamped to [``low``, ``high``] seconds (``share``) and to what the limits leave; None
+    when nothing is left."""
+    factor, low, high = share
+    budget = min(high, max(low, factor * (time.perf_counter() - started)))
     if limits.seconds is not None:
         budget = min(budget, limits.seconds - (time.perf_counter() - limits.started))
     return SearchLimits(budget, limits.memory_mb) if budget > 0 else None

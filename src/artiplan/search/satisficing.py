@@ -35,6 +35,8 @@ from artiplan.search.heuristics.projection import ProjectionSum
 from artiplan.search.postprocess import eliminate_actions
 
 IMPROVEMENT_WEIGHT = 2.0
+#: Twice the first search's time, between 0.1 s and 1 s (measured on the conditional model).
+IMPROVEMENT = (2.0, 0.1, 1.0)
 
 
 def projection_guides(task: Task, heuristic: Heuristic) -> bool:
@@ -67,7 +69,7 @@ def articulated(
         return first
     best = eliminate_actions(task, first.plan, seconds=0.5)
     expansions, evaluations = first.expansions, first.evaluations
-    window = general.improvement_window(started, limits)
+    window = general.improvement_window(started, limits, IMPROVEMENT)
     if best and window is not None:
         better = astar.weighted_search(
             task, heuristic, window, progress, weight=IMPROVEMENT_WEIGHT, bound=plan_cost(best)
