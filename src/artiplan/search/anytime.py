@@ -1,6 +1,6 @@
 """Anytime search: a first plan from the alternation search, then restarting weighted A*
-with decreasing weights bounded by the incumbent, then A* with the admissible max of
-projections to prove optimality, until the time limit.
+with decreasing weights bounded by the incumbent's cost, then A* with the admissible max of
+projections to prove optimality (in the task's operator costs), until the time limit.
 
 Every plan found is shortened by action elimination. A limit reached after a first plan
 returns that plan (SOLVED); the result is marked optimal only if the last bounded A* with
@@ -12,6 +12,7 @@ from __future__ import annotations
 from artiplan.grounding.task import Operator, Task
 from artiplan.search import alternation, astar
 from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
+from artiplan.search.costs import plan_cost
 from artiplan.search.heuristics import Heuristic
 from artiplan.search.heuristics.projection import ProjectionMax
 from artiplan.search.postprocess import eliminate_actions
@@ -30,12 +31,12 @@ def search(
     best = eliminate_actions(task, first.plan)
     expansions, evaluations = first.expansions, first.evaluations
     phases = 1
-    progress("anytime", {"plan_length": len(best), "phase": phases})
+    progress("anytime", {"plan_cost": plan_cost(best), "phase": phases})
     for weight in WEIGHTS:
         if not best:
             break
         result = astar.weighted_search(
-            task, heuristic, limits, progress, weight=weight, bound=len(best)
+            task, heuristic, limits, progress, weight=weight, bound=plan_cost(best)
         )
         expansions += result.expansions
         evaluations += result.evaluations
@@ -44,8 +45,9 @@ def search(
             return _done(best, expansions, evaluations, phases, optimal=False)
         if result.status is SearchStatus.SOLVED and result.plan is not None:
             best = eliminate_actions(task, result.plan)
-            progress("anytime", {"plan_length": len(best), "phase": phases, "weight": weight})
-    proof = astar.weighted_search(task, ProjectionMax(task), limits, progress, bound=len(best))
+            progress("anytime", {"plan_cost": plan_cost(best), "phase": phases, "weight": weight})
+    proof = astar.weighted_search(task, ProjectionMax(task), limits, progress,
+                                  bound=plan_cost(best))
     expansions += proof.expansions
     evaluations += proof.evaluations
     optimal = proof.status is SearchStatus.NO_PLAN_BELOW_BOUND

@@ -4,7 +4,8 @@
 PDDL that UP's ``PDDLWriter`` produces, and maps the validated plan back to UP actions.
 The supported kind is what artiplan's PDDL fragment really covers: classical, typed,
 equality, negative / disjunctive / existential / universal conditions, conditional and
-forall effects; no numbers, costs, time or metrics.
+forall effects, non-negative integer action costs (constants or static fluents); no other
+numbers, no time and no other metrics.
 """
 
 from __future__ import annotations
@@ -46,6 +47,11 @@ def artiplan_kind() -> Any:
         kind.set_conditions_kind(condition)
     kind.set_effects_kind("CONDITIONAL_EFFECTS")
     kind.set_effects_kind("FORALL_EFFECTS")
+    # Non-negative integer action costs, constant or from static fluents: PDDLWriter writes
+    # them as total-cost increases under (:metric minimize (total-cost)).
+    kind.set_quality_metrics("ACTIONS_COST")
+    kind.set_actions_cost_kind("INT_NUMBERS_IN_ACTIONS_COST")
+    kind.set_actions_cost_kind("STATIC_FLUENTS_IN_ACTIONS_COST")
     return kind
 
 

@@ -166,3 +166,40 @@ def test_an_incomplete_search_that_gives_up_is_unsolvable_incompletely() -> None
         result = planner.solve(mutex_goal_problem())
     assert result.status is UPStatus.UNSOLVABLE_INCOMPLETELY
     assert result.plan is None
+
+
+def _toll_problem() -> Any:
+    """From a to c: a toll road (cost 5, one step) or two roads through b (cost 1 each)."""
+    problem = ups.Problem("toll")
+    place = ups.UserType("place")
+    at = ups.Fluent("at", ups.BoolType(), p=place)
+    problem.add_fluent(at, default_initial_value=False)
+    a, b, c = (ups.Object(n, place) for n in "abc")
+    problem.add_objects([a, b, c])
+    costs = {}
+    for name, price, links in (("drive", 1, ((a, b), (b, c))), ("toll-drive", 5, ((a, c),))):
+        link = ups.Fluent(f"{name}-link", ups.BoolType(), x=place, y=place)
+        problem.add_fluent(link, default_initial_value=False)
+        for x, y in links:
+            problem.set_initial_value(link(x, y), True)
+        act = ups.InstantaneousAction(name, x=place, y=place)
+        x, y = act.parameters
+        act.add_precondition(at(x))
+        act.add_precondition(link(x, y))
+        act.add_effect(at(x), False)
+        act.add_effect(at(y), True)
+        problem.add_action(act)
+        costs[act] = ups.Int(price)
+    problem.set_initial_value(at(a), True)
+    problem.add_goal(at(c))
+    problem.add_quality_metric(ups.MinimizeActionCosts(costs))
+    return problem
+
+
+def test_integer_action_costs_are_supported_and_minimised() -> None:
+    problem = _toll_problem()
+    assert ArtiplanEngine.supports(problem.kind)
+    solution = solve_up_problem_mapped(problem, "builtin", search="astar")
+    assert solution.result.status is Status.SOLVED and solution.result.optimal
+    # The shortest plan is the toll road; the cheapest is the two roads (2 < 5).
+    assert [a.action.name for a in solution.up_plan.actions] == ["drive", "drive"]

@@ -1,4 +1,4 @@
-"""The goal-count heuristic and the blind heuristic (0 on goals, 1 elsewhere)."""
+"""The goal-count heuristic and the blind heuristic (0 on goals, the cheapest step elsewhere)."""
 
 from __future__ import annotations
 
@@ -22,7 +22,8 @@ class GoalCount(NoPreferredOperators):
 
 
 class Blind(NoPreferredOperators):
-    """Admissible and uninformed: 0 in goal states, 1 elsewhere."""
+    """Admissible and uninformed: 0 in goal states, the cheapest operator's cost elsewhere
+    (1 on a unit-cost task)."""
 
     name = "blind"
     admissible = True
@@ -30,6 +31,7 @@ class Blind(NoPreferredOperators):
 
     def __init__(self, task: Task) -> None:
         self.task = task
+        self.floor = min((op.cost for op in task.operators), default=1)
 
     def __call__(self, state: int) -> int | None:
-        return 0 if self.task.goal_reached(state) else 1
+        return 0 if self.task.goal_reached(state) else self.floor

@@ -1,0 +1,45 @@
+"""Ground tasks from the PDDL fixtures (or text), for the search tests."""
+
+from __future__ import annotations
+
+import heapq
+from pathlib import Path
+
+from artiplan.grounding.ground import ground
+from artiplan.grounding.task import SuccessorGenerator, Task
+from artiplan.pddl.parser import load_domain, load_problem, parse_domain, parse_problem
+
+FIXTURES = Path(__file__).parent / "fixtures" / "pddl"
+
+
+def fixture_task(name: str, problem: str = "p01") -> Task:
+    """The ground task of ``tests/fixtures/pddl/NAME/PROBLEM.pddl``."""
+    domain = load_domain(FIXTURES / name / "domain.pddl")
+    return ground(domain, load_problem(FIXTURES / name / f"{problem}.pddl", domain))
+
+
+def text_task(domain_text: str, problem_text: str) -> Task:
+    """The ground task of PDDL text."""
+    domain = parse_domain(domain_text)
+    return ground(domain, parse_problem(problem_text, domain=domain))
+
+
+def cheapest_cost(task: Task) -> int:
+    """Dijkstra over the reachable states: the optimum the tests compare against."""
+    generator = SuccessorGenerator(task)
+    best = {task.init: 0}
+    heap = [(0, 0, task.init)]
+    order = 1
+    while heap:
+        g, _, state = heapq.heappop(heap)
+        if task.goal_reached(state):
+            return g
+        if g > best[state]:
+            continue
+        for op in generator.applicable(state):
+            child = op.apply(state)
+            if g + op.cost < best.get(child, 1 << 60):
+                best[child] = g + op.cost
+                heapq.heappush(heap, (g + op.cost, order, child))
+                order += 1
+    raise AssertionError("no plan")
