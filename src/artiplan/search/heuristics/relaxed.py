@@ -79,18 +79,20 @@ class RelaxedGraph:
         self.free = [j for j, p in enumerate(pre) if not p]
         self.goal = list(bits(task.goal))
         self.goal_set = set(self.goal)
+        self.is_goal = [False] * self.nnodes
+        for g in self.goal:
+            self.is_goal[g] = True
 
     def explore(self, state: int, additive: bool) -> tuple[list[int], list[int]]:
         """Generalised Dijkstra: node costs and each node's best supporter (action index).
 
-        It stops once every goal fact is settled: the supporters of everything a relaxed
-        plan for the goal uses are final by then.
+        An action's cost is its own plus the sum (``additive``, h_add) or the maximum
+        (h_max) of its precondition nodes' costs. It stops once every goal fact is settled:
+        the supporters of everything a relaxed plan for the goal uses are final by then.
         """
         value = [INF] * self.nnodes
         support = [-1] * self.nnodes
-        remaining = list(self.precount)
-        acc = [0] * len(self.pre)
-        costs, effects, trigger = self.cost, self.eff, self.trigger
+        costs, effects = self.cost, self.eff
         heap: list[tuple[int, int]] = []
         for f in bits(state):
             value[f] = 0
@@ -103,29 +105,41 @@ class RelaxedGraph:
                     support[node] = j
                     heap.append((c, node))
         heapq.heapify(heap)
+        if self.goal:
+            self._settle(heap, value, support, additive)
+        return value, support
+
+    def _settle(self, heap: list[tuple[int, int]], value: list[int], support: list[int],
+                additive: bool) -> None:
+        """The Dijkstra loop of :meth:`explore` (the hot path: everything local)."""
+        remaining = self.precount[:]
+        acc = [0] * len(self.pre)
+        costs, effects, trigger, is_goal = self.cost, self.eff, self.trigger, self.is_goal
+        done = bytearray(self.nnodes)
         goal_left = len(self.goal_set)
-        done = [False] * self.nnodes
-        goal_set = self.goal_set
         pop, push = heapq.heappop, heapq.heappush
-        while heap and goal_left:
+        while heap:
             v, node = pop(heap)
             if done[node]:
                 continue
-            done[node] = True
-            if node in goal_set:
+            done[node] = 1
+            if is_goal[node]:
                 goal_left -= 1
+                if not goal_left:
+                    return
             for j in trigger[node]:
-                a = acc[j] + v if additive else max(acc[j], v)
+                # Settled in order, so v is the largest precondition cost so far: h_max's.
+                a = acc[j] + v if additive else v
                 acc[j] = a
-                remaining[j] -= 1
-                if remaining[j] == 0:
+                left = remaining[j] - 1
+                remaining[j] = left
+                if not left:
                     c = a + costs[j]
                     for target in effects[j]:
                         if c < value[target]:
                             value[target] = c
                             support[target] = j
                             push(heap, (c, target))
-        return value, support
 
 
 class HMax(NoPreferredOperators):
