@@ -7,8 +7,8 @@ fd-lama-first), each as a whole process under the same CPU cutoff and memory cap
 problem after the other so that both see the same load; every returned plan is checked by
 the real VAL, whose final value is the plan's cost. ``results.csv`` is a journal
 (``--resume`` keeps finished runs); ``report.md`` gives per domain and overall: coverage,
-invalid plans, crashes (status ``error``), the median time ratio and the median cost ratio
-on the problems both solved.
+invalid plans, crashes (status ``error``) and the median ratios
+(wall and CPU seconds, cost) on the problems both solved.
 """
 
 from __future__ import annotations
@@ -149,16 +149,17 @@ def _row(name: str, runs: Sequence[RunRecord], planners: Sequence[str]) -> str:
                   str(sum(r.status is Status.ERROR for r in own))]
     peer = by_planner.get(PEER, {})
     for planner in (p for p in planners if p != PEER and PEER in planners):
-        times, costs = [], []
+        walls, cpus, costs = [], [], []
         for cell, ours in by_planner[planner].items():
             theirs = peer.get(cell)
             if theirs is None or not (ours.solved and theirs.solved):
                 continue
-            times.append(ours.wall / max(theirs.wall, 1e-3))
+            walls.append(ours.wall / max(theirs.wall, 1e-3))
+            cpus.append(ours.cpu / max(theirs.cpu, 1e-3))
             mine, peer_cost = _cost(ours), _cost(theirs)
             if mine is not None and peer_cost is not None:
                 costs.append(cost_ratio(mine, peer_cost))
-        cells += [_ratio(times), _ratio(costs)]
+        cells += [_ratio(walls), _ratio(cpus), _ratio(costs)]
     return "| " + " | ".join(cells) + " |"
 
 
@@ -170,11 +171,12 @@ def render(runs: Sequence[RunRecord], planners: Sequence[str], cutoff: float,
     for planner in planners:
         head += [f"{planner} solved", "invalid", "crashes"]
     for planner in others:
-        head += [f"time {planner} / {PEER}", f"cost {planner} / {PEER}"]
+        head += [f"wall {planner} / {PEER}", "CPU", "cost"]
     out = ["# Classical planning benchmark (IPC layout)", "",
            f"Cutoff {cutoff:g} CPU s and {memory} MB per run, every run a whole process, "
            "every plan checked by VAL (its final value is the cost). Ratios are medians over "
-           "the problems both planners solved; time is wall seconds of the whole process.",
+           "the problems both planners solved, of wall and CPU seconds of the whole process "
+           "and of the cost.",
            "", "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     domains = list(dict.fromkeys(r.key.model for r in runs))
     out += [_row(d, [r for r in runs if r.key.model == d], planners) for d in domains]

@@ -74,8 +74,8 @@ def test_report_counts_coverage_invalid_plans_crashes_and_ratios() -> None:
     ]
     text = render(runs, ["builtin", "fd-lama-first"], 30.0, 4000)
     # d1: builtin solved 1 (the rejected plan does not count), 1 invalid; ratios from p01.
-    assert "| d1 | 2 | 1 | 1 | 0 | 2 | 0 | 0 | 2.00 | 1.25 |" in text
-    assert "| d2 | 1 | 0 | 0 | 1 | 0 | 0 | 0 | – | – |" in text
-    assert "| **all** | 3 | 1 | 1 | 1 | 2 | 0 | 0 | 2.00 | 1.25 |" in text
+    assert "| d1 | 2 | 1 | 1 | 0 | 2 | 0 | 0 | 2.00 | 2.00 | 1.25 |" in text
+    assert "| d2 | 1 | 0 | 0 | 1 | 0 | 0 | 0 | – | – | – |" in text
+    assert "| **all** | 3 | 1 | 1 | 1 | 2 | 0 | 0 | 2.00 | 2.00 | 1.25 |" in text
     assert "Coverage builtin / fd-lama-first: 1 / 2 = 50.0 %." in text
     assert "- d1/p02 builtin: solved (plan rejected by VAL)" in text
