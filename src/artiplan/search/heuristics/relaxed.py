@@ -14,8 +14,9 @@ from __future__ import annotations
 import heapq
 from collections.abc import Sequence
 
-from artiplan.grounding.task import EffectGroup, Operator, Task, bits
+from artiplan.grounding.task import CondEffect, EffectGroup, Operator, Task, bits
 from artiplan.search.heuristics.base import NoPreferredOperators
+from artiplan.search.heuristics.negation import negations
 
 #: The value of an unreached node (integer arithmetic throughout: costs are integers).
 INF = 1 << 62
@@ -53,20 +54,17 @@ class RelaxedGraph:
         for oi, op in enumerate(task.operators):
             for group in op.groups:
                 self.group_supporters.setdefault(group_node[id(group)], []).append(oi)
+        self._effect_of: list[CondEffect] = []  # the conditional effect of each action
         for group in group_objects:
             node = group_node[id(group)]
             for e in group.effects():
+                self._effect_of.append(e)
                 pre.append([node, *bits(e.pre)])
                 eff.append(list(bits(e.add)))
                 cost.append(0)
                 owner.append(-1)
-        # Derived facts: each axiom is a free relaxed action (negative conditions ignored).
-        for axiom in task.axioms.axioms if task.axioms is not None else ():
-            pre.append(list(bits(axiom.pre)))
-            eff.append(list(bits(axiom.head)))
-            cost.append(0)
-            owner.append(-1)
         self.nnodes = nfacts + len(group_node)
+        self._add_axioms(task, pre, eff, cost, owner)
         self.pre = pre
         self.eff = eff
         self.cost = cost
@@ -83,6 +81,33 @@ class RelaxedGraph:
         for g in self.goal:
             self.is_goal[g] = True
 
+    def _add_axioms(self, task: Task, pre: list[list[int]], eff: list[list[int]],
+                    cost: list[int], owner: list[int]) -> None:
+        """Each axiom and negated axiom is a free relaxed action (README, "Solving")."""
+        self.negated: list[tuple[int, int]] = []  # (a fact's bit, its negation's node)
+        if task.axioms is None:
+            return
+        found = negations(task.axioms.axioms, task.axioms.derived_mask)
+        node_of = {f: self.nnodes + i for i, f in enumerate(found.facts())}
+        self.nnodes += len(node_of)
+        self.negated = [(1 << f, node) for f, node in node_of.items()]
+        fluent = sum(1 << f for f in found.fluent)
+        if fluent:
+            # Deleting f reaches its negation, for operators and conditional effects alike.
+            deletes = [op.delete for op in task.operators] + [e.delete for e in self._effect_of]
+            for j, removes in enumerate(deletes):
+                eff[j].extend(node_of[f] for f in bits(removes & fluent))
+        for axiom in task.axioms.axioms:
+            pre.append([*bits(axiom.pre), *(node_of[f] for f in bits(axiom.neg) if f in node_of)])
+            eff.append(list(bits(axiom.head)))
+            cost.append(0)
+            owner.append(-1)
+        for rule in found.rules:
+            pre.append([f if positive else node_of[f] for f, positive in rule.body])
+            eff.append([node_of[rule.head]])
+            cost.append(0)
+            owner.append(-1)
+
     def explore(self, state: int, additive: bool) -> tuple[list[int], list[int]]:
         """Generalised Dijkstra: node costs and each node's best supporter (action index).
 
@@ -97,6 +122,10 @@ class RelaxedGraph:
         for f in bits(state):
             value[f] = 0
             heap.append((0, f))
+        for bit, node in self.negated:
+            if not state & bit:
+                value[node] = 0
+                heap.append((0, node))
         for j in self.free:
             c = costs[j]
             for node in effects[j]:
