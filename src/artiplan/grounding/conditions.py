@@ -18,7 +18,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 
 from artiplan.errors import UnsupportedError
-from artiplan.pddl.substitution import substitute
+from artiplan.pddl.substitution import free_variables, substitute
 from artiplan.pddl.syntax import (
     And,
     Atom,
@@ -86,21 +86,6 @@ class NormalAxiom:
 
 #: One disjunct: the new (existential) variables it binds, and its literals.
 Disjunct = tuple[tuple[TypedName, ...], tuple[Formula, ...]]
-
-
-def free_variables(formula: Formula) -> set[str]:
-    """The variables ``formula`` mentions and does not quantify."""
-    if isinstance(formula, Atom):
-        return {t.name for t in formula.args if isinstance(t, Variable)}
-    if isinstance(formula, Equals):
-        return {t.name for t in (formula.left, formula.right) if isinstance(t, Variable)}
-    if isinstance(formula, Not):
-        return free_variables(formula.arg)
-    if isinstance(formula, And | Or):
-        return set().union(*(free_variables(p) for p in formula.parts))
-    if isinstance(formula, Imply):
-        return free_variables(formula.antecedent) | free_variables(formula.consequent)
-    return free_variables(formula.body) - {v.name for v in formula.variables}
 
 
 def conjunction(variables: Sequence[TypedName], literals: Sequence[Formula]) -> Conjunction | None:

@@ -1,4 +1,4 @@
-"""Replacing variables by terms in formulas and effects, with quantifiers shadowing."""
+"""Variables in formulas: the free ones, and replacing them by terms (quantifiers shadow)."""
 
 from __future__ import annotations
 
@@ -22,6 +22,21 @@ from artiplan.pddl.syntax import (
     Variable,
     When,
 )
+
+
+def free_variables(formula: Formula) -> set[str]:
+    """The variables ``formula`` mentions and does not quantify."""
+    if isinstance(formula, Atom):
+        return {t.name for t in formula.args if isinstance(t, Variable)}
+    if isinstance(formula, Equals):
+        return {t.name for t in (formula.left, formula.right) if isinstance(t, Variable)}
+    if isinstance(formula, Not):
+        return free_variables(formula.arg)
+    if isinstance(formula, And | Or):
+        return set().union(*(free_variables(p) for p in formula.parts))
+    if isinstance(formula, Imply):
+        return free_variables(formula.antecedent) | free_variables(formula.consequent)
+    return free_variables(formula.body) - {v.name for v in formula.variables}
 
 
 def substitute(formula: Formula, mapping: Mapping[str, Term]) -> Formula:

@@ -16,6 +16,7 @@ from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 from artiplan.errors import TooLargeError
+from artiplan.pddl.substitution import free_variables
 from artiplan.pddl.syntax import (
     And,
     AndEffect,
@@ -128,6 +129,32 @@ def conjuncts(formula: Formula) -> list[Formula]:
     return [formula]
 
 
+def lift_existentials(
+    variables: tuple[TypedName, ...], body: Formula
+) -> tuple[tuple[TypedName, ...], Formula]:
+    """``∃x̄ (A ∧ ∃ȳ B)`` as ``∃x̄ȳ (A ∧ B)``: one join over all the atoms of A and B.
+
+    Otherwise a conjunct ``(exists (?q) (exists (?m) …))`` (IPC optical-telegraphs) is tried
+    for every binding of ``x̄`` the atoms of A allow and enumerates ``?q`` and ``?m`` by
+    type. A part is lifted only when its variables are new names free nowhere else.
+    """
+    names = {v.name for v in variables}
+    parts = conjuncts(body)
+    i = 0
+    while i < len(parts):
+        part = parts[i]
+        new = [v.name for v in part.variables] if isinstance(part, Exists) else []
+        others = set().union(*(free_variables(p) for j, p in enumerate(parts) if j != i))
+        if (isinstance(part, Exists) and len(set(new)) == len(new)
+                and not set(new) & (names | others)):
+            variables += part.variables
+            names |= set(new)
+            parts[i:i + 1] = conjuncts(part.body)
+        else:
+            i += 1
+    return variables, parts[0] if len(parts) == 1 else And(tuple(parts))
+
+
 def _atom_test(atom: Atom) -> Test:
     pred = atom.predicate
     spec = tuple((isinstance(t, Variable), t.name) for t in atom.args)
@@ -165,8 +192,9 @@ def compile_formula(formula: Formula, world: World) -> Test:
         cons = compile_formula(formula.consequent, world)
         return lambda view, env: not ante(view, env) or cons(view, env)
     if isinstance(formula, Exists):
-        binder = Binder(formula.variables, generators_of(formula.body), world)
-        body = compile_formula(formula.body, world)
+        variables, lifted = lift_existentials(formula.variables, formula.body)
+        binder = Binder(variables, generators_of(lifted), world)
+        body = compile_formula(lifted, world)
         return lambda view, env: any(body(view, b) for b in binder.bindings(view, env))
     if not isinstance(formula, ForAll):
         raise TypeError(f"not a formula: {formula!r}")

@@ -13,7 +13,7 @@ from collections.abc import Set as AbstractSet
 from dataclasses import dataclass
 
 from artiplan.pddl.derived import strata
-from artiplan.pddl.syntax import Domain, Exists, Formula, Or, TypedName
+from artiplan.pddl.syntax import Domain, Formula, Or, TypedName
 from artiplan.validate.compiled import (
     Binder,
     GroundAtom,
@@ -22,6 +22,7 @@ from artiplan.validate.compiled import (
     World,
     compile_formula,
     generators_of,
+    lift_existentials,
 )
 
 
@@ -42,14 +43,8 @@ def _alternatives(
         return [
             alt for part in condition.parts for alt in _alternatives(name, parameters, part, world)
         ]
-    variables = parameters
-    body: Formula = condition
-    # exists (?y) phi: the head's and ?y's bindings are joined together (when no name clashes).
-    while isinstance(body, Exists) and not {v.name for v in body.variables} & {
-        v.name for v in variables
-    }:
-        variables = variables + body.variables
-        body = body.body
+    # The head's bindings and those of its existentials are joined together.
+    variables, body = lift_existentials(parameters, condition)
     binder = Binder(variables, generators_of(body), world)
     names = tuple(p.name for p in parameters)
     return [_Alternative(name, names, binder, compile_formula(body, world))]

@@ -93,3 +93,32 @@ def test_solve_prints_the_general_cost(capsys: pytest.CaptureFixture[str]) -> No
     assert lines[-1].endswith("(general cost)")
     report = validate_files(domain, problem, parse_plan("\n".join(lines)))
     assert lines[-1] == f"; cost = {report.cost} (general cost)"
+
+
+# A derived atom behind a conjunction of nested existentials (as in IPC optical-telegraphs):
+# the validator joins their variables with the head's instead of enumerating them by type.
+NESTED = """
+(define (domain nested) (:requirements :typing :derived-predicates :existential-preconditions)
+  (:types box item)
+  (:predicates (in ?i - item ?b - box) (red ?i - item) (open ?b - box) (has-red ?b - box))
+  (:derived (has-red ?b - box)
+    (and (open ?b) (exists (?i - item) (exists (?j - item) (and (in ?i ?b) (red ?j) (= ?i ?j))))))
+  (:action shut :parameters (?b - box) :precondition (open ?b) :effect (not (open ?b))))
+"""
+
+
+def test_nested_existentials_under_a_conjunction_are_joined() -> None:
+    from artiplan.pddl.parser import parse_domain, parse_problem
+    from artiplan.pddl.syntax import And, Exists
+    from artiplan.validate.compiled import lift_existentials
+
+    domain = parse_domain(NESTED)
+    rule = domain.derived[0]
+    variables, body = lift_existentials(rule.parameters, rule.condition)
+    assert [v.name for v in variables] == ["?b", "?i", "?j"]
+    assert isinstance(body, And) and not any(isinstance(p, Exists) for p in body.parts)
+    problem = parse_problem("""(define (problem p) (:domain nested)
+      (:objects x y - box i1 i2 - item)
+      (:init (open x) (open y) (in i1 x) (in i2 y) (red i2)) (:goal (has-red y)))""", domain)
+    state = Simulator(domain, problem).initial_state()
+    assert ("has-red", "y") in state and ("has-red", "x") not in state
