@@ -53,3 +53,12 @@ def test_only_the_command_run_is_registered() -> None:
     assert parser.parse_args(["solve", "d.pddl", "p.pddl"]).command == "solve"
     with pytest.raises(SystemExit):
         parser.parse_args(["bench", "ipc", "corpus"])
+
+
+@pytest.mark.parametrize("option", ["--memory=0", "--timeout=-1", "--problems-per-domain=0",
+                                    "--jobs=0"])
+def test_bench_ipc_numbers_are_checked(option: str, capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as stopped:
+        main(["bench", "ipc", "corpus", option])
+    assert stopped.value.code == 2
+    assert option.split("=", maxsplit=1)[0] in capsys.readouterr().err

@@ -14,7 +14,7 @@ invalid plans, crashes (status ``error``) and the median ratios
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, TextIO
@@ -104,18 +104,20 @@ def discover(directory: Path, per_domain: int | None,
 
 
 def _tasks(instances: Sequence[Instance], planners: Sequence[str], timeout: float,
-           memory: int) -> list[Task]:
+           memory: int, options_of: Mapping[str, tuple[tuple[str, str], ...]]) -> list[Task]:
     from artiplan.bench.spec import Referee, RunKey, Task
+    from artiplan.fileio import read_text
 
     tasks = []
     for number, instance in enumerate(instances, 1):
-        domain_text = instance.domain_file.read_text(encoding="utf-8", errors="replace")
-        problem_text = instance.problem.read_text(encoding="utf-8", errors="replace")
+        domain_text = read_text(instance.domain_file, "PDDL domain")
+        problem_text = read_text(instance.problem, "PDDL problem")
         extra = (("domain_file", instance.domain_file.name),)
         for planner in planners:
             key = RunKey("ipc", instance.domain, instance.problem.stem, 0, 0, number, planner)
             tasks.append(Task(key, domain_text, problem_text, timeout, memory_mb=memory,
-                              extra=extra, referee=Referee.VAL))
+                              extra=extra, options=options_of.get(planner, ()),
+                              referee=Referee.VAL))
     return tasks
 
 
@@ -198,21 +200,24 @@ def render(runs: Sequence[RunRecord], planners: Sequence[str], cutoff: float,
 
 def run(options: IpcOptions, log: TextIO) -> str:
     """Run the planners on the collection; write results.csv and report.md."""
-    from artiplan.bench.sweep import check_sweep, resolve_planners, sweep
+    from artiplan.bench.sweep import (
+        check_sweep,
+        named_planners,
+        planner_options,
+        resolve_planners,
+        sweep,
+    )
     from artiplan.fileio import atomic_write_text
 
     jobs = check_sweep(options)
-    if options.problems_per_domain is not None and options.problems_per_domain < 1:
-        raise InputError(f"--problems-per-domain must be at least 1, "
-                         f"got {options.problems_per_domain}")
-    if options.memory < 1:
-        raise InputError(f"--memory must be positive, got {options.memory}")
-    planners = resolve_planners(options.planners, DEFAULT_PLANNERS, log)
+    named = named_planners(options)
+    planners = resolve_planners(options.planners, DEFAULT_PLANNERS, log, named)
     instances = discover(options.directory, options.problems_per_domain, options.domains)
     timeout = options.timeout if options.timeout is not None else 30.0
     output = options.output
     output.mkdir(exist_ok=True)
-    runs = sweep(_tasks(instances, planners, timeout, options.memory), output / "results.csv",
+    tasks = _tasks(instances, planners, timeout, options.memory, planner_options(named))
+    runs = sweep(tasks, output / "results.csv",
                  resume=options.resume, jobs=jobs, dask_address=options.dask, stream=log,
                  label="runs", columns=IPC_COLUMNS, retry_errors=options.retry_errors)
     report = render(runs, planners, timeout, options.memory)
