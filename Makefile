@@ -20,7 +20,10 @@ $(STAMP): pyproject.toml Makefile
 	$(BIN)/python -m pip install -q -e '.[all]'
 	@touch $(STAMP)
 
+# Bytecode for every module, also where PYTHONDONTWRITEBYTECODE is set: otherwise each
+# `artiplan` process compiles ~75 modules again (0.05-0.1 s CPU of a small task's 0.2 s).
 setup: $(STAMP)
+	@$(BIN)/python -m compileall -q src/artiplan
 
 demo: setup
 	$(BIN)/artiplan demo
