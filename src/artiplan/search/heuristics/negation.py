@@ -69,6 +69,8 @@ def _product(rules: Sequence[Axiom]) -> list[frozenset[Literal]] | None:
     bodies: list[frozenset[Literal]] = [frozenset()]
     for rule in rules:
         options = [(f, False) for f in _bits(rule.pre)] + [(f, True) for f in _bits(rule.neg)]
+        if len(bodies) * len(options) > 4 * MAX_RULES:  # bounds the pruning's cost too
+            return None
         grown = {body | {lit} for body in bodies for lit in options
                  if (lit[0], not lit[1]) not in body}
         # A body that contains another is never the cheaper way: keep the minimal ones.
