@@ -2,8 +2,8 @@
 
 Ignoring the negative conditions of axioms loses everything a derived predicate defined by a
 universal quantifier says: ``(forall (?t) (or (not (trans …)) (blocked-trans ?p ?t)))`` is a
-negated auxiliary fact, so without this every state of IPC's optical-telegraphs (and psr,
-philosophers) is a relaxed goal state and h_FF is 0. Here a negative condition ``¬d`` on a
+negated auxiliary fact, so without this every state of IPC's optical-telegraphs is a
+relaxed goal state and h_FF is 0. Here a negative condition ``¬d`` on a
 derived fact becomes a relaxed fact of its own, derived by the negated axioms: ``d`` holds
 iff one of its rules' bodies does, so ``¬d`` holds iff every body has a false literal, the
 product over the rules of one negated literal each. A negated fluent fact ``¬f`` is true
