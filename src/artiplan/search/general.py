@@ -7,7 +7,7 @@ short cost-bounded improvement.
    Westphal's LAMA;
 2. lazy weighted A* (w = 5, then 3, 2, 1, restarting on each new plan, g in the real
    costs) bounded by the incumbent's cost, for as long as the first search took (between
-   0.02 s and 1 s, within the limits);
+   0.1 s and 1 s, within the limits);
 3. action elimination (never raises the cost: it keeps a subsequence).
 
 The status is the first search's; the plan is the cheapest found.
@@ -30,9 +30,10 @@ from artiplan.search.postprocess import eliminate_actions
 GUIDANCE = CostType.PLUSONE
 #: Weights of the restarting improvement phases.
 WEIGHTS = (5.0, 3.0, 2.0, 1.0)
-#: The improvement phase gets as long as the first search took, clamped to these seconds
-#: (on a small task its start-up, not its search, is what the user waits for).
-IMPROVEMENT = (1.0, 0.02, 1.0)
+#: The improvement phase gets as long as the first search took, clamped to these seconds.
+#: The floor is for small tasks: 0.02 s left IPC elevators 1.34x FD's cost, 0.1 s gives
+#: 0.95x, for a median CPU ratio of 1.15 instead of 1.03 (README, "Classical benchmarks").
+IMPROVEMENT = (1.0, 0.1, 1.0)
 
 
 def guidance(task: Task) -> Heuristic:
