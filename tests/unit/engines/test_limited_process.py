@@ -133,7 +133,9 @@ def test_cpu_limit_is_a_timeout(tmp_path: Path) -> None:
         limits=limits,
     )
     assert limit_status(outcome, limits) is Status.TIMEOUT
-    assert outcome.cpu_seconds >= 0.9
+    # The kernel enforces RLIMIT_CPU at its tick, and rusage under load has read 0.88 s:
+    # the run must have spent most of its second, not have been stopped at once.
+    assert outcome.cpu_seconds >= 0.6
 
 
 def test_memory_limit_is_a_memout(tmp_path: Path) -> None:
