@@ -1,0 +1,96 @@
+"""Forbidding ground actions in a task (README "Robot loop", reach-aware replanning).
+
+The robot loop learns that some ground manipulations cannot be done where the object lies
+(no arm pair reaches their grasp points, or the motion would bring the chain into contact
+with itself) and must plan around them. :func:`exclude` writes that into the task, for any
+domain: each action schema with an excluded ground action gains the precondition
+``(not (excluded-NAME ?p1 … ?pk))`` over all its parameters, the predicate is declared
+with the action's parameter types, and the problem lists the excluded ground actions as
+its static facts. Nothing else changes, so a plan of the new task is a plan of the old one
+that uses none of the excluded actions; with nothing excluded the task is returned as it
+is, and the PDDL written for it stays byte-identical.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection
+from dataclasses import replace
+
+from artiplan.errors import InputError
+from artiplan.pddl.syntax import (
+    Action,
+    And,
+    Atom,
+    Constant,
+    Domain,
+    Not,
+    Predicate,
+    Problem,
+    Variable,
+)
+
+#: A ground action: the schema's name and its arguments (object names), as in a plan.
+GroundAction = tuple[str, tuple[str, ...]]
+
+PREFIX = "excluded-"
+
+
+def exclusion_predicate(domain: Domain, action: str) -> str:
+    """The name of the predicate that lists ``action``'s excluded ground actions: ``excluded-``
+    and the action's name, with ``-`` appended until no declared predicate has that name."""
+    name = PREFIX + action
+    declared = {p.name for p in domain.predicates} | domain.derived_predicates
+    while name in declared:
+        name += "-"
+    return name
+
+
+def exclude(
+    domain: Domain, problem: Problem, actions: Collection[GroundAction]
+) -> tuple[Domain, Problem]:
+    """``domain`` and ``problem`` with ``actions`` forbidden (see the module docstring).
+
+    An action name the domain does not have, or arguments of the wrong number, is an
+    :class:`InputError`.
+    """
+    if not actions:
+        return domain, problem
+    by_name: dict[str, list[tuple[str, ...]]] = {}
+    for name, args in actions:
+        schema = domain.action(name)
+        if schema is None:
+            raise InputError(f"cannot exclude ({name} …): the domain has no action {name!r}")
+        if len(args) != len(schema.parameters):
+            raise InputError(
+                f"cannot exclude ({name} {' '.join(args)}): {name} takes "
+                f"{len(schema.parameters)} arguments"
+            )
+        by_name.setdefault(name, []).append(tuple(args))
+    predicates = {name: exclusion_predicate(domain, name) for name in by_name}
+    new_actions = tuple(
+        _guarded(a, predicates[a.name]) if a.name in predicates else a for a in domain.actions
+    )
+    declarations = tuple(
+        Predicate(predicates[a.name], a.parameters) for a in domain.actions if a.name in predicates
+    )
+    new_domain = replace(
+        domain,
+        requirements=domain.requirements | {":negative-preconditions"},
+        predicates=(*domain.predicates, *declarations),
+        actions=new_actions,
+    )
+    facts = tuple(
+        Atom(predicates[name], tuple(Constant(a) for a in args))
+        for name in sorted(by_name)
+        for args in sorted(set(by_name[name]))
+    )
+    return new_domain, replace(problem, init=(*problem.init, *facts))
+
+
+def _guarded(action: Action, predicate: str) -> Action:
+    """``action`` with ``(not (predicate ?p1 … ?pk))`` added to its precondition."""
+    guard = Not(Atom(predicate, tuple(Variable(p.name) for p in action.parameters)))
+    parts = action.precondition.parts if isinstance(action.precondition, And) else (
+        action.precondition,
+    )
+    return replace(action, precondition=And((*parts, guard)))
