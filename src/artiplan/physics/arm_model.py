@@ -65,6 +65,10 @@ class ArmModel:
     tips_below_tcp: float  # how far the fingertips' collision shapes reach below the TCP site
     layout: tuple[Mount, Mount]
     work_centre: tuple[float, float]
+    #: Where the hand goes, pointing down, when the overhead camera must see the whole
+    #: table: this far in from the base towards the table and this high above it (metres);
+    #: ``None``: the model has no such pose.
+    clear_view: tuple[float, float] | None = None
 
 
 def position_actuator(

@@ -32,7 +32,7 @@ from artiplan.physics.manipulation import (
     Primitive,
     PrimitiveRecord,
 )
-from artiplan.physics.motion import MotionPlan, plan_motion
+from artiplan.physics.motion import MotionPlan, continuous, plan_motion
 from artiplan.physics.world import ContactEvent, ContactKind, PhysicsWorld
 
 FrameHook = Callable[[PhysicsWorld], None]
@@ -78,6 +78,22 @@ class Executor:
         self._open(arms)
         self._retreat(arms, plan)
         return self._result(outcome, IkStatus.SOLVED, start)
+
+    def clear_view(self) -> bool:
+        """Raise both arms from home out of the overhead camera's view (their ``clear``
+        pose); ``False``, and nothing moves, if the arm model has no such pose."""
+        kinematics = self.world.kinematics
+        poses = {arm: kin.clear for arm, kin in kinematics.items()}
+        if any(q is None for q in poses.values()):
+            return False
+        self._move({arm: q for arm, q in poses.items() if q is not None}, 0.8, None)
+        self._tick(round(0.2 / self.world.config.timestep))  # still, for a sharp picture
+        return True
+
+    def go_home(self) -> None:
+        """Bring both arms back to their retreated pose, where every manipulation starts."""
+        self._move({arm: kin.home for arm, kin in self.world.kinematics.items()}, 0.8, None)
+        self._tick(round(0.2 / self.world.config.timestep))
 
     def _result(self, outcome: Outcome, ik: IkStatus, start: float) -> ManipulationResult:
         messages = {
@@ -193,31 +209,43 @@ class Executor:
         return Outcome.SLIPPED if slip_index is not None else Outcome.DONE
 
     def _open(self, arms: tuple[str, ...]) -> None:
+        # The weld goes only once the fingers have come off the link: switched off while
+        # they still pinch it, the pull of the dragged links twists the link inside the
+        # pinch, and the lift that follows can flip it out of the table's plane.
+        self._fingers(arms, self.world.arm.finger_open, 0.15)
         for arm in arms:
             link = self._grasped.get(arm)
             if link is not None:
                 self.world.weld(arm, link, False)
-        self._fingers(arms, self.world.arm.finger_open, 0.4)
+        self._fingers(arms, self.world.arm.finger_open, 0.25)
         self._grasped = {}
         self._records.append(PrimitiveRecord(Primitive.OPEN, arms, self.world.time))
 
     def _retreat(self, arms: tuple[str, ...], plan: MotionPlan) -> None:
-        lift = {}
-        for arm in arms:
-            kin = self.world.kinematics[arm]
-            tcp, _ = kin.tcp(self.world.arm_q(arm))
-            current = self.world.arm_q(arm)
-            up = kin.solve(
-                GripperTarget(
-                    float(tcp[0]), float(tcp[1]), float(tcp[2]) + 0.1, _yaw_of(kin.tcp(current)[1])
-                ),
-                current,
-            )
-            lift[arm] = up.q if up.status is IkStatus.SOLVED else plan.above[arm]
+        lift = {arm: self._lifted(arm) for arm in arms}
         self._move(lift, 0.5, None)
         self._move({arm: plan.high[arm] for arm in arms}, 0.6, None)
         self._move({arm: self.world.kinematics[arm].home for arm in arms}, 1.0, Primitive.RETREAT)
         self._tick(round(0.3 / self.world.config.timestep))
+
+    def _lifted(self, arm: str) -> tuple[float, ...]:
+        """The arm's joints with the open hand straight up from where it is (10 cm, else
+        5 cm), on the same IK branch: another branch would swing the fingers, still around
+        the link, through it. Where neither lift has such a solution the hand stays."""
+        kin = self.world.kinematics[arm]
+        current = self.world.arm_q(arm)
+        tcp, rotation = kin.tcp(current)
+        for rise in (0.1, 0.05):
+            target = GripperTarget(
+                float(tcp[0]), float(tcp[1]), float(tcp[2]) + rise, _yaw_of(rotation)
+            )
+            up = kin.solve_from(target, current)
+            if up.status is IkStatus.SOLVED and continuous(up.q, current, _LIFT_JOINT_STEP):
+                return up.q
+        return current
+
+
+_LIFT_JOINT_STEP = 1.0  # radians: a 10 cm lift turns a UR10 joint by a few tenths at most
 
 
 def _yaw_of(rotation: np.ndarray) -> float:

@@ -86,21 +86,25 @@ class ArmKinematics:
             int(self._model.joint(mount.prefix + name).qposadr[0]) for name in model.arm_joints
         ]
         self._posture.set_target(self.full_q(model.home))
-        self.home = self._find_home(mount)
+        self.home = self._find_pose(mount, 0.35, 0.45) or self.arm.home
+        view = model.clear_view
+        #: The arm out of the overhead camera's view (``None``: the model has no such pose).
+        self.clear = None if view is None else self._find_pose(mount, *view)
         self._posture.set_target(self.full_q(self.home))
 
-    def _find_home(self, mount: Mount) -> tuple[float, ...]:
-        """The retreated pose: the hand high above the table near the arm's own edge,
-        pointing down, found by IK from the model's upright home and a reaching pose."""
+    def _find_pose(self, mount: Mount, inward: float, height: float) -> tuple[float, ...] | None:
+        """The hand ``inward`` from the base towards the table and ``height`` above it,
+        pointing down, found by IK from the model's upright home and a reaching pose: for
+        ``home``, the retreated pose, high above the table near the arm's own edge."""
         facing = math.radians(mount.yaw_deg)
         target = GripperTarget(
-            mount.x + 0.35 * math.cos(facing), mount.y + 0.35 * math.sin(facing), 0.45, 0.0
+            mount.x + inward * math.cos(facing), mount.y + inward * math.sin(facing), height, 0.0
         )
         for seed in (self.arm.home, self.arm.reaching):
             solution = self.solve_from(target, seed)
             if solution.status is IkStatus.SOLVED:
                 return solution.q
-        return self.arm.home
+        return None
 
     def full_q(self, arm_q: tuple[float, ...]) -> np.ndarray:
         """A full configuration of the IK model with the arm at ``arm_q``, fingers open."""

@@ -25,6 +25,11 @@ from artiplan.physics.world import ContactKind, PhysicsWorld
 
 APPROACH_HEIGHT = 0.12  # metres above the grasp point
 ARC_STEP_DEG = 5.0
+#: The most any joint may turn between two poses of the arc (radians). A 5° step of the
+#: hand needs about 0.1 rad; a solution farther away is another IK branch — typically the
+#: last wrist joint wrapped by 2π at its limit — which the arm cannot reach without letting
+#: go, so that finger direction cannot follow the arc.
+MAX_ARC_JOINT_STEP = 0.5
 
 Joints = tuple[float, ...]
 
@@ -63,6 +68,12 @@ def plan_motion(world: PhysicsWorld, m: Manipulation) -> MotionPlan | Manipulati
             high = kin.solve(GripperTarget(*grasp.point, z + 3 * APPROACH_HEIGHT, yaw), above.q)
             arc = _arc(world, m, yaw, at.q) if grasp is m.turn else []
             solved = above.status is IkStatus.SOLVED and high.status is IkStatus.SOLVED
+            # Straight up and down the hand keeps its IK branch: no joint turns half a turn.
+            solved = (
+                solved
+                and continuous(above.q, at.q, math.pi)
+                and continuous(high.q, above.q, math.pi)
+            )
             if solved and arc is not None:
                 best = (high.q, above.q, at.q, arc)
                 break
@@ -127,7 +138,7 @@ def _unreachable(world: PhysicsWorld, grasp: Grasp, m: Manipulation) -> Manipula
 
 def _arc(world: PhysicsWorld, m: Manipulation, yaw: float, q0: Joints) -> list[Joints] | None:
     """IK along the arc of the turning hand, every ``ARC_STEP_DEG``; ``None`` if any pose
-    along it has no solution."""
+    along it has no solution, or none within ``MAX_ARC_JOINT_STEP`` of the one before."""
     kin = world.kinematics[m.turn.arm]
     steps = max(1, math.ceil(abs(m.degrees) / ARC_STEP_DEG))
     px, py = m.pivot
@@ -141,6 +152,14 @@ def _arc(world: PhysicsWorld, m: Manipulation, yaw: float, q0: Joints) -> list[J
         solution = kin.solve(target, q)
         if solution.status is not IkStatus.SOLVED:
             return None
+        if not continuous(solution.q, q, MAX_ARC_JOINT_STEP):
+            return None
         q = solution.q
         waypoints.append(q)
     return waypoints
+
+
+def continuous(q: Joints, previous: Joints, limit: float) -> bool:
+    """Whether no joint turns more than ``limit`` (radians) from ``previous`` to ``q``: the
+    same IK branch, so that interpolating between them moves the hand where it should."""
+    return max(abs(a - b) for a, b in zip(q, previous, strict=True)) <= limit

@@ -64,6 +64,10 @@ UR10 = ArmModel(
         Mount("right", 0.0, 0.85, 0.2, yaw_deg=-90.0),
     ),
     work_centre=(0.0, 0.0),
+    # Up over its own edge, the arm hides only the table's outer 5 cm from the overhead
+    # camera; at home (0.35 m in, 0.45 m up) it hides a patch 0.45 m wide reaching 0.18 m
+    # onto the table, where a tag can go unseen (README "Physics", perception).
+    clear_view=(0.25, 0.8),
 )
 
 
