@@ -13,8 +13,9 @@ pytest.importorskip("mujoco", reason="the physics extra is not installed")
 
 from artiplan.cli.main import main
 
-#: One 20 cm link laid at the table's far end, beyond where either UR10 reaches.
-OUT_OF_REACH = ["--preset", "seven-stiff", "--joints", "1", "--lay-at", "1.1,0"]
+#: One 20 cm link laid at the table's far end, beyond where either UR10 reaches (at 1.1 m
+#: some of its turns are in reach).
+OUT_OF_REACH = ["--preset", "seven-stiff", "--joints", "1", "--lay-at", "1.15,0"]
 QUIET = ["--backend", "physics", "--noise", "0", "--slip", "0", "--planner", "exact"]
 
 
@@ -30,6 +31,9 @@ def test_an_unreachable_object_ends_blocked_with_the_reason(
     trace = json.loads((out / "trace.json").read_text(encoding="utf-8"))
     assert trace["summary"]["actions"] == 0
     assert trace["summary"]["reason"].startswith("blocked")
+    # Both turns were refused, excluded and planned around until no plan was left.
+    excluded = [s for e in trace["events"] if e["event"] == "blocked" for s in e["excluded"]]
+    assert len(excluded) == 2 and "no plan avoids the 2 steps refused" in printed.out
 
 
 def test_laying_the_object_off_the_table_is_one_line_and_no_output(

@@ -48,6 +48,9 @@ def test_trials_plot_both_models(tmp_path: Path, capsys: pytest.CaptureFixture[s
         (["--model", "relative"], "unknown model"),
         (["--planner", "nope"], "unknown planner 'nope'"),
         (["--backend", "mujoco"], "unknown robot backend 'mujoco' (known: kinematic, physics)"),
+        (["--image-noise", "4"], "image noise needs a camera"),
+        (["--image-noise", "4,1,2"], "--image-noise takes PIXEL or PIXEL,BLUR"),
+        (["--image-noise", "-3"], "--image-noise must be ≥ 0"),
     ],
 )
 def test_bad_arguments_one_line_no_files(

@@ -46,7 +46,17 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     models = " or ".join(m.value for m in Model)
     parser.add_argument("--model", default="conditional", help=models)
     parser.add_argument(
-        "--noise", metavar="SIGMA", default="2", help="perception noise σ in degrees (default 2)"
+        "--noise",
+        metavar="SIGMA",
+        default="2",
+        help="perception noise σ in degrees of the kinematic backend's simulated tag sensor "
+        "(default 2); the physics backend's camera does not use it (see --image-noise)",
+    )
+    parser.add_argument(
+        "--image-noise",
+        metavar="PIXEL[,BLUR]",
+        help="physics backend: Gaussian noise σ in grey levels added to each camera frame, "
+        "and optionally a Gaussian blur σ in pixels (default none)",
     )
     parser.add_argument("--slip", metavar="P", default="0.05", help="grasp-slip probability")
     parser.add_argument("--dropout", metavar="P", default="0", help="tag dropout probability")
@@ -149,7 +159,19 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         max_replans=int(number(args.max_replans, "--max-replans", whole=True)),
         backend=args.backend,
         lay_at=_point(args.lay_at, "--lay-at") if args.lay_at is not None else None,
+        image_noise=_image_noise(args.image_noise),
     )
+
+
+def _image_noise(text: str | None) -> tuple[float, float]:
+    if text is None:
+        return (0.0, 0.0)
+    parts = text.split(",")
+    if len(parts) > 2:
+        raise InputError(f"--image-noise takes PIXEL or PIXEL,BLUR, got {text!r}")
+    pixel = number(parts[0], "--image-noise")
+    blur = number(parts[1], "--image-noise") if len(parts) == 2 else 0.0
+    return (pixel, blur)
 
 
 def _point(text: str, option: str) -> tuple[float, float]:

@@ -221,10 +221,14 @@ class Formulation(abc.ABC):
             Literal(atom("angle-joint", "?a2", "?joint")),
         )
 
+    def domain_comments(self) -> tuple[str, ...]:
+        """The domain file's comment lines: model and variant, then :meth:`comments`."""
+        header = f"artiplan domain: model={self.model.value} variant={self.variant.value}"
+        return (header, *self.comments())
+
     def domain_text(self) -> str:
         """The domain file (deterministic)."""
-        header = f"artiplan domain: model={self.model.value} variant={self.variant.value}"
-        return format_domain(self.domain(), comments=(header, *self.comments()))
+        return format_domain(self.domain(), comments=self.domain_comments())
 
     # -- problems ----------------------------------------------------------------------
     def state_atoms(self, configuration: Configuration) -> frozenset[GroundAtom]:
@@ -264,16 +268,19 @@ class Formulation(abc.ABC):
         goal = And(tuple(self._ordered(instance.goal)))
         return Problem(instance.name, self.name, tuple(objects), tuple(init), goal)
 
-    def problem_text(self, instance: ProblemSpec) -> str:
-        """The problem file for ``instance`` (deterministic, byte-identical per input)."""
+    def problem_comments(self, instance: ProblemSpec) -> tuple[str, ...]:
+        """The problem file's comment lines: the instance, its initial and goal orientations."""
         seed = "none" if instance.seed is None else str(instance.seed)
-        comments = (
+        return (
             f"artiplan problem: {instance.name} model={self.model.value} "
             f"variant={self.variant.value} step={instance.grid.step} seed={seed}",
             f"initial orientations (deg, l1..ln): {' '.join(map(str, instance.initial.degrees()))}",
             f"goal orientations (deg, l1..ln): {' '.join(map(str, instance.goal.degrees()))}",
         )
-        return format_problem(self.problem(instance), comments=comments)
+
+    def problem_text(self, instance: ProblemSpec) -> str:
+        """The problem file for ``instance`` (deterministic, byte-identical per input)."""
+        return format_problem(self.problem(instance), comments=self.problem_comments(instance))
 
     # -- meaning -----------------------------------------------------------------------
     def decode_state(

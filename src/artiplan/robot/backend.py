@@ -72,6 +72,8 @@ class BackendSetup:
 
     ``noise_deg`` (σ of a tag reading) and ``dropout`` (probability a tag is not detected
     in a look) are the simulated sensor's; an image-based sensor may ignore them.
+    ``image_noise`` is a camera's: Gaussian pixel noise (σ in grey levels) and blur (σ in
+    pixels) added to each frame before the tags are read; a simulated sensor ignores it.
     """
 
     preset: Preset
@@ -83,10 +85,13 @@ class BackendSetup:
     step: int = 90
     record_frames: bool = True
     lay_at: Point | None = None  # where to lay the object instead of where both arms reach
+    image_noise: tuple[float, float] = (0.0, 0.0)  # (pixel σ, blur σ px), cameras only
 
     def __post_init__(self) -> None:
         if not self.noise_deg >= 0:
             raise InputError(f"perception noise must be ≥ 0 degrees, got {self.noise_deg}")
+        if not all(v >= 0 for v in self.image_noise):
+            raise InputError(f"image noise must be ≥ 0, got {self.image_noise}")
         if not 0 <= self.dropout < 1:
             raise InputError(f"tag dropout must be in [0, 1), got {self.dropout}")
 
@@ -197,6 +202,12 @@ class RobotBackend(Protocol):
     @property
     def pose(self) -> Pose:
         """The true state: for judging success and for traces, never for decisions."""
+        ...
+
+    @property
+    def table(self) -> Point | None:
+        """The half-sizes of the table the object must stay on (centred on the origin of
+        the pose frame), or ``None`` when nothing bounds it."""
         ...
 
     def reset(self, configuration: Configuration, goal: Configuration) -> None:

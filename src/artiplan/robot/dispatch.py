@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from artiplan.formulations import Formulation, Rotation, TaskSpec, physical_rotation
 from artiplan.model import ArticulatedObject, Configuration, Grid, Side
 from artiplan.plan import PlanStep
-from artiplan.robot.geometry import Contact, sweep_contact
+from artiplan.robot.geometry import Contact, sweep_contact, sweep_off_table
 from artiplan.robot.scene import Point, Pose, Workspace
 
 
@@ -170,18 +170,23 @@ class RefusalKind(enum.Enum):
 
     SELF_CONTACT = "self-intersection"
     NO_ARM_PAIR = "no free arm pair reaches the grasp points"
+    OFF_TABLE = "the object would leave the table"
 
 
 @dataclass(frozen=True, slots=True)
 class Refusal:
-    """A remaining rotation not sent: its ground step, why, and the contact if any."""
+    """A remaining rotation not sent: its ground step, why, and the contact (or the link
+    that would leave the table) if any."""
 
     step: PlanStep
     kind: RefusalKind
     contact: Contact | None = None
+    link: int | None = None
 
     def __str__(self) -> str:
-        return f"{self.kind.value}: {self.contact}" if self.contact else self.kind.value
+        if self.contact:
+            return f"{self.kind.value}: {self.contact}"
+        return f"{self.kind.value}: l{self.link}" if self.link else self.kind.value
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready form for the trace."""
@@ -217,13 +222,15 @@ class Dispatcher:
     The remaining rotations commute (each adds ±δ to a prefix or suffix of the orientation
     vector, or to one joint angle), so any of them may go next, re-grounded on the belief.
     The first in plan order whose motion, swept on the robot's estimate, keeps the chain
-    free of self-contact and whose grasp points an arm pair reaches is sent.
+    free of self-contact (and on the table, when its half-sizes ``table`` are given) and
+    whose grasp points an arm pair reaches is sent.
     """
 
     formulation: Formulation
     obj: ArticulatedObject
     grid: Grid
     reach: Reach
+    table: Point | None = None
 
     def command(self, m: Manipulation, belief: Configuration, readings: Sequence[float]) -> float:
         """The rotation (degrees) that brings the value ``m`` changes (the turned link's
@@ -246,10 +253,16 @@ class Dispatcher:
             step = self.formulation.encode_step(self.obj, belief, rotation)
             m = Manipulation.of(self.formulation.physical_rotation(self.obj, step))
             command = self.command(m, belief, readings)
-            contact = sweep_contact(self.obj, _motion(self.obj, estimate, m, command), command)
+            motion = _motion(self.obj, estimate, m, command)
+            contact = sweep_contact(self.obj, motion, command)
             if contact is not None:
                 refusals.append(Refusal(step, RefusalKind.SELF_CONTACT, contact))
                 continue
+            if self.table is not None:
+                link = sweep_off_table(self.obj, motion, command, self.table)
+                if link is not None:
+                    refusals.append(Refusal(step, RefusalKind.OFF_TABLE, link=link))
+                    continue
             arms = self.reach(m, estimate, available, command)
             if arms is None:
                 refusals.append(Refusal(step, RefusalKind.NO_ARM_PAIR))

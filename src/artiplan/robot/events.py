@@ -85,13 +85,19 @@ class ReplanEvent:
 
 @dataclass(frozen=True, slots=True)
 class BlockedEvent:
-    """No remaining rotation could be sent; each refusal says why."""
+    """No remaining rotation could be sent; each refusal says why. ``excluded``: the refused
+    steps newly recorded as infeasible, which later plans avoid (reach-aware replanning)."""
 
     refusals: tuple[Refusal, ...]
+    excluded: tuple[PlanStep, ...] = ()
 
     def to_dict(self) -> dict[str, object]:
         """JSON-ready form."""
-        return {"event": "blocked", "refusals": [r.to_dict() for r in self.refusals]}
+        return {
+            "event": "blocked",
+            "refusals": [r.to_dict() for r in self.refusals],
+            "excluded": [str(step) for step in self.excluded],
+        }
 
 
 @dataclass(frozen=True, slots=True)

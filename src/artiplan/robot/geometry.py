@@ -1,9 +1,11 @@
-"""Self-intersection of the chain: links are segments on the table.
+"""Self-intersection of the chain, and the chain leaving the table: links are segments.
 
 Two non-adjacent links collide when the segments come closer than ``clearance`` (the
 wooden links have a width); two adjacent links share only their joint, so they collide
-when one folds back onto the other (the joint angle within ``fold_deg`` of 180°).
-A motion is checked by sweeping it in sub-steps of at most ``sweep_deg``.
+when one folds back onto the other (the joint angle within ``fold_deg`` of 180°). A link
+leaves a table when a joint or end of it comes within ``margin`` of an edge (half the
+link's width: its side is then over the edge). A motion is checked by sweeping it in
+sub-steps of at most ``sweep_deg``.
 """
 
 from __future__ import annotations
@@ -85,4 +87,32 @@ def sweep_contact(
         contact = self_contact(obj, motion(fraction))
         if contact is not None:
             return Contact(contact.first, contact.second, fraction)
+    return None
+
+
+def off_table(obj: ArticulatedObject, pose: Pose, table: Point, margin: float = 0.03) -> int | None:
+    """The first link of ``pose`` reaching within ``margin`` of the edge of a table of
+    half-sizes ``table`` centred on the origin, or ``None`` if the chain is on it."""
+    pts = pose.points(obj)
+    for link in range(1, obj.joints + 1):
+        for x, y in (pts[link - 1], pts[link]):
+            if abs(x) > table[0] - margin or abs(y) > table[1] - margin:
+                return link
+    return None
+
+
+def sweep_off_table(
+    obj: ArticulatedObject,
+    motion: Callable[[float], Pose],
+    degrees: float,
+    table: Point,
+    sweep_deg: float = 5.0,
+) -> int | None:
+    """The first link that leaves the table along ``motion`` (as :func:`sweep_contact`
+    samples it), or ``None`` if the chain stays on it."""
+    steps = max(1, math.ceil(abs(degrees) / sweep_deg))
+    for s in range(1, steps + 1):
+        link = off_table(obj, motion(s / steps), table)
+        if link is not None:
+            return link
     return None

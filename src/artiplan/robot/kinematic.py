@@ -13,12 +13,13 @@ import random
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from artiplan.errors import InputError
 from artiplan.formulations import AngleFrame
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.robot.backend import BackendSetup, Execution, Frame, TagLook
 from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive, WorkspaceReach
 from artiplan.robot.execute import Executor
-from artiplan.robot.scene import Pose
+from artiplan.robot.scene import Point, Pose
 from artiplan.robot.tasks import centred_pose
 
 
@@ -45,6 +46,11 @@ class KinematicWorld:
     """The kinematic backend (the :class:`~artiplan.robot.backend.RobotBackend` protocol)."""
 
     def __init__(self, setup: BackendSetup, rng: random.Random) -> None:
+        if any(setup.image_noise):
+            raise InputError(
+                "image noise needs a camera; the kinematic backend's tag sensor has none "
+                "(its error is the noise σ)"
+            )
         self._obj = setup.preset.object()
         self._rng = rng
         self._executor = Executor(self._obj, setup.preset.kind, setup.faults)
@@ -57,6 +63,11 @@ class KinematicWorld:
     def obj(self) -> ArticulatedObject:
         """The object manipulated."""
         return self._obj
+
+    @property
+    def table(self) -> Point | None:
+        """Nothing bounds the object: the simulated table is as large as it needs."""
+        return None
 
     @property
     def pose(self) -> Pose:

@@ -4,11 +4,17 @@ As in ROSPlan, the planning problem is not kept: every time the loop plans, the 
 regenerated from what the knowledge base currently believes (an :class:`Instance` written
 as PDDL through :mod:`artiplan.formulations`). Expected effects of a step come from the
 validator's simulator on that same PDDL, so the monitor checks the model's real semantics.
+
+The knowledge base also records the ground manipulations the robot found it cannot do
+where the object lies (:meth:`KnowledgeBase.exclude`); every later problem forbids them
+(:func:`artiplan.pddl.exclusion.exclude`), so the planner plans around them (README
+"Robot loop", reach-aware replanning).
 """
 
 from __future__ import annotations
 
 import tempfile
+from collections.abc import Iterable
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
@@ -32,6 +38,7 @@ class KnowledgeBase:
     belief: Configuration
     variant: Variant = Variant.EXACT
     generation: int = field(default=0)  # how many problems have been generated
+    excluded: set[PlanStep] = field(default_factory=set)  # ground steps found infeasible
     _simulator: Any = field(default=None, repr=False)  # built once: the objects never change
 
     @property
@@ -52,13 +59,40 @@ class KnowledgeBase:
             variant=self.variant,
         )
 
+    def exclude(self, steps: Iterable[PlanStep]) -> tuple[PlanStep, ...]:
+        """Record ``steps`` as ground manipulations the robot cannot do; the new ones."""
+        new = tuple(sorted({s for s in steps if s not in self.excluded}, key=str))
+        self.excluded.update(new)
+        return new
+
+    def texts(self, instance: Instance) -> tuple[str, str]:
+        """The domain and problem PDDL of ``instance``, the excluded steps forbidden (the
+        formulation's own text, byte for byte, while nothing is excluded)."""
+        made = self.formulation
+        if not self.excluded:
+            return made.domain_text(), made.problem_text(instance)
+        from artiplan.pddl.exclusion import exclude
+        from artiplan.pddl.writer import format_domain, format_problem
+
+        domain, problem = exclude(
+            made.domain(),
+            made.problem(instance),
+            [(s.action, s.args) for s in sorted(self.excluded, key=str)],
+        )
+        note = f"{len(self.excluded)} ground actions excluded: the robot cannot do them here"
+        return (
+            format_domain(domain, comments=(*made.domain_comments(), note)),
+            format_problem(problem, comments=(*made.problem_comments(instance), note)),
+        )
+
     def plan(self, planner: Planner, limits: Limits) -> tuple[Instance, PlanResult]:
         """Generate the problem from the belief, write its PDDL and call ``planner``."""
         instance = self.instance()
+        domain_text, problem_text = self.texts(instance)
         with tempfile.TemporaryDirectory(prefix="artiplan-kb-") as tmp:
             domain, problem = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
-            domain.write_text(self.formulation.domain_text(), encoding="utf-8")
-            problem.write_text(self.formulation.problem_text(instance), encoding="utf-8")
+            domain.write_text(domain_text, encoding="utf-8")
+            problem.write_text(problem_text, encoding="utf-8")
             result = planner.solve(domain, problem, limits)
         return instance, replace(result, log_path=None)
 

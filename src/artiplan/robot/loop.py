@@ -5,8 +5,10 @@ A step is dispatched only if its motion, checked on the robot's estimate, keeps 
 free of self-contact and both grasp points are in reach; otherwise another remaining
 rotation is tried first (:class:`~artiplan.robot.dispatch.Dispatcher`). When none can go,
 or the observed state differs from the expected one, the loop replans from the perceived
-state; it aborts after ``max_replans`` replans, or at once when the same belief is blocked
-twice. The world — true state, sensing, reach and
+state. When none can go, the refused ground steps are recorded in the knowledge base as
+infeasible where the object lies, and the replan plans around them (reach-aware
+replanning, ``plan_around``); it aborts after ``max_replans`` replans, or when the same
+belief is blocked twice with nothing new to exclude. The world — true state, sensing, reach and
 execution — is a :class:`~artiplan.robot.backend.RobotBackend` chosen by name.
 """
 
@@ -64,6 +66,8 @@ class RunConfig:
     goal: Configuration | None = None
     backend: str = "kinematic"
     lay_at: Point | None = None
+    plan_around: bool = True  # exclude the steps refused when blocked, and replan around them
+    image_noise: tuple[float, float] = (0.0, 0.0)  # a camera's pixel σ and blur σ (px)
 
 
 class Stop(enum.Enum):
@@ -131,27 +135,47 @@ class RobotLoop:
             step=config.step,
             record_frames=config.record_frames,
             lay_at=config.lay_at,
+            image_noise=config.image_noise,
         )
         self.backend = make_backend(config.backend, setup, self.rng)
         self.obj = self.backend.obj
         self.perception = Perception(self.formulation.frame, self.grid)
-        self.dispatcher = Dispatcher(self.formulation, self.obj, self.grid, self.backend.reach)
+        self.dispatcher = Dispatcher(
+            self.formulation, self.obj, self.grid, self.backend.reach, self.backend.table
+        )
         self.events: list[Event] = []
         self.frames: list[Frame] = []
         self.arms = ["left", "right"]
         self.actions = 0
         self.replans = 0
         self.blocked_on: Configuration | None = None  # the belief last blocked on
+        self.blocked_why = BLOCKED  # and why
         self.percept: Percept
+        self._fallback: Planner | None = None
+
+    @property
+    def fallback(self) -> Planner:
+        """The planner of tasks with excluded steps when the run's planner refuses them (the
+        exact solver reads only the chain pattern): the built-in planner's optimal A*."""
+        if self._fallback is None:
+            from artiplan.engines.registry import create
+
+            self._fallback = create("builtin", search="astar")
+        return self._fallback
 
     # -- planning -------------------------------------------------------------------
     def _plan(self, kb: KnowledgeBase) -> list[Rotation] | Ending:
         instance, result = kb.plan(self.planner, self.config.limits)
+        if result.status is Status.UNSUPPORTED and kb.excluded:
+            instance, result = kb.plan(self.fallback, self.config.limits)
         event = PlanEvent(
             result.planner, result.status, instance.name, kb.belief, result.wall_seconds
         )
         if result.status is not Status.SOLVED or result.plan is None:
             self.events.append(event)
+            if result.status is Status.UNSOLVABLE and kb.excluded:
+                reason = f"{self.blocked_why}: no plan avoids the {len(kb.excluded)} steps refused"
+                return Ending(Stop.BLOCKED, reason)
             reason = f"planner {result.planner}: {result.status.value} {result.message}"
             return Ending(Stop.PLANNER_FAILED, reason.strip())
         valid = self._validate(instance, result.plan) if self.config.validate_plans else None
@@ -216,10 +240,17 @@ class RobotLoop:
             planned, kb.belief, percept.readings, percept.estimate, self.arms
         )
         if selection.chosen is None:
-            self.events.append(BlockedEvent(selection.refusals))
+            # With an arm out of service a refusal says nothing about where the object
+            # lies (one arm cannot hold and turn anywhere): nothing is planned around.
+            around = self.config.plan_around and len(self.arms) > 1
+            new = kb.exclude(r.step for r in selection.refusals) if around else ()
+            self.events.append(BlockedEvent(selection.refusals, new))
             why = sorted({r.kind.value for r in selection.refusals})
             reason = f"{BLOCKED} ({'; '.join(why)})" if why else BLOCKED
-            if kb.belief == self.blocked_on:
+            self.blocked_why = reason
+            if new:
+                reason += f"; {len(new)} steps excluded, planning around them"
+            elif kb.belief == self.blocked_on:
                 return Ending(Stop.BLOCKED, reason)
             self.blocked_on = kb.belief
             return self._replan(kb, reason)
@@ -307,6 +338,7 @@ class RobotLoop:
             "model": c.model.value,
             "variant": self.formulation.variant.value,
             "noise_deg": c.noise_deg,
+            "image_noise": list(c.image_noise),
             "dropout": c.dropout,
             "slip": c.faults.slip,
             "forced_slips": list(c.faults.forced_slips),
@@ -315,6 +347,7 @@ class RobotLoop:
             "seed": c.seed,
             "planner": self.planner.name,
             "max_replans": c.max_replans,
+            "plan_around": c.plan_around,
         }
 
 

@@ -25,7 +25,7 @@ from artiplan.formulations import AngleFrame
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.physics.arm_model import Mount
 from artiplan.physics.arms import DEFAULT_ARM
-from artiplan.physics.camera import Cameras
+from artiplan.physics.camera import Cameras, ImageNoise, TagObservation
 from artiplan.physics.control import Executor
 from artiplan.physics.manipulation import (
     DEFAULT_SPOTS,
@@ -88,16 +88,26 @@ class PhysicalWorld:
         self.cameras = Cameras(self.world.model, {"overhead": pixels, "front": VIDEO_PIXELS})
         self._raw: list[np.ndarray] = []  # this action's frames, captioned when it ends
         self._caption = ""
+        self._looking: list[Frame] = []  # frames of the arms raised to look, before an action
         hook = self._capture if setup.record_frames else None
         self.executor = Executor(self.world, on_frame=hook)
         self._orientations: list[float | None] = [None] * self._obj.joints
         self._base: Point = self._obj.base
         self._spots: dict[tuple[Manipulation, str, str | None], GraspSpots] = {}
+        self._noise = ImageNoise(*setup.image_noise)
+        # Drawn only when there is noise, so that a run without it keeps its fault draws.
+        active = any(setup.image_noise)
+        self._pixels = np.random.default_rng(rng.getrandbits(64) if active else 0)
 
     @property
     def obj(self) -> ArticulatedObject:
         """The object manipulated."""
         return self._obj
+
+    @property
+    def table(self) -> Point:
+        """The table top's half-sizes: nothing may push the object over its edges."""
+        return self.world.config.table_half_size
 
     @property
     def pose(self) -> Pose:
@@ -125,10 +135,21 @@ class PhysicalWorld:
     # -- sensing ----------------------------------------------------------------------
     def look(self, frame: AngleFrame) -> TagLook:
         """One overhead frame, its tags detected: readings in ``frame``, ``None`` for a tag
-        not found (or, relative, whose upstream neighbour was not found)."""
-        image = self.cameras.render(self.world.data, "overhead")
-        tag_height = self.world.config.link_thickness + 0.001
-        seen = {o.link: o for o in self.cameras.observe(self.world.data, image, tag_height)}
+        not found (or, relative, whose upstream neighbour was not found).
+
+        The arms wait at home, where each hides a patch of the table by its own edge: when
+        a tag is missing the robot raises them out of the camera's view, looks again and
+        brings them back."""
+        seen = self._tags()
+        if len(seen) < self._obj.joints and self.executor.clear_view():
+            seen = self._tags()
+            self.executor.go_home()
+            caption = "a tag hidden: the arms rise out of the camera's view and it looks again"
+            pose = self.pose
+            self._looking += [
+                Frame(pose, caption, picture=captioned(i, caption)) for i in self._raw
+            ]
+            self._raw = []
         orientations: list[float | None] = []
         for link in range(1, self._obj.joints + 1):
             observation = seen.get(link)
@@ -146,12 +167,15 @@ class PhysicalWorld:
                 first.centre[0] - half * math.cos(rad),
                 first.centre[1] - half * math.sin(rad),
             )
-        sightings = tuple(
-            TagSighting(o.link, o.orientation_deg, o.centre)
-            for o in seen.values()
-            if o.link <= self._obj.joints
-        )
+        sightings = tuple(TagSighting(o.link, o.orientation_deg, o.centre) for o in seen.values())
         return TagLook(self._base, _in_frame(frame, orientations), sightings)
+
+    def _tags(self) -> dict[int, TagObservation]:
+        """The object's tags found in one overhead frame (with the setup's image noise)."""
+        image = self._noise.apply(self.cameras.render(self.world.data, "overhead"), self._pixels)
+        tag_height = self.world.config.link_thickness + 0.001
+        found = self.cameras.observe(self.world.data, image, tag_height)
+        return {o.link: o for o in found if o.link <= self._obj.joints}
 
     # -- reach and execution ----------------------------------------------------------
     def reach(
@@ -266,7 +290,8 @@ class PhysicalWorld:
             for image in self._raw
         )
         self._raw = []
-        return frames
+        looking, self._looking = tuple(self._looking), []
+        return looking + frames
 
 
 def _unwrapped(theta: float, previous: float | None) -> float:

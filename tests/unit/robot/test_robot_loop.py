@@ -109,9 +109,56 @@ def test_motion_into_self_contact_is_refused(planner: Planner) -> None:
     # l4 points west; the goal turns it south, onto j1: the end pose touches l1.
     initial = Configuration.from_degrees((0, 90, 180, 180), grid)
     goal = Configuration.from_degrees((0, 90, 180, 270), grid)
-    config = RunConfig(four, noise_deg=0, seed=1, initial=initial, goal=goal)
+    # The goal itself touches, so planning around the refusal cannot help: without it the
+    # loop stops at once.
+    config = RunConfig(four, noise_deg=0, seed=1, initial=initial, goal=goal, plan_around=False)
     result = run_loop(config, planner)
     assert result.actions == 0 and not result.success
     blocked = [e for e in result.trace["events"] if e["event"] == "blocked"]
     assert blocked and "self-intersection" in blocked[0]["refusals"][0]["refused"]
     assert result.reason.startswith("blocked")
+
+
+def test_a_step_no_arm_pair_reaches_is_planned_around(planner: Planner) -> None:
+    grid = Grid(90)
+    # The last step turns l6 back from north to east while l5 points west: l6's midpoint
+    # is then beyond the left arm's band (x > 0.8 m) and l5's beyond the right arm's, so no
+    # arm pair can hold l5 and turn l6; turning the whole chain first brings them in reach.
+    initial = Configuration.from_degrees((0, 0, 0, 0, 0, 0, 90), grid)
+    goal = Configuration.from_degrees((0, 90, 180, 180, 180, 90, 180), grid)
+    config = RunConfig(SEVEN, noise_deg=0, seed=1, initial=initial, goal=goal)
+    stuck = run_loop(replace(config, plan_around=False), planner)
+    assert not stuck.success and "no free arm pair" in stuck.reason
+    result = run_loop(config, planner)
+    assert result.success
+    events = result.trace["events"]
+    blocked = [e for e in events if e["event"] == "blocked"]
+    assert blocked and blocked[0]["excluded"]
+    excluded = {step for e in blocked for step in e["excluded"]}
+    done = [e["step"] for e in events if e["event"] == "action"]
+    later = done[len([e for e in events[: events.index(blocked[0])] if e["event"] == "action"]) :]
+    assert later and not excluded & set(later)
+    # The exact solver takes no exclusions: the replan is the built-in planner's optimal A*.
+    plans = [e for e in events if e["event"] == "plan"]
+    assert plans[0]["planner"] == "exact" and plans[-1]["planner"] == "builtin-astar"
+    assert result.trace["config"]["plan_around"] is True
+
+
+def test_the_problem_is_the_formulation_s_own_until_a_step_is_excluded() -> None:
+    from artiplan.plan import PlanStep
+    from artiplan.robot.knowledge import KnowledgeBase
+
+    grid = Grid(90)
+    obj = SEVEN.object()
+    start = Configuration.from_degrees((0,) * 7, grid)
+    goal = Configuration.from_degrees((0, 0, 0, 0, 0, 0, 90), grid)
+    kb = KnowledgeBase(obj, grid, Model.CONDITIONAL, goal, start)
+    instance = kb.instance()
+    made = kb.formulation
+    assert kb.texts(instance) == (made.domain_text(), made.problem_text(instance))
+    step = PlanStep("increase-angle", ("l7", "l6", "j7", "d0", "d90"))
+    assert kb.exclude([step, step]) == (step,) and kb.exclude([step]) == ()
+    domain, problem = kb.texts(instance)
+    assert "(excluded-increase-angle l7 l6 j7 d0 d90)" in problem
+    assert domain.startswith(made.domain_text().split("(define")[0])  # same header comments
+    assert "1 ground actions excluded" in domain

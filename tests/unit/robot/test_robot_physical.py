@@ -9,10 +9,15 @@ import artiplan.physics  # noqa: F401  (selects EGL before mujoco is first impor
 pytest.importorskip("mujoco", reason="the physics extra is not installed")
 pytest.importorskip("mink", reason="the physics extra is not installed")
 
+import random
+
 from artiplan.engines import registry
-from artiplan.robot.backend import Faults, Outcome
+from artiplan.formulations import AngleFrame
+from artiplan.model import Configuration, Grid
+from artiplan.robot.backend import BackendSetup, Faults, Outcome
 from artiplan.robot.events import ActionEvent, ReplanEvent
 from artiplan.robot.loop import RunConfig, RunResult, run_loop
+from artiplan.robot.physical import PhysicalWorld
 from artiplan.robot.scene import JointKind, Preset
 
 #: Three 20 cm links with stiff joints: small enough for a fast test, on the arms' table.
@@ -50,3 +55,17 @@ def test_each_step_of_the_trace_has_the_physics_details(slipped_run: RunResult) 
         assert len(step["true_deg"]) == 3 and len(step["true_base"]) == 2
         tags = step["perception"]["tags"]
         assert sorted(tag["link"] for tag in tags) == ["l1", "l2", "l3"]
+
+
+def test_image_noise_degrades_the_frames_the_loop_reads() -> None:
+    grid = Grid(90)
+    initial = Configuration.from_degrees((0, 90, 90), grid)
+    found = []
+    for noise in ((0.0, 0.0), (0.0, 6.0)):
+        setup = BackendSetup(THREE, record_frames=False, image_noise=noise)
+        world = PhysicalWorld(setup, random.Random(1))
+        world.reset(initial, initial)
+        found.append(sum(r is not None for r in world.look(AngleFrame.ABSOLUTE).readings))
+        world.close()
+    assert found[0] == 3  # a clean frame shows every tag
+    assert found[1] < 3  # a blur of 6 px loses some
