@@ -9,9 +9,11 @@ Three parts, each a table:
 * **perception** — tag orientation error (median, 95th percentile) and detection rate of
   the overhead camera on random poses, with the arms hidden, retreated, and down on their
   grasp points (occlusion during grasps);
-* **loop** — ``N`` runs of the loop per model at perception σ 0: success, the agreement of
-  each executed step's discretised result with the PDDL effect the validator's simulator
-  predicts, simulated and wall time per action, peak memory of this process.
+* **loop** — ``N`` runs of the loop per model at perception σ 0: success, how many runs
+  planned around refused steps (reach-aware replanning), the agreement of each executed
+  step's discretised result with the PDDL effect the validator's simulator predicts, the
+  tags found in the loop's own looks (taken after the arms retreat), simulated and wall
+  time per action, peak memory of this process.
 """
 
 from __future__ import annotations
@@ -42,6 +44,8 @@ class PhysicsOptions:
                                       parse=name_list)
     tasks: int = option(100, "tasks per preset for reach", parse=values.count)
     trials: int = option(20, "runs per preset and model for loop", parse=values.count)
+    first_seed: int = option(1, "seed of the first loop run (seeds first … first + trials − 1)",
+                             parse=values.count)
     poses: int = option(20, "random poses for perception", parse=values.count)
     arms: tuple[str, ...] = option((), "arm models for reach (default: all)", parse=name_list)
 
@@ -153,19 +157,20 @@ def _angle_error(a: float, b: float) -> float:
     return min(d, 360.0 - d)
 
 
-def _loop_rows(preset: Preset, trials: int) -> list[list[str]]:
+def _loop_rows(preset: Preset, trials: int, first: int) -> list[list[str]]:
     from artiplan.engines import registry
     from artiplan.formulations import Model
     from artiplan.robot.backend import Faults
-    from artiplan.robot.events import ActionEvent
+    from artiplan.robot.events import ActionEvent, BlockedEvent, PerceiveEvent
     from artiplan.robot.loop import RunConfig, run_loop
 
     rows = []
     for model in (Model.CONDITIONAL, Model.BASIC):
-        successes, matches, actions = 0, 0, 0
+        successes, matches, actions, around = 0, 0, 0, 0
         simulated: list[float] = []
         wall: list[float] = []
-        for seed in range(1, trials + 1):
+        tags = [0, 0]  # tags found in the loop's looks, tags there were
+        for seed in range(first, first + trials):
             config = RunConfig(
                 preset, model=model, noise_deg=0.0, seed=seed, faults=Faults(slip=0.05),
                 backend="physics",
@@ -173,7 +178,12 @@ def _loop_rows(preset: Preset, trials: int) -> list[list[str]]:
             )
             result = run_loop(config, registry.create("exact"))
             successes += result.success
+            around += any(isinstance(e, BlockedEvent) and e.excluded for e in result.events)
             for event in result.events:
+                if isinstance(event, ActionEvent | PerceiveEvent):
+                    # The last look of each perception, taken with the arms retreated.
+                    tags[0] += len({s.link for s in event.percept.sightings})
+                    tags[1] += result.obj.joints
                 if isinstance(event, ActionEvent):
                     actions += 1
                     matches += event.match
@@ -182,7 +192,9 @@ def _loop_rows(preset: Preset, trials: int) -> list[list[str]]:
                     wall.append(float(details.get("wall_seconds", 0.0)))
         rows.append([
             preset.name, model.value, f"{successes}/{trials}", f"{100 * successes / trials:.0f} %",
+            str(around),
             f"{matches}/{actions}", f"{100 * matches / max(1, actions):.0f} %",
+            f"{100 * tags[0] / max(1, tags[1]):.1f} %",
             f"{statistics.median(simulated):.1f} s" if simulated else "-",
             f"{statistics.median(wall):.1f} s" if wall else "-",
         ])
@@ -222,10 +234,12 @@ def run(options: PhysicsOptions, log: TextIO) -> str:
         rows = []
         for chosen in presets:
             log.write(f"loop: {chosen.name}\n")
-            rows += _loop_rows(chosen, options.trials)
+            rows += _loop_rows(chosen, options.trials, options.first_seed)
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-        out += ["## Loop (σ 0, slip 0.05 as `artiplan run`, exact planner)", ""]
-        header = ["preset", "model", "success", "rate", "steps as predicted", "agreement",
+        seeds = f"seeds {options.first_seed}–{options.first_seed + options.trials - 1}"
+        out += [f"## Loop (σ 0, slip 0.05 as `artiplan run`, exact planner, {seeds})", ""]
+        header = ["preset", "model", "success", "rate", "runs planned around",
+                  "steps as predicted", "agreement", "tags seen when the loop looks",
                   "simulated s/action", "wall s/action"]
         out += _table(header, rows)
         out += [f"Peak memory of this process: {peak:.0f} MB.", ""]
