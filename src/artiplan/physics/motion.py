@@ -112,7 +112,7 @@ def _collision(world: PhysicsWorld, m: Manipulation, plan: MotionPlan) -> str | 
         events = [
             e
             for e in world.contacts_at(arms, grasped)
-            if e.kind in (ContactKind.ARM_ARM, ContactKind.ARM_OBJECT, ContactKind.ARM_TABLE)
+            if e.kind is not ContactKind.SELF  # the object's own links: the loop's check
         ]
         if events:
             return f"the motion would collide: {events[0].first} touches {events[0].second}"

@@ -59,6 +59,7 @@ class ContactKind(enum.Enum):
     ARM_OBJECT = "an arm touches the object"
     ARM_ARM = "the arms touch"
     ARM_TABLE = "an arm touches the table"
+    ARM_SELF = "an arm touches itself"
 
 
 @dataclass(frozen=True, slots=True)
@@ -269,7 +270,15 @@ class PhysicsWorld:
         if len(links) == 2:
             return ContactKind.SELF if abs(int(o1[1:]) - int(o2[1:])) > 1 else None
         if len(arms) == 2:
-            return ContactKind.ARM_ARM if o1 != o2 else None
+            if o1 != o2:
+                return ContactKind.ARM_ARM
+            # MuJoCo already leaves out a body and its parent, and closed fingers touch
+            # each other; any other pair of one arm touching is the arm folded into
+            # itself (a UR10's forearm on its base).
+            names = {self.model.body(b).name.split("/", 1)[1] for b in (b1, b2)}
+            if names <= set(self.arm.finger_bodies):
+                return None
+            return ContactKind.ARM_SELF
         if arms and links:
             arm, link = arms[0], int(links[0][1:])
             body = self.model.body(b1 if o1 == arm else b2).name.split("/", 1)[1]

@@ -58,3 +58,15 @@ def test_ik_reaches_a_point_in_front_and_not_one_far_away(three_stiff: PhysicsWo
     position, _ = kin.tcp(solution.q)
     assert math.dist(position, (target.x, target.y, target.z)) < 0.005
     assert kin.solve(GripperTarget(-0.3, 0.9, 0.02, 90.0), kin.home).status is IkStatus.UNREACHABLE
+
+
+def test_an_arm_folded_onto_its_own_base_is_a_contact(three_stiff: PhysicsWorld) -> None:
+    from artiplan.physics.world import ContactKind
+
+    home = {arm: kin.home for arm, kin in three_stiff.kinematics.items()}
+    assert three_stiff.contacts_at(home, {}) == []
+    # The elbow folded to 164°, as IK solves a grasp 26 cm from the UR10's base: the
+    # forearm lies on the base, which the actuators cannot push through.
+    folded = {**home, "left": (-0.68, -0.53, 2.87, -4.25, -1.57, 0.86)}
+    kinds = {(e.kind, e.first, e.second) for e in three_stiff.contacts_at(folded, {})}
+    assert (ContactKind.ARM_SELF, "left/base_link", "left/forearm_link") in kinds
