@@ -318,6 +318,19 @@ class Formulation(abc.ABC):
         joint, first, _second = joint_links(obj, step)
         return Rotation(joint, self.turning_side(step, first, joint), ACTIONS[step.action])
 
+    def same_manipulation(self, obj: ArticulatedObject, step: PlanStep) -> tuple[PlanStep, ...]:
+        """``step`` and every other ground action the robot performs as the same rotation:
+        in the basic model both bindings of a joint's links turn its downstream side, so
+        forbidding a manipulation forbids both (README "Robot loop", planning around)."""
+        rotation = self.physical_rotation(obj, step)
+        link1, link2, *rest = step.args
+        twin = PlanStep(step.action, (link2, link1, *rest))
+        try:
+            same = self.physical_rotation(obj, twin) == rotation
+        except InputError:  # the twin would turn l0, the table
+            same = False
+        return (step, twin) if same else (step,)
+
     def encode_step(
         self, obj: ArticulatedObject, configuration: Configuration, rotation: Rotation
     ) -> PlanStep:

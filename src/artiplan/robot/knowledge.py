@@ -38,7 +38,8 @@ class KnowledgeBase:
     belief: Configuration
     variant: Variant = Variant.EXACT
     generation: int = field(default=0)  # how many problems have been generated
-    excluded: set[PlanStep] = field(default_factory=set)  # ground steps found infeasible
+    #: The ground steps found infeasible, each with the belief it was found at.
+    excluded: dict[PlanStep, Configuration] = field(default_factory=dict)
     _simulator: Any = field(default=None, repr=False)  # built once: the objects never change
 
     @property
@@ -62,8 +63,16 @@ class KnowledgeBase:
     def exclude(self, steps: Iterable[PlanStep]) -> tuple[PlanStep, ...]:
         """Record ``steps`` as ground manipulations the robot cannot do; the new ones."""
         new = tuple(sorted({s for s in steps if s not in self.excluded}, key=str))
-        self.excluded.update(new)
+        self.excluded.update(dict.fromkeys(new, self.belief))
         return new
+
+    def forget_elsewhere(self) -> bool:
+        """Drop the exclusions found at other beliefs; whether there were any. Reach and
+        the table's edges depend on the whole chain's pose, which has changed since."""
+        here = {s: b for s, b in self.excluded.items() if b == self.belief}
+        dropped = len(here) < len(self.excluded)
+        self.excluded = here
+        return dropped
 
     def texts(self, instance: Instance) -> tuple[str, str]:
         """The domain and problem PDDL of ``instance``, the excluded steps forbidden (the

@@ -7,9 +7,12 @@ rotation is tried first (:class:`~artiplan.robot.dispatch.Dispatcher`). When non
 or the observed state differs from the expected one, the loop replans from the perceived
 state. When none can go, the refused ground steps are recorded in the knowledge base as
 infeasible where the object lies, and the replan plans around them (reach-aware
-replanning, ``plan_around``); it aborts after ``max_replans`` replans, or when the same
-belief is blocked twice with nothing new to exclude. The world — true state, sensing, reach and
-execution — is a :class:`~artiplan.robot.backend.RobotBackend` chosen by name.
+replanning, ``plan_around``). It aborts after ``max_replans`` replans, or when the same
+belief is blocked twice with nothing new to exclude. A replan around newly excluded steps
+is counted in the trace but not against ``max_replans``: nothing was executed, and each one
+forbids at least one more of the task's finitely many ground actions, so they end by
+themselves. The world — true state, sensing, reach and execution — is a
+:class:`~artiplan.robot.backend.RobotBackend` chosen by name.
 """
 
 from __future__ import annotations
@@ -148,6 +151,7 @@ class RobotLoop:
         self.arms = ["left", "right"]
         self.actions = 0
         self.replans = 0
+        self.replans_around = 0  # of which planned around newly excluded steps
         self.blocked_on: Configuration | None = None  # the belief last blocked on
         self.blocked_why = BLOCKED  # and why
         self.percept: Percept
@@ -173,6 +177,8 @@ class RobotLoop:
         )
         if result.status is not Status.SOLVED or result.plan is None:
             self.events.append(event)
+            if result.status is Status.UNSOLVABLE and kb.forget_elsewhere():
+                return self._plan(kb)  # what was refused where the object lay before may go
             if result.status is Status.UNSOLVABLE and kb.excluded:
                 reason = f"{self.blocked_why}: no plan avoids the {len(kb.excluded)} steps refused"
                 return Ending(Stop.BLOCKED, reason)
@@ -195,11 +201,14 @@ class RobotLoop:
             raise InternalError(f"the planner's plan does not validate: {report.to_text()}")
         return True
 
-    def _replan(self, kb: KnowledgeBase, why: str) -> list[Rotation] | Ending:
-        """Count a replan and plan again from the belief, unless the limit is reached."""
-        if self.replans >= self.config.max_replans:
+    def _replan(self, kb: KnowledgeBase, why: str, around: bool = False) -> list[Rotation] | Ending:
+        """Count a replan and plan again from the belief, unless the limit is reached (a
+        replan ``around`` newly excluded steps does not count against it)."""
+        counted = self.replans - self.replans_around
+        if not around and counted >= self.config.max_replans:
             return Ending(Stop.REPLAN_LIMIT, f"replan limit ({self.config.max_replans}) reached")
         self.replans += 1
+        self.replans_around += around
         self.events.append(ReplanEvent(self.replans, why))
         if self.config.record_frames:
             self.frames.append(self.backend.snapshot(f"replan {self.replans}: {why}"))
@@ -243,7 +252,12 @@ class RobotLoop:
             # With an arm out of service a refusal says nothing about where the object
             # lies (one arm cannot hold and turn anywhere): nothing is planned around.
             around = self.config.plan_around and len(self.arms) > 1
-            new = kb.exclude(r.step for r in selection.refusals) if around else ()
+            refused = (
+                twin
+                for r in selection.refusals
+                for twin in self.formulation.same_manipulation(self.obj, r.step)
+            )
+            new = kb.exclude(refused) if around else ()
             self.events.append(BlockedEvent(selection.refusals, new))
             why = sorted({r.kind.value for r in selection.refusals})
             reason = f"{BLOCKED} ({'; '.join(why)})" if why else BLOCKED
@@ -253,7 +267,7 @@ class RobotLoop:
             elif kb.belief == self.blocked_on:
                 return Ending(Stop.BLOCKED, reason)
             self.blocked_on = kb.belief
-            return self._replan(kb, reason)
+            return self._replan(kb, reason, around=bool(new))
         event = self._act(kb, selection.chosen, selection.refusals)
         if not event.match:
             return self._replan(kb, event.mismatch())

@@ -13,6 +13,7 @@ from artiplan.formulations import (
     angle_atoms,
     decode_state,
     encode_step,
+    formulation,
     physical_rotation,
 )
 from artiplan.model import ArticulatedObject, Configuration, Grid, Side
@@ -61,6 +62,17 @@ def test_physical_rotation_follows_the_gripper_rule() -> None:
         physical_rotation(cond, PlanStep("increase-angle", ("l0", "l1", "j1", "d0", "d90")))
     with pytest.raises(InputError, match="not the links"):
         physical_rotation(cond, PlanStep("increase-angle", ("l1", "l3", "j2", "d0", "d90")))
+
+
+def test_the_same_manipulation_is_both_bindings_in_basic_and_one_in_conditional() -> None:
+    basic, cond = formulation(Model.BASIC), formulation(Model.CONDITIONAL)
+    down = PlanStep("decrease-angle", ("l2", "l1", "j2", "d90", "d0"))
+    twin = PlanStep("decrease-angle", ("l1", "l2", "j2", "d90", "d0"))
+    assert basic.same_manipulation(OBJ, down) == (down, twin)
+    assert cond.same_manipulation(OBJ, down) == (down,)  # the twin turns l1, not l2..l3
+    first = PlanStep("increase-angle", ("l1", "l0", "j1", "d0", "d90"))
+    assert cond.same_manipulation(OBJ, first) == (first,)  # l0, the table, never turns
+    assert len(basic.same_manipulation(OBJ, first)) == 2
 
 
 @pytest.mark.parametrize("model", list(Model))

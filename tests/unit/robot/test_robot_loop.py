@@ -142,6 +142,22 @@ def test_a_step_no_arm_pair_reaches_is_planned_around(planner: Planner) -> None:
     plans = [e for e in events if e["event"] == "plan"]
     assert plans[0]["planner"] == "exact" and plans[-1]["planner"] == "builtin-astar"
     assert result.trace["config"]["plan_around"] is True
+    # Planning around executes nothing: it does not use up the monitor's replans.
+    assert run_loop(replace(config, max_replans=0), planner).success
+
+
+def test_planning_around_forbids_both_bindings_of_a_basic_step(planner: Planner) -> None:
+    grid = Grid(90)
+    # As above, but the basic model can change j6 only by turning l6..l7 about it: once
+    # both bindings of those turns are refused, no plan is left, and the run says so.
+    initial = Configuration.from_degrees((0, 0, 0, 0, 0, 0, 90), grid)
+    goal = Configuration.from_degrees((0, 90, 180, 180, 180, 90, 180), grid)
+    config = RunConfig(SEVEN, model=Model.BASIC, noise_deg=0, seed=1, initial=initial, goal=goal)
+    result = run_loop(config, planner)
+    excluded = {s for e in result.trace["events"] if e["event"] == "blocked" for s in e["excluded"]}
+    assert "(increase-angle l6 l5 j6 d0 d90)" in excluded
+    assert "(increase-angle l5 l6 j6 d0 d90)" in excluded
+    assert not result.success and "no plan avoids the 4 steps refused" in result.reason
 
 
 def test_the_problem_is_the_formulation_s_own_until_a_step_is_excluded() -> None:
@@ -162,3 +178,9 @@ def test_the_problem_is_the_formulation_s_own_until_a_step_is_excluded() -> None
     assert "(excluded-increase-angle l7 l6 j7 d0 d90)" in problem
     assert domain.startswith(made.domain_text().split("(define")[0])  # same header comments
     assert "1 ground actions excluded" in domain
+    # Once the object has moved, what was refused where it lay before may be possible.
+    assert not kb.forget_elsewhere()
+    kb.belief = goal
+    later = PlanStep("decrease-angle", ("l7", "l6", "j7", "d90", "d0"))
+    assert kb.exclude([later]) == (later,)
+    assert kb.forget_elsewhere() and set(kb.excluded) == {later}
