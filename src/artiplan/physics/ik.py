@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import enum
 import math
+import random
 from dataclasses import dataclass
 from typing import Any
 
@@ -105,6 +106,22 @@ class ArmKinematics:
             if solution.status is IkStatus.SOLVED:
                 return solution.q
         return None
+
+    def spread_seeds(self, count: int) -> tuple[tuple[float, ...], ...]:
+        """``count`` joint configurations spread over the arm's joint ranges (the same ones
+        every time): IK started from them finds the arm's other branches — elbow up or
+        down, wrist flipped — that a search from home never reaches."""
+        rng = random.Random(count)
+        ranges = [
+            self._model.jnt_range[self._model.joint(self.mount.prefix + name).id]
+            for name in self.arm.arm_joints
+        ]
+        # An unlimited joint's range reads (0, 0); a full turn covers it.
+        spans = [
+            (max(lo, -math.pi), min(hi, math.pi)) if hi > lo else (-math.pi, math.pi)
+            for lo, hi in ranges
+        ]
+        return tuple(tuple(rng.uniform(lo, hi) for lo, hi in spans) for _ in range(count))
 
     def full_q(self, arm_q: tuple[float, ...]) -> np.ndarray:
         """A full configuration of the IK model with the arm at ``arm_q``, fingers open."""

@@ -50,33 +50,21 @@ def grasp_height(world: PhysicsWorld) -> float:
     return 0.006 + world.arm.tips_below_tcp
 
 
+#: IK restarts from spread seeds when the grasp found from home has the arm touching
+#: itself or the table (a grasp near the arm's own base folds it onto its base).
+OTHER_BRANCH_SEEDS = 12
+
+Candidate = tuple[Joints, Joints, Joints, list[Joints]]  # high, above, at, arc
+
+
 def plan_motion(world: PhysicsWorld, m: Manipulation) -> MotionPlan | ManipulationResult:
     """The waypoints of ``m``, or the refusal (``UNREACHABLE``/``IK_FAILURE``) if some
     pose has no IK solution."""
     plan = MotionPlan()
-    z = grasp_height(world)
     for grasp in (m.hold, m.turn):
         if grasp is None:
             continue
-        kin = world.kinematics[grasp.arm]
-        best = None
-        for yaw in (grasp.link_deg + 90.0, grasp.link_deg - 90.0):
-            at = kin.solve(GripperTarget(*grasp.point, z, yaw), kin.home)
-            if at.status is not IkStatus.SOLVED:
-                continue
-            above = kin.solve(GripperTarget(*grasp.point, z + APPROACH_HEIGHT, yaw), at.q)
-            high = kin.solve(GripperTarget(*grasp.point, z + 3 * APPROACH_HEIGHT, yaw), above.q)
-            arc = _arc(world, m, yaw, at.q) if grasp is m.turn else []
-            solved = above.status is IkStatus.SOLVED and high.status is IkStatus.SOLVED
-            # Straight up and down the hand keeps its IK branch: no joint turns half a turn.
-            solved = (
-                solved
-                and continuous(above.q, at.q, math.pi)
-                and continuous(high.q, above.q, math.pi)
-            )
-            if solved and arc is not None:
-                best = (high.q, above.q, at.q, arc)
-                break
+        best = _grasp_motion(world, m, grasp)
         if best is None:
             return _unreachable(world, grasp, m)
         plan.high[grasp.arm], plan.above[grasp.arm], plan.at[grasp.arm], arc_q = best
@@ -86,6 +74,62 @@ def plan_motion(world: PhysicsWorld, m: Manipulation) -> MotionPlan | Manipulati
     if clash is not None:
         return ManipulationResult(Outcome.COLLISION, clash, IkStatus.SOLVED)
     return plan
+
+
+def _grasp_motion(world: PhysicsWorld, m: Manipulation, grasp: Grasp) -> Candidate | None:
+    """The first solved motion of one grasp's arm, from home first; when that one has the
+    arm touching itself or the table, the first from a spread seed that does not."""
+    kin = world.kinematics[grasp.arm]
+    first = None
+    for yaw in (grasp.link_deg + 90.0, grasp.link_deg - 90.0):
+        found = _candidate(world, m, grasp, yaw, None)
+        if found is not None:
+            if not _arm_clash(world, grasp, found):
+                return found
+            first = first or found
+    if first is None:
+        return None
+    for seed in kin.spread_seeds(OTHER_BRANCH_SEEDS):
+        for yaw in (grasp.link_deg + 90.0, grasp.link_deg - 90.0):
+            found = _candidate(world, m, grasp, yaw, seed)
+            if found is not None and not _arm_clash(world, grasp, found):
+                return found
+    return first  # the whole plan's check will say what it touches
+
+
+def _candidate(
+    world: PhysicsWorld, m: Manipulation, grasp: Grasp, yaw: float, seed: Joints | None
+) -> Candidate | None:
+    """High, above, at the grasp and (turning hand) the arc, each on the branch of the one
+    before; from ``seed``, or from home with :meth:`~ArmKinematics.solve`'s fallbacks."""
+    kin, z = world.kinematics[grasp.arm], grasp_height(world)
+    target = GripperTarget(*grasp.point, z, yaw)
+    at = kin.solve(target, kin.home) if seed is None else kin.solve_from(target, seed)
+    if at.status is not IkStatus.SOLVED:
+        return None
+    above = kin.solve(GripperTarget(*grasp.point, z + APPROACH_HEIGHT, yaw), at.q)
+    high = kin.solve(GripperTarget(*grasp.point, z + 3 * APPROACH_HEIGHT, yaw), above.q)
+    # Straight up and down the hand keeps its IK branch: no joint turns half a turn.
+    if not (
+        above.status is IkStatus.SOLVED
+        and high.status is IkStatus.SOLVED
+        and continuous(above.q, at.q, math.pi)
+        and continuous(high.q, above.q, math.pi)
+    ):
+        return None
+    arc = _arc(world, m, yaw, at.q) if grasp is m.turn else []
+    return None if arc is None else (high.q, above.q, at.q, arc)
+
+
+def _arm_clash(world: PhysicsWorld, grasp: Grasp, found: Candidate) -> bool:
+    """Whether the arm touches itself or the table at a waypoint of ``found``."""
+    high, above, at, arc = found
+    own = (ContactKind.ARM_SELF, ContactKind.ARM_TABLE)
+    return any(
+        e.kind in own
+        for q in (high, above, at, *arc)
+        for e in world.contacts_at({grasp.arm: q}, {grasp.arm: grasp.link})
+    )
 
 
 _SAMPLES = 4  # configurations checked per joint-space segment

@@ -4,9 +4,16 @@ from __future__ import annotations
 
 from artiplan.model import Side
 from artiplan.physics.control import Executor
-from artiplan.physics.ik import IkStatus
-from artiplan.physics.manipulation import Faults, Outcome, Primitive, manipulation_for
-from artiplan.physics.world import ChainPose, PhysicsWorld
+from artiplan.physics.ik import GripperTarget, IkStatus
+from artiplan.physics.manipulation import (
+    Faults,
+    ManipulationResult,
+    Outcome,
+    Primitive,
+    manipulation_for,
+)
+from artiplan.physics.motion import grasp_height, plan_motion
+from artiplan.physics.world import ChainPose, ContactKind, PhysicsWorld
 
 
 def _joint2(pose: ChainPose) -> float:
@@ -73,3 +80,23 @@ def test_an_object_out_of_reach_is_unreachable_and_nothing_moves(
     assert "cannot reach" in result.message
     assert three_stiff.time == start
     assert three_stiff.pose() == before
+
+
+def test_a_grasp_by_the_arm_s_own_base_is_found_on_another_ik_branch(
+    three_stiff: PhysicsWorld,
+) -> None:
+    # l1 points at the right arm with its grasp point 26 cm from the left arm's base.
+    three_stiff.place(ChainPose((0.0, -0.74), (90.0, 90.0, 90.0)))
+    three_stiff.step(100)
+    pose = three_stiff.pose()
+    m = manipulation_for(three_stiff.obj, pose, (1, Side.DOWNSTREAM, 90.0), "left", None)
+    kin = three_stiff.kinematics["left"]
+    target = GripperTarget(*m.turn.point, grasp_height(three_stiff), m.turn.link_deg + 90.0)
+    from_home = kin.solve(target, kin.home)
+    assert from_home.status is IkStatus.SOLVED  # but the forearm lies on the base
+    folded = three_stiff.contacts_at({"left": from_home.q}, {"left": 1})
+    assert any(e.kind is ContactKind.ARM_SELF for e in folded)
+    plan = plan_motion(three_stiff, m)
+    assert not isinstance(plan, ManipulationResult), plan.message
+    for q in (plan.high["left"], plan.above["left"], plan.at["left"], *plan.arc):
+        assert not three_stiff.contacts_at({"left": q}, {"left": 1})
