@@ -64,8 +64,9 @@ def test_the_exact_solver_refuses_a_task_with_exclusions(tmp_path: Path) -> None
     domain, problem = MADE.domain(), MADE.problem(INSTANCE)
     step = ("increase-angle", ("l3", "l2", "j3", "d0", "d90"))
     result = _solve("exact", *exclude(domain, problem, [step]), tmp_path)
+    # The guard makes the moves state-dependent: the solver says so instead of solving.
     assert result.status is Status.UNSUPPORTED
-    assert "chain pattern" in result.message
+    assert "not an articulated-object problem" in result.message
 
 
 def test_the_guard_and_the_facts_are_written_and_read_back() -> None:
