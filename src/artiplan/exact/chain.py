@@ -17,6 +17,7 @@ from artiplan.errors import NotArticulatedError, UnsolvableError
 from artiplan.exact.operators import OperatorShape, read_operator
 from artiplan.formulations import Model, Variant, formulation
 from artiplan.formulations.conditional import affected_facts
+from artiplan.formulations.limits import EXACT_REFUSAL, LIMIT_PREDICATES
 from artiplan.pddl.syntax import (
     OBJECT,
     And,
@@ -188,6 +189,8 @@ def recognise(domain: Domain, problem: Problem) -> Chain:
     An unreachable goal (two angles for one joint, a false static goal fact) raises
     :class:`UnsolvableError`.
     """
+    if any(p.name in LIMIT_PREDICATES for p in domain.predicates):
+        raise NotArticulatedError(EXACT_REFUSAL)
     increase, decrease = _operators(domain)
     model, variant = _model(increase, decrease)
     facts: dict[str, list[Fact]] = defaultdict(list)

@@ -140,8 +140,11 @@ def optimal_length(domain: Domain, problem: Problem) -> int:
 
 def instance_chain(instance: ProblemSpec) -> Chain:
     """The chain of a generated instance, named as :mod:`artiplan.formulations` writes it."""
+    from artiplan.formulations.limits import EXACT_REFUSAL
     from artiplan.pddl.parser import parse_domain
 
+    if instance.limits is not None:
+        raise NotArticulatedError(EXACT_REFUSAL)
     domain = parse_domain(domain_pddl(instance.model, instance.variant), "<generated domain>")
     shapes = sorted((read_operator(a) for a in domain.actions), key=lambda s: -s.direction)
     basic = instance.model is Model.BASIC

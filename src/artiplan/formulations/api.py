@@ -21,7 +21,8 @@ def _spec(spec: SpecLike) -> TaskSpec:
 
 
 def domain_pddl(model: Model, variant: Variant) -> str:
-    """The domain file text for ``model`` and ``variant`` (deterministic)."""
+    """The domain file text for ``model`` and ``variant`` (deterministic; a task with joint
+    limits has its own: ``formulation_of(task).domain_text()``)."""
     return formulation(model, variant).domain_text()
 
 

@@ -17,15 +17,17 @@ from __future__ import annotations
 import abc
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
-from typing import ClassVar
+from typing import TYPE_CHECKING, ClassVar
 
 from artiplan.errors import InputError
 from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.kinds import Model, ProblemSpec, TaskSpec, Variant, domain_name
 from artiplan.model import ArticulatedObject, Configuration, Grid, Side
+from artiplan.model.limits import BendLimits
 from artiplan.pddl.syntax import (
     Action,
     And,
+    AndEffect,
     Atom,
     Constant,
     Domain,
@@ -42,6 +44,9 @@ from artiplan.pddl.syntax import (
 )
 from artiplan.pddl.writer import format_domain, format_problem
 from artiplan.plan import PlanStep
+
+if TYPE_CHECKING:
+    from artiplan.formulations.limit_encoding import LimitEncoding
 
 #: A ground atom ``("predicate", "arg1", …)``, lower-case: the validator's state shape.
 GroundAtom = tuple[str, ...]
@@ -128,15 +133,26 @@ class Move:
 
 @dataclass(frozen=True, slots=True)
 class Formulation(abc.ABC):
-    """A PDDL model of the articulated object in one ``variant`` (see the module docstring)."""
+    """A PDDL model of the articulated object in one ``variant`` (see the module docstring).
+
+    ``limits`` is the encoding of joint limits in this model's frame (made by the registry,
+    :mod:`artiplan.formulations.limits`), or None for the paper's free joints.
+    """
 
     variant: Variant = Variant.EXACT
+    limits: LimitEncoding | None = None
 
     model: ClassVar[Model]
     frame: ClassVar[AngleFrame]
     requirements: ClassVar[frozenset[str]] = REQUIREMENTS
     #: The sides of a joint this model's steps may turn.
     sides: ClassVar[tuple[Side, ...]] = (Side.DOWNSTREAM, Side.UPSTREAM)
+
+    def __post_init__(self) -> None:
+        if self.limits is not None and self.variant is not Variant.EXACT:
+            # The paper variant's upstream turns move l_i too, so its bends are not the
+            # physical ones that a limit constrains.
+            raise InputError("joint limits are written for the exact variant only")
 
     # -- what each model says ------------------------------------------------------------
     @abc.abstractmethod
@@ -187,7 +203,13 @@ class Formulation(abc.ABC):
     @property
     def name(self) -> str:
         """The PDDL domain name, shared by the domain file and its problems."""
-        return domain_name(self.model, self.variant)
+        suffix = f"-limited-{self.limits.name}" if self.limits is not None else ""
+        return domain_name(self.model, self.variant) + suffix
+
+    @property
+    def parameters(self) -> tuple[TypedName, ...]:
+        """The operators' parameters: the paper's five, then the limit encoding's."""
+        return PARAMETERS + (self.limits.parameters() if self.limits is not None else ())
 
     def domain(self) -> Domain:
         """The domain's syntax tree."""
@@ -196,9 +218,11 @@ class Formulation(abc.ABC):
             signature("angle-joint", ("?angle", "angle"), ("?joint", "joint")),
             signature("angle-before", ("?a1", "angle"), ("?a2", "angle")),
             *self.extra_predicates(),
+            *(self.limits.predicates() if self.limits is not None else ()),
         )
         actions = tuple(self._action(name, d) for name, d in ACTIONS.items())
-        return Domain(self.name, self.requirements, TYPES, self.constants(), predicates, actions)
+        types = TYPES + (self.limits.types() if self.limits is not None else ())
+        return Domain(self.name, self.requirements, types, self.constants(), predicates, actions)
 
     def _action(self, name: str, direction: int) -> Action:
         before = ("?a1", "?a2") if direction == 1 else ("?a2", "?a1")
@@ -210,9 +234,14 @@ class Formulation(abc.ABC):
                 *self.guards(),
                 atom("angle-joint", "?a1", "?joint"),
                 atom("angle-before", *before),
+                *(self.limits.guards(direction) if self.limits is not None else ()),
             )
         )
-        return Action(name, PARAMETERS, precondition, self.effect(direction))
+        effect = self.effect(direction)
+        if self.limits is not None and self.limits.effects(direction):
+            parts = effect.parts if isinstance(effect, AndEffect) else (effect,)
+            effect = AndEffect((*self.limits.effects(direction), *parts))
+        return Action(name, self.parameters, precondition, effect)
 
     def direct_effect(self) -> tuple[Literal, Literal]:
         """``?joint`` moves from ``?a1`` to ``?a2``."""
@@ -224,7 +253,9 @@ class Formulation(abc.ABC):
     def domain_comments(self) -> tuple[str, ...]:
         """The domain file's comment lines: model and variant, then :meth:`comments`."""
         header = f"artiplan domain: model={self.model.value} variant={self.variant.value}"
-        return (header, *self.comments())
+        if self.limits is None:
+            return (header, *self.comments())
+        return (f"{header} joint-limits", *self.comments(), *self.limits.comments())
 
     def domain_text(self) -> str:
         """The domain file (deterministic)."""
@@ -240,19 +271,36 @@ class Formulation(abc.ABC):
         )
 
     def static_atoms(self, spec: TaskSpec) -> list[GroundAtom]:
-        """Facts no operator changes: angle order, topology, then the model's own."""
-        return [*_angle_order(spec.grid), *_connections(spec.obj), *self.extra_static_atoms(spec)]
+        """Facts no operator changes: angle order, topology, the model's own, the limits'."""
+        facts = [*_angle_order(spec.grid), *_connections(spec.obj), *self.extra_static_atoms(spec)]
+        if self.limits is not None:
+            facts += self.limits.facts(spec.obj, self._bend_limits(spec))
+        return facts
+
+    @staticmethod
+    def _bend_limits(spec: TaskSpec) -> BendLimits:
+        # A task without limits written in a limited domain: every joint free.
+        return spec.limits or BendLimits((None,) * spec.obj.joints, spec.grid)
+
+    def fluent_atoms(self, configuration: Configuration) -> frozenset[GroundAtom]:
+        """Every fluent true in ``configuration``: its ``angle-joint`` atoms and those of the
+        limit encoding (e.g. bends)."""
+        extra = self.limits.state(configuration) if self.limits is not None else frozenset()
+        return self.state_atoms(configuration) | extra
 
     def initial_atoms(self, instance: ProblemSpec) -> frozenset[GroundAtom]:
         """Every atom true in the initial state."""
-        return frozenset(self.static_atoms(instance)) | self.state_atoms(instance.initial)
+        return frozenset(self.static_atoms(instance)) | self.fluent_atoms(instance.initial)
 
     def goal_atoms(self, instance: ProblemSpec) -> frozenset[GroundAtom]:
-        """The goal: one ``angle-joint`` atom for every joint."""
-        return self.state_atoms(instance.goal)
+        """The goal: one ``angle-joint`` atom for every joint (or the limit encoding's)."""
+        stated = self.limits.goal(instance.goal) if self.limits is not None else None
+        return self.state_atoms(instance.goal) if stated is None else stated
 
-    def _ordered(self, configuration: Configuration) -> list[Atom]:
-        ordered = sorted(self.state_atoms(configuration), key=lambda a: int(a[2][1:]))
+    @staticmethod
+    def _ordered(atoms: Iterable[GroundAtom]) -> list[Atom]:
+        # By joint, then predicate: angle-joint before the limit encoding's fluents.
+        ordered = sorted(atoms, key=lambda a: (int(a[2][1:]), a[0] != "angle-joint"))
         return [atom(*a) for a in ordered]
 
     def problem(self, instance: ProblemSpec) -> Problem:
@@ -261,22 +309,28 @@ class Formulation(abc.ABC):
         grid = instance.grid
         objects = [
             *(TypedName(n, "link") for n in instance.obj.link_names() if n not in constants),
+            *(self.limits.objects(self._bend_limits(instance)) if self.limits else ()),
             *(TypedName(n, "joint") for n in instance.obj.joint_names()),
             *(TypedName(grid.angle_name(k), "angle") for k in range(grid.size)),
         ]
-        init = [*(atom(*a) for a in self.static_atoms(instance)), *self._ordered(instance.initial)]
-        goal = And(tuple(self._ordered(instance.goal)))
+        state = self.fluent_atoms(instance.initial)
+        init = [*(atom(*a) for a in self.static_atoms(instance)), *self._ordered(state)]
+        goal = And(tuple(self._ordered(self.goal_atoms(instance))))
         return Problem(instance.name, self.name, tuple(objects), tuple(init), goal)
 
     def problem_comments(self, instance: ProblemSpec) -> tuple[str, ...]:
         """The problem file's comment lines: the instance, its initial and goal orientations."""
         seed = "none" if instance.seed is None else str(instance.seed)
-        return (
+        comments: tuple[str, ...] = (
             f"artiplan problem: {instance.name} model={self.model.value} "
             f"variant={self.variant.value} step={instance.grid.step} seed={seed}",
             f"initial orientations (deg, l1..ln): {' '.join(map(str, instance.initial.degrees()))}",
             f"goal orientations (deg, l1..ln): {' '.join(map(str, instance.goal.degrees()))}",
         )
+        if instance.limits is not None:
+            ranges = " ".join("free" if d is None else str(d) for d in instance.limits.degrees())
+            comments += (f"bend limits {instance.limits.preset} (+-deg, j1..jn): {ranges}",)
+        return comments
 
     def problem_text(self, instance: ProblemSpec) -> str:
         """The problem file for ``instance`` (deterministic, byte-identical per input)."""
@@ -292,8 +346,9 @@ class Formulation(abc.ABC):
         """
         n = obj.joints
         values: dict[int, int] = {}
+        pseudo = self.limits.pseudo_joints() if self.limits is not None else frozenset()
         for fact in atoms:
-            if len(fact) != 3 or fact[0] != "angle-joint":
+            if len(fact) != 3 or fact[0] != "angle-joint" or fact[2] in pseudo:
                 continue
             joint = index_of(fact[2], "j", "joint")
             degrees = index_of(fact[1], "d", "angle")
@@ -313,7 +368,7 @@ class Formulation(abc.ABC):
         Both variants give the same answer: they differ in what the PDDL effect claims, not
         in what the robot does.
         """
-        if step.action not in ACTIONS or len(step.args) != 5:
+        if step.action not in ACTIONS or len(step.args) != len(self.parameters):
             raise InputError(f"{step} is not an increase-angle/decrease-angle step")
         joint, first, _second = joint_links(obj, step)
         return Rotation(joint, self.turning_side(step, first, joint), ACTIONS[step.action])
@@ -353,7 +408,8 @@ class Formulation(abc.ABC):
         turning, held = (i, i - 1) if rotation.side is Side.DOWNSTREAM else (i - 1, i)
         args = (f"l{turning}", f"l{held}", f"j{i}")
         angles = (grid.angle_name(current), grid.angle_name(current + rotation.direction))
-        return PlanStep(action, (*args, *angles))
+        extra = self.limits.arguments(configuration, rotation) if self.limits is not None else ()
+        return PlanStep(action, (*args, *angles, *extra))
 
     def successor(
         self, obj: ArticulatedObject, configuration: Configuration, step: PlanStep

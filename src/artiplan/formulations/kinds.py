@@ -12,6 +12,7 @@ from typing import Protocol
 
 from artiplan.errors import InputError
 from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.model.limits import BendLimits
 
 
 class Model(enum.Enum):
@@ -64,7 +65,7 @@ class Variant(enum.Enum):
 
 
 class TaskSpec(Protocol):
-    """Enough to read and write states: formulation, object and grid."""
+    """Enough to read and write states: formulation, object, grid and joint limits."""
 
     @property
     def model(self) -> Model: ...
@@ -77,6 +78,9 @@ class TaskSpec(Protocol):
 
     @property
     def grid(self) -> Grid: ...
+
+    @property
+    def limits(self) -> BendLimits | None: ...
 
 
 class ProblemSpec(TaskSpec, Protocol):
@@ -103,6 +107,7 @@ class Encoding:
     variant: Variant
     obj: ArticulatedObject
     grid: Grid
+    limits: BendLimits | None = None
 
 
 def domain_name(model: Model, variant: Variant) -> str:

@@ -6,6 +6,7 @@ A new formulation is one module defining a :class:`Formulation` subclass plus on
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 
 from artiplan.errors import InputError
@@ -15,6 +16,7 @@ from artiplan.formulations.conditional import ConditionalFormulation
 from artiplan.formulations.conditional3d import Conditional3DFormulation
 from artiplan.formulations.formulation import Formulation
 from artiplan.formulations.kinds import Model, SpatialModel, TaskSpec, Variant
+from artiplan.formulations.limits import limit_encoding
 from artiplan.formulations.spatial import SpatialFormulation
 
 #: Model → the formulation of that model in a given variant.
@@ -30,18 +32,32 @@ SPATIAL_FORMULATIONS: dict[SpatialModel, Callable[[], SpatialFormulation]] = {
 }
 
 
-def formulation(model: Model, variant: Variant = Variant.EXACT) -> Formulation:
-    """The formulation of ``model`` in ``variant``."""
+def formulation(
+    model: Model,
+    variant: Variant = Variant.EXACT,
+    *,
+    limited: bool = False,
+    encoding: str | None = None,
+) -> Formulation:
+    """The formulation of ``model`` in ``variant``; ``limited``: with joint limits, written
+    in ``encoding`` (None: the default of the model's angle frame; see
+    :mod:`artiplan.formulations.limits`)."""
     try:
         make = FORMULATIONS[model]
     except KeyError:
         raise InputError(f"no formulation registered for model {model.value!r}") from None
-    return make(variant)
+    made = make(variant)
+    if not limited:
+        return made
+    return dataclasses.replace(made, limits=limit_encoding(made.frame, encoding))
 
 
 def formulation_of(spec: TaskSpec) -> Formulation:
     """The formulation a task (or an :class:`~artiplan.formulations.kinds.Encoding`) uses."""
-    return formulation(spec.model, spec.variant)
+    limits = spec.limits
+    if limits is None:
+        return formulation(spec.model, spec.variant)
+    return formulation(spec.model, spec.variant, limited=True, encoding=limits.encoding)
 
 
 def spatial_formulation(model: SpatialModel) -> SpatialFormulation:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from artiplan.errors import InputError
 from artiplan.fileio import atomic_write_text, read_text, staged_directory
-from artiplan.formulations import domain_pddl, problem_pddl, spatial_formulation
+from artiplan.formulations import formulation_of, spatial_formulation
 from artiplan.instances import spatial
 from artiplan.instances.instance import Instance
 from artiplan.instances.jsonio import instance_from_json, read_json
@@ -54,7 +54,8 @@ def task_texts(instance: AnyInstance) -> tuple[str, str]:
     if isinstance(instance, SpatialInstance):
         made = spatial_formulation(instance.model)
         return made.domain_text(), made.problem_text(instance)
-    return domain_pddl(instance.model, instance.variant), problem_pddl(instance)
+    planar = formulation_of(instance)
+    return planar.domain_text(), planar.problem_text(instance)
 
 
 def _write_task(instance: AnyInstance, directory: Path) -> None:

@@ -7,6 +7,13 @@ the goal is redrawn (at most 100 times) while it equals the initial configuratio
 that no generated task is trivial when the grid has more than one orientation.
 Absolute orientations are sampled for both models, so a seed gives the same physical task
 in the basic and in the conditional formulation.
+
+With joint limits (README, "Joint limits") the same distribution is conditioned on the
+limits link by link: ``l1`` is drawn as above (``j1`` is free), and each further link is
+drawn from N(180°, 90°) again until its bend with the previous link is within the limit
+(rejection sampling, so each link follows the discretised normal restricted to the
+orientations its joint allows). Drawing whole configurations until all bends fit would
+almost never succeed beyond a few joints.
 """
 
 from __future__ import annotations
@@ -18,6 +25,7 @@ from artiplan.errors import InputError
 from artiplan.formulations import Model, Variant
 from artiplan.instances.instance import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.model.limits import BendLimits, LimitPreset
 
 #: Mean and standard deviation of the orientation distribution, in degrees.
 MEAN_DEG = 180.0
@@ -34,10 +42,20 @@ CAP_STEPS = (180, 90, 60, 45, 40, 30, 20, 10)  # 2, 4, 6, 8, 9, 12, 18, 36 orien
 DEFAULT_SEEDS = (1, 2, 3)
 
 
-def instance_name(model: Model, variant: Variant, joints: int, step: int, seed: int | None) -> str:
-    """A readable, sortable name such as ``conditional-exact-j05-s090-seed1``."""
+def instance_name(
+    model: Model,
+    variant: Variant,
+    joints: int,
+    step: int,
+    seed: int | None,
+    *,
+    limits: LimitPreset = LimitPreset.FREE,
+) -> str:
+    """A readable, sortable name such as ``conditional-exact-j05-s090-seed1`` (with limits:
+    ``conditional-exact-wooden-j05-s090-seed1``)."""
     tail = "manual" if seed is None else f"seed{seed}"
-    return f"{model.value}-{variant.value}-j{joints:02d}-s{step:03d}-{tail}"
+    preset = "" if limits is LimitPreset.FREE else f"{limits.value}-"
+    return f"{model.value}-{variant.value}-{preset}j{joints:02d}-s{step:03d}-{tail}"
 
 
 def sample_configuration(rng: random.Random, joints: int, grid: Grid) -> Configuration:
@@ -45,6 +63,20 @@ def sample_configuration(rng: random.Random, joints: int, grid: Grid) -> Configu
     return Configuration(
         tuple(grid.nearest(rng.normalvariate(MEAN_DEG, SIGMA_DEG)) for _ in range(joints)), grid
     )
+
+
+def sample_within(rng: random.Random, grid: Grid, limits: BendLimits) -> Configuration:
+    """Orientations from the discretised normal distribution, each link redrawn until its
+    bend with the previous one is within ``limits`` (see the module docstring)."""
+    orientations: list[int] = []
+    for joint in range(1, limits.joints + 1):
+        while True:
+            theta = grid.nearest(rng.normalvariate(MEAN_DEG, SIGMA_DEG))
+            previous = orientations[-1] if orientations else 0
+            if limits.allows(joint, theta - previous):
+                break
+        orientations.append(theta)
+    return Configuration(tuple(orientations), grid)
 
 
 def _check_int(value: object, what: str) -> int:
@@ -59,21 +91,31 @@ def generate_instance(
     step: int,
     seed: int,
     variant: Variant = Variant.EXACT,
+    *,
+    limits: LimitPreset = LimitPreset.FREE,
+    encoding: str | None = None,
 ) -> Instance:
-    """A random instance: ``joints`` links on a ``step``-degree grid, byte-identical per seed."""
+    """A random instance: ``joints`` links on a ``step``-degree grid, byte-identical per seed,
+    within the bend limits of preset ``limits`` (written in PDDL as ``encoding`` says)."""
     joints = _check_int(joints, "number of joints")
     if joints < 1:
         raise InputError(f"number of joints must be at least 1, got {joints}")
     grid = Grid(_check_int(step, "angle step"))
     rng = random.Random(_check_int(seed, "seed"))
-    initial = sample_configuration(rng, joints, grid)
-    goal = sample_configuration(rng, joints, grid)
+    bends = limits.limits(joints, grid, encoding)
+
+    def sample() -> Configuration:
+        if bends is None:
+            return sample_configuration(rng, joints, grid)
+        return sample_within(rng, grid, bends)
+
+    initial, goal = sample(), sample()
     for _ in range(_GOAL_REDRAWS):
         if goal != initial or grid.size == 1:
             break
-        goal = sample_configuration(rng, joints, grid)
+        goal = sample()
     return Instance(
-        name=instance_name(model, variant, joints, step, seed),
+        name=instance_name(model, variant, joints, step, seed, limits=limits),
         obj=ArticulatedObject.uniform(joints, LINK_LENGTH_M, name=f"chain-{joints}"),
         grid=grid,
         initial=initial,
@@ -81,6 +123,7 @@ def generate_instance(
         model=model,
         variant=variant,
         seed=seed,
+        limits=bends,
     )
 
 

@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from artiplan.errors import InputError
 from artiplan.formulations import Model, Variant
 from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.model.limits import BendLimits
 
 # PDDL names: a letter, then letters, digits, '-' or '_'.
 _NAME = re.compile(r"[a-z][a-z0-9_-]*\Z")
@@ -24,7 +25,10 @@ def check_instance_name(name: object) -> None:
 
 @dataclass(frozen=True, slots=True)
 class Instance:
-    """One task, validated on construction; ``seed`` is None for hand-made instances."""
+    """One task, validated on construction; ``seed`` is None for hand-made instances.
+
+    ``limits`` are the joints' bend limits (None: free); initial and goal must keep them.
+    """
 
     name: str
     obj: ArticulatedObject
@@ -34,6 +38,7 @@ class Instance:
     model: Model
     variant: Variant = Variant.EXACT
     seed: int | None = None
+    limits: BendLimits | None = None
 
     def __post_init__(self) -> None:
         check_instance_name(self.name)
@@ -49,9 +54,27 @@ class Instance:
                 raise InputError(
                     f"{label} configuration has {config.joints} links, the object {self.obj.joints}"
                 )
+        if self.limits is not None:
+            self._check_limits(self.limits)
         bad_seed = isinstance(self.seed, bool) or not isinstance(self.seed, int)
         if self.seed is not None and bad_seed:
             raise InputError(f"seed must be an integer or null, got {self.seed!r}")
+
+    def _check_limits(self, limits: BendLimits) -> None:
+        if not isinstance(limits, BendLimits):
+            raise InputError("limits must be BendLimits or None")
+        if limits.grid != self.grid or limits.joints != self.obj.joints:
+            raise InputError(
+                f"the joint limits are for {limits.joints} joints on a {limits.grid.step}-degree "
+                f"grid, the instance has {self.obj.joints} on {self.grid.step}"
+            )
+        for label, config in (("initial", self.initial), ("goal", self.goal)):
+            why = limits.violation(config)
+            if why is not None:
+                raise InputError(f"the {label} configuration leaves the joint limits: {why}")
+        from artiplan.formulations import formulation_of
+
+        formulation_of(self)  # the variant and the encoding must suit the model
 
     def to_json(self) -> str:
         """The versioned JSON text of this instance (see :mod:`artiplan.instances.jsonio`)."""

@@ -10,6 +10,15 @@ Layout (version 1)::
 
 ``orientations`` (absolute, l1…ln) is authoritative; ``joint_angles`` (relative) is there
 for people, and must agree with it when present.
+
+Version 2 adds the optional joint limits (README, "Joint limits")::
+
+    "limits": {"preset": "wooden", "degrees": [null, 90, 90, …], "encoding": "bends"}
+
+one range per joint j1…jn in degrees either side of straight, a multiple of ``step`` (null:
+free; j1 is always free), and optionally how the PDDL states them (absent: the model's
+default encoding). A task without limits is written as version 1, so files of the
+paper's tasks stay as they were; both versions are read.
 """
 
 from __future__ import annotations
@@ -22,9 +31,12 @@ from artiplan.errors import InputError
 from artiplan.formulations import Model, Variant
 from artiplan.instances.instance import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.model.limits import BendLimits, LimitPreset
 
 FORMAT = "artiplan-instance"
 VERSION = 1
+#: The version of a file with joint limits.
+LIMITS_VERSION = 2
 _SCALAR = r'(?:[-0-9.eE+]+|null|"[a-z-]*")'  # a number, null, or a name such as "px-py"
 _SCALAR_LIST = re.compile(rf"\[\s*((?:{_SCALAR}(?:,\s*{_SCALAR})*)?)\s*\]")
 
@@ -37,7 +49,7 @@ def instance_to_json(instance: Instance) -> str:
     """Deterministic JSON text (fixed key order, two-space indent, final newline)."""
     document: dict[str, Any] = {
         "format": FORMAT,
-        "version": VERSION,
+        "version": VERSION if instance.limits is None else LIMITS_VERSION,
         "name": instance.name,
         "model": instance.model.value,
         "variant": instance.variant.value,
@@ -51,6 +63,11 @@ def instance_to_json(instance: Instance) -> str:
         "initial": _configuration(instance.initial),
         "goal": _configuration(instance.goal),
     }
+    if instance.limits is not None:
+        document["limits"] = {"preset": instance.limits.preset,
+                              "degrees": list(instance.limits.degrees())}
+        if instance.limits.encoding is not None:
+            document["limits"]["encoding"] = instance.limits.encoding
     return compact_json(document)
 
 
@@ -132,6 +149,30 @@ class FieldReader:
                 raise self.fail(f"{key}.joint_angles disagree with {key}.orientations")
         return config
 
+    def limits(self, document: Any, joints: int, grid: Grid) -> BendLimits:
+        table = self.get(document, "limits", dict, "")
+        preset = self.get(table, "preset", str, "limits")
+        degrees = self.get(table, "degrees", list, "limits")
+        if len(degrees) != joints:
+            raise self.fail(f"limits.degrees has {len(degrees)} entries for {joints} joints")
+        steps: list[int | None] = []
+        for i, value in enumerate(degrees, start=1):
+            if value is None:
+                steps.append(None)
+            elif isinstance(value, bool) or not isinstance(value, int) or value < 0:
+                raise self.fail(f"limits.degrees of j{i} must be null or whole degrees ≥ 0")
+            elif value % grid.step:
+                raise self.fail(f"limits.degrees of j{i}: {value} is not on the "
+                                f"{grid.step}-degree grid")
+            else:
+                steps.append(value // grid.step)
+        encoding = self.get(table, "encoding", str, "limits") if "encoding" in table else None
+        limits = BendLimits(tuple(steps), grid, preset, encoding)
+        known = {p.value: p for p in LimitPreset}
+        if preset in known and known[preset].limits(joints, grid, encoding) != limits:
+            raise self.fail(f"limits.degrees disagree with limits.preset {preset!r}")
+        return limits
+
 
 def read_json(text: str, source: str = "<string>") -> Any:
     """The JSON document of ``text``; malformed text is an InputError naming ``source``."""
@@ -155,14 +196,18 @@ def instance_from_json(text: str, source: str = "<string>") -> Instance:
     if read.get(document, "format", str, "") != FORMAT:
         raise read.fail(f"not an artiplan instance (format must be {FORMAT!r})")
     version = read.get(document, "version", int, "")
-    if version != VERSION:
-        raise read.fail(f"unsupported instance version {version} (this artiplan reads {VERSION})")
+    if version not in (VERSION, LIMITS_VERSION):
+        raise read.fail(f"unsupported instance version {version} (this artiplan reads "
+                        f"{VERSION} and {LIMITS_VERSION})")
+    if version == VERSION and "limits" in document:
+        raise read.fail(f"limits need instance version {LIMITS_VERSION}")
     try:
         model = Model.parse(read.get(document, "model", str, ""))
         variant = Variant.parse(read.get(document, "variant", str, ""))
         grid = Grid(read.get(document, "step", int, ""))
         obj = read.articulated_object(document)
         seed = read.seed(document)
+        limits = read.limits(document, obj.joints, grid) if "limits" in document else None
         return Instance(
             name=read.get(document, "name", str, ""),
             obj=obj,
@@ -172,6 +217,7 @@ def instance_from_json(text: str, source: str = "<string>") -> Instance:
             model=model,
             variant=variant,
             seed=seed,
+            limits=limits,
         )
     except InputError as exc:
         if exc.file is not None:

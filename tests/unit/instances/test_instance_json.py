@@ -60,7 +60,7 @@ def test_malformed_json_names_file_and_line(tmp_path: Path) -> None:
 @pytest.mark.parametrize(
     ("edit", "message"),
     [
-        (lambda d: d.update(version=2), "unsupported instance version 2"),
+        (lambda d: d.update(version=3), "unsupported instance version 3"),
         (lambda d: d.update(format="other"), "not an artiplan instance"),
         (lambda d: d.update(step=7), "does not divide 360"),
         (lambda d: d.update(model="fancy"), "unknown model 'fancy'"),

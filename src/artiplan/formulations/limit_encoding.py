@@ -1,0 +1,74 @@
+"""What joint limits add to a planar formulation: the :class:`LimitEncoding` interface.
+
+A formulation made with limits holds one encoding (:mod:`artiplan.formulations.limits`
+names them); the base class asks it for its types, predicates, action parameters,
+preconditions and effects, and for the facts of each problem, so an encoding is one module
+and a model needs no code of its own to support limits (README, "Joint limits").
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Iterator
+from typing import ClassVar
+
+from artiplan.formulations.formulation import GroundAtom, Rotation
+from artiplan.formulations.frames import AngleFrame
+from artiplan.model import ArticulatedObject, Configuration
+from artiplan.model.limits import BendLimits
+from artiplan.pddl.syntax import Formula, Literal, Predicate, TypedName
+
+
+class LimitEncoding(abc.ABC):
+    """Joint limits in PDDL without numbers, for formulations in :attr:`frame`."""
+
+    name: ClassVar[str]
+    frame: ClassVar[AngleFrame]
+
+    @abc.abstractmethod
+    def comments(self) -> tuple[str, ...]:
+        """Lines for the domain's header comment."""
+
+    def types(self) -> tuple[TypedName, ...]:
+        """Types beyond ``link``, ``joint`` and ``angle``."""
+        return ()
+
+    @abc.abstractmethod
+    def predicates(self) -> tuple[Predicate, ...]:
+        """The encoding's predicates."""
+
+    def parameters(self) -> tuple[TypedName, ...]:
+        """Action parameters after ``?a2``."""
+        return ()
+
+    @abc.abstractmethod
+    def guards(self, direction: int) -> tuple[Formula, ...]:
+        """Preconditions of the operator turning by ``direction`` × δ."""
+
+    def effects(self, direction: int) -> tuple[Literal, ...]:
+        """Effects beyond the model's own."""
+        return ()
+
+    def objects(self, limits: BendLimits) -> tuple[TypedName, ...]:
+        """Problem objects beyond the links, joints and angles."""
+        return ()
+
+    @abc.abstractmethod
+    def facts(self, obj: ArticulatedObject, limits: BendLimits) -> Iterator[GroundAtom]:
+        """The initial facts that state ``limits`` (none of them ever changes)."""
+
+    def state(self, configuration: Configuration) -> frozenset[GroundAtom]:
+        """Fluents beyond ``angle-joint`` that describe ``configuration``."""
+        return frozenset()
+
+    def goal(self, configuration: Configuration) -> frozenset[GroundAtom] | None:
+        """The goal for ``configuration`` if it is stated otherwise than by ``angle-joint``."""
+        return None
+
+    def arguments(self, configuration: Configuration, rotation: Rotation) -> tuple[str, ...]:
+        """The values of :meth:`parameters` for ``rotation`` from ``configuration``."""
+        return ()
+
+    def pseudo_joints(self) -> frozenset[str]:
+        """Joint objects that are not joints of the object (ignored when decoding)."""
+        return frozenset()
