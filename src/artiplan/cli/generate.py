@@ -1,8 +1,10 @@
 """``artiplan generate``: write domain.pddl, problem.pddl and instance.json for a task.
 
-Three forms: a random instance (``MODEL --joints N --step DEG``; a 3D model takes
-``--joints N --seed S`` at δ = 90°), a whole suite (``--suite paper|cap``, one subdirectory
-per instance), or the PDDL of an existing instance file (``--from INSTANCE.json``).
+Four forms: a random instance (``MODEL --joints N --step DEG [--limits PRESET]``; a 3D
+model takes ``--joints N --seed S`` at δ = 90°), a rope (``rope --links N --step DEG --shape
+NAME``, :mod:`artiplan.cli.generate_limits`), a whole suite (``--suite paper|cap``, one
+subdirectory per instance), or the PDDL of an existing instance file (``--from
+INSTANCE.json``, optionally with ``--limits``).
 """
 
 from __future__ import annotations
@@ -12,7 +14,9 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any
 
 from artiplan import values
+from artiplan.cli import generate_limits
 from artiplan.errors import InputError
+from artiplan.model.limits import LimitPreset
 
 if TYPE_CHECKING:
     from artiplan.formulations import Variant
@@ -34,7 +38,8 @@ def add_parser(subparsers: Any) -> None:
     # Numbers are read as text and checked in run(), so that every bad value gets the
     # same one-line error instead of argparse's usage block.
     models = " or ".join(_model_names())
-    parser.add_argument("model", nargs="?", help=f"a registered formulation: {models}")
+    parser.add_argument("model", nargs="?",
+                        help=f"a registered formulation: {models}; or rope (see --shape)")
     parser.add_argument("--joints", metavar="N", help="number of joints (= links), at least 1")
     parser.add_argument("--step", metavar="DEG", help="angle step δ in degrees; divides 360")
     parser.add_argument("--seed", metavar="S", help="random seed (default 1)")
@@ -43,6 +48,7 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument(
         "--from", dest="source", metavar="INSTANCE.json", help="write the PDDL of this instance"
     )
+    generate_limits.add_arguments(parser)
     parser.add_argument("-o", "--output", metavar="DIR", required=True, help="output directory")
     parser.add_argument("--force", action="store_true",
                         help="make a task beyond the size limit (README, Limits)")
@@ -63,7 +69,8 @@ def _integer(text: str | None, option: str, parse: Callable[[str], int]) -> int:
     return checked(parse, text, option)
 
 
-def _generated(args: argparse.Namespace, variant: Variant | None) -> AnyInstance:
+def _generated(args: argparse.Namespace, variant: Variant | None,
+               limits: LimitPreset | None) -> AnyInstance:
     """The random instance of a model (planar or 3D) that the options describe."""
     from artiplan.formulations import SPATIAL_FORMULATIONS, Model, SpatialModel, Variant
     from artiplan.instances import SPATIAL_STEP, generate_instance, generate_spatial_instance
@@ -74,6 +81,8 @@ def _generated(args: argparse.Namespace, variant: Variant | None) -> AnyInstance
     if args.model.strip().lower() in (m.value for m in SPATIAL_FORMULATIONS):
         if variant is not None:
             raise InputError("--variant does not apply to a 3D model (it has one meaning)")
+        if limits is not None:
+            raise InputError("--limits does not apply to a 3D model")
         step = _integer(args.step if args.step is not None else str(SPATIAL_STEP), "--step",
                         values.whole)
         spatial = SpatialModel.parse(args.model)
@@ -82,7 +91,8 @@ def _generated(args: argparse.Namespace, variant: Variant | None) -> AnyInstance
     model = Model.parse(args.model)
     step = _integer(args.step, "--step", values.angle_step)
     check_task_size(model, variant or Variant.EXACT, joints, step, force=args.force)
-    return generate_instance(model, joints, step, seed, variant or Variant.EXACT)
+    return generate_instance(model, joints, step, seed, variant or Variant.EXACT,
+                             limits=limits or LimitPreset.FREE, encoding=args.encoding)
 
 
 def _renamed(instance: Instance, variant: Variant) -> Instance:
@@ -110,12 +120,20 @@ def run(args: argparse.Namespace) -> int:
     )
     from artiplan.instances.size import check_instance_size
 
+    if generate_limits.is_rope(args):
+        rope = generate_limits.rope(args, _integer)
+        directory = write_instance_files(rope, args.output)
+        print(f"wrote {directory}/{{domain.pddl,problem.pddl,instance.json}} ({rope.name})")
+        return 0
     forms = [x for x in (args.model, args.suite, args.source) if x is not None]
     if len(forms) != 1:
         raise InputError(f"give exactly one of: a model ({'|'.join(_model_names())}), "
                          "--suite, --from")
     variant = Variant.parse(args.variant) if args.variant is not None else None
+    limits = generate_limits.preset(args)
     if args.suite is not None:
+        if limits is not None:
+            raise InputError("--limits does not apply to --suite")
         if args.suite not in SUITES:
             raise InputError(f"unknown suite {args.suite!r} (known: {', '.join(SUITES)})")
         if args.joints is not None or args.step is not None or args.seed is not None:
@@ -134,8 +152,12 @@ def run(args: argparse.Namespace) -> int:
             raise InputError("--variant does not apply to a 3D instance (it has one meaning)")
         if variant is not None and not isinstance(instance, SpatialInstance):
             instance = _renamed(instance, variant) if variant is not instance.variant else instance
+        if limits is not None and isinstance(instance, SpatialInstance):
+            raise InputError("--limits does not apply to a 3D instance")
+        if limits is not None and not isinstance(instance, SpatialInstance):
+            instance = generate_limits.limited(instance, limits, args.encoding, args.source)
     else:
-        instance = _generated(args, variant)
+        instance = _generated(args, variant, limits)
     directory = write_instance_files(instance, args.output)
     print(f"wrote {directory}/{{domain.pddl,problem.pddl,instance.json}} ({instance.name})")
     return 0

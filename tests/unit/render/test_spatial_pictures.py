@@ -86,6 +86,7 @@ def test_draw_writes_the_pictures_and_refuses_bad_input(
     err = capsys.readouterr().err
     assert "the plan does not solve the task" in err and len(err.strip().splitlines()) == 1
     assert not (tmp_path / "none").exists()
+    # The same command draws planar tasks (README, "Ropes"), with the same file names.
     planar = write_instance_files(generate_instance(Model.BASIC, 2, 90, 1), tmp_path / "flat")
-    assert main(["draw", str(planar / "instance.json"), "-o", str(tmp_path / "none")]) == 2
-    assert "takes 3D instances" in capsys.readouterr().err
+    assert main(["draw", str(planar / "instance.json"), "-o", str(tmp_path / "flat-pics")]) == 0
+    assert sorted(p.name for p in (tmp_path / "flat-pics").iterdir()) == ["shapes.png"]
