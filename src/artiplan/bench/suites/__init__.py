@@ -12,6 +12,7 @@ from artiplan.bench.options import Suite
 from artiplan.bench.suites import (
     cap,
     exact,
+    extensions,
     ipc,
     paper,
     physics,
@@ -44,4 +45,6 @@ SUITES: dict[str, Suite[Any]] = {
                      spatial.SpatialOptions, spatial.run),
     "physics": Suite("the physics backend: reach per arm model, perception, loop figures",
                      physics.PhysicsOptions, physics.run),
+    "extensions": Suite("beyond the paper: joint limits, ropes; report, figures",
+                        extensions.ExtensionsOptions, extensions.run),
 }

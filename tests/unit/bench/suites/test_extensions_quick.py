@@ -1,0 +1,41 @@
+"""``artiplan bench extensions --quick``: every grid runs end to end and reports (builtin only,
+so that it takes seconds)."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+from PIL import Image
+
+from artiplan.bench.grids import GRIDS
+from artiplan.cli.main import main
+
+
+def test_quick_writes_results_report_and_figures(tmp_path: Path,
+                                                 capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "ext"
+    assert main(["bench", "extensions", "--quick", "--planners", "builtin", "--jobs", "2",
+                 "-o", str(out)]) == 0
+    with (out / "results.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert rows and all(row["status"] == "solved" and row["valid"] == "true" for row in rows)
+    assert {row["experiment"].split("-")[0] for row in rows} == {"limits", "rope"}
+    with (out / "optima.csv").open() as handle:
+        optima = {(r["experiment"], r["variant"], r["joints"], r["step"]): r["length"]
+                  for r in csv.DictReader(handle)}
+    # A* is optimal and builtin's default search may not be: never shorter than the optimum.
+    for row in rows:
+        optimum = optima.get((row["experiment"], row["variant"], row["joints"], row["step"]))
+        if optimum:
+            assert int(row["length"]) >= int(optimum) == int(row["optimum"])
+    report = (out / "report.md").read_text()
+    for name, grid in GRIDS.items():
+        assert f"## {grid.title} (`{name}`)" in report
+        with Image.open(out / f"{name}.png") as png:
+            assert png.size[0] > 300
+    assert "Invalid plans: 0." in report
+    assert main(["bench", "extensions", "--quick", "--grids", "knots", "-o",
+                 str(tmp_path / "bad")]) == 2
+    assert "--grids: choose among" in capsys.readouterr().err
