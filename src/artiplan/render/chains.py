@@ -20,7 +20,7 @@ Point = tuple[float, float]
 _INK = (20, 20, 20)
 _GOAL = (150, 200, 150)
 _TURNED = (214, 39, 40)
-_FRAME_PX = 560
+_FRAME_PX = 640
 
 
 def _points(obj: ArticulatedObject, config: Configuration, pin: int, at: Point) -> list[Point]:
@@ -123,8 +123,10 @@ def plan_gif(
         draw = ImageDraw.Draw(image)
         draw.line([pixel(p) for p in goal_points], fill=_GOAL, width=width + 2)
         for link in range(1, obj.joints + 1):
-            colour = _TURNED if link == turned else _INK
-            draw.line([pixel(points[link - 1]), pixel(points[link])], fill=colour, width=width)
+            draw.line([pixel(points[link - 1]), pixel(points[link])], fill=_INK, width=width)
+        if turned is not None:  # on top, thicker: one link of a long rope is short
+            ends = [pixel(points[turned - 1]), pixel(points[turned])]
+            draw.line(ends, fill=_TURNED, width=width + 4)
         x, y = pixel(points[0])
         draw.rectangle([x - 4, y - 4, x + 4, y + 4], fill=_INK)
         draw.text((8, _FRAME_PX + 6), f"{number}/{len(poses) - 1}  {caption}", fill=_INK,

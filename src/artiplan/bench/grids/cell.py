@@ -7,6 +7,7 @@ its instance file, for ``artiplan draw``), so the suite needs no knowledge of it
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -15,14 +16,9 @@ from artiplan.bench.spec import RunKey
 
 @dataclass(frozen=True, slots=True)
 class GridCell:
-    """One instance of a grid, keyed as its runs are (everything but the planner)."""
+    """One instance of a grid: ``base`` is its runs' key without a planner (``planner`` '')."""
 
-    experiment: str
-    model: str
-    variant: str
-    joints: int
-    step: int
-    seed: int
+    base: RunKey
     name: str
     domain: str
     problem: str
@@ -30,8 +26,7 @@ class GridCell:
 
     def key(self, planner: str) -> RunKey:
         """The run key of ``planner`` on this cell."""
-        return RunKey(self.experiment, self.model, self.variant, self.joints, self.step,
-                      self.seed, planner)
+        return dataclasses.replace(self.base, planner=planner)
 
 
 @dataclass(frozen=True, slots=True)

@@ -7,6 +7,7 @@ are the exact variant)."""
 from __future__ import annotations
 
 from artiplan.bench.grids.cell import ExtensionGrid, GridCell, GridSize, Reference
+from artiplan.bench.spec import RunKey
 
 JOINTS = (5, 10, 15, 20)
 #: (preset, δ) pairs of the full grid; every δ leaves the preset at least one step.
@@ -33,8 +34,8 @@ def cells(size: GridSize) -> list[GridCell]:
                 instance = generate_instance(Model(model), joints, step, seed,
                                              limits=LimitPreset(preset), encoding=encoding)
                 made = formulation_of(instance)
-                result.append(GridCell(f"limits-{preset}", model, encoding, joints, step, seed,
-                                       f"{instance.name}-{encoding}", made.domain_text(),
+                key = RunKey(f"limits-{preset}", model, encoding, joints, step, seed, "")
+                result.append(GridCell(key, f"{instance.name}-{encoding}", made.domain_text(),
                                        made.problem_text(instance), instance.to_json()))
     return result
 

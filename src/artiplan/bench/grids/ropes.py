@@ -29,10 +29,10 @@ def cells(size: GridSize) -> list[GridCell]:
                 for encoding in encodings:
                     rope = generate_rope(links, step, shape, seed, encoding=encoding)
                     made = formulation_of(rope)
-                    result.append(GridCell(f"rope-{shape.value}", rope.model.value, encoding,
-                                           links, step, seed, f"{rope.name}-{encoding}",
-                                           made.domain_text(), made.problem_text(rope),
-                                           rope.to_json()))
+                    key = RunKey(f"rope-{shape.value}", rope.model.value, encoding, links, step,
+                                 seed, "")
+                    result.append(GridCell(key, f"{rope.name}-{encoding}", made.domain_text(),
+                                           made.problem_text(rope), rope.to_json()))
     return result
 
 
