@@ -100,16 +100,18 @@ def _instances(section: Section) -> list[str]:
 
 def render(sections: Sequence[Section], cutoff: float, optimum_cutoff: float) -> str:
     """Markdown: per grid, a summary per (experiment, model) and a row per instance."""
-    out = ["# artiplan: beyond the paper's models (issue 13)", "",
+    out = ["# artiplan: beyond the paper's models", "",
            f"Cutoff {cutoff:g} CPU s per run ({optimum_cutoff:g} s for the optimal reference); "
            "every run timed as a whole process (builtin as `artiplan solve`), its plan "
            "re-validated. An entry is CPU seconds · plan length, or the run's status.", ""]
     for section in sections:
         invalid = sum(1 for r in section.runs if r.valid is False)
         reference = section.grid.reference
+        label = (reference.label if reference else
+                 "computed per instance" if any(section.optima.values()) else "none")
         out += [f"## {section.grid.title} (`{section.name}`)", "", section.grid.notes, "",
                 f"Invalid plans: {invalid}. Optimal reference: "
-                f"{reference.label if reference else 'none'}. Figure: `{section.name}.png`.",
+                f"{label}. Figure: `{section.name}.png`.",
                 "", *_summary(section), "", "### Every instance", "", *_instances(section), ""]
     return "\n".join(out) + "\n"
 

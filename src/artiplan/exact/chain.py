@@ -18,6 +18,7 @@ from artiplan.exact.operators import OperatorShape, read_operator
 from artiplan.formulations import Model, Variant, formulation
 from artiplan.formulations.conditional import affected_facts
 from artiplan.formulations.limits import EXACT_REFUSAL, LIMIT_PREDICATES
+from artiplan.formulations.spatial import COMPOSE, SPATIAL_EXACT_REFUSAL
 from artiplan.pddl.syntax import (
     OBJECT,
     And,
@@ -191,6 +192,8 @@ def recognise(domain: Domain, problem: Problem) -> Chain:
     """
     if any(p.name in LIMIT_PREDICATES for p in domain.predicates):
         raise NotArticulatedError(EXACT_REFUSAL)
+    if any(p.name == COMPOSE.name for p in domain.predicates):
+        raise NotArticulatedError(SPATIAL_EXACT_REFUSAL)
     increase, decrease = _operators(domain)
     model, variant = _model(increase, decrease)
     facts: dict[str, list[Fact]] = defaultdict(list)

@@ -16,13 +16,16 @@ from artiplan.bench.spec import RunKey
 
 @dataclass(frozen=True, slots=True)
 class GridCell:
-    """One instance of a grid: ``base`` is its runs' key without a planner (``planner`` '')."""
+    """One instance of a grid: ``base`` is its runs' key without a planner (``planner`` '');
+    ``optimum`` is its optimal plan length where the grid computes it itself (else the
+    grid's :class:`Reference` run, if any, gives it)."""
 
     base: RunKey
     name: str
     domain: str
     problem: str
     instance_json: str | None = None
+    optimum: int | None = None
 
     def key(self, planner: str) -> RunKey:
         """The run key of ``planner`` on this cell."""

@@ -18,7 +18,6 @@ from artiplan.bench.suites import (
     physics,
     planner,
     planners,
-    spatial,
     teriyaki,
     validator,
 )
@@ -41,10 +40,10 @@ SUITES: dict[str, Suite[Any]] = {
                       planners.PlannersOptions, planners.run),
     "ipc": Suite("builtin vs FD lama-first on a directory of classical tasks, VAL-checked",
                  ipc.IpcOptions, ipc.run),
-    "spatial": Suite("3D chains at 90 degrees: builtin, FD, BFWS vs the BFS optimum",
-                     spatial.SpatialOptions, spatial.run),
+    "spatial": Suite("3D chains at 90 degrees: bench extensions --grids spatial",
+                     extensions.SpatialOptions, extensions.run),
     "physics": Suite("the physics backend: reach per arm model, perception, loop figures",
                      physics.PhysicsOptions, physics.run),
-    "extensions": Suite("beyond the paper: joint limits, ropes; report, figures",
+    "extensions": Suite("beyond the paper: joint limits, ropes, 3D; report, figures",
                         extensions.ExtensionsOptions, extensions.run),
 }

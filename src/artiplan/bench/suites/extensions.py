@@ -1,8 +1,10 @@
-"""``artiplan bench extensions``: the grids of issue 13 (joint limits, ropes, …) in one sweep.
+"""``artiplan bench extensions``: the grids of the extensions beyond the paper (joint
+limits, ropes, 3D chains) in one sweep (README, "`artiplan bench extensions`").
 
 Each grid (:mod:`artiplan.bench.grids`) gives its instances and planners. Phase 1 runs each
-grid's optimal reference once per instance (``DIR/optima.csv``); phase 2 every planner
-(``DIR/results.csv``, journaled, ``--resume``); then ``report.md`` and one figure per grid.
+grid's optimal reference once per instance (``DIR/optima.csv``; a grid may compute optima
+itself instead); phase 2 every planner (``DIR/results.csv``, journaled, ``--resume``); then
+``report.md`` and one figure per grid. ``bench spatial`` is this suite with the 3D grid.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TextIO
 
+from artiplan import values
 from artiplan.bench.grids import GRIDS, GridCell, GridSize
 from artiplan.bench.options import SweepOptions, name_list, option
 from artiplan.bench.spec import Task
@@ -26,10 +29,22 @@ class ExtensionsOptions(SweepOptions):
     quick: bool = option(False, "CI size: a few small instances per grid, 20 s cutoffs")
     grids: tuple[str, ...] | None = option(None, f"subset of {','.join(GRIDS)} (default all)",
                                            parse=name_list)
-    seeds: int = option(2, "instances per cell, seeds 1..N (default 2; --quick: 1)")
+    seeds: int = option(2, "instances per cell, seeds 1..N (default 2; --quick: 1)",
+                        parse=values.count)
     optimum_timeout: float | None = option(None, "cutoff of the optimal reference runs "
-                                           "(default 60 s; --quick 20 s)")
-    memory: int = option(4000, "memory limit per run in MB (default 4000)")
+                                           "(default 60 s; --quick 20 s)", parse=values.seconds)
+    memory: int = option(4000, "memory limit per run in MB (default 4000)",
+                         parse=values.megabytes)
+
+
+@dataclass(frozen=True, slots=True)
+class SpatialOptions(ExtensionsOptions):
+    """``bench spatial``: ``bench extensions --grids spatial`` under its earlier name."""
+
+    output: Path = option(Path("bench-spatial"), "output directory (default bench-spatial)",
+                          short="-o")
+    grids: tuple[str, ...] | None = option(("spatial",), "grids (default spatial)",
+                                           parse=name_list)
 
 
 def _write(cells: list[GridCell], directory: Path) -> None:
@@ -51,10 +66,6 @@ def _check(options: ExtensionsOptions) -> tuple[str, ...]:
     unknown = [n for n in names if n not in GRIDS]
     if unknown or not names:
         raise InputError(f"--grids: choose among {', '.join(GRIDS)}")
-    if options.seeds < 1:
-        raise InputError(f"--seeds must be at least 1, got {options.seeds}")
-    if options.optimum_timeout is not None and options.optimum_timeout <= 0:
-        raise InputError("--optimum-timeout must be positive")
     if options.memory < 100:
         raise InputError(f"--memory must be at least 100 MB, got {options.memory}")
     return names
@@ -63,7 +74,13 @@ def _check(options: ExtensionsOptions) -> tuple[str, ...]:
 def run(options: ExtensionsOptions, log: TextIO) -> str:
     """Run the grids, then write ``report.md`` and the figures (nothing for stdout)."""
     from artiplan.bench.extension_report import Section, figure, render
-    from artiplan.bench.sweep import check_sweep, resolve_planners, sweep
+    from artiplan.bench.sweep import (
+        check_sweep,
+        named_planners,
+        planner_options,
+        resolve_planners,
+        sweep,
+    )
     from artiplan.engines.protocol import Status
     from artiplan.fileio import atomic_write_text
 
@@ -74,10 +91,12 @@ def run(options: ExtensionsOptions, log: TextIO) -> str:
     size = GridSize(options.quick, tuple(range(1, options.seeds + 1)))
     output = options.output
     (output / "instances").mkdir(parents=True, exist_ok=True)
+    named = named_planners(options)
+    settings = planner_options(named)
     chosen = []
     for name in names:
         grid = GRIDS[name]
-        planners = resolve_planners(options.planners, grid.planners, log)
+        planners = resolve_planners(options.planners, grid.planners, log, named)
         cells = grid.cells(size)
         _write(cells, output / "instances")
         chosen.append((name, grid, planners, cells))
@@ -86,11 +105,14 @@ def run(options: ExtensionsOptions, log: TextIO) -> str:
     references = [Task(c.key(g.reference.planner), c.domain, c.problem, optimum_timeout,
                        options.memory, options=g.reference.options)
                   for _, g, _, cells in chosen if g.reference for c in cells]
-    optima = {r.key.cell: r.length for r in sweep(references, output / "optima.csv",
-                                                    label="optima", **common)
-              if r.status is Status.SOLVED and r.valid is not False}
+    optima: dict[Any, int | None] = {
+        r.key.cell: r.length for r in (sweep(references, output / "optima.csv", label="optima",
+                                             **common) if references else ())
+        if r.status is Status.SOLVED and r.valid is not False}
+    optima.update({c.key("").cell: c.optimum for _, _, _, cells in chosen for c in cells
+                   if c.optimum is not None})
     tasks = [Task(c.key(p), c.domain, c.problem, timeout, options.memory,
-                  optimum=optima.get(c.key(p).cell))
+                  optimum=optima.get(c.key(p).cell), options=settings.get(p, ()))
              for _, _, planners, cells in chosen for c in cells for p in planners]
     runs = sweep(tasks, output / "results.csv", label="runs", **common)
     sections = []

@@ -21,7 +21,10 @@ def test_quick_writes_results_report_and_figures(tmp_path: Path,
     with (out / "results.csv").open() as handle:
         rows = list(csv.DictReader(handle))
     assert rows and all(row["status"] == "solved" and row["valid"] == "true" for row in rows)
-    assert {row["experiment"].split("-")[0] for row in rows} == {"limits", "rope"}
+    assert {row["experiment"].split("-")[0] for row in rows} == {"limits", "rope", "3d"}
+    # The 3D grid computes its optima itself (BFS, per-joint distances): every 3D run has one.
+    spatial = [row for row in rows if row["experiment"].startswith("3d-")]
+    assert spatial and all(int(row["length"]) >= int(row["optimum"]) for row in spatial)
     with (out / "optima.csv").open() as handle:
         optima = {(r["experiment"], r["variant"], r["joints"], r["step"]): r["length"]
                   for r in csv.DictReader(handle)}
@@ -39,3 +42,17 @@ def test_quick_writes_results_report_and_figures(tmp_path: Path,
     assert main(["bench", "extensions", "--quick", "--grids", "knots", "-o",
                  str(tmp_path / "bad")]) == 2
     assert "--grids: choose among" in capsys.readouterr().err
+
+
+def test_bench_spatial_is_the_3d_grid(tmp_path: Path) -> None:
+    out = tmp_path / "spatial"
+    assert main(["bench", "spatial", "--quick", "--planners", "builtin", "--jobs", "2",
+                 "-o", str(out)]) == 0
+    with (out / "results.csv").open() as handle:
+        rows = list(csv.DictReader(handle))
+    assert {row["model"] for row in rows} == {"basic3d", "conditional3d"}
+    assert all(row["valid"] == "true" for row in rows)
+    report = (out / "report.md").read_text()
+    assert "## Multi-dimensional joints (3D) (`spatial`)" in report
+    assert "Optimal reference: computed per instance." in report
+    assert "(`limits`)" not in report and (out / "spatial.png").exists()
