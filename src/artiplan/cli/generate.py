@@ -75,6 +75,7 @@ def _generated(args: argparse.Namespace, variant: Variant | None,
     from artiplan.formulations import SPATIAL_FORMULATIONS, Model, SpatialModel, Variant
     from artiplan.instances import SPATIAL_STEP, generate_instance, generate_spatial_instance
     from artiplan.instances.size import check_spatial_size, check_task_size
+    from artiplan.model import Grid
 
     joints = _integer(args.joints, "--joints", values.count)
     seed = _integer(args.seed if args.seed is not None else "1", "--seed", values.whole)
@@ -90,7 +91,9 @@ def _generated(args: argparse.Namespace, variant: Variant | None,
         return generate_spatial_instance(spatial, joints, seed, step)
     model = Model.parse(args.model)
     step = _integer(args.step, "--step", values.angle_step)
-    check_task_size(model, variant or Variant.EXACT, joints, step, force=args.force)
+    bends = (limits or LimitPreset.FREE).limits(joints, Grid(step), args.encoding)
+    check_task_size(model, variant or Variant.EXACT, joints, step, force=args.force,
+                    bends=bends)
     return generate_instance(model, joints, step, seed, variant or Variant.EXACT,
                              limits=limits or LimitPreset.FREE, encoding=args.encoding)
 

@@ -67,6 +67,7 @@ def rope(args: argparse.Namespace, integer: Any) -> Instance:
     from artiplan.formulations import Model, Variant
     from artiplan.instances.rope import Shape, generate_rope
     from artiplan.instances.size import check_task_size
+    from artiplan.model import Grid
 
     for option, value in (("--joints", args.joints), ("--suite", args.suite),
                           ("--from", args.source), ("--variant", args.variant),
@@ -80,7 +81,8 @@ def rope(args: argparse.Namespace, integer: Any) -> Instance:
     links = integer(args.links, "--links", values.count)
     step = integer(args.step, "--step", values.angle_step)
     # A rope is a conditional task like any other: the same guard as generate's models.
-    check_task_size(Model.CONDITIONAL, Variant.EXACT, links, step, force=args.force)
+    check_task_size(Model.CONDITIONAL, Variant.EXACT, links, step, force=args.force,
+                    bends=LimitPreset.ROPE.limits(links, Grid(step), args.encoding))
     return generate_rope(links, step, shape,
                          integer(args.seed if args.seed is not None else "1", "--seed",
                                  values.whole),

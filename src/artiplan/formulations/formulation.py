@@ -187,11 +187,16 @@ class Formulation(abc.ABC):
         """Static facts beyond the angle order and the topology."""
         return []
 
-    def problem_size(self, joints: int, orientations: int) -> int:
+    def problem_size(self, joints: int, orientations: int,
+                     bends: BendLimits | None = None) -> int:
         """Atoms and objects of a problem with ``joints`` joints on a grid of
-        ``orientations`` angles, counted without making it (an upper estimate)."""
+        ``orientations`` angles (and the joint limits ``bends``, if this formulation has a
+        limit encoding), counted without making it (an upper estimate)."""
         # angle-before and angle objects; connected ×2, init, goal, link and joint objects.
-        return 2 * orientations + 6 * joints + 2 + self.extra_static_count(joints)
+        size = 2 * orientations + 6 * joints + 2 + self.extra_static_count(joints)
+        if self.limits is not None and bends is not None:
+            size += self.limits.fact_count(bends)
+        return size
 
     def extra_static_count(self, joints: int) -> int:
         """How many facts :meth:`extra_static_atoms` gives for ``joints`` joints (at most),

@@ -19,6 +19,12 @@ from artiplan.model.limits import BendLimits
 from artiplan.pddl.syntax import Formula, Literal, Predicate, TypedName
 
 
+def range_widths(limits: BendLimits) -> list[int]:
+    """Per joint, how many bends (or angles) its range allows: the grid's size if free."""
+    size = limits.grid.size
+    return [size if s is None else min(size, 2 * s + 1) for s in limits.steps]
+
+
 class LimitEncoding(abc.ABC):
     """Joint limits in PDDL without numbers, for formulations in :attr:`frame`."""
 
@@ -56,6 +62,11 @@ class LimitEncoding(abc.ABC):
     @abc.abstractmethod
     def facts(self, obj: ArticulatedObject, limits: BendLimits) -> Iterator[GroundAtom]:
         """The initial facts that state ``limits`` (none of them ever changes)."""
+
+    @abc.abstractmethod
+    def fact_count(self, limits: BendLimits) -> int:
+        """How many facts, objects and fluents the encoding adds for ``limits`` (at most),
+        counted without making them: the size guard's estimate (README, *Limits*)."""
 
     def state(self, configuration: Configuration) -> frozenset[GroundAtom]:
         """Fluents beyond ``angle-joint`` that describe ``configuration``."""

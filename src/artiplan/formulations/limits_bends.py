@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 from artiplan.formulations.formulation import GroundAtom, Rotation, atom, signature
 from artiplan.formulations.frames import AngleFrame
-from artiplan.formulations.limit_encoding import LimitEncoding
+from artiplan.formulations.limit_encoding import LimitEncoding, range_widths
 from artiplan.model import ArticulatedObject, Configuration, Grid, Side
 from artiplan.model.limits import BendLimits, signed_steps
 from artiplan.pddl.syntax import Formula, Literal, Predicate, TypedName
@@ -101,6 +101,11 @@ class BendFluents(LimitEncoding):
         """One object per bend any joint may have."""
         values = sorted({b for j in range(1, limits.joints + 1) for b in _bend_values(j, limits)})
         return tuple(TypedName(bend_name(b), "bend-value") for b in values)
+
+    def fact_count(self, limits: BendLimits) -> int:
+        """Two ``bend-step`` per bend of each joint, the bend objects and fluents."""
+        widths = range_widths(limits)
+        return 2 * sum(widths) + max(widths) + limits.joints
 
     def facts(self, obj: ArticulatedObject, limits: BendLimits) -> Iterator[GroundAtom]:
         """Every step of every bend that stays within the limit."""

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 from artiplan.formulations.formulation import GroundAtom, Rotation, atom, signature
 from artiplan.formulations.frames import AngleFrame
-from artiplan.formulations.limit_encoding import LimitEncoding
+from artiplan.formulations.limit_encoding import LimitEncoding, range_widths
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.model.limits import BendLimits
 from artiplan.pddl.syntax import Formula, Predicate, TypedName
@@ -72,6 +72,14 @@ class NeighbourAngle(LimitEncoding):
     def objects(self, limits: BendLimits) -> tuple[TypedName, ...]:
         """The table's pseudo-joint."""
         return (TypedName(TABLE_JOINT, "joint"),)
+
+    def fact_count(self, limits: BendLimits) -> int:
+        """Per joint two links × upstream angles × bends of ``bend-ok``; the chain of
+        ``upstream``; ``j0``."""
+        size = limits.grid.size
+        return 2 + limits.joints + sum(
+            2 * (size if joint > 1 else 1) * width
+            for joint, width in enumerate(range_widths(limits), start=1))
 
     def facts(self, obj: ArticulatedObject, limits: BendLimits) -> Iterator[GroundAtom]:
         """``j0`` at ``d0``, the upstream chain, and ``bend-ok`` for every bend in range."""

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 from artiplan.formulations.formulation import GroundAtom, atom, signature
 from artiplan.formulations.frames import AngleFrame
-from artiplan.formulations.limit_encoding import LimitEncoding
+from artiplan.formulations.limit_encoding import LimitEncoding, range_widths
 from artiplan.model import ArticulatedObject
 from artiplan.model.limits import BendLimits
 from artiplan.pddl.syntax import Formula, Predicate
@@ -36,6 +36,10 @@ class WithinLimit(LimitEncoding):
     def guards(self, direction: int) -> tuple[Formula, ...]:
         """The new angle is within range."""
         return (atom("within-limit", "?joint", "?a2"),)
+
+    def fact_count(self, limits: BendLimits) -> int:
+        """One ``within-limit`` per allowed angle of each joint."""
+        return sum(range_widths(limits))
 
     def facts(self, obj: ArticulatedObject, limits: BendLimits) -> Iterator[GroundAtom]:
         """Every allowed angle of every joint (all of them for a free joint)."""

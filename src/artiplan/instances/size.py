@@ -16,6 +16,7 @@ from artiplan.formulations import Model, SpatialModel, Variant, formulation, spa
 
 if TYPE_CHECKING:
     from artiplan.instances import AnyInstance
+    from artiplan.model.limits import BendLimits
 
 #: The largest problem made without ``--force``, in atoms and objects: about 60 MB of PDDL
 #: and 1 GB of memory while writing it (the conditional model at ~1400 joints; measured:
@@ -34,9 +35,13 @@ def _amount(count: float, unit: str) -> str:
     return f"{count:.0f} E{unit}"
 
 
-def task_size(model: Model, variant: Variant, joints: int, step: int) -> int:
-    """The estimated atoms and objects of a generated problem (see the module docstring)."""
-    return formulation(model, variant).problem_size(joints, max(1, 360 // max(1, step)))
+def task_size(model: Model, variant: Variant, joints: int, step: int,
+              bends: BendLimits | None = None) -> int:
+    """The estimated atoms and objects of a generated problem (see the module docstring),
+    with the facts that state the joint limits ``bends`` (README, "Joint limits")."""
+    made = formulation(model, variant, limited=bends is not None,
+                       encoding=bends.encoding if bends is not None else None)
+    return made.problem_size(joints, max(1, 360 // max(1, step)), bends)
 
 
 #: What the refusal suggests; benchmarks have no ``--force`` for it.
@@ -56,9 +61,10 @@ def _check(size: int, what: str, *, force: bool, hint: str) -> None:
 
 
 def check_task_size(model: Model, variant: Variant, joints: int, step: int, *,
-                    force: bool = False, hint: str = FORCE_HINT) -> None:
+                    force: bool = False, hint: str = FORCE_HINT,
+                    bends: BendLimits | None = None) -> None:
     """Raise TooLargeError, with the estimate, for a task beyond the limit (unless forced)."""
-    _check(task_size(model, variant, joints, step),
+    _check(task_size(model, variant, joints, step, bends),
            f"the {model.value} problem for {joints} joints at {step}°", force=force, hint=hint)
 
 
@@ -77,4 +83,4 @@ def check_instance_size(instance: AnyInstance, *, force: bool = False) -> None:
         check_spatial_size(instance.model, instance.obj.joints, force=force)
     else:
         check_task_size(instance.model, instance.variant, instance.obj.joints,
-                        instance.grid.step, force=force)
+                        instance.grid.step, force=force, bends=instance.limits)

@@ -69,3 +69,32 @@ def test_bad_limits_name_the_file(tmp_path: Path, change: dict[str, object],
     with pytest.raises(InputError, match=message) as caught:
         load_instance(path)
     assert caught.value.file == str(path)
+
+
+@pytest.mark.parametrize(("model", "encoding"), [(Model.BASIC, "within-limit"),
+                                                 (Model.CONDITIONAL, "bends"),
+                                                 (Model.CONDITIONAL, "neighbour")])
+def test_the_size_estimate_bounds_a_limited_task(model: Model, encoding: str) -> None:
+    from artiplan.formulations import formulation_of
+    from artiplan.instances.size import task_size
+
+    for preset, joints, step in ((LimitPreset.WOODEN, 6, 30), (LimitPreset.ROPE, 12, 10),
+                                 (LimitPreset.STIFF_CABLE, 4, 15)):
+        instance = generate_instance(model, joints, step, 1, limits=preset, encoding=encoding)
+        made = formulation_of(instance).problem(instance)
+        real = len(made.init) + len(made.objects) + joints
+        estimate = task_size(model, instance.variant, joints, step, instance.limits)
+        assert real <= estimate <= 2 * real + 8
+
+
+def test_limited_generation_goes_through_the_size_guard(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from artiplan.cli.main import main
+
+    # 30 joints at 1° are small without limits; neighbour's bend-ok makes them ~3.8 M facts.
+    argv = ["generate", "conditional", "--joints", "30", "--step", "1", "--limits", "wooden",
+            "--encoding", "neighbour", "-o", str(tmp_path / "big")]
+    assert main(argv) == 2
+    assert "refused: the conditional problem for 30 joints at 1°" in capsys.readouterr().err
+    assert not (tmp_path / "big").exists()
