@@ -4,6 +4,8 @@ so that it takes seconds)."""
 from __future__ import annotations
 
 import csv
+import shlex
+import sys
 from pathlib import Path
 
 import pytest
@@ -44,14 +46,18 @@ def test_quick_writes_results_report_and_figures(tmp_path: Path,
     assert "--grids: choose among" in capsys.readouterr().err
 
 
-def test_bench_spatial_is_the_3d_grid(tmp_path: Path) -> None:
+def test_bench_spatial_is_the_3d_grid_and_takes_named_planners(tmp_path: Path) -> None:
     out = tmp_path / "spatial"
-    assert main(["bench", "spatial", "--quick", "--planners", "builtin", "--jobs", "2",
-                 "-o", str(out)]) == 0
+    # A named command planner: the builtin planner again, as any external program would run.
+    mine = (f"mine={shlex.quote(sys.executable)} -m artiplan.cli.main solve {{domain}} "
+            "{problem} --quiet -o {plan}")
+    assert main(["bench", "spatial", "--quick", "--planners", "builtin,mine", "--planner-cmd",
+                 mine, "--plan-glob", "mine={plan}", "--jobs", "2", "-o", str(out)]) == 0
     with (out / "results.csv").open() as handle:
         rows = list(csv.DictReader(handle))
     assert {row["model"] for row in rows} == {"basic3d", "conditional3d"}
-    assert all(row["valid"] == "true" for row in rows)
+    assert {row["planner"] for row in rows} == {"builtin", "mine"}
+    assert all(row["status"] == "solved" and row["valid"] == "true" for row in rows)
     report = (out / "report.md").read_text()
     assert "## Multi-dimensional joints (3D) (`spatial`)" in report
     assert "Optimal reference: computed per instance." in report
