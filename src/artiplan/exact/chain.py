@@ -18,7 +18,6 @@ from artiplan.exact.operators import OperatorShape, read_operator
 from artiplan.formulations import Model, Variant, formulation
 from artiplan.formulations.conditional import affected_facts
 from artiplan.formulations.limits import EXACT_REFUSAL, LIMIT_PREDICATES
-from artiplan.formulations.spatial import COMPOSE, SPATIAL_EXACT_REFUSAL
 from artiplan.pddl.syntax import (
     OBJECT,
     And,
@@ -184,16 +183,23 @@ def _check_bindings(chain: Chain) -> None:
             operator_links(chain, shape, first, last)
 
 
+def known_refusal(domain: Domain) -> str | None:
+    """Why the exact solver refuses a formulation it knows to be outside its class (joint
+    limits), said in the formulation's terms; None for any other domain."""
+    if any(p.name in LIMIT_PREDICATES for p in domain.predicates):
+        return EXACT_REFUSAL
+    return None
+
+
 def recognise(domain: Domain, problem: Problem) -> Chain:
     """The chain a parsed task describes, or :class:`NotArticulatedError` saying why not.
 
     An unreachable goal (two angles for one joint, a false static goal fact) raises
     :class:`UnsolvableError`.
     """
-    if any(p.name in LIMIT_PREDICATES for p in domain.predicates):
-        raise NotArticulatedError(EXACT_REFUSAL)
-    if any(p.name == COMPOSE.name for p in domain.predicates):
-        raise NotArticulatedError(SPATIAL_EXACT_REFUSAL)
+    reason = known_refusal(domain)
+    if reason is not None:
+        raise NotArticulatedError(reason)
     increase, decrease = _operators(domain)
     model, variant = _model(increase, decrease)
     facts: dict[str, list[Fact]] = defaultdict(list)

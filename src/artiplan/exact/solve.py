@@ -17,7 +17,7 @@ from typing import TYPE_CHECKING
 
 from artiplan.errors import InputError, NotArticulatedError, SizeLimitError
 from artiplan.exact.abelian import Generator, Method, solve_group
-from artiplan.exact.chain import Chain, recognise
+from artiplan.exact.chain import Chain, known_refusal, recognise
 from artiplan.exact.emit import commutative_plan, plan_steps
 from artiplan.exact.moves import Shift, basic_shifts, conditional_shifts
 from artiplan.exact.operators import read_operator
@@ -108,6 +108,10 @@ def solve_task(domain: Domain, problem: Problem, deadline: float | None = None) 
     task outside the class, :class:`SizeLimitError` past a size limit and
     :class:`UnsolvableError` if no plan exists.
     """
+    # Neither route can take these; the ground test would refuse them in its own terms.
+    reason = known_refusal(domain)
+    if reason is not None:
+        raise NotArticulatedError(reason)
     if problem.metric is None:
         try:
             chain = recognise(domain, problem)

@@ -37,12 +37,6 @@ from artiplan.plan import PlanStep
 TYPES = (TypedName("link"), TypedName("joint"), TypedName("rotation"), TypedName("quarter-turn"))
 COMPOSE = signature("compose", ("?q", "quarter-turn"), ("?r1", "rotation"), ("?r2", "rotation"))
 
-#: Why the exact solver refuses a 3D task (a domain declaring ``compose``).
-SPATIAL_EXACT_REFUSAL = (
-    "a 3D chain: its quarter turns do not commute, so the min-plus DP does not apply; its "
-    "optimum is a breadth-first search (README, Multi-dimensional joints (3D))"
-)
-
 
 class SpatialProblemSpec(Protocol):
     """What a 3D problem file needs from an instance."""

@@ -94,4 +94,3 @@ def test_limits_of_the_exact_methods(tmp_path: Path) -> None:
     result = create("exact").solve(folder / "domain.pddl", folder / "problem.pddl", Limits())
     assert result.status is Status.UNSUPPORTED
     assert result.message.startswith("not an articulated-object problem")
-    assert "3D chain" in result.message and "do not commute" in result.message
