@@ -21,7 +21,8 @@ from artiplan.validate import validate_files
 pytestmark = pytest.mark.integration
 
 ENCODINGS = [(Model.BASIC, "within-limit"), (Model.CONDITIONAL, "bends"),
-             (Model.CONDITIONAL, "neighbour")]
+             (Model.CONDITIONAL, "neighbour"), (Model.CONDITIONAL, "derived"),
+             (Model.CONDITIONAL, "derived-bends")]
 
 
 def _physical_and_within(instance: Instance, plan: Plan) -> bool:
@@ -34,8 +35,14 @@ def _physical_and_within(instance: Instance, plan: Plan) -> bool:
     return config == instance.goal
 
 
-@pytest.mark.parametrize(("model", "encoding"), ENCODINGS)
-@pytest.mark.parametrize("planner", ["builtin", "fd-lama-first", "bfws"])
+#: Every planner on every encoding, but BFWS on derived predicates (it refuses them:
+#: test_bfws_refuses_derived_predicates).
+RUNS = [(model, encoding, planner) for model, encoding in ENCODINGS
+        for planner in ("builtin", "fd-lama-first", "bfws")
+        if not (planner == "bfws" and encoding.startswith("derived"))]
+
+
+@pytest.mark.parametrize(("model", "encoding", "planner"), RUNS)
 def test_planners_solve_limited_tasks(tmp_path: Path, model: Model, encoding: str,
                                       planner: str) -> None:
     instance = generate_instance(model, 5, 60, 2, limits=LimitPreset.WOODEN, encoding=encoding)
@@ -66,3 +73,13 @@ def test_planners_solve_a_rope(tmp_path: Path, planner: str) -> None:
     assert result.status is Status.SOLVED, result.message
     assert result.plan is not None and validate_files(domain, problem, result.plan).valid
     assert _physical_and_within(rope, result.plan)
+
+
+def test_bfws_refuses_derived_predicates(tmp_path: Path) -> None:
+    instance = generate_instance(Model.CONDITIONAL, 3, 90, 1, limits=LimitPreset.WOODEN,
+                                 encoding="derived")
+    folder = write_instance_files(instance, tmp_path / "task")
+    result = create("bfws").solve(folder / "domain.pddl", folder / "problem.pddl",
+                                  Limits(cpu_seconds=60))
+    assert result.status is Status.UNSUPPORTED
+    assert "derived predicates" in result.message

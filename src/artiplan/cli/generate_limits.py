@@ -21,7 +21,8 @@ def add_arguments(parser: Any) -> None:
                         help="joint limits: free (default), wooden, stiff-cable or rope")
     parser.add_argument("--encoding", metavar="NAME",
                         help="how the PDDL states joint limits: bends (conditional default), "
-                             "neighbour (conditional), within-limit (basic)")
+                             "neighbour, derived or derived-bends (conditional), "
+                             "within-limit (basic)")
     parser.add_argument("--links", metavar="N", help="rope: number of links, 20 to 200")
     parser.add_argument("--shape", metavar="NAME",
                         help="rope: goal shape straight, u, s, zigzag, circle or spiral")

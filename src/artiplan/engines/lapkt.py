@@ -3,7 +3,8 @@
 LAPKT grounds with tarski, which needs Debian's ``gringo``. It writes an EMPTY plan file
 and reports success when its search gives up; an empty plan is accepted only if the goal
 already holds (the validator decides), otherwise the incomplete search gave up
-(INCOMPLETE).
+(INCOMPLETE). tarski cannot parse ``:derived`` rules, so a domain with them is UNSUPPORTED
+before LAPKT runs.
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from pathlib import Path
 from artiplan import binaries
 from artiplan.engines.external import ExternalPlanner, Finished, NoPlan
 from artiplan.engines.protocol import Availability, Limits, Status
-from artiplan.errors import InputError
+from artiplan.errors import ArtiplanError, InputError
 
 #: Registry name -> LAPKT planner class (``lapkt_cmd.py`` sub-command).
 PLANNER_CLASSES = {"bfws": "BFWS", "siw": "SIW_Planner"}
@@ -43,6 +44,20 @@ class LAPKT(ExternalPlanner):
         if binaries.gringo() is None:
             return Availability(False, "gringo is missing (Debian gringo: LAPKT grounds with it)")
         return Availability(True, f"LAPKT {PLANNER_CLASSES[self.name]} from PyPI lapkt")
+
+    def refusal(self, domain: Path, problem: Path) -> NoPlan | None:
+        """Derived predicates are beyond tarski, LAPKT's front end."""
+        from artiplan.pddl.parser import load_domain
+
+        try:
+            derived = bool(load_domain(domain).derived)
+        except ArtiplanError as exc:
+            return NoPlan(Status.ERROR, f"cannot read the domain: {exc}")
+        if derived:
+            message = ("LAPKT's front end (tarski) does not parse derived predicates "
+                       "(:derived); use builtin or fd-lama-first")
+            return NoPlan(Status.UNSUPPORTED, message)
+        return None
 
     def command(
         self, domain: Path, problem: Path, scratch: Path, limits: Limits | None = None

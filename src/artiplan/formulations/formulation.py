@@ -193,7 +193,8 @@ class Formulation(abc.ABC):
         ``orientations`` angles (and the joint limits ``bends``, if this formulation has a
         limit encoding), counted without making it (an upper estimate)."""
         # angle-before and angle objects; connected ×2, init, goal, link and joint objects.
-        size = 2 * orientations + 6 * joints + 2 + self.extra_static_count(joints)
+        size = 2 * orientations + 6 * joints + 2
+        size += 0 if self.derives_angles else self.extra_static_count(joints)
         if self.limits is not None and bends is not None:
             size += self.limits.fact_count(bends)
         return size
@@ -203,6 +204,12 @@ class Formulation(abc.ABC):
         counted without making them: the size guard's estimate (README, *Limits*)."""
         del joints
         return 0
+
+    @property
+    def derives_angles(self) -> bool:
+        """Whether ``angle-joint`` is derived by the limit encoding, replacing the model's
+        effect and its own static facts (``limits_derived``)."""
+        return self.limits is not None and self.limits.derives_angles
 
     # -- the domain --------------------------------------------------------------------
     @property
@@ -222,12 +229,17 @@ class Formulation(abc.ABC):
             signature("connected", ("?joint", "joint"), ("?link", "link")),
             signature("angle-joint", ("?angle", "angle"), ("?joint", "joint")),
             signature("angle-before", ("?a1", "angle"), ("?a2", "angle")),
-            *self.extra_predicates(),
+            *(() if self.derives_angles else self.extra_predicates()),
             *(self.limits.predicates() if self.limits is not None else ()),
         )
         actions = tuple(self._action(name, d) for name, d in ACTIONS.items())
-        types = TYPES + (self.limits.types() if self.limits is not None else ())
-        return Domain(self.name, self.requirements, types, self.constants(), predicates, actions)
+        if self.limits is None:
+            return Domain(self.name, self.requirements, TYPES, self.constants(), predicates,
+                          actions)
+        derived = self.limits.derived()
+        requirements = self.requirements | ({":derived-predicates"} if derived else set())
+        return Domain(self.name, requirements, TYPES + self.limits.types(), self.constants(),
+                      predicates, actions, derived=derived)
 
     def _action(self, name: str, direction: int) -> Action:
         before = ("?a1", "?a2") if direction == 1 else ("?a2", "?a1")
@@ -242,7 +254,7 @@ class Formulation(abc.ABC):
                 *(self.limits.guards(direction) if self.limits is not None else ()),
             )
         )
-        effect = self.effect(direction)
+        effect = AndEffect(()) if self.derives_angles else self.effect(direction)
         if self.limits is not None and self.limits.effects(direction):
             parts = effect.parts if isinstance(effect, AndEffect) else (effect,)
             effect = AndEffect((*self.limits.effects(direction), *parts))
@@ -277,7 +289,8 @@ class Formulation(abc.ABC):
 
     def static_atoms(self, spec: TaskSpec) -> list[GroundAtom]:
         """Facts no operator changes: angle order, topology, the model's own, the limits'."""
-        facts = [*_angle_order(spec.grid), *_connections(spec.obj), *self.extra_static_atoms(spec)]
+        facts = [*_angle_order(spec.grid), *_connections(spec.obj)]
+        facts += [] if self.derives_angles else self.extra_static_atoms(spec)
         if self.limits is not None:
             facts += self.limits.facts(spec.obj, self._bend_limits(spec))
         return facts
@@ -304,8 +317,10 @@ class Formulation(abc.ABC):
 
     @staticmethod
     def _ordered(atoms: Iterable[GroundAtom]) -> list[Atom]:
-        # By joint, then predicate: angle-joint before the limit encoding's fluents.
-        ordered = sorted(atoms, key=lambda a: (int(a[2][1:]), a[0] != "angle-joint"))
+        # By joint, then predicate: angle-joint before the limit encoding's fluents; an
+        # atom without a joint (l1's placement) first.
+        ordered = sorted(atoms, key=lambda a: (int(a[-1][1:]) if len(a) > 2 else 0,
+                                               a[0] != "angle-joint", a))
         return [atom(*a) for a in ordered]
 
     def problem(self, instance: ProblemSpec) -> Problem:
@@ -319,6 +334,8 @@ class Formulation(abc.ABC):
             *(TypedName(grid.angle_name(k), "angle") for k in range(grid.size)),
         ]
         state = self.fluent_atoms(instance.initial)
+        if self.derives_angles:  # derived atoms are never listed in a problem
+            state -= self.state_atoms(instance.initial)
         init = [*(atom(*a) for a in self.static_atoms(instance)), *self._ordered(state)]
         goal = And(tuple(self._ordered(self.goal_atoms(instance))))
         return Problem(instance.name, self.name, tuple(objects), tuple(init), goal)

@@ -16,7 +16,7 @@ from artiplan.formulations.formulation import GroundAtom, Rotation
 from artiplan.formulations.frames import AngleFrame
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.model.limits import BendLimits
-from artiplan.pddl.syntax import Formula, Literal, Predicate, TypedName
+from artiplan.pddl.syntax import DerivedPredicate, Effect, Formula, Predicate, TypedName
 
 
 def range_widths(limits: BendLimits) -> list[int]:
@@ -30,6 +30,10 @@ class LimitEncoding(abc.ABC):
 
     name: ClassVar[str]
     frame: ClassVar[AngleFrame]
+    #: Whether ``angle-joint`` is derived (:meth:`derived`) rather than a fluent: then the
+    #: model's own effect and static facts (the ``affected`` cascade) are left out, and
+    #: the encoding's :meth:`effects` and :meth:`state` are the whole dynamics.
+    derives_angles: ClassVar[bool] = False
 
     @abc.abstractmethod
     def comments(self) -> tuple[str, ...]:
@@ -51,8 +55,12 @@ class LimitEncoding(abc.ABC):
     def guards(self, direction: int) -> tuple[Formula, ...]:
         """Preconditions of the operator turning by ``direction`` × δ."""
 
-    def effects(self, direction: int) -> tuple[Literal, ...]:
-        """Effects beyond the model's own."""
+    def effects(self, direction: int) -> tuple[Effect, ...]:
+        """Effects beyond the model's own (instead of them if :attr:`derives_angles`)."""
+        return ()
+
+    def derived(self) -> tuple[DerivedPredicate, ...]:
+        """The ``:derived`` rules of ``angle-joint`` if :attr:`derives_angles`."""
         return ()
 
     def objects(self, limits: BendLimits) -> tuple[TypedName, ...]:

@@ -12,6 +12,7 @@ from artiplan.errors import InputError
 from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.limit_encoding import LimitEncoding
 from artiplan.formulations.limits_bends import BendFluents
+from artiplan.formulations.limits_derived import DerivedAngles, DerivedAnglesBendGoal
 from artiplan.formulations.limits_neighbour import NeighbourAngle
 from artiplan.formulations.limits_relative import WithinLimit
 
@@ -20,6 +21,8 @@ LIMIT_ENCODINGS: dict[str, LimitEncoding] = {
     "within-limit": WithinLimit(),
     "bends": BendFluents(),
     "neighbour": NeighbourAngle(),
+    "derived": DerivedAngles(),
+    "derived-bends": DerivedAnglesBendGoal(),
 }
 
 #: The encoding of each frame when a task does not name one.

@@ -26,7 +26,7 @@ from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.limit_encoding import LimitEncoding, range_widths
 from artiplan.model import ArticulatedObject, Configuration, Grid, Side
 from artiplan.model.limits import BendLimits, signed_steps
-from artiplan.pddl.syntax import Formula, Literal, Predicate, TypedName
+from artiplan.pddl.syntax import Effect, Formula, Literal, Predicate, TypedName
 
 
 def bend_name(steps: int) -> str:
@@ -34,7 +34,8 @@ def bend_name(steps: int) -> str:
     return "b0" if steps == 0 else f"b{'p' if steps > 0 else 'm'}{abs(steps)}"
 
 
-def _bend_values(joint: int, limits: BendLimits) -> list[int]:
+def bend_values(joint: int, limits: BendLimits) -> list[int]:
+    """The bends (signed steps) joint ``joint`` may have: 0 for ``j1``, else its range."""
     grid, limit = limits.grid, limits.limit(joint)
     if joint == 1:
         return [0]
@@ -92,14 +93,14 @@ class BendFluents(LimitEncoding):
         opener = "?link1" if direction == 1 else "?link2"
         return (atom("bend", "?b1", "?joint"), atom("bend-step", opener, "?joint", "?b1", "?b2"))
 
-    def effects(self, direction: int) -> tuple[Literal, ...]:
+    def effects(self, direction: int) -> tuple[Effect, ...]:
         """The bend of ``?joint`` moves from ``?b1`` to ``?b2``."""
         return (Literal(atom("bend", "?b1", "?joint"), negated=True),
                 Literal(atom("bend", "?b2", "?joint")))
 
     def objects(self, limits: BendLimits) -> tuple[TypedName, ...]:
         """One object per bend any joint may have."""
-        values = sorted({b for j in range(1, limits.joints + 1) for b in _bend_values(j, limits)})
+        values = sorted({b for j in range(1, limits.joints + 1) for b in bend_values(j, limits)})
         return tuple(TypedName(bend_name(b), "bend-value") for b in values)
 
     def fact_count(self, limits: BendLimits) -> int:
@@ -110,7 +111,7 @@ class BendFluents(LimitEncoding):
     def facts(self, obj: ArticulatedObject, limits: BendLimits) -> Iterator[GroundAtom]:
         """Every step of every bend that stays within the limit."""
         for joint in range(1, obj.joints + 1):
-            for bend in _bend_values(joint, limits):
+            for bend in bend_values(joint, limits):
                 for link, change in ((joint, 1), (joint - 1, -1)):
                     after = _after(bend, change, joint, limits)
                     if after is not None:

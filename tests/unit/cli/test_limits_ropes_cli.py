@@ -23,6 +23,24 @@ def test_generate_rope(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> No
     assert "(bend-step l2 j2 b0 bp1)" in (out / "problem.pddl").read_text()
 
 
+def test_generate_rope_with_derived_orientations(tmp_path: Path) -> None:
+    out = tmp_path / "rope"
+    assert main(["generate", "rope", "--links", "20", "--step", "90", "--shape", "u",
+                 "--encoding", "derived", "-o", str(out)]) == 0
+    assert json.loads((out / "instance.json").read_text())["limits"]["encoding"] == "derived"
+    domain, problem = (out / "domain.pddl").read_text(), (out / "problem.pddl").read_text()
+    assert "articulated-conditional-exact-limited-derived" in domain
+    assert "(:derived (angle-joint ?a - angle ?j - joint)" in domain
+    assert "affected" not in problem and "(forall (?js" not in domain
+    # Orientations are derived, so only the goal names them.
+    init, goal = problem.split("(:goal")
+    assert "(angle-joint" not in init and "(angle-joint" in goal and "(placement d" in init
+    assert main(["solve", str(out / "instance.json"), "--quiet", "-o",
+                 str(tmp_path / "plan")]) == 0
+    assert main(["validate", str(out / "domain.pddl"), str(out / "problem.pddl"),
+                 str(tmp_path / "plan")]) == 0
+
+
 def test_generate_with_limits(tmp_path: Path) -> None:
     out = tmp_path / "task"
     assert main(["generate", "basic", "--joints", "4", "--step", "30", "--limits", "wooden",

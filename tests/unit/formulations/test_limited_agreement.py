@@ -115,3 +115,17 @@ def test_conditional_bends_is_exact_and_keeps_the_limits(instance: Instance) -> 
 @given(limited_tasks(Model.CONDITIONAL, "neighbour"))
 def test_conditional_neighbour_is_exact_and_keeps_the_limits(instance: Instance) -> None:
     check_limited(instance)
+
+
+@settings(max_examples=100, deadline=None)
+@given(limited_tasks(Model.CONDITIONAL, "derived"))
+def test_conditional_derived_is_exact_and_keeps_the_limits(instance: Instance) -> None:
+    # The derived angle-joint atoms (the simulator's stratified axioms) are the forward
+    # kinematics of the bends and the placement: check_limited compares every one.
+    check_limited(instance)
+
+
+@settings(max_examples=50, deadline=None)
+@given(limited_tasks(Model.CONDITIONAL, "derived-bends"))
+def test_conditional_derived_bends_is_exact_and_keeps_the_limits(instance: Instance) -> None:
+    check_limited(instance)

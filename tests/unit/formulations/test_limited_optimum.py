@@ -64,8 +64,10 @@ def test_astar_is_optimal_on_limited_tasks(tmp_path: Path, seed: int) -> None:
     assert len(result.plan) == bfs_length(instance)
 
 
-def test_exact_refuses_limited_tasks_with_the_reason(tmp_path: Path) -> None:
-    instance = generate_instance(Model.CONDITIONAL, 4, 90, 1, limits=LimitPreset.WOODEN)
+@pytest.mark.parametrize("encoding", ["bends", "neighbour", "derived"])
+def test_exact_refuses_limited_tasks_with_the_reason(tmp_path: Path, encoding: str) -> None:
+    instance = generate_instance(Model.CONDITIONAL, 4, 90, 1, limits=LimitPreset.WOODEN,
+                                 encoding=encoding)
     folder = write_instance_files(instance, tmp_path / "task")
     for problem in ("problem.pddl", "instance.json"):
         result = create("exact").solve(folder / "domain.pddl", folder / problem, Limits())
@@ -73,3 +75,30 @@ def test_exact_refuses_limited_tasks_with_the_reason(tmp_path: Path) -> None:
         assert "joint limits" in result.message and "--search astar" in result.message
     with pytest.raises(NotArticulatedError, match="joint limits"):
         solve_instance(instance)
+
+
+#: (joints, step, preset) of the conditional model; the case's position is its seed.
+DERIVED_CASES = [(4, 90, LimitPreset.WOODEN), (3, 45, LimitPreset.ROPE),
+                 (4, 60, LimitPreset.ROPE)]
+
+
+@pytest.mark.parametrize("seed", range(1, len(DERIVED_CASES) + 1))
+def test_derived_orientations_have_the_affected_encoding_s_optimum(
+    tmp_path: Path, seed: int
+) -> None:
+    # The same task in the affected cascade (bends) and with derived orientations: A*
+    # finds the same optimum in both, and it is the physical BFS length.
+    joints, step, preset = DERIVED_CASES[seed - 1]
+    lengths = []
+    for encoding in ("bends", "derived", "derived-bends"):
+        instance = generate_instance(Model.CONDITIONAL, joints, step, seed, limits=preset,
+                                     encoding=encoding)
+        folder = write_instance_files(instance, tmp_path / encoding)
+        result = create("builtin", search="astar").solve(
+            folder / "domain.pddl", folder / "problem.pddl", Limits(cpu_seconds=60)
+        )
+        assert result.status is Status.SOLVED and result.plan is not None
+        assert result.optimal
+        lengths.append(len(result.plan))
+    assert lengths == [bfs_length(instance)] * 3
+    assert lengths[0] > 0

@@ -9,9 +9,10 @@ from pathlib import Path
 import pytest
 
 from artiplan.errors import InputError
-from artiplan.formulations import Model
+from artiplan.formulations import Model, Variant
 from artiplan.instances import Instance, generate_instance, load_instance
-from artiplan.model.limits import LimitPreset
+from artiplan.model import Grid
+from artiplan.model.limits import BendLimits, LimitPreset
 
 
 @pytest.mark.parametrize(("preset", "step"), [(LimitPreset.WOODEN, 90),
@@ -73,7 +74,9 @@ def test_bad_limits_name_the_file(tmp_path: Path, change: dict[str, object],
 
 @pytest.mark.parametrize(("model", "encoding"), [(Model.BASIC, "within-limit"),
                                                  (Model.CONDITIONAL, "bends"),
-                                                 (Model.CONDITIONAL, "neighbour")])
+                                                 (Model.CONDITIONAL, "neighbour"),
+                                                 (Model.CONDITIONAL, "derived"),
+                                                 (Model.CONDITIONAL, "derived-bends")])
 def test_the_size_estimate_bounds_a_limited_task(model: Model, encoding: str) -> None:
     from artiplan.formulations import formulation_of
     from artiplan.instances.size import task_size
@@ -98,3 +101,14 @@ def test_limited_generation_goes_through_the_size_guard(
     assert main(argv) == 2
     assert "refused: the conditional problem for 30 joints at 1°" in capsys.readouterr().err
     assert not (tmp_path / "big").exists()
+
+
+def test_derived_orientations_grow_linearly_in_the_size_estimate() -> None:
+    from artiplan.instances.size import MAX_PROBLEM_SIZE, task_size
+
+    # 3000 joints: the affected facts alone are 9 M; derived orientations stay linear.
+    limits = {e: BendLimits((None,) + (1,) * 2999, Grid(90), preset="rope", encoding=e)
+              for e in ("bends", "derived")}
+    small = task_size(Model.CONDITIONAL, Variant.EXACT, 3000, 90, limits["derived"])
+    assert small < 100 * 3000 < MAX_PROBLEM_SIZE
+    assert task_size(Model.CONDITIONAL, Variant.EXACT, 3000, 90, limits["bends"]) > 3000**2

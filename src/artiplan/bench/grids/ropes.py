@@ -1,6 +1,6 @@
 """The rope grid (README, "Ropes"): the conditional model with rope limits (±δ), every goal
-shape, at the scale targets 50 links × 30° and 100 links × 45°, in both limit encodings of
-the conditional model (the ``variant`` column names the encoding)."""
+shape, at the scale targets 50 links × 30° and 100 links × 45°, in the four limit encodings
+of the conditional model (the ``variant`` column names the encoding)."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ from artiplan.bench.spec import RunKey
 SIZES = ((50, 30), (100, 45))
 QUICK = ((20, 90),)
 QUICK_SHAPES = ("straight", "u")
-ENCODINGS = ("bends", "neighbour")
+ENCODINGS = ("bends", "neighbour", "derived", "derived-bends")
 
 
 def cells(size: GridSize) -> list[GridCell]:
