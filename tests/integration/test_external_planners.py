@@ -149,7 +149,9 @@ def _descendant_watch() -> Iterator[dict[psutil.Process, str]]:
         while not stop.is_set():
             try:
                 for child in me.children(recursive=True):
-                    if child not in seen:
+                    # A child seen between fork and exec is still named ``python``: keep
+                    # the name it has once it runs its program.
+                    if seen.get(child, "python") == "python":
                         seen[child] = child.name()
             except psutil.Error:
                 pass
