@@ -23,7 +23,7 @@ from artiplan.formulations.api import (
     static_atoms,
     successor_configuration,
 )
-from artiplan.formulations.formulation import ACTIONS, Formulation, GroundAtom, Move, Rotation
+from artiplan.formulations.formulation import ACTIONS, Formulation
 from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.kinds import (
     Encoding,
@@ -42,6 +42,7 @@ from artiplan.formulations.registry import (
     spatial_formulation,
 )
 from artiplan.formulations.spatial import SpatialFormulation, SpatialProblemSpec
+from artiplan.formulations.terms import GroundAtom, Move, Rotation
 
 __all__ = [
     "ACTIONS",

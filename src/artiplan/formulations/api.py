@@ -5,9 +5,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from artiplan.formulations.formulation import GroundAtom, Rotation
 from artiplan.formulations.kinds import Encoding, Model, ProblemSpec, TaskSpec, Variant
 from artiplan.formulations.registry import formulation, formulation_of
+from artiplan.formulations.terms import GroundAtom, Rotation
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.plan import PlanStep
 

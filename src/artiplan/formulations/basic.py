@@ -10,9 +10,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from artiplan.formulations.formulation import Formulation, Move
+from artiplan.formulations.formulation import Formulation
 from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.kinds import Model, Variant
+from artiplan.formulations.terms import Move
 from artiplan.model import Side
 from artiplan.pddl.syntax import AndEffect, Effect
 from artiplan.plan import PlanStep

@@ -14,9 +14,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from artiplan.errors import InputError
-from artiplan.formulations.formulation import atom, index_of, signature
 from artiplan.formulations.kinds import SpatialModel
 from artiplan.formulations.spatial import SpatialFormulation, step_turn
+from artiplan.formulations.terms import atom, index_of, signature
 from artiplan.model import ArticulatedObject, Side
 from artiplan.model.rotations import PRODUCT, QuarterTurn, rotation_name
 from artiplan.model.spatial import SpatialConfiguration, SpatialTurn

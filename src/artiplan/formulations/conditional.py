@@ -16,16 +16,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from artiplan.errors import InputError
-from artiplan.formulations.formulation import (
-    REQUIREMENTS,
-    Formulation,
-    GroundAtom,
-    Move,
-    atom,
-    signature,
-)
+from artiplan.formulations.formulation import REQUIREMENTS, Formulation
 from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.kinds import Model, TaskSpec, Variant
+from artiplan.formulations.terms import GroundAtom, Move, atom, signature
 from artiplan.model import Side
 from artiplan.pddl.syntax import (
     And,

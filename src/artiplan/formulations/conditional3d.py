@@ -16,15 +16,10 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from artiplan.errors import InputError
-from artiplan.formulations.formulation import (
-    REQUIREMENTS,
-    GroundAtom,
-    atom,
-    joint_links,
-    signature,
-)
+from artiplan.formulations.formulation import REQUIREMENTS
 from artiplan.formulations.kinds import SpatialModel
 from artiplan.formulations.spatial import SpatialFormulation, step_turn
+from artiplan.formulations.terms import GroundAtom, atom, joint_links, signature
 from artiplan.model import ArticulatedObject, Side
 from artiplan.model.rotations import QuarterTurn
 from artiplan.model.spatial import AxisFrame, SpatialConfiguration, SpatialTurn

@@ -12,8 +12,8 @@ import abc
 from collections.abc import Iterator
 from typing import ClassVar
 
-from artiplan.formulations.formulation import GroundAtom, Rotation
 from artiplan.formulations.frames import AngleFrame
+from artiplan.formulations.terms import GroundAtom, Rotation
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.model.limits import BendLimits
 from artiplan.pddl.syntax import DerivedPredicate, Effect, Formula, Predicate, TypedName

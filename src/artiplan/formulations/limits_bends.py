@@ -21,9 +21,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-from artiplan.formulations.formulation import GroundAtom, Rotation, atom, signature
 from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.limit_encoding import LimitEncoding, range_widths
+from artiplan.formulations.terms import GroundAtom, Rotation, atom, signature
 from artiplan.model import ArticulatedObject, Configuration, Grid, Side
 from artiplan.model.limits import BendLimits, signed_steps
 from artiplan.pddl.syntax import Effect, Formula, Literal, Predicate, TypedName

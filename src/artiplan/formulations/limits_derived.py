@@ -19,9 +19,9 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import ClassVar
 
-from artiplan.formulations.formulation import GroundAtom, atom, signature
 from artiplan.formulations.limit_encoding import range_widths
 from artiplan.formulations.limits_bends import BendFluents, bend_name, bend_values
+from artiplan.formulations.terms import GroundAtom, atom, signature
 from artiplan.model import ArticulatedObject, Configuration
 from artiplan.model.limits import BendLimits
 from artiplan.pddl.syntax import (

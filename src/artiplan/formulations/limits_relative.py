@@ -9,9 +9,9 @@ from __future__ import annotations
 from collections.abc import Iterator
 from dataclasses import dataclass
 
-from artiplan.formulations.formulation import GroundAtom, atom, signature
 from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.limit_encoding import LimitEncoding, range_widths
+from artiplan.formulations.terms import GroundAtom, atom, signature
 from artiplan.model import ArticulatedObject
 from artiplan.model.limits import BendLimits
 from artiplan.pddl.syntax import Formula, Predicate

@@ -19,8 +19,8 @@ from dataclasses import dataclass
 from typing import ClassVar, Protocol
 
 from artiplan.errors import InputError
-from artiplan.formulations.formulation import GroundAtom, atom, signature
 from artiplan.formulations.kinds import SpatialModel
+from artiplan.formulations.terms import GroundAtom, atom, signature
 from artiplan.model import ArticulatedObject
 from artiplan.model.rotations import (
     CUBE_GROUP,
