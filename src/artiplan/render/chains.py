@@ -129,6 +129,7 @@ def plan_gif(
             draw.line(ends, fill=_TURNED, width=width + 4)
         x, y = pixel(points[0])
         draw.rectangle([x - 4, y - 4, x + 4, y + 4], fill=_INK)
+        _draw_key(draw, font)
         draw.text((8, _FRAME_PX + 6), f"{number}/{len(poses) - 1}  {caption}", fill=_INK,
                   font=font)
         images.append(image.convert("P", palette=Image.Palette.ADAPTIVE, colors=16))
@@ -137,3 +138,18 @@ def plan_gif(
     images[0].save(path, save_all=True, append_images=images[1:], duration=durations, loop=0)
     return len(images)
 
+
+#: The GIF's key: what each colour means (a frame has no axes to carry a legend).
+_KEY = ((_INK, "object"), (_TURNED, "link turned by this step"),
+        (_GOAL, "goal, placed at the final j1"))
+
+
+def _draw_key(draw: Any, font: Any) -> None:
+    """The key in the top-left corner: a swatch and its meaning per colour, and j1's mark."""
+    y = 8
+    for colour, label in _KEY:
+        draw.line([(8, y + 8), (30, y + 8)], fill=colour, width=5)
+        draw.text((38, y), label, fill=_INK, font=font)
+        y += 20
+    draw.rectangle([15, y + 4, 23, y + 12], fill=_INK)
+    draw.text((38, y), "j1, the first joint", fill=_INK, font=font)
