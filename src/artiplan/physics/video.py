@@ -18,7 +18,8 @@ import numpy as np
 
 VIDEO_PIXELS = (640, 480)
 FPS = 5  # frames are 0.4 simulated seconds apart: the video plays at twice real time
-_BAND = 48  # caption band height, pixels
+_BAND = 48  # caption band height for up to two lines, pixels
+_LINES = 3  # caption lines at most; the band grows to hold them
 #: OpenCV's fonts are ASCII: the notation the captions borrow from the README, spelled out.
 _ASCII = {"δ": "d", "−": "-", "≠": "!=", "°": " deg", "▶": ">>", "—": "-", "→": "->", "θ": "th"}
 
@@ -33,9 +34,12 @@ def captioned(image: np.ndarray, caption: str, *, alert: bool = False) -> bytes:
     """``image`` (RGB) with ``caption`` on a dark band at the top (``alert``: in red, for a
     slip, a mismatch or a replan), JPEG-encoded."""
     out = cv2.cvtColor(image, cv2.COLOR_RGB2BGR)
-    out[:_BAND] = (out[:_BAND] * 0.25).astype(np.uint8)
+    lines = _wrapped(_ascii(caption), 62)
+    if len(lines) > _LINES:  # a blocked run's reason can be long: say it was cut
+        lines = [*lines[: _LINES - 1], lines[_LINES - 1][:58] + " ..."]
+    band = max(_BAND, 8 + 20 * len(lines))
+    out[:band] = (out[:band] * 0.25).astype(np.uint8)
     colour = (60, 60, 255) if alert else (255, 255, 255)
-    lines = _wrapped(_ascii(caption), 62)[:2]
     for row, line in enumerate(lines):
         cv2.putText(
             out, line, (10, 19 + 20 * row), cv2.FONT_HERSHEY_SIMPLEX, 0.5, colour, 1, cv2.LINE_AA
