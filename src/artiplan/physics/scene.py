@@ -220,10 +220,12 @@ def _add_cameras(spec: Any, config: SceneConfig) -> None:
         name="overhead", pos=[0.0, 0.0, config.camera_height], quat=[1, 0, 0, 0], fovy=fovy
     )
     # The video camera: beyond the table's short end, looking down over it, the two arms
-    # (facing each other across the table) left and right in the picture.
+    # (facing each other across the table) left and right in the picture. Pitched 45° down
+    # with a 55° field of view, its lowest ray meets the table top at the near end, so
+    # an object laid anywhere on the table (out of reach too) is in the picture.
     spec.worldbody.add_camera(
         name="front",
         pos=[hx + 0.45, 0.0, 1.45],
-        xyaxes=[0, 1, 0, -0.62, 0, 0.785],
-        fovy=50.0,
+        xyaxes=[0, 1, 0, -math.sqrt(0.5), 0, math.sqrt(0.5)],
+        fovy=55.0,
     )
