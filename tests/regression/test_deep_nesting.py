@@ -1,18 +1,22 @@
 """Issue 11, defect 1: deeply nested formulas crashed with RecursionError (exit 70).
 
-Now lists nest at most ``MAX_DEPTH`` deep (README, *Validating plans*): beyond that both
+Now lists nest at most ``MAX_DEPTH`` deep in the ``artiplan`` command (less for a library
+caller at Python's default recursion limit) (README, *Validating plans*): beyond that both
 ``validate`` and ``solve`` give one ``file:line`` line and exit 2; at the bound every pass
 (reading, normalization, grounding, the validator, the search) still works.
 """
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import pytest
 
 from artiplan.cli.main import main
-from artiplan.pddl.sexpr import MAX_DEPTH
+from artiplan.errors import PDDLSyntaxError
+from artiplan.pddl.parser import parse_problem
+from artiplan.pddl.sexpr import MAX_DEPTH, depth_limit
 
 #: Wrappers of a formula, each one or more list levels deeper; ``{}`` is the inner formula.
 #: Conjunctions and double negations make the depth; one of each other connective sits on
@@ -136,3 +140,20 @@ def test_a_deeply_nested_instance_file_is_malformed_json(
     path.write_text("[" * 100_000 + "]" * 100_000)
     assert main(["solve", str(path)]) == 2
     assert f"{path}: malformed JSON: nested too deeply" in capsys.readouterr().err
+
+
+def test_a_library_caller_at_pythons_default_limit_gets_the_syntax_error(
+    tmp_path: Path,
+) -> None:
+    """Outside the ``artiplan`` command the recursion limit is Python's default: the reader
+    then bounds nesting lower, so a deep goal is still one ``file:line`` error."""
+    goal = _nest("(q)", _CONDITION_CYCLE, _CONDITION_TOP, 500)
+    text = f"(define (problem deep-1) (:domain deep)\n  (:init (p))\n  (:goal {goal}))\n"
+    previous = sys.getrecursionlimit()
+    sys.setrecursionlimit(1000)
+    try:
+        assert depth_limit() < 500
+        with pytest.raises(PDDLSyntaxError, match=r"problem\.pddl:\d+: parentheses nest"):
+            parse_problem(text, "problem.pddl")
+    finally:
+        sys.setrecursionlimit(previous)

@@ -5,15 +5,17 @@ tokens into :class:`SList` nodes holding :class:`Token` leaves, each with its 1-
 so that the PDDL reader can name the line of every error. Nodes are named tuples because
 the reader builds tens of thousands of them for a large problem.
 
-Lists nest at most :data:`MAX_DEPTH` deep. The reader itself is iterative, but every later
-pass (formula reading, normalization, grounding, the validator, the writer) walks formula
-trees recursively; the bound keeps them below :data:`RECURSION_LIMIT`, so that a deeply
-nested file is one ``file:line`` error instead of a crash (README, *Validating plans*).
+Lists nest at most :func:`depth_limit` deep (:data:`MAX_DEPTH` in the ``artiplan``
+command). The reader itself is iterative, but every later pass (formula reading,
+normalization, grounding, the validator, the writer) walks formula trees recursively; the
+bound keeps them within the recursion limit, so that a deeply nested file is one
+``file:line`` error instead of a crash (README, *Validating plans*).
 """
 
 from __future__ import annotations
 
 import re
+import sys
 from typing import NamedTuple, TypeAlias
 
 from artiplan.errors import PDDLSyntaxError
@@ -45,15 +47,26 @@ SExpr: TypeAlias = "Token | SList"
 #: machine-written formulas may go far deeper, and 400 levels always worked.
 MAX_DEPTH = 1000
 
-#: The Python frames that the recursive passes need at :data:`MAX_DEPTH` (measured: under
-#: four a level through solve and validate), with room to spare; ``artiplan.cli`` raises
-#: the interpreter's limit to it. Since Python 3.11 such frames live on the heap.
-RECURSION_LIMIT = 12 * MAX_DEPTH
+#: Python frames the recursive passes may take per list level (measured: under four
+#: through solve and validate), with room to spare.
+FRAMES_PER_LEVEL = 12
+
+#: The interpreter's recursion limit that :data:`MAX_DEPTH` needs; ``artiplan.cli`` raises
+#: the limit to it. Since Python 3.11 such frames live on the heap.
+RECURSION_LIMIT = FRAMES_PER_LEVEL * MAX_DEPTH
+
+
+def depth_limit() -> int:
+    """The nesting accepted under the current recursion limit: :data:`MAX_DEPTH` in the
+    ``artiplan`` command, less where a library caller kept Python's default (so that a deep
+    file is still one ``file:line`` error there, never a ``RecursionError`` later)."""
+    return min(MAX_DEPTH, sys.getrecursionlimit() // FRAMES_PER_LEVEL)
 
 
 def read_sexpr(text: str, source: str) -> SList:
     """The single top-level list of ``text``; PDDLSyntaxError on unbalanced parentheses."""
     stack: list[tuple[list[SExpr], int]] = []
+    deepest = depth_limit()
     result: SList | None = None
     line = 0
     # Line by line: cutting comments and counting lines is cheaper than a token per newline.
@@ -67,9 +80,9 @@ def read_sexpr(text: str, source: str) -> SList:
                         file=source,
                         line=line,
                     )
-                if len(stack) >= MAX_DEPTH:
+                if len(stack) >= deepest:
                     raise PDDLSyntaxError(
-                        f"parentheses nest deeper than {MAX_DEPTH} levels (the limit; "
+                        f"parentheses nest deeper than {deepest} levels (the limit; "
                         "real domains nest under 20)",
                         file=source,
                         line=line,
