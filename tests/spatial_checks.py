@@ -13,7 +13,7 @@ import math
 import numpy as np
 from hypothesis import strategies as st
 
-from artiplan.formulations import SpatialModel
+from artiplan.formulations import Model
 from artiplan.instances import SpatialInstance
 from artiplan.model import CUBE_GROUP, ArticulatedObject, Side, SpatialConfiguration
 
@@ -21,7 +21,7 @@ AXES = {"x": 0, "y": 1, "z": 2}
 
 
 @st.composite
-def spatial_tasks(draw: st.DrawFn, model: SpatialModel, max_joints: int = 5) -> SpatialInstance:
+def spatial_tasks(draw: st.DrawFn, model: Model, max_joints: int = 5) -> SpatialInstance:
     """A random object (1..max_joints joints, random lengths and base) in a random state."""
     joints = draw(st.integers(1, max_joints))
     length = st.floats(0.05, 1.0, allow_nan=False, allow_infinity=False)

@@ -44,7 +44,7 @@ def _task(
     return directory / "domain.pddl", directory / "problem.pddl"
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize("variant", list(Variant))
 @pytest.mark.parametrize("search", ["alternation", "anytime", "astar"])
 def test_every_formulation_and_variant(
@@ -61,7 +61,7 @@ def test_every_formulation_and_variant(
         assert result.optimal and len(result.plan) == optimum
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize("step", [90, 60])
 def test_astar_matches_the_exact_optimum(tmp_path: Path, model: Model, step: int) -> None:
     planner = registry.create("builtin", search="astar")

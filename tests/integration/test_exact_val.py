@@ -33,7 +33,7 @@ def run_val(folder: Path, plan_text: str) -> str:
     return done.stdout
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize("variant", list(Variant))
 @pytest.mark.parametrize(("joints", "step"), [(3, 90), (6, 30)])
 def test_val_accepts_plans_of_the_dp_length(

@@ -13,7 +13,7 @@ from artiplan.instances import generate_instance, write_instance_files
 pytestmark = pytest.mark.integration
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize("variant", list(Variant))
 @pytest.mark.parametrize("joints", [3, 4, 5])
 def test_lama_first_solves_and_val_accepts(

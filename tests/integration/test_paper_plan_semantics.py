@@ -19,7 +19,7 @@ from artiplan.validate.semantics import Simulator
 pytestmark = pytest.mark.integration
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize(("joints", "step"), [(4, 90), (3, 60)])
 def test_paper_plan_reaches_goal(tmp_path: Path, model: Model, joints: int, step: int) -> None:
     instance = generate_instance(model, joints, step, seed=2, variant=Variant.PAPER)

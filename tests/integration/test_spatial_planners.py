@@ -10,7 +10,7 @@ from formulation_runs import lama_first, val_says_valid
 
 from artiplan.engines.protocol import Limits, Status
 from artiplan.engines.registry import create
-from artiplan.formulations import SpatialModel, spatial_formulation
+from artiplan.formulations import Model, spatial_formulation
 from artiplan.instances import SpatialInstance, generate_spatial_instance, write_instance_files
 from artiplan.plan import Plan
 from artiplan.validate import validate_files
@@ -26,9 +26,9 @@ def _reaches_the_goal(instance: SpatialInstance, plan: Plan) -> bool:
     return config == instance.goal
 
 
-@pytest.mark.parametrize("model", list(SpatialModel))
+@pytest.mark.parametrize("model", list(Model.spatial_models()))
 @pytest.mark.parametrize("planner", ["builtin", "fd-lama-first", "bfws"])
-def test_planners_solve_3d_tasks(tmp_path: Path, model: SpatialModel, planner: str) -> None:
+def test_planners_solve_3d_tasks(tmp_path: Path, model: Model, planner: str) -> None:
     instance = generate_spatial_instance(model, 3, seed=5)
     folder = write_instance_files(instance, tmp_path / "task")
     domain, problem = folder / "domain.pddl", folder / "problem.pddl"
@@ -39,8 +39,8 @@ def test_planners_solve_3d_tasks(tmp_path: Path, model: SpatialModel, planner: s
     assert _reaches_the_goal(instance, result.plan)
 
 
-@pytest.mark.parametrize("model", list(SpatialModel))
-def test_val_accepts_fast_downward_plans(tmp_path: Path, model: SpatialModel) -> None:
+@pytest.mark.parametrize("model", list(Model.spatial_models()))
+def test_val_accepts_fast_downward_plans(tmp_path: Path, model: Model) -> None:
     instance = generate_spatial_instance(model, 3, seed=2)
     folder = write_instance_files(instance, tmp_path / "task")
     steps = lama_first(folder)

@@ -87,7 +87,7 @@ def exact_plan(domain: Path, problem: Path) -> Plan:
     return result.plan
 
 
-@pytest.mark.parametrize("model", list(Model), ids=lambda m: m.value)
+@pytest.mark.parametrize("model", list(Model.planar()), ids=lambda m: m.value)
 @pytest.mark.parametrize("variant", list(Variant), ids=lambda v: v.value)
 @pytest.mark.parametrize("size", [(3, 90, 7), (4, 60, 3)], ids=["3x90", "4x60"])
 def test_generated_instances(

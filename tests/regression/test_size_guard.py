@@ -46,7 +46,7 @@ def test_a_huge_conditional_task_is_refused_with_its_estimate(
 
 
 def test_the_estimate_bounds_the_real_size() -> None:
-    for model in Model:
+    for model in Model.planar():
         for variant in Variant:
             for joints, step in ((1, 180), (5, 90), (12, 30)):
                 instance = generate_instance(model, joints, step, 1, variant)

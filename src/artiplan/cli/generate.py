@@ -72,7 +72,7 @@ def _integer(text: str | None, option: str, parse: Callable[[str], int]) -> int:
 def _generated(args: argparse.Namespace, variant: Variant | None,
                limits: LimitPreset | None) -> AnyInstance:
     """The random instance of a model (planar or 3D) that the options describe."""
-    from artiplan.formulations import SPATIAL_FORMULATIONS, Model, SpatialModel, Variant
+    from artiplan.formulations import SPATIAL_FORMULATIONS, Model, Variant
     from artiplan.instances import SPATIAL_STEP, generate_instance, generate_spatial_instance
     from artiplan.instances.size import check_spatial_size, check_task_size
     from artiplan.model import Grid
@@ -86,7 +86,7 @@ def _generated(args: argparse.Namespace, variant: Variant | None,
             raise InputError("--limits does not apply to a 3D model")
         step = _integer(args.step if args.step is not None else str(SPATIAL_STEP), "--step",
                         values.whole)
-        spatial = SpatialModel.parse(args.model)
+        spatial = Model.parse(args.model, spatial=True)
         check_spatial_size(spatial, joints, force=args.force)
         return generate_spatial_instance(spatial, joints, seed, step)
     model = Model.parse(args.model)

@@ -25,7 +25,7 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--step", default="90", metavar="DEG", help="angle step (default 90)")
     from artiplan.formulations import Model
 
-    models = " or ".join(m.value for m in Model)
+    models = " or ".join(m.value for m in Model.planar())
     parser.add_argument("--model", default="conditional", help=models)
     parser.add_argument("--link-length", default="0.2", metavar="M", help="metres (default 0.2)")
     parser.add_argument("--planner", default="builtin", help="registered planner")

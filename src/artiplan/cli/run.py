@@ -43,7 +43,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--step", metavar="DEG", default="90", help="angle step δ (default 90)")
     from artiplan.formulations import Model
 
-    models = " or ".join(m.value for m in Model)
+    models = " or ".join(m.value for m in Model.planar())
     parser.add_argument("--model", default="conditional", help=models)
     parser.add_argument(
         "--noise",

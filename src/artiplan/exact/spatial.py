@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 from artiplan.errors import InputError, UnsolvableError
-from artiplan.formulations import SpatialModel, spatial_formulation
+from artiplan.formulations import Model, spatial_formulation
 from artiplan.model import AxisFrame, Side, SpatialConfiguration, SpatialTurn
 from artiplan.model.rotations import CUBE_GROUP, IDENTITY, INVERSE, PRODUCT, QuarterTurn
 from artiplan.plan import Plan
@@ -76,7 +76,7 @@ def _plan(instance: SpatialInstance, turns: list[SpatialTurn]) -> Plan:
 
 def per_joint_optimum(instance: SpatialInstance) -> SpatialOptimum:
     """The optimum of a ``basic3d`` task, any size (see the module docstring)."""
-    if instance.model is not SpatialModel.BASIC3D:
+    if instance.model is not Model.BASIC3D:
         raise InputError("per-joint distances are exact for basic3d only")
     words = quarter_turn_words()
     turns = [
@@ -188,7 +188,7 @@ def bfs_optimum(instance: SpatialInstance) -> SpatialOptimum:
 def spatial_optimum(instance: SpatialInstance) -> SpatialOptimum | None:
     """The best exact method for ``instance``, or None when none applies (a
     ``conditional3d`` chain of more than :data:`MAX_BFS_JOINTS` joints)."""
-    if instance.model is SpatialModel.BASIC3D:
+    if instance.model is Model.BASIC3D:
         return per_joint_optimum(instance)
     if instance.obj.joints <= MAX_BFS_JOINTS:
         return bfs_optimum(instance)

@@ -2,7 +2,7 @@
 
 :data:`FORMULATIONS` maps each :class:`Model` to its :class:`Formulation` (basic, conditional),
 made in a :class:`Variant` (paper, exact); :data:`SPATIAL_FORMULATIONS` maps each
-:class:`SpatialModel` to its :class:`SpatialFormulation` (basic3d, conditional3d: chains in
+:class:`Model` to its :class:`SpatialFormulation` (basic3d, conditional3d: chains in
 space, README "Multi-dimensional joints (3D)"). A formulation builds the domain and problem
 trees, and says what states and steps mean: :meth:`~Formulation.decode_state`,
 :meth:`~Formulation.physical_rotation`, :meth:`~Formulation.encode_step`, and the
@@ -29,7 +29,6 @@ from artiplan.formulations.kinds import (
     Encoding,
     Model,
     ProblemSpec,
-    SpatialModel,
     TaskSpec,
     Variant,
     domain_name,
@@ -57,7 +56,6 @@ __all__ = [
     "ProblemSpec",
     "Rotation",
     "SpatialFormulation",
-    "SpatialModel",
     "SpatialProblemSpec",
     "TaskSpec",
     "Variant",

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from artiplan.errors import InputError
-from artiplan.formulations.kinds import SpatialModel
+from artiplan.formulations.kinds import Model
 from artiplan.formulations.spatial import SpatialFormulation, step_turn
 from artiplan.formulations.terms import atom, index_of, signature
 from artiplan.model import ArticulatedObject, Side
@@ -34,7 +34,7 @@ _MEANING = (
 class Basic3DFormulation(SpatialFormulation):
     """Relative joint rotations; one operator left-multiplies one joint's rotation."""
 
-    model = SpatialModel.BASIC3D
+    model = Model.BASIC3D
     requirements = frozenset({":strips", ":typing"})
     state_predicate = "joint-rotation"
     link_objects = False

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 from artiplan.errors import InputError
 from artiplan.formulations.formulation import REQUIREMENTS
-from artiplan.formulations.kinds import SpatialModel
+from artiplan.formulations.kinds import Model
 from artiplan.formulations.spatial import SpatialFormulation, step_turn
 from artiplan.formulations.terms import GroundAtom, atom, joint_links, signature
 from artiplan.model import ArticulatedObject, Side
@@ -63,7 +63,7 @@ def affected_links(obj: ArticulatedObject) -> list[GroundAtom]:
 class Conditional3DFormulation(SpatialFormulation):
     """Absolute link orientations; one operator turns a whole side of a joint."""
 
-    model = SpatialModel.CONDITIONAL3D
+    model = Model.CONDITIONAL3D
     requirements = REQUIREMENTS | {":conditional-effects"}
     state_predicate = "orientation"
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 import abc
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, ClassVar
+from typing import TYPE_CHECKING, ClassVar, Protocol
 
 from artiplan.errors import InputError
 from artiplan.formulations.frames import AngleFrame
@@ -67,6 +67,49 @@ PARAMETERS = (
     TypedName("?a1", "angle"),
     TypedName("?a2", "angle"),
 )
+
+
+class AngleDynamics(Protocol):
+    """What a model contributes to the ``angle-joint`` fluents: a :class:`Formulation`
+    itself, or :data:`DERIVED_ANGLES` where a limit encoding derives them instead."""
+
+    def effect(self, direction: int) -> Effect: ...
+
+    def extra_predicates(self) -> tuple[Predicate, ...]: ...
+
+    def extra_static_atoms(self, spec: TaskSpec) -> list[GroundAtom]: ...
+
+    def extra_static_count(self, joints: int) -> int: ...
+
+    def listed_state_atoms(self, configuration: Configuration) -> frozenset[GroundAtom]: ...
+
+
+class _DerivedAngles:
+    """The model's part when ``angle-joint`` is derived: no effect, no static facts of its
+    own (the ``affected`` cascade), and no ``angle-joint`` atom listed in a problem."""
+
+    def effect(self, direction: int) -> Effect:
+        del direction
+        return AndEffect(())
+
+    def extra_predicates(self) -> tuple[Predicate, ...]:
+        return ()
+
+    def extra_static_atoms(self, spec: TaskSpec) -> list[GroundAtom]:
+        del spec
+        return []
+
+    def extra_static_count(self, joints: int) -> int:
+        del joints
+        return 0
+
+    def listed_state_atoms(self, configuration: Configuration) -> frozenset[GroundAtom]:
+        del configuration
+        return frozenset()
+
+
+#: The model's contribution under a limit encoding with ``:derived`` rules of ``angle-joint``.
+DERIVED_ANGLES: AngleDynamics = _DerivedAngles()
 
 
 @dataclass(frozen=True, slots=True)
@@ -132,7 +175,7 @@ class Formulation(abc.ABC):
         limit encoding), counted without making it (an upper estimate)."""
         # angle-before and angle objects; connected ×2, init, goal, link and joint objects.
         size = 2 * orientations + 6 * joints + 2
-        size += 0 if self.derives_angles else self.extra_static_count(joints)
+        size += self.dynamics.extra_static_count(joints)
         if self.limits is not None and bends is not None:
             size += self.limits.fact_count(bends)
         return size
@@ -144,10 +187,16 @@ class Formulation(abc.ABC):
         return 0
 
     @property
-    def derives_angles(self) -> bool:
-        """Whether ``angle-joint`` is derived by the limit encoding, replacing the model's
-        effect and its own static facts (``limits_derived``)."""
-        return self.limits is not None and self.limits.derives_angles
+    def dynamics(self) -> AngleDynamics:
+        """What moves ``angle-joint``: this model's own effect, predicates and static facts,
+        or none of them where the limit encoding derives ``angle-joint`` (``limits_derived``)."""
+        if self.limits is not None and self.limits.derived():
+            return DERIVED_ANGLES
+        return self
+
+    def listed_state_atoms(self, configuration: Configuration) -> frozenset[GroundAtom]:
+        """The ``angle-joint`` atoms a problem lists for ``configuration``: all of them."""
+        return self.state_atoms(configuration)
 
     # -- the domain --------------------------------------------------------------------
     @property
@@ -167,7 +216,7 @@ class Formulation(abc.ABC):
             signature("connected", ("?joint", "joint"), ("?link", "link")),
             signature("angle-joint", ("?angle", "angle"), ("?joint", "joint")),
             signature("angle-before", ("?a1", "angle"), ("?a2", "angle")),
-            *(() if self.derives_angles else self.extra_predicates()),
+            *self.dynamics.extra_predicates(),
             *(self.limits.predicates() if self.limits is not None else ()),
         )
         actions = tuple(self._action(name, d) for name, d in ACTIONS.items())
@@ -192,7 +241,7 @@ class Formulation(abc.ABC):
                 *(self.limits.guards(direction) if self.limits is not None else ()),
             )
         )
-        effect = AndEffect(()) if self.derives_angles else self.effect(direction)
+        effect = self.dynamics.effect(direction)
         if self.limits is not None and self.limits.effects(direction):
             parts = effect.parts if isinstance(effect, AndEffect) else (effect,)
             effect = AndEffect((*self.limits.effects(direction), *parts))
@@ -228,7 +277,7 @@ class Formulation(abc.ABC):
     def static_atoms(self, spec: TaskSpec) -> list[GroundAtom]:
         """Facts no operator changes: angle order, topology, the model's own, the limits'."""
         facts = [*_angle_order(spec.grid), *_connections(spec.obj)]
-        facts += [] if self.derives_angles else self.extra_static_atoms(spec)
+        facts += self.dynamics.extra_static_atoms(spec)
         if self.limits is not None:
             facts += self.limits.facts(spec.obj, self._bend_limits(spec))
         return facts
@@ -271,9 +320,8 @@ class Formulation(abc.ABC):
             *(TypedName(n, "joint") for n in instance.obj.joint_names()),
             *(TypedName(grid.angle_name(k), "angle") for k in range(grid.size)),
         ]
-        state = self.fluent_atoms(instance.initial)
-        if self.derives_angles:  # derived atoms are never listed in a problem
-            state -= self.state_atoms(instance.initial)
+        extra = self.limits.state(instance.initial) if self.limits is not None else frozenset()
+        state = self.dynamics.listed_state_atoms(instance.initial) | extra
         init = [*(atom(*a) for a in self.static_atoms(instance)), *self._ordered(state)]
         goal = And(tuple(self._ordered(self.goal_atoms(instance))))
         return Problem(instance.name, self.name, tuple(objects), tuple(init), goal)

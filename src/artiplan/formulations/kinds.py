@@ -16,36 +16,44 @@ from artiplan.model.limits import BendLimits
 
 
 class Model(enum.Enum):
-    """The paper's two formulations: relative joint angles or absolute link orientations."""
+    """The PDDL models: the paper's two planar formulations (relative joint angles or
+    absolute link orientations) and their 3D counterparts (relative joint rotations or
+    absolute link orientations in the cube group, at δ = 90°; README, "Multi-dimensional
+    joints (3D)"). :meth:`planar` and :meth:`spatial_models` split them."""
 
     BASIC = "basic"
     CONDITIONAL = "conditional"
-
-    @classmethod
-    def parse(cls, text: str) -> Model:
-        """The model named ``text``; anything else is an :class:`InputError`."""
-        try:
-            return cls(text.strip().lower())
-        except ValueError:
-            known = ", ".join(m.value for m in cls)
-            raise InputError(f"unknown model {text!r} (known: {known})") from None
-
-
-class SpatialModel(enum.Enum):
-    """The 3D models (README, "Multi-dimensional joints (3D)"): relative joint rotations or
-    absolute link orientations in the cube group, at δ = 90°."""
-
     BASIC3D = "basic3d"
     CONDITIONAL3D = "conditional3d"
 
+    @property
+    def spatial(self) -> bool:
+        """Whether this is a 3D model (a chain in space) rather than a planar one."""
+        return self in _SPATIAL
+
     @classmethod
-    def parse(cls, text: str) -> SpatialModel:
-        """The 3D model named ``text``; anything else is an :class:`InputError`."""
-        try:
-            return cls(text.strip().lower())
-        except ValueError:
-            known = ", ".join(m.value for m in cls)
-            raise InputError(f"unknown 3D model {text!r} (known: {known})") from None
+    def planar(cls) -> tuple[Model, ...]:
+        """The planar models, basic first."""
+        return tuple(m for m in cls if not m.spatial)
+
+    @classmethod
+    def spatial_models(cls) -> tuple[Model, ...]:
+        """The 3D models, basic3d first."""
+        return tuple(m for m in cls if m.spatial)
+
+    @classmethod
+    def parse(cls, text: str, *, spatial: bool = False) -> Model:
+        """The planar model named ``text`` (a 3D one if ``spatial``); anything else is an
+        :class:`InputError`."""
+        among = cls.spatial_models() if spatial else cls.planar()
+        for model in among:
+            if model.value == text.strip().lower():
+                return model
+        known = ", ".join(m.value for m in among)
+        raise InputError(f"unknown {'3D model' if spatial else 'model'} {text!r} (known: {known})")
+
+
+_SPATIAL = frozenset({Model.BASIC3D, Model.CONDITIONAL3D})
 
 
 class Variant(enum.Enum):

@@ -30,10 +30,6 @@ class LimitEncoding(abc.ABC):
 
     name: ClassVar[str]
     frame: ClassVar[AngleFrame]
-    #: Whether ``angle-joint`` is derived (:meth:`derived`) rather than a fluent: then the
-    #: model's own effect and static facts (the ``affected`` cascade) are left out, and
-    #: the encoding's :meth:`effects` and :meth:`state` are the whole dynamics.
-    derives_angles: ClassVar[bool] = False
 
     @abc.abstractmethod
     def comments(self) -> tuple[str, ...]:
@@ -56,11 +52,14 @@ class LimitEncoding(abc.ABC):
         """Preconditions of the operator turning by ``direction`` × δ."""
 
     def effects(self, direction: int) -> tuple[Effect, ...]:
-        """Effects beyond the model's own (instead of them if :attr:`derives_angles`)."""
+        """Effects beyond the model's own (instead of them if :meth:`derived` has rules)."""
         return ()
 
     def derived(self) -> tuple[DerivedPredicate, ...]:
-        """The ``:derived`` rules of ``angle-joint`` if :attr:`derives_angles`."""
+        """The ``:derived`` rules of ``angle-joint``, if the encoding derives it rather than
+        keeping it a fluent: then the model's own effect and static facts (the ``affected``
+        cascade) are left out, and :meth:`effects` and :meth:`state` are the whole dynamics
+        (:attr:`Formulation.dynamics`)."""
         return ()
 
     def objects(self, limits: BendLimits) -> tuple[TypedName, ...]:

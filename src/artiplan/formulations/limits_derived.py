@@ -17,7 +17,6 @@ from __future__ import annotations
 
 from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import ClassVar
 
 from artiplan.formulations.limit_encoding import range_widths
 from artiplan.formulations.limits_bends import BendFluents, bend_name, bend_values
@@ -43,7 +42,6 @@ class DerivedAngles(BendFluents):
     """Bends and ``l1``'s placement as fluents; ``angle-joint`` derived from them."""
 
     name = "derived"
-    derives_angles: ClassVar[bool] = True
 
     def comments(self) -> tuple[str, ...]:
         """What ``placement``, ``bend``, ``bend-step`` and the derived ``angle-joint`` mean."""

@@ -15,7 +15,7 @@ from artiplan.formulations.basic3d import Basic3DFormulation
 from artiplan.formulations.conditional import ConditionalFormulation
 from artiplan.formulations.conditional3d import Conditional3DFormulation
 from artiplan.formulations.formulation import Formulation
-from artiplan.formulations.kinds import Model, SpatialModel, TaskSpec, Variant
+from artiplan.formulations.kinds import Model, TaskSpec, Variant
 from artiplan.formulations.limits import limit_encoding
 from artiplan.formulations.spatial import SpatialFormulation
 
@@ -26,9 +26,9 @@ FORMULATIONS: dict[Model, Callable[[Variant], Formulation]] = {
 }
 
 #: 3D model → its formulation (a sibling base: the state is cube-group orientations).
-SPATIAL_FORMULATIONS: dict[SpatialModel, Callable[[], SpatialFormulation]] = {
-    SpatialModel.BASIC3D: Basic3DFormulation,
-    SpatialModel.CONDITIONAL3D: Conditional3DFormulation,
+SPATIAL_FORMULATIONS: dict[Model, Callable[[], SpatialFormulation]] = {
+    Model.BASIC3D: Basic3DFormulation,
+    Model.CONDITIONAL3D: Conditional3DFormulation,
 }
 
 
@@ -60,7 +60,7 @@ def formulation_of(spec: TaskSpec) -> Formulation:
     return formulation(spec.model, spec.variant, limited=True, encoding=limits.encoding)
 
 
-def spatial_formulation(model: SpatialModel) -> SpatialFormulation:
+def spatial_formulation(model: Model) -> SpatialFormulation:
     """The formulation of the 3D model ``model``."""
     try:
         make = SPATIAL_FORMULATIONS[model]

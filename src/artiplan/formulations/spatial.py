@@ -19,7 +19,7 @@ from dataclasses import dataclass
 from typing import ClassVar, Protocol
 
 from artiplan.errors import InputError
-from artiplan.formulations.kinds import SpatialModel
+from artiplan.formulations.kinds import Model
 from artiplan.formulations.terms import GroundAtom, atom, signature
 from artiplan.model import ArticulatedObject
 from artiplan.model.rotations import (
@@ -45,7 +45,7 @@ class SpatialProblemSpec(Protocol):
     def name(self) -> str: ...
 
     @property
-    def model(self) -> SpatialModel: ...
+    def model(self) -> Model: ...
 
     @property
     def obj(self) -> ArticulatedObject: ...
@@ -78,7 +78,7 @@ def step_turn(step: PlanStep, position: int) -> QuarterTurn:
 class SpatialFormulation(abc.ABC):
     """A PDDL model of a chain in space (see the module docstring)."""
 
-    model: ClassVar[SpatialModel]
+    model: ClassVar[Model]
     requirements: ClassVar[frozenset[str]]
     #: The predicate of the state atoms: ``(STATE rotation object)``.
     state_predicate: ClassVar[str]

@@ -37,7 +37,7 @@ class Seed:
 def generated_seeds() -> list[Seed]:
     """Small generated tasks with their optimal plans, and their instance files."""
     from artiplan.exact import solve_instance
-    from artiplan.formulations import Model, SpatialModel, Variant
+    from artiplan.formulations import Model, Variant
     from artiplan.instances import generate_instance, generate_spatial_instance, task_texts
 
     seeds = []
@@ -51,7 +51,7 @@ def generated_seeds() -> list[Seed]:
                           plan.encode()))
         seeds.append(Seed(f"{instance.name}.json", SeedKind.INSTANCE,
                           instance=instance.to_json().encode()))
-    spatial = generate_spatial_instance(SpatialModel.CONDITIONAL3D, 2, 1)
+    spatial = generate_spatial_instance(Model.CONDITIONAL3D, 2, 1)
     domain, problem = task_texts(spatial)
     seeds.append(Seed(spatial.name, SeedKind.PDDL, domain.encode(), problem.encode()))
     seeds.append(Seed(f"{spatial.name}.json", SeedKind.INSTANCE,

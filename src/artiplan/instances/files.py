@@ -14,8 +14,8 @@ from artiplan.errors import InputError
 from artiplan.fileio import atomic_write_text, read_text, staged_directory
 from artiplan.formulations import formulation_of, spatial_formulation
 from artiplan.instances import spatial
-from artiplan.instances.instance import Instance
-from artiplan.instances.jsonio import instance_from_json, read_json
+from artiplan.instances.instance import Instance, instance_from_json
+from artiplan.instances.jsonio import read_json
 from artiplan.instances.spatial import SpatialInstance, spatial_from_json
 
 #: Any task the generator writes: on the table, or in space.

@@ -147,7 +147,7 @@ def _cells(
 def paper_suite(
     variant: Variant = Variant.EXACT,
     seeds: Iterable[int] = DEFAULT_SEEDS,
-    models: Iterable[Model] = tuple(Model),
+    models: Iterable[Model] = Model.planar(),
 ) -> Iterator[Instance]:
     """The paper's grids: j* 3..20 at 90°, and j* ∈ {5,10,15,20} × {90,60,30}° (156 tasks)."""
     cells = [(j, 90) for j in PAPER_JOINTS_AT_90]
@@ -158,7 +158,7 @@ def paper_suite(
 def cap_suite(
     variant: Variant = Variant.EXACT,
     seeds: Iterable[int] = DEFAULT_SEEDS,
-    models: Iterable[Model] = tuple(Model),
+    models: Iterable[Model] = Model.planar(),
 ) -> Iterator[Instance]:
     """The larger grid: 3..14 links × {2,4,6,8,9,12,18,36} orientations (576 tasks)."""
     return _cells([(j, s) for j in CAP_JOINTS for s in CAP_STEPS], variant, seeds, models)

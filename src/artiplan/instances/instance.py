@@ -4,9 +4,18 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+from typing import Any
 
 from artiplan.errors import InputError
 from artiplan.formulations import Model, Variant
+from artiplan.instances.jsonio import (
+    FORMAT,
+    LIMITS_VERSION,
+    VERSION,
+    FieldReader,
+    compact_json,
+    read_json,
+)
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.model.limits import BendLimits
 
@@ -44,6 +53,8 @@ class Instance:
         check_instance_name(self.name)
         if not isinstance(self.model, Model) or not isinstance(self.variant, Variant):
             raise InputError("model and variant must be Model and Variant values")
+        if self.model.spatial:
+            raise InputError(f"a planar instance cannot use the 3D model {self.model.value!r}")
         for label, config in (("initial", self.initial), ("goal", self.goal)):
             if config.grid != self.grid:
                 raise InputError(
@@ -78,13 +89,75 @@ class Instance:
 
     def to_json(self) -> str:
         """The versioned JSON text of this instance (see :mod:`artiplan.instances.jsonio`)."""
-        from artiplan.instances.jsonio import instance_to_json
-
         return instance_to_json(self)
 
     @classmethod
     def from_json(cls, text: str, source: str = "<string>") -> Instance:
         """Read an instance from JSON text; errors name ``source`` and the cause."""
-        from artiplan.instances.jsonio import instance_from_json
-
         return instance_from_json(text, source)
+
+
+def _configuration(config: Configuration) -> dict[str, list[int]]:
+    return {"orientations": list(config.degrees()), "joint_angles": list(config.relative_degrees())}
+
+
+def instance_to_json(instance: Instance) -> str:
+    """Deterministic JSON text (fixed key order, two-space indent, final newline)."""
+    document: dict[str, Any] = {
+        "format": FORMAT,
+        "version": VERSION if instance.limits is None else LIMITS_VERSION,
+        "name": instance.name,
+        "model": instance.model.value,
+        "variant": instance.variant.value,
+        "seed": instance.seed,
+        "step": instance.grid.step,
+        "object": {
+            "name": instance.obj.name,
+            "lengths": list(instance.obj.lengths),
+            "base": list(instance.obj.base),
+        },
+        "initial": _configuration(instance.initial),
+        "goal": _configuration(instance.goal),
+    }
+    if instance.limits is not None:
+        document["limits"] = {"preset": instance.limits.preset,
+                              "degrees": list(instance.limits.degrees())}
+        if instance.limits.encoding is not None:
+            document["limits"]["encoding"] = instance.limits.encoding
+    return compact_json(document)
+
+
+def instance_from_json(text: str, source: str = "<string>") -> Instance:
+    """Parse instance JSON; malformed text or fields raise InputError naming ``source``."""
+    document = read_json(text, source)
+    read = FieldReader(source)
+    if read.get(document, "format", str, "") != FORMAT:
+        raise read.fail(f"not an artiplan instance (format must be {FORMAT!r})")
+    version = read.get(document, "version", int, "")
+    if version not in (VERSION, LIMITS_VERSION):
+        raise read.fail(f"unsupported instance version {version} (this artiplan reads "
+                        f"{VERSION} and {LIMITS_VERSION})")
+    if version == VERSION and "limits" in document:
+        raise read.fail(f"limits need instance version {LIMITS_VERSION}")
+    try:
+        model = Model.parse(read.get(document, "model", str, ""))
+        variant = Variant.parse(read.get(document, "variant", str, ""))
+        grid = Grid(read.get(document, "step", int, ""))
+        obj = read.articulated_object(document)
+        seed = read.seed(document)
+        limits = read.limits(document, obj.joints, grid) if "limits" in document else None
+        return Instance(
+            name=read.get(document, "name", str, ""),
+            obj=obj,
+            grid=grid,
+            initial=read.configuration(document, "initial", grid),
+            goal=read.configuration(document, "goal", grid),
+            model=model,
+            variant=variant,
+            seed=seed,
+            limits=limits,
+        )
+    except InputError as exc:
+        if exc.file is not None:
+            raise
+        raise read.fail(exc.message) from None

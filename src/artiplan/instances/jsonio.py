@@ -19,6 +19,10 @@ one range per joint j1…jn in degrees either side of straight, a multiple of ``
 free; j1 is always free), and optionally how the PDDL states them (absent: the model's
 default encoding). A task without limits is written as version 1, so files of the
 paper's tasks stay as they were; both versions are read.
+
+This module holds the format's constants and the readers every instance file shares;
+:mod:`artiplan.instances.instance` (planar) and :mod:`artiplan.instances.spatial` (3D)
+write and read their own kind with them, so nothing here imports an instance class.
 """
 
 from __future__ import annotations
@@ -28,8 +32,6 @@ import re
 from typing import Any
 
 from artiplan.errors import InputError
-from artiplan.formulations import Model, Variant
-from artiplan.instances.instance import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.model.limits import BendLimits, LimitPreset
 
@@ -39,36 +41,6 @@ VERSION = 1
 LIMITS_VERSION = 2
 _SCALAR = r'(?:[-0-9.eE+]+|null|"[a-z-]*")'  # a number, null, or a name such as "px-py"
 _SCALAR_LIST = re.compile(rf"\[\s*((?:{_SCALAR}(?:,\s*{_SCALAR})*)?)\s*\]")
-
-
-def _configuration(config: Configuration) -> dict[str, list[int]]:
-    return {"orientations": list(config.degrees()), "joint_angles": list(config.relative_degrees())}
-
-
-def instance_to_json(instance: Instance) -> str:
-    """Deterministic JSON text (fixed key order, two-space indent, final newline)."""
-    document: dict[str, Any] = {
-        "format": FORMAT,
-        "version": VERSION if instance.limits is None else LIMITS_VERSION,
-        "name": instance.name,
-        "model": instance.model.value,
-        "variant": instance.variant.value,
-        "seed": instance.seed,
-        "step": instance.grid.step,
-        "object": {
-            "name": instance.obj.name,
-            "lengths": list(instance.obj.lengths),
-            "base": list(instance.obj.base),
-        },
-        "initial": _configuration(instance.initial),
-        "goal": _configuration(instance.goal),
-    }
-    if instance.limits is not None:
-        document["limits"] = {"preset": instance.limits.preset,
-                              "degrees": list(instance.limits.degrees())}
-        if instance.limits.encoding is not None:
-            document["limits"]["encoding"] = instance.limits.encoding
-    return compact_json(document)
 
 
 def compact_json(document: dict[str, Any]) -> str:
@@ -187,39 +159,3 @@ def read_json(text: str, source: str = "<string>") -> Any:
         raise InputError("malformed JSON: nested too deeply", file=source) from None
     except ValueError as exc:  # an integer of over 4300 digits, which Python will not read
         raise InputError(f"malformed JSON: {exc}".split(";")[0], file=source) from None
-
-
-def instance_from_json(text: str, source: str = "<string>") -> Instance:
-    """Parse instance JSON; malformed text or fields raise InputError naming ``source``."""
-    document = read_json(text, source)
-    read = FieldReader(source)
-    if read.get(document, "format", str, "") != FORMAT:
-        raise read.fail(f"not an artiplan instance (format must be {FORMAT!r})")
-    version = read.get(document, "version", int, "")
-    if version not in (VERSION, LIMITS_VERSION):
-        raise read.fail(f"unsupported instance version {version} (this artiplan reads "
-                        f"{VERSION} and {LIMITS_VERSION})")
-    if version == VERSION and "limits" in document:
-        raise read.fail(f"limits need instance version {LIMITS_VERSION}")
-    try:
-        model = Model.parse(read.get(document, "model", str, ""))
-        variant = Variant.parse(read.get(document, "variant", str, ""))
-        grid = Grid(read.get(document, "step", int, ""))
-        obj = read.articulated_object(document)
-        seed = read.seed(document)
-        limits = read.limits(document, obj.joints, grid) if "limits" in document else None
-        return Instance(
-            name=read.get(document, "name", str, ""),
-            obj=obj,
-            grid=grid,
-            initial=read.configuration(document, "initial", grid),
-            goal=read.configuration(document, "goal", grid),
-            model=model,
-            variant=variant,
-            seed=seed,
-            limits=limits,
-        )
-    except InputError as exc:
-        if exc.file is not None:
-            raise
-        raise read.fail(exc.message) from None

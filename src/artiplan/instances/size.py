@@ -12,7 +12,7 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 from artiplan.errors import TooLargeError
-from artiplan.formulations import Model, SpatialModel, Variant, formulation, spatial_formulation
+from artiplan.formulations import Model, Variant, formulation, spatial_formulation
 
 if TYPE_CHECKING:
     from artiplan.instances import AnyInstance
@@ -68,7 +68,7 @@ def check_task_size(model: Model, variant: Variant, joints: int, step: int, *,
            f"the {model.value} problem for {joints} joints at {step}°", force=force, hint=hint)
 
 
-def check_spatial_size(model: SpatialModel, joints: int, *, force: bool = False,
+def check_spatial_size(model: Model, joints: int, *, force: bool = False,
                        hint: str = FORCE_HINT) -> None:
     """The same for a 3D task (:mod:`artiplan.formulations.spatial`)."""
     _check(spatial_formulation(model).problem_size(joints),

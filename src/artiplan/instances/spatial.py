@@ -26,7 +26,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from artiplan.errors import InputError
-from artiplan.formulations import SpatialModel
+from artiplan.formulations import Model
 from artiplan.instances.instance import check_instance_name
 from artiplan.instances.jsonio import FieldReader, compact_json, read_json
 from artiplan.model import CUBE_GROUP, ArticulatedObject, SpatialConfiguration
@@ -47,13 +47,13 @@ class SpatialInstance:
     obj: ArticulatedObject
     initial: SpatialConfiguration
     goal: SpatialConfiguration
-    model: SpatialModel
+    model: Model
     seed: int | None = None
 
     def __post_init__(self) -> None:
         check_instance_name(self.name)
-        if not isinstance(self.model, SpatialModel):
-            raise InputError("model must be a SpatialModel value")
+        if not isinstance(self.model, Model) or not self.model.spatial:
+            raise InputError("model must be a 3D Model value (basic3d or conditional3d)")
         for label, config in (("initial", self.initial), ("goal", self.goal)):
             if config.joints != self.obj.joints:
                 raise InputError(f"{label} configuration has {config.joints} links, "
@@ -67,7 +67,7 @@ class SpatialInstance:
         return spatial_to_json(self)
 
 
-def spatial_instance_name(model: SpatialModel, joints: int, seed: int | None) -> str:
+def spatial_instance_name(model: Model, joints: int, seed: int | None) -> str:
     """A readable, sortable name such as ``conditional3d-j04-s090-seed1``."""
     tail = "manual" if seed is None else f"seed{seed}"
     return f"{model.value}-j{joints:02d}-s{SPATIAL_STEP:03d}-{tail}"
@@ -85,7 +85,7 @@ def check_spatial_step(step: int) -> None:
                          f"rotations of the cube), got {step}")
 
 
-def generate_spatial_instance(model: SpatialModel, joints: int, seed: int,
+def generate_spatial_instance(model: Model, joints: int, seed: int,
                               step: int = SPATIAL_STEP) -> SpatialInstance:
     """A random 3D task of ``joints`` links, byte-identical per seed."""
     check_spatial_step(step)
@@ -154,7 +154,7 @@ def spatial_from_json(text: str, source: str = "<string>") -> SpatialInstance:
         raise read.fail(f"unsupported 3D instance version {version} (this artiplan reads "
                         f"{VERSION})")
     try:
-        model = SpatialModel.parse(read.get(document, "model", str, ""))
+        model = Model.parse(read.get(document, "model", str, ""), spatial=True)
         check_spatial_step(read.get(document, "step", int, ""))
         obj, seed = read.articulated_object(document), read.seed(document)
         return SpatialInstance(read.get(document, "name", str, ""), obj,

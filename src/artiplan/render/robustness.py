@@ -23,7 +23,7 @@ def robustness_png(rows: Sequence[TrialRow], path: Path, title: str) -> None:
     import matplotlib.pyplot as plt
 
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4.2), dpi=90)
-    for model in Model:
+    for model in Model.planar():
         mine = sorted((r for r in rows if r.model is model), key=lambda r: r.noise_deg)
         if not mine:
             continue

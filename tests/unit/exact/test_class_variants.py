@@ -16,7 +16,7 @@ from artiplan.engines.protocol import Limits, Status
 from artiplan.engines.registry import create
 from artiplan.errors import NotArticulatedError, SizeLimitError, UnsolvableError
 from artiplan.exact.solve import Route, solve_task
-from artiplan.formulations import Model, SpatialModel, Variant, domain_pddl, problem_pddl
+from artiplan.formulations import Model, Variant, domain_pddl, problem_pddl
 from artiplan.instances import generate_instance
 from artiplan.instances.files import write_instance_files
 from artiplan.instances.spatial import generate_spatial_instance
@@ -77,7 +77,7 @@ def test_every_way_of_writing_the_chain_is_recognised() -> None:
     assert two_way == {(True, 6, plain)} and len(found) == 2
 
 
-@pytest.mark.parametrize(("model", "variant"), [(m, v) for m in Model for v in Variant])
+@pytest.mark.parametrize(("model", "variant"), [(m, v) for m in Model.planar() for v in Variant])
 def test_a_scrambled_paper_task_takes_the_ground_route_to_the_same_optimum(
     model: Model, variant: Variant
 ) -> None:
@@ -132,7 +132,7 @@ def test_random_tasks_are_solved_at_the_optimum_or_refused() -> None:
 
 
 def test_a_3d_instance_is_unsupported_with_the_reason(tmp_path: Path) -> None:
-    instance = generate_spatial_instance(SpatialModel.BASIC3D, 2, 1)
+    instance = generate_spatial_instance(Model.BASIC3D, 2, 1)
     folder = write_instance_files(instance, tmp_path / "t")
     planner = create("exact")
     for domain in (folder / "instance.json", folder / "domain.pddl"):

@@ -13,7 +13,7 @@ from artiplan.instances import generate_instance, write_instance_files
 from artiplan.validate import validate_files
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 def test_solve_prints_a_valid_optimal_plan(
     tmp_path: Path, capsys: pytest.CaptureFixture[str], model: Model
 ) -> None:

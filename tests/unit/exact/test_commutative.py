@@ -135,7 +135,7 @@ def test_links_that_carry_others_in_a_ring_take_the_group_search() -> None:
         assert solution.methods == (Method.QUOTIENT,) and solution.cost == dist[state]
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize("variant", list(Variant))
 def test_the_paper_models_agree_on_both_routes(model: Model, variant: Variant) -> None:
     for joints, step, seed in [(1, 90, 0), (3, 60, 1), (6, 30, 2), (9, 10, 3)]:

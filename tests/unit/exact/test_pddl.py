@@ -26,7 +26,7 @@ from artiplan.pddl.syntax import And, Atom, Constant, Domain, Not, Problem
 from artiplan.validate import validate
 from commutative_tasks import simulator_distances
 
-COMBOS = [(m, v) for m in Model for v in Variant]
+COMBOS = [(m, v) for m in Model.planar() for v in Variant]
 
 
 def texts(model: Model, variant: Variant, joints: int, step: int, seed: int) -> tuple[str, str]:

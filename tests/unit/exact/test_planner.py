@@ -14,7 +14,7 @@ from artiplan.instances import generate_instance, write_instance_files
 from artiplan.validate import validate_files
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize("variant", list(Variant))
 def test_files_give_a_validated_optimal_plan(
     tmp_path: Path, model: Model, variant: Variant

@@ -23,7 +23,7 @@ OBJ = ArticulatedObject.uniform(3)
 GRID = Grid(90)
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 def test_decode_inverts_angle_atoms(model: Model) -> None:
     config = Configuration((1, 3, 0), GRID)
     atoms = angle_atoms(model, config) | {("connected", "j1", "l0")}
@@ -75,7 +75,7 @@ def test_the_same_manipulation_is_both_bindings_in_basic_and_one_in_conditional(
     assert len(basic.same_manipulation(OBJ, first)) == 2
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 def test_encode_step_round_trips_through_physical_rotation(model: Model) -> None:
     spec = Encoding(model, Variant.EXACT, OBJ, GRID)
     config = Configuration((1, 2, 3), GRID)

@@ -21,7 +21,7 @@ from artiplan.pddl.parser import parse_domain, parse_problem
 from artiplan.plan import PlanStep
 from artiplan.validate.semantics import Simulator
 
-PAIRS = list(itertools.product(Model, Variant))
+PAIRS = list(itertools.product(Model.planar(), Variant))
 GRID = Grid(90)
 
 
@@ -33,7 +33,7 @@ def _instance(model: Model, variant: Variant, joints: int = 3) -> Instance:
 
 
 def test_every_model_has_exactly_one_formulation() -> None:
-    assert set(FORMULATIONS) == set(Model)
+    assert set(FORMULATIONS) == set(Model.planar())
     for model, variant in PAIRS:
         made = formulation(model, variant)
         assert made.model is model and made.variant is variant

@@ -28,7 +28,7 @@ def test_requirements_line_per_model() -> None:
         )
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize("variant", list(Variant))
 def test_header_names_model_and_variant(model: Model, variant: Variant) -> None:
     text = domain_pddl(model, variant)

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from hypothesis import given, settings
 
-from artiplan.formulations import SpatialModel, spatial_formulation
+from artiplan.formulations import Model, spatial_formulation
 from artiplan.instances import SpatialInstance
 from artiplan.model import Side
 from artiplan.pddl.parser import parse_domain, parse_problem
@@ -20,9 +20,9 @@ from artiplan.validate.semantics import Simulator
 from spatial_checks import physical_turn, spatial_tasks
 
 
-def _meaning(model: SpatialModel, step: PlanStep) -> tuple[int, Side, str, bool]:
+def _meaning(model: Model, step: PlanStep) -> tuple[int, Side, str, bool]:
     """(joint, side, turn, about the held link's axes?) of a step, by the README's rule."""
-    if model is SpatialModel.BASIC3D:  # (turn j_i q r1 r2): hold l_{i-1}, held-link axes
+    if model is Model.BASIC3D:  # (turn j_i q r1 r2): hold l_{i-1}, held-link axes
         return int(step.args[0][1:]), Side.DOWNSTREAM, step.args[1], True
     link1, _link2, joint, turn = step.args  # (turn l_a l_b j_i q): l_a turns, table axes
     i = int(joint[1:])
@@ -39,7 +39,7 @@ def _check(instance: SpatialInstance) -> None:
     assert made.decode_state(obj, state) == initial
     steps = simulator.applicable(state)
     n = obj.joints
-    assert len(steps) == (6 * n if instance.model is SpatialModel.BASIC3D else 6 * (2 * n - 1))
+    assert len(steps) == (6 * n if instance.model is Model.BASIC3D else 6 * (2 * n - 1))
     others = {a for a in state if a[0] != made.state_predicate}
     for step in steps:
         successor = simulator.successor(state, step)
@@ -52,26 +52,26 @@ def _check(instance: SpatialInstance) -> None:
 
 
 @settings(max_examples=60, deadline=None)
-@given(spatial_tasks(SpatialModel.BASIC3D))
+@given(spatial_tasks(Model.BASIC3D))
 def test_basic3d_agrees_with_the_physical_rotation(instance: SpatialInstance) -> None:
     _check(instance)
 
 
 @settings(max_examples=60, deadline=None)
-@given(spatial_tasks(SpatialModel.CONDITIONAL3D))
+@given(spatial_tasks(Model.CONDITIONAL3D))
 def test_conditional3d_agrees_with_the_physical_rotation(instance: SpatialInstance) -> None:
     _check(instance)
 
 
 @settings(max_examples=30, deadline=None)
-@given(spatial_tasks(SpatialModel.CONDITIONAL3D, max_joints=4))
+@given(spatial_tasks(Model.CONDITIONAL3D, max_joints=4))
 def test_both_frames_name_the_same_downstream_motions(instance: SpatialInstance) -> None:
     # At delta = 90 degrees the six turns about the held link's axes are the six about the
     # table's in another order, so both models reach the same configurations in one
     # downstream step.
     obj, config = instance.obj, instance.initial
-    basic = spatial_formulation(SpatialModel.BASIC3D).moves(obj.joints)
-    conditional = [m for m in spatial_formulation(SpatialModel.CONDITIONAL3D).moves(obj.joints)
+    basic = spatial_formulation(Model.BASIC3D).moves(obj.joints)
+    conditional = [m for m in spatial_formulation(Model.CONDITIONAL3D).moves(obj.joints)
                    if m.side is Side.DOWNSTREAM]
     assert {config.turned(obj, m) for m in basic} == {config.turned(obj, m)
                                                        for m in conditional}

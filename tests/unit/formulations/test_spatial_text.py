@@ -5,19 +5,19 @@ from __future__ import annotations
 
 import pytest
 
-from artiplan.formulations import SPATIAL_FORMULATIONS, SpatialModel, spatial_formulation
+from artiplan.formulations import SPATIAL_FORMULATIONS, Model, spatial_formulation
 from artiplan.instances import generate_spatial_instance
 from artiplan.pddl.parser import parse_domain, parse_problem
 
 
 def test_every_3d_model_has_exactly_one_formulation() -> None:
-    assert set(SPATIAL_FORMULATIONS) == set(SpatialModel)
-    for model in SpatialModel:
+    assert set(SPATIAL_FORMULATIONS) == set(Model.spatial_models())
+    for model in Model.spatial_models():
         assert spatial_formulation(model).model is model
 
 
-@pytest.mark.parametrize("model", list(SpatialModel))
-def test_static_facts_and_round_trip(model: SpatialModel) -> None:
+@pytest.mark.parametrize("model", list(Model.spatial_models()))
+def test_static_facts_and_round_trip(model: Model) -> None:
     made = spatial_formulation(model)
     instance = generate_spatial_instance(model, 5, 2)
     text = made.problem_text(instance)
@@ -31,7 +31,7 @@ def test_static_facts_and_round_trip(model: SpatialModel) -> None:
         counts[atom.predicate] = counts.get(atom.predicate, 0) + 1
     assert counts["compose"] == 24 * 6
     assert counts[made.state_predicate] == 5
-    if model is SpatialModel.CONDITIONAL3D:
+    if model is Model.CONDITIONAL3D:
         assert counts["affected"] == 5 * 5  # n(n+1)/2 downstream + n(n-1)/2 upstream
         assert ":conditional-effects" in domain.requirements
     else:

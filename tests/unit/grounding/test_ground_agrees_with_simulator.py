@@ -58,7 +58,7 @@ def _walk(domain: Domain, problem: Problem, steps: int, seed: int) -> int:
     return checked
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 @pytest.mark.parametrize("variant", list(Variant))
 def test_formulations(model: Model, variant: Variant) -> None:
     instance = generate_instance(model, 3, 90, 4, variant)

@@ -22,7 +22,7 @@ from artiplan.model import Grid
 
 
 def test_same_seed_same_bytes(tmp_path: Path) -> None:
-    for model in Model:
+    for model in Model.planar():
         a = write_instance_files(generate_instance(model, 7, 30, 11), tmp_path / "a")
         b = write_instance_files(generate_instance(model, 7, 30, 11), tmp_path / "b")
         for name in ("domain.pddl", "problem.pddl", "instance.json"):
@@ -78,7 +78,7 @@ def test_cap_suite_cells() -> None:
 
 
 def test_write_suite_and_failure_leaves_nothing(tmp_path: Path) -> None:
-    instances = [generate_instance(m, 3, 90, 1) for m in Model]
+    instances = [generate_instance(m, 3, 90, 1) for m in Model.planar()]
     paths = write_suite(instances, tmp_path / "suite")
     assert [p.name for p in paths] == [i.name for i in instances]
     assert sorted(f.name for f in paths[0].iterdir()) == [

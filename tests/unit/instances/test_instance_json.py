@@ -16,7 +16,7 @@ from artiplan.instances import Instance, generate_instance, load_instance, save_
 
 @settings(max_examples=40, deadline=None)
 @given(
-    model=st.sampled_from(list(Model)),
+    model=st.sampled_from(list(Model.planar())),
     variant=st.sampled_from(list(Variant)),
     joints=st.integers(1, 8),
     step=st.sampled_from([10, 30, 45, 60, 90, 120, 180, 360]),

@@ -9,7 +9,7 @@ import pytest
 
 from artiplan.cli.main import main
 from artiplan.errors import InputError
-from artiplan.formulations import SpatialModel
+from artiplan.formulations import Model
 from artiplan.instances import (
     SpatialInstance,
     generate_spatial_instance,
@@ -24,20 +24,20 @@ def _files(root: Path) -> list[str]:
 
 
 def test_same_seed_same_bytes_and_the_same_task_in_both_models(tmp_path: Path) -> None:
-    a = generate_spatial_instance(SpatialModel.BASIC3D, 5, 4)
-    b = generate_spatial_instance(SpatialModel.CONDITIONAL3D, 5, 4)
+    a = generate_spatial_instance(Model.BASIC3D, 5, 4)
+    b = generate_spatial_instance(Model.CONDITIONAL3D, 5, 4)
     assert (a.initial, a.goal) == (b.initial, b.goal)
     assert a.initial != a.goal
     assert a.name == "basic3d-j05-s090-seed4"
     write_instance_files(a, tmp_path / "one")
-    write_instance_files(generate_spatial_instance(SpatialModel.BASIC3D, 5, 4), tmp_path / "two")
+    write_instance_files(generate_spatial_instance(Model.BASIC3D, 5, 4), tmp_path / "two")
     for name in ("domain.pddl", "problem.pddl", "instance.json"):
         assert (tmp_path / "one" / name).read_bytes() == (tmp_path / "two" / name).read_bytes()
-    assert generate_spatial_instance(SpatialModel.BASIC3D, 5, 5).initial != a.initial
+    assert generate_spatial_instance(Model.BASIC3D, 5, 5).initial != a.initial
 
 
 def test_json_round_trip_through_load_task(tmp_path: Path) -> None:
-    instance = generate_spatial_instance(SpatialModel.CONDITIONAL3D, 3, 2)
+    instance = generate_spatial_instance(Model.CONDITIONAL3D, 3, 2)
     write_instance_files(instance, tmp_path / "t")
     loaded = load_task(tmp_path / "t" / "instance.json")
     assert isinstance(loaded, SpatialInstance)
@@ -50,7 +50,7 @@ def test_json_round_trip_through_load_task(tmp_path: Path) -> None:
 
 
 def _document(**changes: object) -> str:
-    document = json.loads(generate_spatial_instance(SpatialModel.BASIC3D, 2, 1).to_json())
+    document = json.loads(generate_spatial_instance(Model.BASIC3D, 2, 1).to_json())
     for dotted, value in changes.items():
         table = document
         *path, last = dotted.split("__")

@@ -53,7 +53,7 @@ def test_configuration_png(tmp_path: Path) -> None:
 def test_robustness_png_draws_both_models(tmp_path: Path) -> None:
     rows = [
         TrialRow(model, noise, 10, 10 - int(noise), noise, noise, 0.5, 0)
-        for model in Model
+        for model in Model.planar()
         for noise in (0.0, 2.0, 4.0)
     ]
     path = tmp_path / "robustness.png"

@@ -11,7 +11,7 @@ from PIL import Image
 
 from artiplan.cli.main import main
 from artiplan.exact.spatial import SpatialOptimum, spatial_optimum
-from artiplan.formulations import Model, SpatialModel, spatial_formulation
+from artiplan.formulations import Model, spatial_formulation
 from artiplan.instances import (
     SpatialInstance,
     generate_instance,
@@ -22,7 +22,7 @@ from artiplan.model import SpatialTurn
 from artiplan.render.spatial import Pose3, plan_frames, plan_gif, shapes_png
 
 
-def _turns(model: SpatialModel, joints: int, seed: int
+def _turns(model: Model, joints: int, seed: int
            ) -> tuple[SpatialInstance, SpatialOptimum, list[tuple[SpatialTurn, str]]]:
     instance = generate_spatial_instance(model, joints, seed)
     optimum = spatial_optimum(instance)
@@ -33,7 +33,7 @@ def _turns(model: SpatialModel, joints: int, seed: int
 
 
 def test_configurations_png(tmp_path: Path) -> None:
-    instance = generate_spatial_instance(SpatialModel.CONDITIONAL3D, 5, 1)
+    instance = generate_spatial_instance(Model.CONDITIONAL3D, 5, 1)
     path = tmp_path / "c.png"
     shapes_png(instance.obj, instance.initial, instance.goal, path, instance.name)
     with Image.open(path) as image:
@@ -43,8 +43,8 @@ def test_configurations_png(tmp_path: Path) -> None:
     assert (pixels.min(axis=2) < 100).mean() > 0.005  # dark chain and labels were drawn
 
 
-@pytest.mark.parametrize("model", list(SpatialModel))
-def test_the_last_frame_is_the_goal_where_the_held_sides_left_it(model: SpatialModel) -> None:
+@pytest.mark.parametrize("model", list(Model.spatial_models()))
+def test_the_last_frame_is_the_goal_where_the_held_sides_left_it(model: Model) -> None:
     instance, optimum, turns = _turns(model, 4, 2)
     frames = plan_frames(instance.obj, instance.initial, turns)
     assert len(frames) == 2 + 3 * optimum.length
@@ -60,7 +60,7 @@ def test_the_last_frame_is_the_goal_where_the_held_sides_left_it(model: SpatialM
 
 
 def test_plan_gif(tmp_path: Path) -> None:
-    instance, optimum, turns = _turns(SpatialModel.BASIC3D, 2, 1)
+    instance, optimum, turns = _turns(Model.BASIC3D, 2, 1)
     path = tmp_path / "plan.gif"
     count = plan_gif(instance.obj, instance.initial, instance.goal, turns, path)
     with Image.open(path) as image:
@@ -71,7 +71,7 @@ def test_plan_gif(tmp_path: Path) -> None:
 def test_draw_writes_the_pictures_and_refuses_bad_input(
     tmp_path: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    instance, optimum, _ = _turns(SpatialModel.CONDITIONAL3D, 2, 3)
+    instance, optimum, _ = _turns(Model.CONDITIONAL3D, 2, 3)
     folder = write_instance_files(instance, tmp_path / "task")
     plan = tmp_path / "plan.ipc"
     plan.write_text(optimum.plan.to_ipc())

@@ -31,7 +31,7 @@ def _strip_times(events: object) -> object:
     return events
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", list(Model.planar()))
 def test_injected_slip_is_detected_replanned_and_the_goal_reached(
     model: Model, planner: Planner
 ) -> None:

@@ -64,7 +64,7 @@ def test_noise_free_perception_discretises_exactly_in_both_models() -> None:
     obj = preset("three-loose").object()
     grid = Grid(90)
     config = Configuration.from_degrees((90, 180, 90), grid)
-    for model in Model:
+    for model in Model.planar():
         percept = Perception(_frame(model), grid).observe(_tags(Pose.of(obj, config), 1), None)
         assert percept.configuration == config
         assert not any(percept.ambiguous)

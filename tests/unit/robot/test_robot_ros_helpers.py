@@ -21,5 +21,5 @@ def test_both_models_read_the_same_configuration_from_noise_free_yaws() -> None:
     grid = Grid(90)
     expected = Configuration.from_degrees((90, 180, 180, 270), grid)
     yaws = [92.0, 178.0, 183.0, 268.0]
-    for model in Model:
+    for model in Model.planar():
         assert perceived_configuration(model, grid, yaws) == expected

@@ -140,7 +140,7 @@ def compare_walks(domain: Domain, problem: Problem, walks: int, length: int) -> 
 
 
 @pytest.mark.parametrize("variant", list(Variant), ids=lambda v: v.value)
-@pytest.mark.parametrize("model", list(Model), ids=lambda m: m.value)
+@pytest.mark.parametrize("model", list(Model.planar()), ids=lambda m: m.value)
 def test_generated_instances(model: Model, variant: Variant, tmp_path: Path) -> None:
     folder = write_instance_files(generate_instance(model, 3, 90, 1, variant), tmp_path / "t")
     domain = load_domain(folder / "domain.pddl")

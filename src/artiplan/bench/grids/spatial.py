@@ -17,7 +17,7 @@ MODELS = ("basic3d", "conditional3d")
 def cells(size: GridSize) -> list[GridCell]:
     """Every (model, j*, seed) 3D instance, its PDDL and its optimum where it is known."""
     from artiplan.exact.spatial import spatial_optimum
-    from artiplan.formulations import SpatialModel
+    from artiplan.formulations import Model
     from artiplan.instances import generate_spatial_instance, task_texts
 
     joints = QUICK if size.quick else JOINTS
@@ -26,7 +26,7 @@ def cells(size: GridSize) -> list[GridCell]:
     for model in MODELS:
         for count in joints:
             for seed in seeds:
-                instance = generate_spatial_instance(SpatialModel(model), count, seed)
+                instance = generate_spatial_instance(Model(model), count, seed)
                 optimum = spatial_optimum(instance)
                 domain, problem = task_texts(instance)
                 key = RunKey(f"3d-j{count:02d}", model, "exact", count, 90, seed, "")

@@ -187,7 +187,8 @@ def _ground_tasks(text: str) -> list[tuple[str, int]]:
     tasks = []
     for item in text.split(","):
         model, _, joints = item.strip().partition(":")
-        if model not in {m.value for m in Model} or not joints.isdigit() or int(joints) < 1:
+        planar = {m.value for m in Model.planar()}
+        if model not in planar or not joints.isdigit() or int(joints) < 1:
             raise InputError(f"--ground: {item!r} is not MODEL:JOINTS, e.g. conditional:20")
         tasks.append((model, int(joints)))
     return tasks
