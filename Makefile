@@ -9,7 +9,7 @@ SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 PYTEST_WORKERS ?= 2
 EGL_PACKAGES := libegl1 libgl1-mesa-dri
 
-.PHONY: setup demo test lint typecheck unit fuzz
+.PHONY: setup demo test lint typecheck unit docs fuzz
 
 $(STAMP): pyproject.toml Makefile
 	@# gringo for the ASP checks; libegl1 and libgl1-mesa-dri for MuJoCo's headless (EGL) rendering.
@@ -37,7 +37,12 @@ typecheck: setup
 unit: setup
 	$(BIN)/pytest -n $(PYTEST_WORKERS) tests
 
-test: lint typecheck unit
+# The site (docs/, mkdocs.yml) into site/; --strict: a broken link, a missing page or an
+# API reference that does not resolve fails the build.
+docs: setup
+	NO_MKDOCS_2_WARNING=1 $(BIN)/mkdocs build --strict --quiet
+
+test: lint typecheck docs unit
 
 # The long fuzz run (README, "Fuzzing"); the short one (200 cases) is part of `make test`.
 FUZZ_CASES  ?= 5000

@@ -1,8 +1,9 @@
-"""The README's layer table is the architecture: every import in ``src/`` points down it.
+"""The layer table is the architecture: every import in ``src/`` points down it.
 
-Each row of the table (README "Layout") is a layer; a module may import its own package,
-packages in its own row, and packages in rows above. Imports inside functions and under
-``TYPE_CHECKING`` count too: a lazy import that runs upward is still an upward arrow.
+Each row of the table (``docs/explanation/layout.md``, the site's "Layout") is a layer; a
+module may import its own package, packages in its own row, and packages in rows above.
+Imports inside functions and under ``TYPE_CHECKING`` count too: a lazy import that runs
+upward is still an upward arrow.
 """
 
 from __future__ import annotations
@@ -13,14 +14,13 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 SOURCE = ROOT / "src" / "artiplan"
+LAYOUT = ROOT / "docs" / "explanation" / "layout.md"
 
 
 def layer_table() -> list[set[str]]:
-    """The README's layer rows, bottom first, as sets of top-level package names."""
-    text = (ROOT / "README.md").read_text(encoding="utf-8")
-    section = text.split("## Layout", 1)[1].split("\n## ", 1)[0]
+    """The layout page's layer rows, bottom first, as sets of top-level package names."""
     rows: list[set[str]] = []
-    for line in section.splitlines():
+    for line in LAYOUT.read_text(encoding="utf-8").splitlines():
         if not line.startswith("| `artiplan."):
             continue
         first_cell = line.split("|")[1]
@@ -64,7 +64,7 @@ def test_every_package_is_in_the_table_once() -> None:
     packages = {
         owner(path) for path in SOURCE.glob("*") if path.suffix == ".py" or path.is_dir()
     } - {"__init__", "__pycache__", "py"}
-    assert packages == set(listed), f"not in the README table: {packages - set(listed)}"
+    assert packages == set(listed), f"not in {LAYOUT.name}'s table: {packages - set(listed)}"
 
 
 def test_imports_point_down_the_table() -> None:
@@ -78,7 +78,7 @@ def test_imports_point_down_the_table() -> None:
         for target in imported_packages(path.read_text(encoding="utf-8"), parts):
             if rank[target] > rank[here]:
                 upward.append(f"{path.relative_to(ROOT)} imports artiplan.{target}")
-    assert not upward, "imports running up the README's layer table:\n" + "\n".join(upward)
+    assert not upward, f"imports running up {LAYOUT.name}'s table:\n" + "\n".join(upward)
 
 
 def test_the_checker_sees_every_form_of_import() -> None:

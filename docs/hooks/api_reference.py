@@ -1,0 +1,62 @@
+"""MkDocs hook: one Python API page per row of the layer table, made at build time.
+
+The rows of the table in ``explanation/layout.md`` are the packages (a new package adds
+one row there, and ``tests/unit/test_layers.py`` insists that every package has one), so
+each package gets its reference page, rendered from its docstrings by mkdocstrings,
+without anyone listing it twice.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+from typing import Any
+
+LAYOUT = "explanation/layout.md"
+INDEX = "reference/api/index.md"
+
+
+def layer_rows(text: str) -> list[tuple[list[str], str]]:
+    """(module names, concern) of each row of the layer table, bottom first."""
+    rows = []
+    for line in text.splitlines():
+        if line.startswith("| `artiplan."):
+            cells = line.split("|")
+            rows.append((re.findall(r"`(artiplan\.\w+)`", cells[1]), cells[2].strip()))
+    return rows
+
+
+def _page(modules: list[str]) -> str:
+    title = ", ".join(f"`{m}`" for m in modules)
+    body = "\n".join(f"::: {m}\n    options:\n      show_submodules: true\n" for m in modules)
+    return f"# {title}\n\n{body}"
+
+
+def api_pages(layout_text: str) -> dict[str, str]:
+    """Page path → markdown: the index (top layer first) and one page per row."""
+    rows = layer_rows(layout_text)
+    index = [
+        "# Python API\n",
+        "Generated from the docstrings (mkdocstrings), one page per layer of "
+        "[the layout](../../explanation/layout.md), the top layer first: a layer uses only "
+        "those below it.\n",
+        "| package | concern |\n| --- | --- |",
+    ]
+    pages: dict[str, str] = {}
+    for modules, concern in reversed(rows):
+        name = modules[0].removeprefix("artiplan.")
+        pages[f"reference/api/{name}.md"] = _page(modules)
+        names = ", ".join(f"`{m}`" for m in modules)
+        index.append(f"| [{names}]({name}.md) | {concern} |")
+    pages[INDEX] = "\n".join(index) + "\n"
+    return pages
+
+
+def on_files(files: Any, config: Any) -> Any:
+    """Add the generated API pages to the site's files."""
+    from mkdocs.structure.files import File
+
+    layout = Path(config["docs_dir"], LAYOUT).read_text(encoding="utf-8")
+    for path, content in api_pages(layout).items():
+        files.append(File.generated(config, path, content=content))
+    return files

@@ -1,0 +1,89 @@
+site_name: artiplan
+site_description: Automated planning for robot manipulation of articulated objects
+docs_dir: docs
+site_dir: site
+strict: true
+exclude_docs: |
+  hooks/
+
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - navigation.indexes
+    - content.code.copy
+  palette:
+    primary: indigo
+
+hooks:
+  - docs/hooks/cli_reference.py
+  - docs/hooks/api_reference.py
+
+plugins:
+  - search
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [src]
+          options:
+            docstring_style: sphinx
+            show_source: false
+            show_root_heading: true
+            members_order: source
+            filters: ["!^_"]
+            heading_level: 2
+
+markdown_extensions:
+  - admonition
+  - tables
+  - toc:
+      permalink: true
+  - pymdownx.superfences
+  - pymdownx.highlight
+  - pymdownx.details
+
+validation:
+  nav:
+    omitted_files: info
+    not_found: warn
+  links:
+    not_found: warn
+    anchors: warn
+    unrecognized_links: warn
+
+nav:
+  - Home: index.md
+  - Tutorials:
+      - First plan in one minute: tutorials/first-plan.md
+      - The robot loop: tutorials/robot-loop.md
+      - The robot loop in physics: tutorials/physics.md
+      # --- nav slots for the pages of issues 18-22 (the lead uncomments each as it merges;
+      # --- commented out because `mkdocs build --strict` fails on a missing file) ---
+      # - Driving it from ROS 2: ros.md                      # issue 18, artiplan.ros
+  - How-to guides:
+      - Generate instances and suites: how-to/generate.md
+      - Validate plans: how-to/validate.md
+      - Reproduce the paper's figures: how-to/reproduce-paper.md
+      - Use artiplan from unified-planning: how-to/unified-planning.md
+      - Add a planner, formulation, arm, suite: how-to/extend.md
+      - Fuzz the commands: how-to/fuzz.md
+      # - Depth perception: depth-perception.md              # issue 20, artiplan.perception
+      # - Ropes (physics): rope.md                           # issue 21
+      # - Landmarks: landmarks.md                            # issue 22
+  - Reference:
+      - Command line: reference/cli.md
+      - Exit codes: reference/exit-codes.md
+      - File formats: reference/file-formats.md
+      - Output files: reference/output-files.md
+      - Planners: reference/planners.md
+      - Solving and supported PDDL: reference/solving.md
+      - Python API: reference/api/index.md
+      # - OWL ontology: ontology.md                          # issue 19, artiplan.ontology
+  - Explanation:
+      - The two models: explanation/models.md
+      - Exactness: explanation/exactness.md
+      - Joint limits: explanation/joint-limits.md
+      - Ropes: explanation/ropes.md
+      - Multi-dimensional joints (3D): explanation/spatial.md
+      - Limits and bad values: explanation/limits.md
+      - "Layout: the layers": explanation/layout.md
