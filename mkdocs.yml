@@ -18,6 +18,7 @@ theme:
 hooks:
   - docs/hooks/cli_reference.py
   - docs/hooks/api_reference.py
+  - docs/hooks/examples.py
 
 plugins:
   - search
@@ -78,6 +79,7 @@ nav:
       - Planners: reference/planners.md
       - Solving and supported PDDL: reference/solving.md
       - Python API: reference/api/index.md
+      - Long examples: reference/examples.md
       # - OWL ontology: ontology.md                          # issue 19, artiplan.ontology
   - Explanation:
       - The two models: explanation/models.md
