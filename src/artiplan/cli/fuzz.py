@@ -30,7 +30,7 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--jobs", type=argtype(values.jobs), default=2,
                         help="cases run at once (default 2)")
     parser.add_argument("--timeout", type=SECONDS, default=10.0,
-                        help="solve --timeout of each case (default 10)")
+                        help="solve --timeout (CPU seconds) of each case (default 10)")
     parser.add_argument("--memory", type=MEGABYTES, default=2000,
                         help="address-space cap of every process, MB (default 2000)")
     parser.add_argument("--budget", type=SECONDS, metavar="S",

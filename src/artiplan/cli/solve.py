@@ -69,7 +69,8 @@ def add_parser(subparsers: Any) -> None:
         help="builtin heuristic instead of the engine's own: %(choices)s",
     )
     parser.add_argument("--timeout", type=SECONDS, default=300.0,
-                        help="seconds, > 0 and finite (default 300)")
+                        help="CPU seconds, > 0 and finite (default 300); the built-in "
+                        "planner stops at as many wall-clock seconds too")
     parser.add_argument("--memory", type=MEGABYTES, help="memory limit in MB (≥ 1)")
     parser.add_argument("-o", "--output", help="also write the plan to this file (atomically)")
     parser.add_argument("--json", action="store_true", help="print status, plan and stats as JSON")

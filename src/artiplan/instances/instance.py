@@ -131,12 +131,7 @@ def instance_from_json(text: str, source: str = "<string>") -> Instance:
     """Parse instance JSON; malformed text or fields raise InputError naming ``source``."""
     document = read_json(text, source)
     read = FieldReader(source)
-    if read.get(document, "format", str, "") != FORMAT:
-        raise read.fail(f"not an artiplan instance (format must be {FORMAT!r})")
-    version = read.get(document, "version", int, "")
-    if version not in (VERSION, LIMITS_VERSION):
-        raise read.fail(f"unsupported instance version {version} (this artiplan reads "
-                        f"{VERSION} and {LIMITS_VERSION})")
+    version = read.version(document, FORMAT, (VERSION, LIMITS_VERSION), "instance")
     if version == VERSION and "limits" in document:
         raise read.fail(f"limits need instance version {LIMITS_VERSION}")
     try:

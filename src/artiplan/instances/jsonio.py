@@ -79,6 +79,19 @@ class FieldReader:
             raise self.fail(f"field {where + '.' if where else ''}{key} has the wrong type")
         return value
 
+    def version(self, document: Any, form: str, versions: tuple[int, ...], kind: str) -> int:
+        """The document's version, once its ``format`` is ``form`` and the version one of
+        ``versions``; ``kind`` names the file in errors (``instance``, ``3D instance``)."""
+        if self.get(document, "format", str, "") != form:
+            article = "an" if kind[0] in "aeiou" else "a"
+            raise self.fail(f"not {article} {kind.replace('instance', 'artiplan instance')} "
+                            f"(format must be {form!r})")
+        version: int = self.get(document, "version", int, "")
+        if version not in versions:
+            raise self.fail(f"unsupported {kind} version {version} (this artiplan reads "
+                            f"{' and '.join(map(str, versions))})")
+        return version
+
     def articulated_object(self, document: Any) -> ArticulatedObject:
         """The object of ``document["object"]``: link lengths, base, name."""
         table = self.get(document, "object", dict, "")

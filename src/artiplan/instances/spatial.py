@@ -147,12 +147,7 @@ def spatial_from_json(text: str, source: str = "<string>") -> SpatialInstance:
     """Parse 3D instance JSON; malformed text or fields raise InputError naming ``source``."""
     document = read_json(text, source)
     read = FieldReader(source)
-    if read.get(document, "format", str, "") != FORMAT:
-        raise read.fail(f"not a 3D artiplan instance (format must be {FORMAT!r})")
-    version = read.get(document, "version", int, "")
-    if version != VERSION:
-        raise read.fail(f"unsupported 3D instance version {version} (this artiplan reads "
-                        f"{VERSION})")
+    read.version(document, FORMAT, (VERSION,), "3D instance")
     try:
         model = Model.parse(read.get(document, "model", str, ""), spatial=True)
         check_spatial_step(read.get(document, "step", int, ""))

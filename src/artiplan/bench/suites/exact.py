@@ -45,7 +45,8 @@ class ExactOptions:
     cap: str = option(DEFAULT_CAP, "comma-separated LINKSxSTEP CAP-style chains: exact against "
                       f"admissible A*, each as its own process (default {DEFAULT_CAP}; 'none' "
                       "skips them)")
-    timeout: float = option(60.0, "seconds per run of a CAP-style row", parse=values.seconds)
+    timeout: float = option(60.0, "CPU and wall seconds per run of a CAP-style row",
+                            parse=values.seconds)
     memory: int = option(3000, "megabytes per run of a CAP-style row", parse=values.megabytes)
 
 

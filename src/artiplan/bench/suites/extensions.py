@@ -32,7 +32,8 @@ class ExtensionsOptions(SweepOptions):
     seeds: int = option(2, "instances per cell, seeds 1..N (default 2; --quick: 1)",
                         parse=values.count)
     optimum_timeout: float | None = option(None, "cutoff of the optimal reference runs "
-                                           "(default 60 s; --quick 20 s)", parse=values.seconds)
+                                           "in CPU seconds (default 60; --quick 20)",
+                                           parse=values.seconds)
     memory: int = option(4000, "memory limit per run in MB (default 4000)",
                          parse=values.megabytes)
 

@@ -38,7 +38,7 @@ class PlannerOptions:
     quick: bool = option(False, "a small subset of every part")
     grid: str = option("both", choices=("paper", "cap", "both", "none"))
     seeds: int = option(1, "instances per cell, seeds 1..N", parse=values.count)
-    timeout: float = option(300.0, "seconds per run", parse=values.seconds)
+    timeout: float = option(300.0, "cutoff in CPU seconds per run", parse=values.seconds)
     search: str = option("default", "builtin search (default)")
     no_fd: bool = option(False, "builtin only (no ratios)")
     max_joints: int | None = option(None, "skip larger cells", parse=values.count)
