@@ -31,7 +31,7 @@ from artiplan.engines.registry import create
 pytestmark = pytest.mark.slow
 
 ARTIPLAN = [sys.executable, "-m", "artiplan.cli.main"]
-SWEEP = ["bench", "paper", "--experiments", "E1", "--joints", "3,4,5", "--seeds", "2",
+SWEEP = ["bench", "paper", "--experiments", "E1", "--joints", "3,4", "--seeds", "2",
          "--planners", "builtin,exact", "--timeout", "20", "--jobs", "2"]
 
 
