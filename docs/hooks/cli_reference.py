@@ -67,8 +67,9 @@ def _option_rows(parser: argparse.ArgumentParser) -> list[str]:
         if action.help == argparse.SUPPRESS:
             continue
         meaning = _help_text(action, parser)
-        if action.choices is not None and not isinstance(action, argparse._SubParsersAction):
-            meaning += f" (one of: {', '.join(f'`{c}`' for c in action.choices)})"
+        choices = [str(c) for c in action.choices or ()]
+        if choices and not all(c in meaning for c in choices):  # unless the help lists them
+            meaning += f" (one of: {', '.join(f'`{c}`' for c in choices)})"
         rows.append(f"| {_flags(action)} | {_escape(meaning)} | {_default(action)} |")
     return rows
 

@@ -27,7 +27,8 @@ def add_parser(subparsers: Any) -> None:
         "demo",
         help="the robot loop on the 7-link object: plan, execute with a slip, replan, reach",
     )
-    parser.add_argument("-o", "--output", default="artiplan-demo", metavar="DIR")
+    parser.add_argument("-o", "--output", default="artiplan-demo", metavar="DIR",
+                        help="output directory, written all or nothing (default artiplan-demo)")
     parser.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
     parser.add_argument(
         "--physics",

@@ -35,7 +35,8 @@ class CapOptions(SweepOptions):
                                             parse=joints_list)
     steps: tuple[int, ...] | None = option(None, "keep only these g* (degrees) of the grid",
                                            parse=step_list)
-    variant: str = option("exact", choices=("exact", "paper"))
+    variant: str = option("exact", "formulation variant (default exact)",
+                          choices=("exact", "paper"))
 
 
 def render(runs: Sequence[RunRecord], cutoff: float) -> str:

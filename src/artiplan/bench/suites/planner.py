@@ -36,7 +36,8 @@ class PlannerOptions:
     """The options of ``bench planner``."""
 
     quick: bool = option(False, "a small subset of every part")
-    grid: str = option("both", choices=("paper", "cap", "both", "none"))
+    grid: str = option("both", "grid cells to race on: the paper's, the CAP-style ones, both "
+                       "(default) or none", choices=("paper", "cap", "both", "none"))
     seeds: int = option(1, "instances per cell, seeds 1..N", parse=values.count)
     timeout: float = option(300.0, "cutoff in CPU seconds per run", parse=values.seconds)
     search: str = option("default", "builtin search (default)")

@@ -28,8 +28,10 @@ DEFAULT_PLANNERS = "fd-lama-first,fd-lama,lpg,bfws,siw,builtin,exact"
 class PlannersOptions(CommandPlannerOptions):
     """The options of ``bench planners``."""
 
-    model: str = option("conditional", choices=("basic", "conditional"))
-    variant: str = option("exact", choices=("exact", "paper"))
+    model: str = option("conditional", "model of the task (default conditional)",
+                        choices=("basic", "conditional"))
+    variant: str = option("exact", "formulation variant (default exact)",
+                          choices=("exact", "paper"))
     joints: int = option(5, "joints (default 5)", parse=values.count)
     step: int = option(90, "angle step in degrees (default 90)", parse=values.angle_step)
     seeds: int = option(5, "instances, seeds 1..N (default 5)", parse=values.count)
