@@ -84,6 +84,7 @@ nav:
   - Explanation:
       - The two models: explanation/models.md
       - Exactness: explanation/exactness.md
+      - The physics world: explanation/physics.md
       - Joint limits: explanation/joint-limits.md
       - Ropes: explanation/ropes.md
       - Multi-dimensional joints (3D): explanation/spatial.md
