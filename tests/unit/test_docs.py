@@ -114,19 +114,30 @@ def test_the_cli_reference_names_every_command_and_option() -> None:
                 assert f"`{flag}" in page, f"{title} {flag} is not in the CLI reference"
 
 
+def _constants(node: ast.AST) -> set[int]:
+    """The integer constants an expression can evaluate to (``0 if ok else 1`` gives both)."""
+    if isinstance(node, ast.Constant) and isinstance(node.value, int):
+        return {node.value}
+    if isinstance(node, ast.IfExp):
+        return _constants(node.body) | _constants(node.orelse)
+    return set()
+
+
 def _returned_codes() -> set[int]:
-    """Every exit code ``artiplan`` returns: the error classes' and those of ``cli/main.py``."""
-    codes: set[int] = set()
+    """Every exit code ``artiplan`` returns: the error classes', the constants the command
+    modules return, and ``solve``'s status table."""
+    from artiplan.cli.solve import EXIT_CODES
+
+    codes = set(EXIT_CODES.values())
     errors = ast.parse((ROOT / "src" / "artiplan" / "errors.py").read_text(encoding="utf-8"))
     for node in ast.walk(errors):
         if isinstance(node, ast.Assign) and any(
                 isinstance(t, ast.Name) and t.id == "exit_code" for t in node.targets):
-            assert isinstance(node.value, ast.Constant)
-            codes.add(node.value.value)
-    main = ast.parse((ROOT / "src" / "artiplan" / "cli" / "main.py").read_text(encoding="utf-8"))
-    for node in ast.walk(main):
-        if isinstance(node, ast.Return) and isinstance(node.value, ast.Constant):
-            codes.add(node.value.value)
+            codes |= _constants(node.value)
+    for path in sorted((ROOT / "src" / "artiplan" / "cli").glob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.Return) and node.value is not None:
+                codes |= _constants(node.value)
     return codes
 
 
@@ -136,5 +147,5 @@ def test_every_exit_code_is_on_the_exit_code_page() -> None:
                   for n in row.split("/")}
     documented |= {int(n) for n in re.findall(r"\bwith (\d+)\b", page)}
     returned = _returned_codes()
-    assert {2, 3, 70, 130, 143} <= returned  # the reader above found the codes
+    assert {0, 1, 2, 3, 4, 6, 70, 130, 143} <= returned  # the reader found the codes
     assert returned <= documented, f"undocumented exit codes: {sorted(returned - documented)}"
