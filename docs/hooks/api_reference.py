@@ -28,7 +28,10 @@ def layer_rows(text: str) -> list[tuple[list[str], str]]:
 
 def _page(modules: list[str]) -> str:
     title = ", ".join(f"`{m}`" for m in modules)
-    body = "\n".join(f"::: {m}\n    options:\n      show_submodules: true\n" for m in modules)
+    # One module: the page title is its heading; several: each keeps its own.
+    root = "true" if len(modules) > 1 else "false"
+    body = "\n".join(f"::: {m}\n    options:\n      show_submodules: true\n"
+                     f"      show_root_heading: {root}\n" for m in modules)
     return f"# {title}\n\n{body}"
 
 
@@ -60,3 +63,15 @@ def on_files(files: Any, config: Any) -> Any:
     for path, content in api_pages(layout).items():
         files.append(File.generated(config, path, content=content))
     return files
+
+
+#: A Sphinx role before a code span, as the docstrings write cross-references
+#: (``:class:`Model```, ``:meth:`~Formulation.decode_state```): mkdocstrings prints the
+#: role as text, so it is dropped, and the ``~`` (Sphinx's "last name only") with it.
+_ROLE = re.compile(r":(?:class|meth|func|data|mod|attr|exc|obj|const):(<code[^>]*>)~?")
+
+
+def on_page_content(html: str, page: Any, config: Any, files: Any) -> str:
+    """Drop the Sphinx roles that the docstrings' cross-references print as text."""
+    del page, config, files
+    return _ROLE.sub(r"\1", html)
