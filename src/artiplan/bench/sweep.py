@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, TextIO
 
@@ -130,6 +131,25 @@ def resolve_planners(requested: tuple[str, ...] | None, default: tuple[str, ...]
         if not verdict.usable:
             raise InputError(f"planner {name} cannot run here: {verdict.reason}")
     return requested
+
+
+@dataclass(frozen=True, slots=True)
+class SweepStart:
+    """What a sweeping suite starts from: its worker count, its planners, and each named
+    command planner's registry options (as a :class:`Task` carries them)."""
+
+    jobs: int
+    planners: tuple[str, ...]
+    options: dict[str, tuple[tuple[str, str], ...]]
+
+
+def start_sweep(options: SweepOptions, default: tuple[str, ...], log: TextIO) -> SweepStart:
+    """Check the options every sweep shares (before anything is written) and choose the
+    planners: those of ``--planners``, or the usable ones of ``default``."""
+    jobs = check_sweep(options)
+    named = named_planners(options)
+    planners = resolve_planners(options.planners, default, log, named)
+    return SweepStart(jobs, planners, planner_options(named))
 
 
 def sweep(

@@ -69,19 +69,14 @@ def run(options: CapOptions, log: TextIO) -> str:
     """Run the grid, then write ``report.md`` (nothing for stdout)."""
     from artiplan.bench.experiments import key_of, write_instances
     from artiplan.bench.sweep import (
-        check_sweep,
-        named_planners,
-        planner_options,
-        resolve_planners,
+        start_sweep,
         sweep_with_optima,
     )
     from artiplan.fileio import atomic_write_text
     from artiplan.formulations import Model, Variant
     from artiplan.instances import cap_suite
 
-    jobs = check_sweep(options)
-    named = named_planners(options)
-    planners = resolve_planners(options.planners, DEFAULT_PLANNERS, log, named)
+    start = start_sweep(options, DEFAULT_PLANNERS, log)
     if options.seeds < 1:
         raise InputError(f"--seeds must be at least 1, got {options.seeds}")
     try:
@@ -100,9 +95,9 @@ def run(options: CapOptions, log: TextIO) -> str:
     output.mkdir(exist_ok=True)
     (output / "instances").mkdir(exist_ok=True)
     texts = write_instances(instances, output / "instances")
-    keys = [key_of(i, "cap", p) for i in instances for p in planners]
-    runs = sweep_with_optima(keys, texts, output, timeout, planner_options(named),
-                             resume=options.resume, jobs=jobs,
+    keys = [key_of(i, "cap", p) for i in instances for p in start.planners]
+    runs = sweep_with_optima(keys, texts, output, timeout, start.options,
+                             resume=options.resume, jobs=start.jobs,
                              dask_address=options.dask, stream=log,
                              retry_errors=options.retry_errors)
     atomic_write_text(output / "report.md", render(runs, timeout))

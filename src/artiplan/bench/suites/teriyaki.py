@@ -114,17 +114,12 @@ def _tasks(data: Path, problem_files: Sequence[Path], planners: Sequence[str],
 def run(options: TeriyakiOptions, log: TextIO) -> str:
     """Run the planners on every domain_m_0 problem; write results.csv and report.md."""
     from artiplan.bench.sweep import (
-        check_sweep,
-        named_planners,
-        planner_options,
-        resolve_planners,
+        start_sweep,
         sweep,
     )
     from artiplan.fileio import atomic_write_text
 
-    jobs = check_sweep(options)
-    named = named_planners(options)
-    planners = resolve_planners(options.planners, DEFAULT_PLANNERS, log, named)
+    start = start_sweep(options, DEFAULT_PLANNERS, log)
     data = options.data
     if not (data / "domains" / "domain_m_0.pddl").exists():
         raise InputError("the data set has no domains/domain_m_0.pddl", file=str(data))
@@ -136,10 +131,10 @@ def run(options: TeriyakiOptions, log: TextIO) -> str:
     if not problem_files:
         raise InputError("the data set has no problems/p*.pddl", file=str(data))
     timeout = options.timeout if options.timeout is not None else 60.0
-    tasks = _tasks(data, problem_files, planners, timeout, planner_options(named))
+    tasks = _tasks(data, problem_files, start.planners, timeout, start.options)
     output = options.output
     output.mkdir(exist_ok=True)
-    runs = sweep(tasks, output / "results.csv", resume=options.resume, jobs=jobs,
+    runs = sweep(tasks, output / "results.csv", resume=options.resume, jobs=start.jobs,
                  dask_address=options.dask, stream=log, label="runs",
                  columns=TERIYAKI_COLUMNS, retry_errors=options.retry_errors)
     atomic_write_text(output / "report.md", render(runs, timeout))
