@@ -36,6 +36,7 @@ plugins:
 
 markdown_extensions:
   - admonition
+  - attr_list
   - tables
   - toc:
       permalink: true
