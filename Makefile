@@ -44,7 +44,7 @@ docs: setup
 
 test: lint typecheck docs unit
 
-# The long fuzz run (README, "Fuzzing"); the short one (200 cases) is part of `make test`.
+# The long fuzz run (docs/how-to/fuzz.md); the short one (200 cases) is part of `make test`.
 FUZZ_CASES  ?= 5000
 FUZZ_SEED   ?= 1
 FUZZ_BUDGET ?= 10800
