@@ -69,7 +69,9 @@ def add_parser(subparsers: Any) -> None:
         help="builtin heuristic instead of the engine's own: %(choices)s",
     )
     parser.add_argument("--timeout", type=SECONDS, default=300.0,
-                        help="seconds, > 0 and finite (default 300)")
+                        help="CPU seconds, > 0 and finite (default 300)")
+    parser.add_argument("--wall-timeout", type=SECONDS, metavar="SECONDS",
+                        help="also limit wall-clock seconds (default: none of its own)")
     parser.add_argument("--memory", type=MEGABYTES, help="memory limit in MB (≥ 1)")
     parser.add_argument("-o", "--output", help="also write the plan to this file (atomically)")
     parser.add_argument("--json", action="store_true", help="print status, plan and stats as JSON")
@@ -167,7 +169,8 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     if mismatch is not None:  # first, so that a surprising status below is explained
         print(f"artiplan: warning: {problem}: {mismatch}", file=sys.stderr)
     planner = registry.create(args.planner, **_planner_options(args))
-    limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.timeout, memory_mb=args.memory)
+    limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.wall_timeout,
+                    memory_mb=args.memory)
     with tempfile.TemporaryDirectory(prefix="artiplan-solve-input-") as tmp:
         files = [_readable_again(path, text, Path(tmp) / name) for path, text, name in
                  zip((domain, problem), texts, ("domain.pddl", "problem.pddl"), strict=True)]

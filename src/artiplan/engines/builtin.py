@@ -24,6 +24,7 @@ from artiplan.errors import (
 )
 from artiplan.plan import Plan, PlanStep
 from artiplan.search.common import (
+    Clock,
     Progress,
     SearchLimits,
     SearchStatus,
@@ -96,16 +97,12 @@ class BuiltinPlanner:
         from artiplan.grounding.reachability import GroundingTimeout
         from artiplan.search.costs import adapt_costs
 
-        seconds = [s for s in (limits.cpu_seconds, limits.wall_seconds) if s is not None]
-        search_limits = SearchLimits(
-            seconds=min(seconds) if seconds else None,
-            memory_mb=limits.memory_mb,
-            started=started,
-        )
+        search_limits = search_limits_for(limits, started, cpu_started)
         stats: dict[str, float | int | str] = {"search": self.search, "heuristic": self.heuristic}
         try:
-            deadline = None if search_limits.seconds is None else started + search_limits.seconds
-            task = ground(domain, problem, deadline)
+            deadline = None if search_limits.seconds is None else (
+                search_limits.start + search_limits.seconds)
+            task = ground(domain, problem, deadline, search_limits.clock.now)
             stats.update(task.stats)
             spec = SEARCHES[self.search]
             heuristic = HEURISTICS[self.heuristic](adapt_costs(task, spec.costs))
@@ -168,6 +165,15 @@ class BuiltinPlanner:
             stats=dict(stats or {}),
             optimal=optimal,
         )
+
+
+def search_limits_for(limits: Limits, started: float, cpu_started: float) -> SearchLimits:
+    """The search's limits for a run's: CPU seconds when a CPU limit is given (the default,
+    as Fast Downward counts), with the wall limit, if any, on top; else wall seconds."""
+    if limits.cpu_seconds is not None:
+        return SearchLimits(limits.cpu_seconds, limits.memory_mb, cpu_started, Clock.CPU,
+                            limits.wall_seconds, started)
+    return SearchLimits(limits.wall_seconds, limits.memory_mb, started, Clock.WALL)
 
 
 def _check(domain: Domain, problem: Problem, plan: Plan) -> None:

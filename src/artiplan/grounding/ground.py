@@ -11,7 +11,7 @@ initial numeric values when the problem has a metric (Fast Downward's rule).
 from __future__ import annotations
 
 import time
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import replace
 
 from artiplan.errors import UnsolvableError
@@ -27,6 +27,7 @@ from artiplan.grounding.normalize import (
 )
 from artiplan.grounding.reachability import (
     Fact,
+    GroundingTimeout,
     Reachability,
     build_rules,
     effect_key_variables,
@@ -60,9 +61,13 @@ def _with_goal_action(task: NormalTask) -> tuple[NormalTask, bool]:
 
 
 class _Builder:
-    def __init__(self, task: NormalTask, reach: Reachability) -> None:
+    def __init__(self, task: NormalTask, reach: Reachability, deadline: float | None = None,
+                 clock: Callable[[], float] = time.perf_counter) -> None:
         self.task = task
         self.reach = reach
+        self.deadline = deadline
+        self.clock = clock
+        self.work = 0
         fluent = sorted(
             f for f in reach.facts if f[0] in task.fluent_predicates and not f[0].startswith("@a")
         )
@@ -165,6 +170,7 @@ class _Builder:
             stratum = self.task.strata.get(axiom.predicate, 0)
             cond = axiom.condition
             for values in self.reach.axiom_bindings[xi]:
+                self.tick()
                 pre = self.atom_mask(cond.atoms, index, values, strict=True)
                 neg = self.atom_mask(cond.negated, index, values, strict=False)
                 head = self.bit[(axiom.predicate, *values[: len(axiom.parameters)])]
@@ -174,6 +180,12 @@ class _Builder:
                     continue
                 found[Axiom(pre, neg, head, stratum)] = None
         return list(found)
+
+    def tick(self) -> None:
+        """GroundingTimeout once the deadline has passed (the clock read every 256 calls)."""
+        self.work += 1
+        if not self.work & 0xFF and self.deadline is not None and self.clock() > self.deadline:
+            raise GroundingTimeout
 
     def operators(self) -> list[Operator]:
         ops: list[Operator] = []
@@ -186,6 +198,7 @@ class _Builder:
             ]
             cond = action.precondition
             for values in self.reach.action_bindings[ai]:
+                self.tick()
                 pre = self.atom_mask(cond.atoms, index, values, strict=True)
                 neg = self.atom_mask(cond.negated, index, values, strict=False)
                 assert pre is not None and neg is not None
@@ -290,17 +303,20 @@ def _goal_masks(task: NormalTask, builder: _Builder) -> tuple[int, int]:
     return condition
 
 
-def ground(domain: Domain, problem: Problem, deadline: float | None = None) -> Task:
+def ground(domain: Domain, problem: Problem, deadline: float | None = None,
+           clock: Callable[[], float] = time.perf_counter) -> Task:
     """Normalize and ground a parsed task; raises UnsolvableError if the goal is unreachable.
 
-    ``deadline`` (a ``time.perf_counter()`` value) stops the fixpoint with GroundingTimeout.
+    ``deadline`` (a reading of ``clock``: the wall clock by default, or
+    :func:`time.process_time`) stops the fixpoint and the instantiation of the operators with
+    GroundingTimeout.
     """
     started = time.perf_counter()
     normal, _compiled = _with_goal_action(normalize(domain, problem))
     normalized = time.perf_counter()
-    reach = explore(normal, build_rules(normal), deadline)
+    reach = explore(normal, build_rules(normal), deadline, clock)
     explored = time.perf_counter()
-    builder = _Builder(normal, reach)
+    builder = _Builder(normal, reach, deadline, clock)
     axioms = builder.axioms()
     derived = builder.mask_of(normal.strata)
     if axioms:

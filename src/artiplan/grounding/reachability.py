@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from artiplan.grounding.normalize import Conjunction, NormalAction, NormalTask
@@ -206,6 +206,7 @@ class _Explorer:
         # One join can enumerate millions of bindings (a forall over many objects), so the
         # deadline is also checked as the joins work, not only between facts.
         self.deadline: float | None = None
+        self.clock: Callable[[], float] = time.perf_counter
         self.work = 0
         for rule in rules:
             for i, (pred, _) in enumerate(rule.body):
@@ -239,7 +240,7 @@ class _Explorer:
         for fact in candidates:
             self.work += 1
             if not self.work & 0xFFF and self.deadline is not None and (
-                    time.perf_counter() > self.deadline):
+                    self.clock() > self.deadline):
                 raise GroundingTimeout
             if any(fact[p + 1] != val for p, val in required):
                 continue
@@ -269,8 +270,10 @@ class _Explorer:
                 return False
         return True
 
-    def run(self, rules: list[Rule], deadline: float | None = None) -> Reachability:
+    def run(self, rules: list[Rule], deadline: float | None = None,
+            clock: Callable[[], float] = time.perf_counter) -> Reachability:
         self.deadline = deadline
+        self.clock = clock
         for rule in rules:
             # A rule without body atoms (no parameters, no positive precondition) fires once.
             if not rule.body and self.passes(rule.filters, []):
@@ -278,7 +281,7 @@ class _Explorer:
         processed = 0
         while self.queue:
             processed += 1
-            if deadline is not None and not processed % 512 and time.perf_counter() > deadline:
+            if deadline is not None and not processed % 512 and clock() > deadline:
                 raise GroundingTimeout
             fact = self.queue.popleft()
             # The fact counts as processed before the join, so a rule using it twice works.
@@ -336,9 +339,11 @@ class _Explorer:
             self.add(_instantiate(atom, eindex, values))
 
 
-def explore(task: NormalTask, rules: list[Rule], deadline: float | None = None) -> Reachability:
-    """Run the fixpoint from the initial facts; GroundingTimeout past ``deadline``."""
-    return _Explorer(task, rules).run(rules, deadline)
+def explore(task: NormalTask, rules: list[Rule], deadline: float | None = None,
+            clock: Callable[[], float] = time.perf_counter) -> Reachability:
+    """Run the fixpoint from the initial facts; GroundingTimeout past ``deadline`` (a
+    reading of ``clock``)."""
+    return _Explorer(task, rules).run(rules, deadline, clock)
 
 
 def _ground_atom(args: tuple[_Arg, ...], pred: str, values: tuple[str, ...]) -> Fact:

@@ -25,13 +25,55 @@ class SearchStatus(enum.Enum):
     MEMOUT = "memout"
 
 
+class Clock(enum.Enum):
+    """What a time limit counts: this process's CPU seconds, or the wall clock."""
+
+    CPU = "cpu"
+    WALL = "wall"
+
+    def now(self) -> float:
+        """The clock's reading (:func:`time.process_time` or :func:`time.perf_counter`)."""
+        return time.process_time() if self is Clock.CPU else time.perf_counter()
+
+
 @dataclass(frozen=True, slots=True)
 class SearchLimits:
-    """Time (seconds of wall clock from ``started``) and memory (MB of peak RSS) budgets."""
+    """Time (``seconds`` on ``clock`` from its reading ``started``) and memory (MB of
+    resident memory) budgets; ``wall_seconds`` optionally caps the wall clock as well, from
+    ``wall_started``. ``started`` defaults to the clock's reading now."""
 
     seconds: float | None = None
     memory_mb: float | None = None
-    started: float = field(default_factory=time.perf_counter)
+    started: float | None = None
+    clock: Clock = Clock.WALL
+    wall_seconds: float | None = None
+    wall_started: float = field(default_factory=time.perf_counter)
+
+    def __post_init__(self) -> None:
+        if self.started is None:
+            object.__setattr__(self, "started", self.clock.now())
+
+    @property
+    def start(self) -> float:
+        """``started`` (always set after construction)."""
+        return self.started if self.started is not None else 0.0
+
+    def elapsed(self) -> float:
+        """Seconds on ``clock`` since ``started``."""
+        return self.clock.now() - self.start
+
+    def remaining(self) -> float | None:
+        """Seconds left on the tighter of the limits, or None without a time limit."""
+        left = [] if self.seconds is None else [self.seconds - self.elapsed()]
+        if self.wall_seconds is not None:
+            left.append(self.wall_seconds - (time.perf_counter() - self.wall_started))
+        return min(left) if left else None
+
+    def window(self, seconds: float) -> SearchLimits:
+        """Limits for a phase of at most ``seconds`` more on the same clock, within these."""
+        left = self.remaining()
+        budget = seconds if left is None else min(seconds, left)
+        return SearchLimits(budget, self.memory_mb, clock=self.clock)
 
 
 @dataclass(frozen=True, slots=True)
@@ -82,18 +124,22 @@ class Budget:
         self.period = period
         self._calls = 0
         self._next_report = time.perf_counter() + 2.0
+        self._now = limits.clock.now
         self._deadline = (
-            limits.started + limits.seconds if limits.seconds is not None else float("inf")
+            limits.start + limits.seconds if limits.seconds is not None else float("inf")
         )
+        self._wall_deadline = (
+            limits.wall_started + limits.wall_seconds
+            if limits.wall_seconds is not None else float("inf"))
 
     def elapsed(self) -> float:
-        """Seconds since the limits' start."""
-        return time.perf_counter() - self.limits.started
+        """Seconds since the limits' start, on their clock."""
+        return self._now() - self.limits.start
 
     def exceeded(self, counters: Mapping[str, float | int] | None = None) -> SearchStatus | None:
-        """TIMEOUT or MEMOUT when a limit is exceeded (memory read every ``period`` calls)."""
-        now = time.perf_counter()
-        if now > self._deadline:
+        """TIMEOUT or MEMOUT when a limit is exceeded (memory and the wall clock read every
+        ``period`` calls)."""
+        if self._now() > self._deadline:
             return SearchStatus.TIMEOUT
         self._calls += 1
         if self._calls % self.period:
@@ -102,15 +148,17 @@ class Budget:
 
     def check(self, counters: Mapping[str, float | int] | None = None) -> SearchStatus | None:
         """Check the limits now."""
-        now = time.perf_counter()
         limits = self.limits
-        if now > self._deadline:
+        if self._now() > self._deadline:
+            return SearchStatus.TIMEOUT
+        wall = time.perf_counter()
+        if wall > self._wall_deadline:
             return SearchStatus.TIMEOUT
         if limits.memory_mb is not None and current_memory_mb() > limits.memory_mb:
             return SearchStatus.MEMOUT
-        if counters is not None and now >= self._next_report:
-            self._next_report = now + 2.0
-            self.progress(self.engine, {**counters, "seconds": round(now - limits.started, 2)})
+        if counters is not None and wall >= self._next_report:
+            self._next_report = wall + 2.0
+            self.progress(self.engine, {**counters, "seconds": round(self.elapsed(), 2)})
         return None
 
 

@@ -1,13 +1,13 @@
 """The satisficing search for general classical tasks: LAMA's first iteration, then a
 short cost-bounded improvement.
 
-1. lazy greedy best-first search (:mod:`artiplan.search.lazy`) with h_FF and its helpful
-   actions as preferred operators, h on costs plus one (``GUIDANCE``: zero-cost actions are
-   not free for the heuristic, and a unit-cost task is unchanged), as in Richter &
-   Westphal's LAMA;
+1. LAMA's first iteration (:mod:`artiplan.search.lama`): lazy greedy best-first search
+   alternating h_FF and the landmark count, both on unit costs, with h_FF's helpful actions
+   as preferred operators, as Fast Downward's lama-first;
 2. lazy weighted A* (w = 5, then 3, 2, 1, restarting on each new plan, g in the real
-   costs) bounded by the incumbent's cost, for as long as the first search took (between
-   0.1 s and 1 s, within the limits);
+   costs) bounded by the incumbent's cost, with h_FF on costs plus one (``GUIDANCE``:
+   zero-cost actions are not free for the heuristic, and a unit-cost task is unchanged),
+   for as long as the first search took (between 0.1 s and 1 s, within the limits);
 3. action elimination (never raises the cost: it keeps a subsequence).
 
 The status is the first search's; the plan is the cheapest found.
@@ -15,13 +15,12 @@ The status is the first search's; the plan is the cheapest found.
 
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 
 from artiplan.grounding.task import Operator, SuccessorGenerator, Task
-from artiplan.search import lazy
+from artiplan.search import lama, lazy
 from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
-from artiplan.search.costs import CostType, adapt_costs, plan_cost
+from artiplan.search.costs import CostType, adapt_costs, is_unit_cost, plan_cost
 from artiplan.search.heuristics import Heuristic
 from artiplan.search.heuristics.ff import HFF
 from artiplan.search.postprocess import eliminate_actions
@@ -39,6 +38,12 @@ IMPROVEMENT = (1.0, 0.1, 1.0)
 def guidance(task: Task) -> Heuristic:
     """The heuristic the default builds for a general task: h_FF on ``GUIDANCE`` costs."""
     return HFF(adapt_costs(task, GUIDANCE))
+
+
+def first_guidance(task: Task, heuristic: Heuristic) -> Heuristic:
+    """h_FF for LAMA's first iteration, on unit costs (``heuristic`` itself on a unit-cost
+    task, where the cost types agree)."""
+    return heuristic if is_unit_cost(task) else HFF(adapt_costs(task, CostType.ONE))
 
 
 def improve(
@@ -70,22 +75,20 @@ def improve(
 
 def improvement_window(started: float, limits: SearchLimits,
                        share: tuple[float, float, float] = IMPROVEMENT) -> SearchLimits | None:
-    """The improvement phase's limits: ``factor`` times the time spent since ``started``,
-    clamped to [``low``, ``high``] seconds (``share``) and to what the limits leave; None
-    when nothing is left."""
+    """The improvement phase's limits: ``factor`` times the time spent since ``started``
+    (a reading of the limits' clock), clamped to [``low``, ``high``] seconds (``share``) and
+    to what the limits leave; None when nothing is left."""
     factor, low, high = share
-    budget = min(high, max(low, factor * (time.perf_counter() - started)))
-    if limits.seconds is not None:
-        budget = min(budget, limits.seconds - (time.perf_counter() - limits.started))
-    return SearchLimits(budget, limits.memory_mb) if budget > 0 else None
+    window = limits.window(min(high, max(low, factor * (limits.clock.now() - started))))
+    return window if window.seconds is not None and window.seconds > 0 else None
 
 
 def search(
     task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
 ) -> SearchResult:
-    """A first plan from lazy greedy search with ``heuristic``, improved for a moment."""
-    started = time.perf_counter()
-    first = lazy.search(task, heuristic, limits, progress)
+    """A first plan from LAMA's first iteration, improved for a moment with ``heuristic``."""
+    started = limits.clock.now()
+    first = lama.search(task, first_guidance(task, heuristic), limits, progress)
     if first.status is not SearchStatus.SOLVED or first.plan is None:
         return first
     best = eliminate_actions(task, first.plan, seconds=0.5)
@@ -97,4 +100,4 @@ def search(
         expansions += more_expansions
         evaluations += more_evaluations
     return replace(first, plan=best, expansions=expansions, evaluations=evaluations,
-                   stats={"first_plan_cost": plan_cost(first.plan)})
+                   stats={**first.stats, "first_plan_cost": plan_cost(first.plan)})

@@ -10,7 +10,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from artiplan.grounding.task import Task
-from artiplan.search import alternation, anytime, astar, general, lazy, satisficing
+from artiplan.search import alternation, anytime, astar, general, lama, lazy, satisficing
 from artiplan.search.common import Progress, SearchLimits, SearchResult
 from artiplan.search.costs import CostType
 from artiplan.search.heuristics import Heuristic
@@ -65,6 +65,11 @@ SEARCHES: dict[str, SearchSpec] = {
     "lazy": SearchSpec(
         lazy_first, "hff", "lazy greedy best-first with preferred operators (first plan)",
         general.GUIDANCE,
+    ),
+    "lama-first": SearchSpec(
+        lama.search, "hff",
+        "LAMA's first iteration: lazy greedy alternating h_FF and LM-count, preferred "
+        "operators, boost 1000", CostType.ONE,
     ),
     "general": SearchSpec(
         general.search, "hff",

@@ -22,7 +22,6 @@ optimum with the improvement phase, 1.13 without it.
 
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 
 from artiplan.grounding.task import Task
@@ -63,7 +62,7 @@ def articulated(
 ) -> SearchResult:
     """A first plan from the alternation search, improved for a moment; the status is the
     first search's."""
-    started = time.perf_counter()
+    started = limits.clock.now()
     first = alternation.search(task, heuristic, limits, progress)
     if first.status is not SearchStatus.SOLVED or first.plan is None:
         return first

@@ -8,6 +8,7 @@ from typing import Protocol
 from artiplan.grounding.task import Task
 from artiplan.search.heuristics.ff import HFF
 from artiplan.search.heuristics.goalcount import Blind, GoalCount
+from artiplan.search.heuristics.lmcount import LMCount, LMSum
 from artiplan.search.heuristics.projection import ProjectionMax, ProjectionSum
 from artiplan.search.heuristics.relaxed import HAdd, HMax
 
@@ -44,6 +45,8 @@ HEURISTICS: dict[str, Callable[[Task], Heuristic]] = {
     "hmax": HMax,
     "hadd": HAdd,
     "hff": HFF,
+    "lmcount": LMCount,
+    "lmsum": LMSum,
     "goalcount": GoalCount,
     "blind": Blind,
 }
