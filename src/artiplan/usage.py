@@ -6,6 +6,7 @@ planners, the benchmarks). ``children`` counts only children that were waited fo
 
 from __future__ import annotations
 
+import os
 import resource
 import time
 
@@ -25,3 +26,21 @@ def cpu_seconds(*, children: bool = False) -> float:
         usage = resource.getrusage(resource.RUSAGE_CHILDREN)
         total += usage.ru_utime + usage.ru_stime
     return total
+
+
+def current_memory_mb() -> float:
+    """Current resident set size of this process, in MB (from /proc; else the peak)."""
+    try:
+        with open("/proc/self/statm", encoding="ascii") as handle:
+            pages = int(handle.read().split()[1])
+    except (OSError, ValueError, IndexError):
+        return peak_memory_mb()
+    return pages * resource.getpagesize() / (1024.0 * 1024.0)
+
+
+def physical_memory_mb() -> float | None:
+    """The machine's physical memory in MB, or None where the system does not say."""
+    try:
+        return os.sysconf("SC_PHYS_PAGES") * os.sysconf("SC_PAGE_SIZE") / (1024.0 * 1024.0)
+    except (ValueError, OSError, AttributeError):
+        return None

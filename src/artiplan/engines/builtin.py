@@ -33,10 +33,14 @@ from artiplan.search.common import (
 )
 from artiplan.search.heuristics import HEURISTICS
 from artiplan.search.registry import SEARCHES
+from artiplan.usage import physical_memory_mb
 
 if TYPE_CHECKING:
     from artiplan.pddl.syntax import Domain, Problem
 
+#: Without a memory limit of its own a run stops at this share of the physical memory, so
+#: that a huge task ends as a memout instead of swapping the machine.
+DEFAULT_MEMORY_SHARE = 0.5
 #: What a registered engine's outcome means for the planner. NO_PLAN_BELOW_BOUND is missing
 #: on purpose: only the bounded phases inside an engine return it.
 _STATUS = {
@@ -102,7 +106,8 @@ class BuiltinPlanner:
         try:
             deadline = None if search_limits.seconds is None else (
                 search_limits.start + search_limits.seconds)
-            task = ground(domain, problem, deadline, search_limits.clock.now)
+            task = ground(domain, problem, deadline, search_limits.clock.now,
+                          search_limits.memory_mb)
             stats.update(task.stats)
             spec = SEARCHES[self.search]
             heuristic = HEURISTICS[self.heuristic](adapt_costs(task, spec.costs))
@@ -170,10 +175,18 @@ class BuiltinPlanner:
 def search_limits_for(limits: Limits, started: float, cpu_started: float) -> SearchLimits:
     """The search's limits for a run's: CPU seconds when a CPU limit is given (the default,
     as Fast Downward counts), with the wall limit, if any, on top; else wall seconds."""
+    memory = limits.memory_mb if limits.memory_mb is not None else default_memory_mb()
     if limits.cpu_seconds is not None:
-        return SearchLimits(limits.cpu_seconds, limits.memory_mb, cpu_started, Clock.CPU,
+        return SearchLimits(limits.cpu_seconds, memory, cpu_started, Clock.CPU,
                             limits.wall_seconds, started)
-    return SearchLimits(limits.wall_seconds, limits.memory_mb, started, Clock.WALL)
+    return SearchLimits(limits.wall_seconds, memory, started, Clock.WALL)
+
+
+def default_memory_mb() -> float | None:
+    """The memory limit of a run that names none: :data:`DEFAULT_MEMORY_SHARE` of the
+    machine's physical memory (None where the system does not say)."""
+    physical = physical_memory_mb()
+    return None if physical is None else DEFAULT_MEMORY_SHARE * physical
 
 
 def _check(domain: Domain, problem: Problem, plan: Plan) -> None:

@@ -35,6 +35,7 @@ from artiplan.grounding.reachability import (
 )
 from artiplan.grounding.task import CondEffect, EffectGroup, Operator, Task
 from artiplan.pddl.syntax import Atom, Domain, Problem, Term, Variable
+from artiplan.usage import current_memory_mb
 
 #: Name of the compiled operator that reaches a disjunctive or quantified goal.
 GOAL_ACTION = "@goal"
@@ -62,11 +63,13 @@ def _with_goal_action(task: NormalTask) -> tuple[NormalTask, bool]:
 
 class _Builder:
     def __init__(self, task: NormalTask, reach: Reachability, deadline: float | None = None,
-                 clock: Callable[[], float] = time.perf_counter) -> None:
+                 clock: Callable[[], float] = time.perf_counter,
+                 memory_mb: float | None = None) -> None:
         self.task = task
         self.reach = reach
         self.deadline = deadline
         self.clock = clock
+        self.memory_mb = memory_mb
         self.work = 0
         fluent = sorted(
             f for f in reach.facts if f[0] in task.fluent_predicates and not f[0].startswith("@a")
@@ -182,10 +185,15 @@ class _Builder:
         return list(found)
 
     def tick(self) -> None:
-        """GroundingTimeout once the deadline has passed (the clock read every 256 calls)."""
+        """GroundingTimeout once the deadline has passed, MemoryError above the memory limit
+        (both read every 256 calls)."""
         self.work += 1
-        if not self.work & 0xFF and self.deadline is not None and self.clock() > self.deadline:
+        if self.work & 0xFF:
+            return
+        if self.deadline is not None and self.clock() > self.deadline:
             raise GroundingTimeout
+        if self.memory_mb is not None and current_memory_mb() > self.memory_mb:
+            raise MemoryError("memory limit reached while grounding")
 
     def operators(self) -> list[Operator]:
         ops: list[Operator] = []
@@ -304,19 +312,20 @@ def _goal_masks(task: NormalTask, builder: _Builder) -> tuple[int, int]:
 
 
 def ground(domain: Domain, problem: Problem, deadline: float | None = None,
-           clock: Callable[[], float] = time.perf_counter) -> Task:
+           clock: Callable[[], float] = time.perf_counter,
+           memory_mb: float | None = None) -> Task:
     """Normalize and ground a parsed task; raises UnsolvableError if the goal is unreachable.
 
     ``deadline`` (a reading of ``clock``: the wall clock by default, or
     :func:`time.process_time`) stops the fixpoint and the instantiation of the operators with
-    GroundingTimeout.
+    GroundingTimeout; ``memory_mb`` of resident memory stops them with MemoryError.
     """
     started = time.perf_counter()
     normal, _compiled = _with_goal_action(normalize(domain, problem))
     normalized = time.perf_counter()
-    reach = explore(normal, build_rules(normal), deadline, clock)
+    reach = explore(normal, build_rules(normal), deadline, clock, memory_mb)
     explored = time.perf_counter()
-    builder = _Builder(normal, reach, deadline, clock)
+    builder = _Builder(normal, reach, deadline, clock, memory_mb)
     axioms = builder.axioms()
     derived = builder.mask_of(normal.strata)
     if axioms:

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 
 from artiplan.grounding.normalize import Conjunction, NormalAction, NormalTask
 from artiplan.pddl.syntax import Atom, Term, Variable
+from artiplan.usage import current_memory_mb
 
 Fact = tuple[str, ...]
 # An argument of a rule atom: (True, variable index) or (False, object name).
@@ -207,6 +208,7 @@ class _Explorer:
         # deadline is also checked as the joins work, not only between facts.
         self.deadline: float | None = None
         self.clock: Callable[[], float] = time.perf_counter
+        self.memory_mb: float | None = None
         self.work = 0
         for rule in rules:
             for i, (pred, _) in enumerate(rule.body):
@@ -239,9 +241,8 @@ class _Explorer:
             candidates = self.by_pred.get(step.predicate, [])
         for fact in candidates:
             self.work += 1
-            if not self.work & 0xFFF and self.deadline is not None and (
-                    self.clock() > self.deadline):
-                raise GroundingTimeout
+            if not self.work & 0xFFF:
+                self.check()
             if any(fact[p + 1] != val for p, val in required):
                 continue
             assigned: list[int] = []
@@ -270,10 +271,19 @@ class _Explorer:
                 return False
         return True
 
+    def check(self) -> None:
+        """GroundingTimeout past the deadline, MemoryError above the memory limit."""
+        if self.deadline is not None and self.clock() > self.deadline:
+            raise GroundingTimeout
+        if self.memory_mb is not None and current_memory_mb() > self.memory_mb:
+            raise MemoryError("memory limit reached while grounding")
+
     def run(self, rules: list[Rule], deadline: float | None = None,
-            clock: Callable[[], float] = time.perf_counter) -> Reachability:
+            clock: Callable[[], float] = time.perf_counter,
+            memory_mb: float | None = None) -> Reachability:
         self.deadline = deadline
         self.clock = clock
+        self.memory_mb = memory_mb
         for rule in rules:
             # A rule without body atoms (no parameters, no positive precondition) fires once.
             if not rule.body and self.passes(rule.filters, []):
@@ -281,8 +291,8 @@ class _Explorer:
         processed = 0
         while self.queue:
             processed += 1
-            if deadline is not None and not processed % 512 and clock() > deadline:
-                raise GroundingTimeout
+            if not processed % 512:
+                self.check()
             fact = self.queue.popleft()
             # The fact counts as processed before the join, so a rule using it twice works.
             self.by_pred.setdefault(fact[0], []).append(fact)
@@ -340,10 +350,11 @@ class _Explorer:
 
 
 def explore(task: NormalTask, rules: list[Rule], deadline: float | None = None,
-            clock: Callable[[], float] = time.perf_counter) -> Reachability:
+            clock: Callable[[], float] = time.perf_counter,
+            memory_mb: float | None = None) -> Reachability:
     """Run the fixpoint from the initial facts; GroundingTimeout past ``deadline`` (a
-    reading of ``clock``)."""
-    return _Explorer(task, rules).run(rules, deadline, clock)
+    reading of ``clock``), MemoryError above ``memory_mb`` of resident memory."""
+    return _Explorer(task, rules).run(rules, deadline, clock, memory_mb)
 
 
 def _ground_atom(args: tuple[_Arg, ...], pred: str, values: tuple[str, ...]) -> Fact:

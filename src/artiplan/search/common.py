@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import enum
-import resource
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -103,13 +102,8 @@ def peak_memory_mb() -> float:
 
 
 def current_memory_mb() -> float:
-    """Current resident set size, in MB (from /proc; falls back to the peak)."""
-    try:
-        with open("/proc/self/statm", encoding="ascii") as handle:
-            pages = int(handle.read().split()[1])
-    except (OSError, ValueError, IndexError):
-        return peak_memory_mb()
-    return pages * resource.getpagesize() / (1024.0 * 1024.0)
+    """Current resident set size, in MB (measured by :mod:`artiplan.usage`)."""
+    return usage.current_memory_mb()
 
 
 class Budget:
