@@ -68,6 +68,9 @@ def add_parser(subparsers: Any) -> None:
         "--heuristic", choices=RegistryChoices(_heuristics), metavar="NAME",
         help="builtin heuristic instead of the engine's own: %(choices)s",
     )
+    parser.add_argument("--anytime", action="store_true",
+                        help="builtin: improve the plan until the time limit "
+                        "(search default-anytime)")
     parser.add_argument("--timeout", type=SECONDS, default=300.0,
                         help="CPU seconds, > 0 and finite (default 300)")
     parser.add_argument("--wall-timeout", type=SECONDS, metavar="SECONDS",
@@ -99,6 +102,8 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
     if args.planner == "builtin":
         if args.search:
             options["search"] = args.search
+        elif args.anytime:
+            options["search"] = "default-anytime"
         if args.heuristic:
             options["heuristic"] = args.heuristic
         if not args.quiet:
@@ -108,8 +113,9 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
         from artiplan.engines.registry import planner_names
         from artiplan.errors import InputError
 
-        if args.search or args.heuristic:
-            raise InputError("--search and --heuristic apply to the builtin planner only")
+        if args.search or args.heuristic or args.anytime:
+            raise InputError("--search, --heuristic and --anytime apply to the builtin "
+                             "planner only")
         commands = command_options(args.planner_cmd or (), args.plan_glob or (),
                                    planner_names())
         if args.planner in commands.named:

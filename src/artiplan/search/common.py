@@ -122,6 +122,12 @@ class Budget:
         self._deadline = (
             limits.start + limits.seconds if limits.seconds is not None else float("inf")
         )
+        # Reading CPU time is a system call (a quarter of a millisecond on a loaded VM,
+        # where the wall clock costs nanoseconds); a single thread's CPU time grows no faster
+        # than the wall clock, so it need not be read again before the wall clock has moved
+        # on by what was left.
+        self._cpu = limits.clock is Clock.CPU
+        self._next_read = 0.0
         self._wall_deadline = (
             limits.wall_started + limits.wall_seconds
             if limits.wall_seconds is not None else float("inf"))
@@ -133,7 +139,14 @@ class Budget:
     def exceeded(self, counters: Mapping[str, float | int] | None = None) -> SearchStatus | None:
         """TIMEOUT or MEMOUT when a limit is exceeded (memory and the wall clock read every
         ``period`` calls)."""
-        if self._now() > self._deadline:
+        if self._cpu:
+            wall = time.perf_counter()
+            if wall >= self._next_read:
+                left = self._deadline - self._now()
+                if left < 0:
+                    return SearchStatus.TIMEOUT
+                self._next_read = wall + left
+        elif time.perf_counter() > self._deadline:
             return SearchStatus.TIMEOUT
         self._calls += 1
         if self._calls % self.period:

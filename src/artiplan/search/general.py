@@ -101,3 +101,34 @@ def search(
         evaluations += more_evaluations
     return replace(first, plan=best, expansions=expansions, evaluations=evaluations,
                    stats={**first.stats, "first_plan_cost": plan_cost(first.plan)})
+
+
+def anytime(
+    task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
+) -> SearchResult:
+    """LAMA's anytime iterations: the first iteration, then restarting bounded lazy weighted
+    A* (w = 5, 3, 2, 1, then 1 again on each cheaper plan) until the limits stop it or a
+    bounded search exhausts the states below the incumbent's cost (then it is optimal)."""
+    first = lama.search(task, first_guidance(task, heuristic), limits, progress)
+    if first.status is not SearchStatus.SOLVED or first.plan is None:
+        return first
+    best = eliminate_actions(task, first.plan, seconds=0.5)
+    best, expansions, evaluations = improve(task, heuristic, best, limits, progress)
+    generator = SuccessorGenerator(task)
+    optimal = not best
+    while best and not optimal:
+        settings = lazy.LazySettings(weight=1.0, bound=plan_cost(best), reopen=True)
+        found = lazy.search(task, heuristic, limits, progress, settings=settings,
+                            generator=generator)
+        expansions += found.expansions
+        evaluations += found.evaluations
+        if found.status is SearchStatus.NO_PLAN_BELOW_BOUND:
+            optimal = True
+        elif found.plan is None or plan_cost(found.plan) >= plan_cost(best):
+            break  # a limit
+        else:
+            best = eliminate_actions(task, found.plan, seconds=0.2)
+            progress("anytime", {"plan_cost": plan_cost(best)})
+    return replace(first, plan=best, expansions=expansions, evaluations=evaluations,
+                   optimal=optimal,
+                   stats={**first.stats, "first_plan_cost": plan_cost(first.plan)})

@@ -71,6 +71,17 @@ SEARCHES: dict[str, SearchSpec] = {
         "LAMA's first iteration: lazy greedy alternating h_FF and LM-count, preferred "
         "operators, boost 1000", CostType.ONE,
     ),
+    "default-anytime": SearchSpec(
+        satisficing.anytime_search,
+        "projection",
+        "by the default's rule, until the limit: anytime where the projection guides, else "
+        "lama",
+    ),
+    "lama": SearchSpec(
+        general.anytime, "hff",
+        "LAMA: the first iteration, then restarting lazy weighted A* (w = 5, 3, 2, 1, 1, …) "
+        "bounded by the incumbent's cost until the limit", general.GUIDANCE,
+    ),
     "general": SearchSpec(
         general.search, "hff",
         "lazy greedy with preferred operators, then cost-bounded lazy weighted A*",

@@ -25,7 +25,7 @@ from __future__ import annotations
 from dataclasses import replace
 
 from artiplan.grounding.task import Task
-from artiplan.search import alternation, astar, general
+from artiplan.search import alternation, anytime, astar, general
 from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
 from artiplan.search.costs import plan_cost
 from artiplan.search.heuristics import Heuristic
@@ -55,6 +55,16 @@ def search(
     if projection_guides(task, heuristic):
         return articulated(task, heuristic, limits, progress)
     return general.search(task, general.guidance(task), limits, progress)
+
+
+def anytime_search(
+    task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
+) -> SearchResult:
+    """Until the limit, by the same rule: :mod:`artiplan.search.anytime` where the projection
+    guides, LAMA's anytime iterations (:func:`artiplan.search.general.anytime`) elsewhere."""
+    if projection_guides(task, heuristic):
+        return anytime.search(task, heuristic, limits, progress)
+    return general.anytime(task, general.guidance(task), limits, progress)
 
 
 def articulated(

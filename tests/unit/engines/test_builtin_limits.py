@@ -47,3 +47,26 @@ def test_tiny_memory_limit_is_a_memout_while_grounding() -> None:
                                     FIXTURES / "cap-simplified" / "p01.pddl",
                                     Limits(cpu_seconds=60.0, memory_mb=1))
     assert result.status is Status.MEMOUT
+
+
+def test_cpu_budget_times_out_once_the_cpu_seconds_are_spent() -> None:
+    import time
+
+    from artiplan.search.common import Budget, SearchLimits, SearchStatus, no_progress
+
+    spent = Budget(SearchLimits(0.5, clock=Clock.CPU, started=time.process_time() - 1.0),
+                   no_progress, "test")
+    assert spent.exceeded() is SearchStatus.TIMEOUT
+    fresh = Budget(SearchLimits(60.0, clock=Clock.CPU), no_progress, "test")
+    assert all(fresh.exceeded() is None for _ in range(200))
+
+
+def test_anytime_flag_improves_to_a_proved_optimum(tmp_path: Path) -> None:
+    from artiplan.cli.main import main
+
+    plan = tmp_path / "plan"
+    code = main(["solve", str(FIXTURES / "depot-typed" / "domain.pddl"),
+                 str(FIXTURES / "depot-typed" / "p01.pddl"), "--anytime", "--quiet",
+                 "--timeout", "60", "-o", str(plan)])
+    assert code == 0
+    assert "; cost = 6 (optimal)" in plan.read_text(encoding="utf-8")
