@@ -11,6 +11,24 @@ from artiplan.pddl.parser import load_domain, load_problem, parse_domain, parse_
 
 FIXTURES = Path(__file__).parent / "fixtures" / "pddl"
 
+# Two independent goals; (b) needs (a) first. A useless operator makes (z).
+CHAIN = """
+(define (domain chain) (:requirements :strips)
+  (:predicates (a) (b) (c) (z))
+  (:action make-a :parameters () :precondition (and) :effect (a))
+  (:action make-b :parameters () :precondition (a) :effect (b))
+  (:action make-c :parameters () :precondition (and) :effect (c))
+  (:action make-z :parameters () :precondition (and) :effect (z)))
+"""
+
+# Painting destroys cleanliness: (painted) must come before (clean), reasonably.
+PAINT = """
+(define (domain paint) (:requirements :strips)
+  (:predicates (painted) (clean))
+  (:action paint :parameters () :precondition (and) :effect (and (painted) (not (clean))))
+  (:action wash :parameters () :precondition (and) :effect (clean)))
+"""
+
 
 def fixture_task(name: str, problem: str = "p01") -> Task:
     """The ground task of ``tests/fixtures/pddl/NAME/PROBLEM.pddl``."""

@@ -5,17 +5,7 @@ from __future__ import annotations
 from artiplan.grounding.task import SuccessorGenerator
 from artiplan.search.costs import CostType, adapt_costs
 from artiplan.search.heuristics.ff import HFF
-from search_tasks import fixture_task, text_task
-
-# Two independent goals; (b) needs (a) first. A useless operator makes (z).
-CHAIN = """
-(define (domain chain) (:requirements :strips)
-  (:predicates (a) (b) (c) (z))
-  (:action make-a :parameters () :precondition (and) :effect (a))
-  (:action make-b :parameters () :precondition (a) :effect (b))
-  (:action make-c :parameters () :precondition (and) :effect (c))
-  (:action make-z :parameters () :precondition (and) :effect (z)))
-"""
+from search_tasks import CHAIN, fixture_task, text_task
 
 
 def test_relaxed_plan_length_and_helpful_actions() -> None:

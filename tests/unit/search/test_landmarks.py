@@ -9,7 +9,7 @@ import pytest
 from artiplan.grounding.task import Task
 from artiplan.search.landmarks import LandmarkGraph, OrderingKind
 from artiplan.search.landmarks.reasonable import lama_landmarks
-from search_tasks import fixture_task, text_task
+from search_tasks import CHAIN, PAINT, fixture_task, text_task
 
 
 def names(task: Task, graph: LandmarkGraph) -> set[frozenset[str]]:
@@ -26,14 +26,6 @@ def ordering(task: Task, graph: LandmarkGraph, before: str, after: str) -> Order
     return None
 
 
-CHAIN = """
-(define (domain chain) (:requirements :strips)
-  (:predicates (a) (b) (c) (z))
-  (:action make-a :parameters () :precondition (and) :effect (a))
-  (:action make-b :parameters () :precondition (a) :effect (b))
-  (:action make-c :parameters () :precondition (and) :effect (c))
-  (:action make-z :parameters () :precondition (and) :effect (z)))
-"""
 
 
 def test_shared_preconditions_are_greedy_necessary_landmarks() -> None:
@@ -124,13 +116,6 @@ def test_domain_transition_graph_landmarks() -> None:
     assert ordering(task, graph, "(at a)", "(at b)") is not None
 
 
-# Painting destroys cleanliness: (painted) must come before (clean), reasonably.
-PAINT = """
-(define (domain paint) (:requirements :strips)
-  (:predicates (painted) (clean))
-  (:action paint :parameters () :precondition (and) :effect (and (painted) (not (clean))))
-  (:action wash :parameters () :precondition (and) :effect (clean)))
-"""
 
 
 def test_reasonable_order_when_every_achiever_deletes_the_other_goal() -> None:

@@ -7,16 +7,8 @@ import pytest
 from artiplan.grounding.task import Operator, Task
 from artiplan.search.heuristics import HEURISTICS
 from artiplan.search.heuristics.lmcount import LMCount, LMSum
-from search_tasks import cheapest_cost, fixture_task, text_task
+from search_tasks import CHAIN, PAINT, cheapest_cost, fixture_task, text_task
 
-CHAIN = """
-(define (domain chain) (:requirements :strips)
-  (:predicates (a) (b) (c) (z))
-  (:action make-a :parameters () :precondition (and) :effect (a))
-  (:action make-b :parameters () :precondition (a) :effect (b))
-  (:action make-c :parameters () :precondition (and) :effect (c))
-  (:action make-z :parameters () :precondition (and) :effect (z)))
-"""
 KEY = """
 (define (domain key) (:requirements :strips)
   (:predicates (key) (open) (spare))
@@ -70,12 +62,6 @@ def test_a_landmark_needed_again_without_achievers_is_a_dead_end() -> None:
     assert h(step(h, task.init, op(task, "drop-key"))) is None
 
 
-PAINT = """
-(define (domain paint) (:requirements :strips)
-  (:predicates (painted) (clean))
-  (:action paint :parameters () :precondition (and) :effect (and (painted) (not (clean))))
-  (:action wash :parameters () :precondition (and) :effect (clean)))
-"""
 
 
 def test_reasonable_orders_keep_an_early_landmark_future() -> None:
