@@ -19,6 +19,7 @@ from __future__ import annotations
 import heapq
 import itertools
 from dataclasses import dataclass
+from typing import Any
 
 from artiplan.grounding.task import Operator, SuccessorGenerator, Task
 from artiplan.search.common import (
@@ -36,8 +37,12 @@ from artiplan.search.heuristics.lmcount import LMCount
 
 #: The share of the time limit landmark generation may take before it stops back-chaining.
 LANDMARK_SHARE = 0.25
-#: A queued successor: (key, insertion order, parent state, operator index).
-_Entry = tuple[int, int, int, int]
+#: A queued batch: [key, insertion order, parent state, operators, position of the next].
+#: All successors of one expansion share the parent's key and come out first in, first
+#: out, so one entry stands for them all: a pop takes the next operator in place and
+#: leaves the heap alone until the batch is used up (one heap operation per expansion and
+#: queue, not per successor). The insertion order is unique, so lists compare on it at most.
+_Batch = list[Any]
 
 
 @dataclass(frozen=True, slots=True)
@@ -52,11 +57,18 @@ class _Alternation:
     """The four queues (h_FF, LM, h_FF preferred, LM preferred) and their pop counts."""
 
     def __init__(self) -> None:
-        self.heaps: list[list[_Entry]] = [[], [], [], []]
+        self.heaps: list[list[_Batch]] = [[], [], [], []]
         self.priority = [0, 0, 0, 0]
+        self.size = 0  # queued (parent, operator) pairs, over all queues
 
-    def pop(self) -> _Entry | None:
-        """The next entry of the non-empty queue popped least often (the first on ties)."""
+    def push(self, k: int, batch: _Batch) -> None:
+        """Queue a batch on queue ``k``."""
+        heapq.heappush(self.heaps[k], batch)
+        self.size += len(batch[3])
+
+    def pop(self) -> tuple[int, Operator] | None:
+        """The next (parent, operator) of the non-empty queue popped least often (the first
+        on ties)."""
         heaps, priority = self.heaps, self.priority
         best = -1
         for k in range(4):
@@ -65,7 +77,15 @@ class _Alternation:
         if best < 0:
             return None
         priority[best] += 1
-        return heapq.heappop(heaps[best])
+        self.size -= 1
+        heap = heaps[best]
+        batch = heap[0]
+        ops, position = batch[3], batch[4]
+        if position + 1 < len(ops):
+            batch[4] = position + 1
+        else:
+            heapq.heappop(heap)
+        return batch[2], ops[position]
 
     def boost(self, amount: int) -> None:
         """Favour the preferred queues for ``amount`` pops."""
@@ -73,7 +93,7 @@ class _Alternation:
         self.priority[3] -= amount
 
     def __len__(self) -> int:
-        return sum(len(h) for h in self.heaps)
+        return self.size
 
 
 def landmark_heuristic(task: Task, limits: SearchLimits) -> LMCount:
@@ -102,7 +122,6 @@ class _Run:
 
     def __init__(self, task: Task, ff: Heuristic, lm: LMCount, settings: LamaSettings) -> None:
         self.task, self.ff, self.lm, self.settings = task, ff, lm, settings
-        self.index = {id(op): i for i, op in enumerate(task.operators)}
         self.parents: dict[int, tuple[int, Operator | None]] = {}
         self.seen: set[int] = set()  # reached, dead ends included: never evaluated again
         self.queues = _Alternation()
@@ -120,30 +139,32 @@ class _Run:
 
     def expand(self, state: int, values: tuple[int, int], generator: SuccessorGenerator) -> None:
         """Queue every applicable operator of ``state`` under its values."""
-        heaps, order, index = self.queues.heaps, self.order, self.index
-        preferred = set(self.ff.preferred(state))
-        if self.settings.landmark_preferred:
-            preferred.update(self.lm.preferred(state))
+        ops = generator.applicable(state)
+        if not ops:
+            return
+        push, n = self.queues.push, next(self.order)
         h_ff, h_lm = values
-        push = heapq.heappush
-        for op in generator.applicable(state):
-            i = index[id(op)]
-            n = next(order)
-            push(heaps[0], (h_ff, n, state, i))
-            push(heaps[1], (h_lm, n, state, i))
-            if i in preferred:
-                push(heaps[2], (h_ff, n, state, i))
-                push(heaps[3], (h_lm, n, state, i))
+        push(0, [h_ff, n, state, ops, 0])
+        push(1, [h_lm, n, state, ops, 0])
+        chosen = set(self.ff.preferred(state))
+        if self.settings.landmark_preferred:
+            chosen.update(self.lm.preferred(state))
+        if chosen:
+            every = self.task.operators
+            wanted = {id(every[i]) for i in chosen}
+            preferred = [op for op in ops if id(op) in wanted]  # in generation order
+            if preferred:
+                push(2, [h_ff, n, state, preferred, 0])
+                push(3, [h_lm, n, state, preferred, 0])
 
     def next_state(self, best: list[int]) -> tuple[int, tuple[int, int]] | None:
         """The next new state off the queues, evaluated (boosting on a new best value)."""
-        ops, seen, lm = self.task.operators, self.seen, self.lm
+        seen, lm, pop = self.seen, self.lm, self.queues.pop
         while True:
-            entry = self.queues.pop()
+            entry = pop()
             if entry is None:
                 return None
-            _, _, parent, i = entry
-            op = ops[i]
+            parent, op = entry
             child = op.apply(parent)
             self.generated += 1
             if child in seen:
