@@ -36,8 +36,8 @@ def _command(planner: str, domain: Path, problem: Path, limits: Limits,
     argv = [sys.executable, "-m", "artiplan.cli.main", "solve", str(domain), str(problem),
             "--planner", planner, "--json", "--quiet"]
     if limits.cpu_seconds is not None:
-        # The built-in planner's own limit is min(CPU, wall) on the wall clock, in or out
-        # of a sandbox: --timeout gives it the cutoff, as in the benchmark's own process.
+        # The built-in planner's own limit counts CPU seconds, in or out of a sandbox:
+        # --timeout gives it the cutoff, as the sandbox's RLIMIT_CPU does to FD.
         argv += ["--timeout", f"{limits.cpu_seconds:g}"]
     if limits.memory_mb is not None:
         argv += ["--memory", str(limits.memory_mb)]

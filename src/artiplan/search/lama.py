@@ -157,13 +157,17 @@ class _Run:
                 push(2, [h_ff, n, state, preferred, 0])
                 push(3, [h_lm, n, state, preferred, 0])
 
-    def next_state(self, best: list[int]) -> tuple[int, tuple[int, int]] | None:
-        """The next new state off the queues, evaluated (boosting on a new best value)."""
+    def next_state(
+        self, best: list[int], budget: Budget
+    ) -> tuple[int, tuple[int, int]] | SearchStatus:
+        """The next new state off the queues, evaluated (boosting on a new best value); or
+        UNSOLVABLE when the queues run dry, or the limit reached meanwhile (dead ends can
+        follow each other, each an evaluation)."""
         seen, lm, pop = self.seen, self.lm, self.queues.pop
         while True:
             entry = pop()
             if entry is None:
-                return None
+                return SearchStatus.UNSOLVABLE
             parent, op = entry
             child = op.apply(parent)
             self.generated += 1
@@ -173,6 +177,9 @@ class _Run:
             lm.progress(parent, child)
             values = self.evaluate(child)
             if values is None:
+                status = budget.exceeded()
+                if status is not None:
+                    return status
                 continue
             self.parents[child] = (parent, op)
             improved = False
@@ -211,7 +218,7 @@ class _Run:
             if status is not None:
                 return self.result(status)
             self.expand(state, values, generator)
-            found = self.next_state(best)
-            if found is None:
-                return self.result(SearchStatus.UNSOLVABLE)
+            found = self.next_state(best, budget)
+            if isinstance(found, SearchStatus):
+                return self.result(found)
             state, values = found
