@@ -15,11 +15,12 @@ The status is the first search's; the plan is the cheapest found.
 
 from __future__ import annotations
 
+import time
 from dataclasses import replace
 
 from artiplan.grounding.task import Operator, SuccessorGenerator, Task
 from artiplan.search import lama, lazy
-from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
+from artiplan.search.common import Clock, Progress, SearchLimits, SearchResult, SearchStatus
 from artiplan.search.costs import CostType, adapt_costs, is_unit_cost, plan_cost
 from artiplan.search.heuristics import Heuristic
 from artiplan.search.heuristics.ff import HFF
@@ -75,19 +76,27 @@ def improve(
 
 def improvement_window(started: float, limits: SearchLimits,
                        share: tuple[float, float, float] = IMPROVEMENT) -> SearchLimits | None:
-    """The improvement phase's limits: ``factor`` times the time spent since ``started``
-    (a reading of the limits' clock), clamped to [``low``, ``high``] seconds (``share``) and
-    to what the limits leave; None when nothing is left."""
+    """The improvement phase's limits: ``factor`` times the wall-clock time spent since
+    ``started`` (a :func:`time.perf_counter` reading), clamped to [``low``, ``high``] seconds
+    (``share``) and to what the limits leave; None when nothing is left.
+
+    The window is wall-clock time, as the measured shares were (README, "Solving"): under
+    load a window in CPU seconds would be several times longer. A wall window never uses
+    more CPU seconds than its length, so it stays within a CPU limit too.
+    """
     factor, low, high = share
-    window = limits.window(min(high, max(low, factor * (limits.clock.now() - started))))
-    return window if window.seconds is not None and window.seconds > 0 else None
+    budget = min(high, max(low, factor * (time.perf_counter() - started)))
+    left = limits.remaining()
+    if left is not None:
+        budget = min(budget, left)
+    return SearchLimits(budget, limits.memory_mb, clock=Clock.WALL) if budget > 0 else None
 
 
 def search(
     task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
 ) -> SearchResult:
     """A first plan from LAMA's first iteration, improved for a moment with ``heuristic``."""
-    started = limits.clock.now()
+    started = time.perf_counter()
     first = lama.search(task, first_guidance(task, heuristic), limits, progress)
     if first.status is not SearchStatus.SOLVED or first.plan is None:
         return first

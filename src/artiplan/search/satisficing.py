@@ -22,6 +22,7 @@ optimum with the improvement phase, 1.13 without it.
 
 from __future__ import annotations
 
+import time
 from dataclasses import replace
 
 from artiplan.grounding.task import Task
@@ -72,7 +73,7 @@ def articulated(
 ) -> SearchResult:
     """A first plan from the alternation search, improved for a moment; the status is the
     first search's."""
-    started = limits.clock.now()
+    started = time.perf_counter()
     first = alternation.search(task, heuristic, limits, progress)
     if first.status is not SearchStatus.SOLVED or first.plan is None:
         return first
