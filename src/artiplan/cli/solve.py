@@ -68,9 +68,13 @@ def add_parser(subparsers: Any) -> None:
         "--heuristic", choices=RegistryChoices(_heuristics), metavar="NAME",
         help="builtin heuristic instead of the engine's own: %(choices)s",
     )
+    parser.add_argument("--anytime", action="store_true",
+                        help="builtin: improve the plan until the time limit "
+                        "(search default-anytime)")
     parser.add_argument("--timeout", type=SECONDS, default=300.0,
-                        help="CPU seconds, > 0 and finite (default 300); the built-in "
-                        "planner stops at as many wall-clock seconds too")
+                        help="CPU seconds, > 0 and finite (default 300)")
+    parser.add_argument("--wall-timeout", type=SECONDS, metavar="SECONDS",
+                        help="also limit wall-clock seconds (default: none of its own)")
     parser.add_argument("--memory", type=MEGABYTES, help="memory limit in MB (≥ 1)")
     parser.add_argument("-o", "--output", help="also write the plan to this file (atomically)")
     parser.add_argument("--json", action="store_true", help="print status, plan and stats as JSON")
@@ -98,6 +102,8 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
     if args.planner == "builtin":
         if args.search:
             options["search"] = args.search
+        elif args.anytime:
+            options["search"] = "default-anytime"
         if args.heuristic:
             options["heuristic"] = args.heuristic
         if not args.quiet:
@@ -107,8 +113,9 @@ def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
         from artiplan.engines.registry import planner_names
         from artiplan.errors import InputError
 
-        if args.search or args.heuristic:
-            raise InputError("--search and --heuristic apply to the builtin planner only")
+        if args.search or args.heuristic or args.anytime:
+            raise InputError("--search, --heuristic and --anytime apply to the builtin "
+                             "planner only")
         commands = command_options(args.planner_cmd or (), args.plan_glob or (),
                                    planner_names())
         if args.planner in commands.named:
@@ -168,7 +175,8 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     if mismatch is not None:  # first, so that a surprising status below is explained
         print(f"artiplan: warning: {problem}: {mismatch}", file=sys.stderr)
     planner = registry.create(args.planner, **_planner_options(args))
-    limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.timeout, memory_mb=args.memory)
+    limits = Limits(cpu_seconds=args.timeout, wall_seconds=args.wall_timeout,
+                    memory_mb=args.memory)
     with tempfile.TemporaryDirectory(prefix="artiplan-solve-input-") as tmp:
         files = [_readable_again(path, text, Path(tmp) / name) for path, text, name in
                  zip((domain, problem), texts, ("domain.pddl", "problem.pddl"), strict=True)]
