@@ -1,9 +1,12 @@
-"""The knowledge base: the robot's current symbolic scene, and problem generation from it.
+"""The knowledge base: the robot's scene as an OWL ontology, and problem generation from it.
 
 As in ROSPlan, the planning problem is not kept: every time the loop plans, the problem is
-regenerated from what the knowledge base currently believes (an :class:`Instance` written
-as PDDL through :mod:`artiplan.formulations`). Expected effects of a step come from the
-validator's simulator on that same PDDL, so the monitor checks the model's real semantics.
+regenerated from what the knowledge base currently believes, here by SPARQL over the
+ontology (:class:`artiplan.ontology.SceneKB`; docs/ontology.md): every belief the loop
+sets is a perception of the scene, kept, checked by the shapes and reasoned over by the
+rules. Expected effects of a step come from the validator's simulator on the same PDDL,
+so the monitor checks the model's real semantics, and are recorded in the ontology, where
+the monitor's comparison of belief and expectation is a query (:meth:`deviations`).
 
 The knowledge base also records the ground manipulations the robot found it cannot do
 where the object lies (:meth:`KnowledgeBase.exclude`); every later problem forbids them
@@ -15,32 +18,54 @@ from __future__ import annotations
 
 import tempfile
 from collections.abc import Iterable
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 from artiplan.engines.protocol import Limits, Planner, PlanResult
-from artiplan.errors import InternalError
+from artiplan.errors import InputError, InternalError
 from artiplan.formulations import Formulation, Model, Variant, formulation
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.ontology import Deviation, SceneKB, Source
 from artiplan.plan import PlanStep
 
 
-@dataclass(slots=True)
 class KnowledgeBase:
-    """The current belief (a grid configuration) and the goal, in one formulation."""
+    """The belief and the goal of one object in one formulation, held in an ontology
+    (:attr:`scene`); ``belief`` is set by the loop after each perception."""
 
-    obj: ArticulatedObject
-    grid: Grid
-    model: Model
-    goal: Configuration
-    belief: Configuration
-    variant: Variant = Variant.EXACT
-    generation: int = field(default=0)  # how many problems have been generated
-    #: The ground steps found infeasible, each with the belief it was found at.
-    excluded: dict[PlanStep, Configuration] = field(default_factory=dict)
-    _simulator: Any = field(default=None, repr=False)  # built once: the objects never change
+    def __init__(  # noqa: PLR0917 - the loop's and the ROS session's positional calls
+        self,
+        obj: ArticulatedObject,
+        grid: Grid,
+        model: Model,
+        goal: Configuration,
+        belief: Configuration,
+        variant: Variant = Variant.EXACT,
+        *,
+        source: Source = Source.LOOP,
+    ) -> None:
+        self.obj, self.grid, self.model, self.variant = obj, grid, model, variant
+        self.goal = goal
+        self.generation = 0  # how many problems have been generated
+        #: The ground steps found infeasible, each with the belief it was found at.
+        self.excluded: dict[PlanStep, Configuration] = {}
+        self._simulator: Any = None  # built once: the objects never change
+        self._expected: Any = None  # the last expected state's node in the ontology
+        first = Instance(f"robot-{model.value}-000", obj, grid, belief, goal, model, variant)
+        self.scene = SceneKB.create(first, source=source)
+
+    @property
+    def belief(self) -> Configuration:
+        """The current belief: the ontology's (each link at its latest perceived bin)."""
+        return self.scene.belief()
+
+    @belief.setter
+    def belief(self, configuration: Configuration) -> None:
+        result = self.scene.observe(configuration, Source.LOOP)
+        if not result.accepted:  # a Configuration is on the grid and whole: cannot happen
+            raise InternalError(result.report())
 
     @property
     def formulation(self) -> Formulation:
@@ -60,6 +85,7 @@ class KnowledgeBase:
             variant=self.variant,
         )
 
+    # -- exclusions: kept apart, small (pose-scoped exclusions may replace them) --------
     def exclude(self, steps: Iterable[PlanStep]) -> tuple[PlanStep, ...]:
         """Record ``steps`` as ground manipulations the robot cannot do; the new ones."""
         new = tuple(sorted({s for s in steps if s not in self.excluded}, key=str))
@@ -74,24 +100,29 @@ class KnowledgeBase:
         self.excluded = here
         return dropped
 
+    # -- problems ----------------------------------------------------------------------
     def texts(self, instance: Instance) -> tuple[str, str]:
-        """The domain and problem PDDL of ``instance``, the excluded steps forbidden (the
-        formulation's own text, byte for byte, while nothing is excluded)."""
+        """The domain and problem PDDL of ``instance`` (this knowledge base's belief and
+        goal), the problem by SPARQL over the ontology, the excluded steps forbidden (byte
+        for byte the formulation's text while nothing is excluded)."""
+        if instance.initial != self.belief or instance.goal != self.goal:
+            raise InputError(f"{instance.name} is not the knowledge base's belief and goal")
         made = self.formulation
         if not self.excluded:
-            return made.domain_text(), made.problem_text(instance)
+            return made.domain_text(), self.scene.problem_text(name=instance.name)
         from artiplan.pddl.exclusion import exclude
         from artiplan.pddl.writer import format_domain, format_problem
 
+        problem, comments = self.scene.problem(name=instance.name)
         domain, problem = exclude(
             made.domain(),
-            made.problem(instance),
+            problem,
             [(s.action, s.args) for s in sorted(self.excluded, key=str)],
         )
         note = f"{len(self.excluded)} ground actions excluded: the robot cannot do them here"
         return (
             format_domain(domain, comments=(*made.domain_comments(), note)),
-            format_problem(problem, comments=(*made.problem_comments(instance), note)),
+            format_problem(problem, comments=(*comments, note)),
         )
 
     def plan(self, planner: Planner, limits: Limits) -> tuple[Instance, PlanResult]:
@@ -106,21 +137,16 @@ class KnowledgeBase:
         return instance, replace(result, log_path=None)
 
     def expected(self, step: PlanStep) -> Configuration:
-        """The configuration ``step`` should produce from the belief (PDDL semantics).
+        """The configuration ``step`` should produce from the belief (PDDL semantics),
+        recorded in the ontology as the manipulation's expected effect.
 
         The validator's simulator applies the step to the belief's PDDL state (raising if
         it is not applicable); for the exact variant this must agree with the physical
         rotation.
         """
-        instance = Instance(
-            "robot-expected",
-            self.obj,
-            self.grid,
-            self.belief,
-            self.goal,
-            self.model,
-            self.variant,
-        )
+        belief = self.belief
+        instance = Instance("robot-expected", self.obj, self.grid, belief, self.goal,
+                            self.model, self.variant)
         made = self.formulation
         if self._simulator is None:
             from artiplan.pddl.parser import parse_domain, parse_problem
@@ -132,13 +158,19 @@ class KnowledgeBase:
             )
         atoms = self._simulator.successor(made.initial_atoms(instance), step)
         expected = made.decode_state(self.obj, self.grid, atoms)
-        physical = made.successor(self.obj, self.belief, step)
+        physical = made.successor(self.obj, belief, step)
         if self.variant is Variant.EXACT and expected != physical:
             raise InternalError(
                 f"{step}: PDDL effect {expected.degrees()} differs from the physical "
                 f"rotation {physical.degrees()}"
             )
+        self._expected = self.scene.expect(step, expected)
         return expected
+
+    def deviations(self) -> tuple[Deviation, ...]:
+        """The links whose belief differs from the last :meth:`expected` effect (a query
+        over the ontology); none before any step."""
+        return () if self._expected is None else self.scene.deviations(self._expected)
 
     @property
     def at_goal(self) -> bool:

@@ -269,7 +269,7 @@ class RobotLoop:
             self.blocked_on = kb.belief
             return self._replan(kb, reason, around=bool(new))
         event = self._act(kb, selection.chosen, selection.refusals)
-        if not event.match:
+        if kb.deviations():  # the monitor, as a query over the ontology
             return self._replan(kb, event.mismatch())
         planned.pop(selection.chosen.index)
         return planned

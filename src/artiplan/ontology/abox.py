@@ -1,0 +1,98 @@
+"""The scene's asserted facts (ABox) from artiplan's model objects: the object and its
+structure, the grid, the task, the goal. Only what is given is asserted here; what follows
+from it (connections, angle order, ``affected`` facts, bins, joint angles) the rules derive
+(``data/rules``)."""
+
+from __future__ import annotations
+
+from pyoxigraph import Quad
+
+from artiplan.formulations import Model, Variant
+from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.ontology.vocabulary import RDF_TYPE, ap, decimal, integer, scene, string
+
+OBJECT = scene("object")
+SCENE_NODE = scene("scene")
+GRID = scene("grid")
+GOAL = scene("goal")
+
+
+def scene_quads(
+    obj: ArticulatedObject,
+    grid: Grid,
+    model: Model,
+    variant: Variant,
+    *,
+    name: str,
+    seed: int | None,
+) -> list[Quad]:
+    """The scene, its object (links, joints, lengths, base) and its grid of angles."""
+    quads = [
+        Quad(SCENE_NODE, RDF_TYPE, ap("Scene")),
+        Quad(SCENE_NODE, ap("object"), OBJECT),
+        Quad(SCENE_NODE, ap("grid"), GRID),
+        Quad(SCENE_NODE, ap("taskName"), string(name)),
+        Quad(SCENE_NODE, ap("model"), string(model.value)),
+        Quad(SCENE_NODE, ap("variant"), string(variant.value)),
+        Quad(OBJECT, RDF_TYPE, ap("ArticulatedObject")),
+        Quad(OBJECT, ap("pddlName"), string(obj.name)),
+        Quad(OBJECT, ap("baseXM"), decimal(obj.base[0])),
+        Quad(OBJECT, ap("baseYM"), decimal(obj.base[1])),
+        Quad(GRID, RDF_TYPE, ap("Grid")),
+        Quad(GRID, ap("stepDeg"), integer(grid.step)),
+        Quad(GRID, ap("size"), integer(grid.size)),
+    ]
+    if seed is not None:
+        quads.append(Quad(SCENE_NODE, ap("seed"), integer(seed)))
+    for i, link in enumerate(obj.link_names()):
+        node = scene(link)
+        quads += [
+            Quad(node, RDF_TYPE, ap("ReferenceLink" if i == 0 else "Link")),
+            Quad(OBJECT, ap("hasLink"), node),
+            Quad(node, ap("linkOf"), OBJECT),
+            Quad(node, ap("index"), integer(i)),
+            Quad(node, ap("pddlName"), string(link)),
+        ]
+        if i:
+            quads.append(Quad(node, ap("lengthM"), decimal(obj.lengths[i - 1])))
+    for i, joint in enumerate(obj.joint_names(), start=1):
+        node = scene(joint)
+        quads += [
+            Quad(node, RDF_TYPE, ap("Joint")),
+            Quad(OBJECT, ap("hasJoint"), node),
+            Quad(node, ap("jointOf"), OBJECT),
+            Quad(node, ap("index"), integer(i)),
+            Quad(node, ap("pddlName"), string(joint)),
+            Quad(node, ap("upstreamLink"), scene(f"l{i - 1}")),
+            Quad(node, ap("downstreamLink"), scene(f"l{i}")),
+        ]
+    for k in range(grid.size):
+        node = scene(grid.angle_name(k))
+        quads += [
+            Quad(node, RDF_TYPE, ap("Angle")),
+            Quad(node, ap("onGrid"), GRID),
+            Quad(node, ap("index"), integer(k)),
+            Quad(node, ap("degrees"), integer(grid.degrees(k))),
+            Quad(node, ap("pddlName"), string(grid.angle_name(k))),
+        ]
+    return quads
+
+
+def state_quads(node_name: str, kind: str, configuration: Configuration) -> list[Quad]:
+    """A state of class ``kind`` (``Goal``, ``ExpectedState``) at ``configuration``'s grid
+    orientations; its bins and joint angles are the state rules' to derive."""
+    node = scene(node_name)
+    quads = [
+        Quad(node, RDF_TYPE, ap("State")),
+        Quad(node, RDF_TYPE, ap(kind)),
+        Quad(node, ap("describes"), OBJECT),
+    ]
+    for i, degrees in enumerate(configuration.degrees(), start=1):
+        o = scene(f"{node_name}-l{i}")
+        quads += [
+            Quad(node, ap("orientation"), o),
+            Quad(o, RDF_TYPE, ap("Orientation")),
+            Quad(o, ap("ofLink"), scene(f"l{i}")),
+            Quad(o, ap("valueDeg"), decimal(degrees)),
+        ]
+    return quads
