@@ -27,6 +27,7 @@ COMMANDS: dict[str, str] = {
     "draw": "artiplan.cli.draw",
     "fuzz": "artiplan.cli.fuzz",
     "generate": "artiplan.cli.generate",
+    "kb": "artiplan.cli.kb",
     "planners": "artiplan.cli.planners",
     "ros": "artiplan.cli.ros",
     "run": "artiplan.cli.run",

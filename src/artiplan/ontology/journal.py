@@ -118,6 +118,9 @@ def create(path: str | os.PathLike[str], triples: bytes, *, force: bool = False)
     except OSError as exc:
         raise InputError(f"cannot write: {exc.strerror}", file=str(where)) from None
     try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 is for secrets; this is a user file
         with os.fdopen(fd, "wb") as handle:
             handle.write(HEADER + _commit(triples, 0))
             handle.flush()

@@ -38,7 +38,7 @@ from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.ontology import abox, journal, problem, resources, shapes
 from artiplan.ontology.perception import PerceptionInput, now, perception_quads
-from artiplan.ontology.sparql import construct, solutions
+from artiplan.ontology.sparql import construct, solutions, update
 from artiplan.ontology.vocabulary import AP, RDF_TYPE, SCENE, Source, ap, scene, string
 from artiplan.pddl.syntax import Problem
 from artiplan.plan import PlanStep
@@ -180,8 +180,8 @@ class SceneKB:
         quads += [Quad(abox.OBJECT, ap("goal"), abox.GOAL),
                   *abox.state_quads("goal", "Goal", instance.goal)]
         store.extend(quads)
-        _run_structure_rules(store)
-        quads += _run_state_rules(store, abox.GOAL)
+        quads += _run_rules(store, abox.OBJECT, resources.STRUCTURE_RULES)
+        quads += _run_rules(store, abox.GOAL, resources.STATE_RULES)
         kb = cls(store, None, 0)
         first = PerceptionInput.of_configuration(instance.initial, source)
         made = kb._candidate(first)
@@ -211,7 +211,6 @@ class SceneKB:
         if not problem.select(store, "scene"):
             raise journal.CorruptKnowledgeBase("corrupted knowledge base: no scene",
                                                file=str(path))
-        _run_structure_rules(store)
         store.update(resources.text(resources.HISTORY_BELIEF_RULE))
         count = solutions(store, f"SELECT (MAX(?s) AS ?m) WHERE {{ ?p <{AP}sequence> ?s }}")
         last = next(iter(count))["m"]
@@ -271,8 +270,7 @@ class SceneKB:
                                  file=str(self._writer.path)) from None
 
     def _believe(self, node: NamedNode) -> None:
-        self.store.update(resources.text(resources.BELIEF_RULE).replace("$this",
-                                                                       f"<{node.value}>"))
+        update(self.store, resources.text(resources.BELIEF_RULE), {"this": node})
         self._belief_cache = None
 
     def observe(self, configuration: Configuration, source: Source) -> PerceptionResult:
@@ -306,7 +304,8 @@ class SceneKB:
         try:
             answer = self.store.query(sparql, prefixes=_PREFIXES)
         except SyntaxError as error:
-            raise InputError(f"SPARQL: {error.msg}") from None
+            first = str(error.msg).splitlines()[0] if error.msg else "does not parse"
+            raise InputError(f"SPARQL: {first[:160]}") from None
         if isinstance(answer, QueryBoolean):
             return QueryResult(("ask",), ((bool(answer),),))
         if isinstance(answer, QueryTriples):
@@ -346,7 +345,7 @@ class SceneKB:
             *abox.state_quads(name, "ExpectedState", configuration),
         ]
         self.store.extend(quads)
-        quads += _run_state_rules(self.store, scene(name))
+        quads += _run_rules(self.store, scene(name), resources.STATE_RULES)
         self._persist(quads)
         return scene(name)
 
@@ -385,14 +384,6 @@ def _run_rules(store: Store, node: NamedNode, rules: Iterable[str]) -> list[Quad
         store.extend(quads)
         derived += quads
     return derived
-
-
-def _run_state_rules(store: Store, node: NamedNode) -> list[Quad]:
-    return _run_rules(store, node, resources.STATE_RULES)
-
-
-def _run_structure_rules(store: Store) -> None:
-    _run_rules(store, abox.OBJECT, resources.STRUCTURE_RULES)
 
 
 def _refused_quads(perception: PerceptionInput, sequence: int,
