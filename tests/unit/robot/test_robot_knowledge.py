@@ -1,0 +1,58 @@
+"""The robot loop's knowledge base, backed by the ontology: the belief the loop sets is a
+perception of the scene, the problem comes from SPARQL, exclusions still forbid steps."""
+
+from __future__ import annotations
+
+import pytest
+
+pytest.importorskip("pyoxigraph")
+
+from artiplan.errors import InputError
+from artiplan.formulations import Model, Variant, formulation
+from artiplan.instances import Instance
+from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.plan import PlanStep
+from artiplan.robot.knowledge import KnowledgeBase
+
+GRID = Grid(90)
+OBJ = ArticulatedObject.uniform(3)
+
+
+@pytest.mark.parametrize("model", list(Model))
+def test_problems_come_from_the_ontology_and_match_the_formulation(model: Model) -> None:
+    kb = KnowledgeBase(OBJ, GRID, model, Configuration((1, 1, 1), GRID),
+                       Configuration((0, 0, 0), GRID))
+    kb.belief = Configuration((0, 3, 2), GRID)
+    assert [e.source for e in kb.scene.history()] == ["loop", "loop"]
+    instance = kb.instance()
+    domain, problem = kb.texts(instance)
+    made = formulation(model, Variant.EXACT)
+    assert (domain, problem) == (made.domain_text(), made.problem_text(instance))
+    other = Instance("other", OBJ, GRID, Configuration((2, 2, 2), GRID), kb.goal, model)
+    with pytest.raises(InputError):
+        kb.texts(other)
+
+
+def test_excluded_steps_are_forbidden_in_the_problem() -> None:
+    kb = KnowledgeBase(OBJ, GRID, Model.CONDITIONAL, Configuration((1, 1, 1), GRID),
+                       Configuration((0, 0, 0), GRID))
+    step = PlanStep("increase-angle", ("l1", "l0", "j1", "d0", "d90"))
+    assert kb.exclude([step]) == (step,)
+    domain, problem = kb.texts(kb.instance())
+    assert "1 ground actions excluded" in problem and "1 ground actions excluded" in domain
+    assert kb.forget_elsewhere() is False
+    kb.belief = Configuration((1, 0, 0), GRID)
+    assert kb.forget_elsewhere() is True and not kb.excluded
+
+
+def test_expected_effects_are_recorded_and_compared_by_query() -> None:
+    kb = KnowledgeBase(OBJ, GRID, Model.CONDITIONAL, Configuration((1, 1, 1), GRID),
+                       Configuration((0, 0, 0), GRID))
+    assert kb.deviations() == ()
+    step = PlanStep("increase-angle", ("l1", "l0", "j1", "d0", "d90"))
+    expected = kb.expected(step)
+    assert expected.degrees() == (90, 90, 90)
+    assert [d.link for d in kb.deviations()] == ["l1", "l2", "l3"]
+    kb.belief = Configuration((1, 1, 0), GRID)  # l3 did not follow
+    assert [(d.link, d.believed, d.expected) for d in kb.deviations()] == [
+        ("l3", "d0", "d90")]
