@@ -180,8 +180,8 @@ class SceneKB:
         quads += [Quad(abox.OBJECT, ap("goal"), abox.GOAL),
                   *abox.state_quads("goal", "Goal", instance.goal)]
         store.extend(quads)
-        quads += _run_rules(store, abox.OBJECT, resources.STRUCTURE_RULES)
-        quads += _run_rules(store, abox.GOAL, resources.STATE_RULES)
+        quads += run_rules(store, abox.OBJECT, resources.STRUCTURE_RULES)
+        quads += run_rules(store, abox.GOAL, resources.STATE_RULES)
         kb = cls(store, None, 0)
         first = PerceptionInput.of_configuration(instance.initial, source)
         made = kb._candidate(first)
@@ -231,13 +231,13 @@ class SceneKB:
         node = scene(f"perception-{self._sequence}")
         quads = perception_quads(perception, self._sequence)
         self.store.extend(quads)
-        quads += _run_rules(self.store, node, resources.STATE_RULES[:1])
+        quads += run_rules(self.store, node, resources.STATE_RULES[:1])
         found = shapes.violations(self.store, node)
         if found:
             for quad in quads:
                 self.store.remove(quad)
             return [], found
-        quads += _run_rules(self.store, node, resources.STATE_RULES[1:])
+        quads += run_rules(self.store, node, resources.STATE_RULES[1:])
         return quads, ()
 
     def perceive(self, perception: PerceptionInput) -> PerceptionResult:
@@ -345,7 +345,7 @@ class SceneKB:
             *abox.state_quads(name, "ExpectedState", configuration),
         ]
         self.store.extend(quads)
-        quads += _run_rules(self.store, scene(name), resources.STATE_RULES)
+        quads += run_rules(self.store, scene(name), resources.STATE_RULES)
         self._persist(quads)
         return scene(name)
 
@@ -375,8 +375,9 @@ def _new_store() -> Store:
     return store
 
 
-def _run_rules(store: Store, node: NamedNode, rules: Iterable[str]) -> list[Quad]:
-    """Run CONSTRUCT ``rules`` with ``$this`` = ``node``, adding what each derives."""
+def run_rules(store: Store, node: NamedNode, rules: Iterable[str]) -> list[Quad]:
+    """Run the CONSTRUCT ``rules`` (data file names) with ``$this`` = ``node``, adding to
+    ``store`` what each derives; the quads derived."""
     derived: list[Quad] = []
     for name in rules:
         triples = construct(store, resources.text(name), {"this": node})

@@ -8,8 +8,6 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("pyoxigraph")
-
 from artiplan.cli.main import main
 
 

@@ -14,8 +14,6 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("pyoxigraph")
-
 from artiplan.cli.main import main
 from artiplan.formulations import Model
 from artiplan.instances import Instance

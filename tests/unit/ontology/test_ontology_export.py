@@ -7,19 +7,17 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-
-pytest.importorskip("pyoxigraph")
-rdflib = pytest.importorskip("rdflib")
-
 from pyoxigraph import RdfFormat
 
 from artiplan.formulations import Model
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.ontology import LinkReading, PerceptionInput, SceneKB, Source, resources, shapes
-from artiplan.ontology.kb import _run_rules
+from artiplan.ontology.kb import run_rules
 from artiplan.ontology.perception import perception_quads
 from artiplan.ontology.vocabulary import AP, scene
+
+rdflib = pytest.importorskip("rdflib")  # the kb extra
 
 GRID = Grid(90)
 
@@ -48,7 +46,7 @@ def test_pyshacl_agrees_with_the_knowledge_base(readings: tuple[tuple[str, float
     node = scene("perception-1")
     perception = PerceptionInput(Source.TAGS, tuple(LinkReading(n, d) for n, d in readings))
     kb.store.extend(perception_quads(perception, 1))
-    _run_rules(kb.store, node, resources.STATE_RULES[:1])
+    run_rules(kb.store, node, resources.STATE_RULES[:1])
     ours = {(v.constraint, v.link) for v in shapes.violations(kb.store, node)}
     data = rdflib.Graph().parse(data=kb.export(RdfFormat.TURTLE), format="turtle")
     shapes_graph = rdflib.Graph().parse(data=resources.text("shapes.ttl"), format="turtle")

@@ -8,8 +8,6 @@ import decimal
 
 import pytest
 
-pytest.importorskip("pyoxigraph")
-
 from artiplan.errors import InputError
 from artiplan.formulations import Model
 from artiplan.instances import Instance

@@ -9,8 +9,6 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-pytest.importorskip("pyoxigraph")
-
 from artiplan.formulations import Model, Variant, formulation
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid

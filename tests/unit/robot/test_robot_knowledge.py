@@ -5,8 +5,6 @@ from __future__ import annotations
 
 import pytest
 
-pytest.importorskip("pyoxigraph")
-
 from artiplan.errors import InputError
 from artiplan.formulations import Model, Variant, formulation
 from artiplan.instances import Instance
