@@ -14,6 +14,7 @@ from artiplan.bench.suites import (
     exact,
     extensions,
     ipc,
+    kb,
     paper,
     physics,
     planner,
@@ -44,6 +45,8 @@ SUITES: dict[str, Suite[Any]] = {
                      extensions.SpatialOptions, extensions.run),
     "physics": Suite("the physics backend: reach per arm model, perception, loop figures",
                      physics.PhysicsOptions, physics.run),
+    "kb": Suite("the ontology knowledge base: accept a perception, problem by SPARQL",
+                kb.KbOptions, kb.run),
     "extensions": Suite("beyond the paper: joint limits, ropes, 3D; report, figures",
                         extensions.ExtensionsOptions, extensions.run),
 }
