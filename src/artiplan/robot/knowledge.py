@@ -27,7 +27,15 @@ from artiplan.errors import InputError, InternalError
 from artiplan.formulations import Formulation, Model, Variant, formulation
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
-from artiplan.ontology import Deviation, SceneKB, Source
+from artiplan.ontology import (
+    Deviation,
+    HistoryEntry,
+    PerceptionInput,
+    PerceptionResult,
+    QueryResult,
+    SceneKB,
+    Source,
+)
 from artiplan.plan import PlanStep
 
 
@@ -66,6 +74,25 @@ class KnowledgeBase:
         result = self.scene.observe(configuration, Source.LOOP)
         if not result.accepted:  # a Configuration is on the grid and whole: cannot happen
             raise InternalError(result.report())
+
+    # -- what the ROS knowledge node serves ---------------------------------------------
+    def perceive(self, perception: PerceptionInput) -> PerceptionResult:
+        """Check a perception and accept it (the belief follows it) or refuse it with a
+        report naming link and constraint (the belief unchanged); kept in the history."""
+        return self.scene.perceive(perception)
+
+    def query(self, sparql: str) -> QueryResult:
+        """A read-only SPARQL query over the ontology and the scene: typed rows."""
+        return self.scene.query(sparql)
+
+    def history(self) -> tuple[HistoryEntry, ...]:
+        """Every perception received, in order, accepted or refused."""
+        return self.scene.history()
+
+    def problem_text(self, model: Model | None = None, variant: Variant | None = None) -> str:
+        """The PDDL problem from the belief to the goal by SPARQL, in ``model`` and
+        ``variant`` (this knowledge base's by default), the excluded steps not forbidden."""
+        return self.scene.problem_text(model, variant)
 
     @property
     def formulation(self) -> Formulation:

@@ -54,3 +54,20 @@ def test_expected_effects_are_recorded_and_compared_by_query() -> None:
     kb.belief = Configuration((1, 1, 0), GRID)  # l3 did not follow
     assert [(d.link, d.believed, d.expected) for d in kb.deviations()] == [
         ("l3", "d0", "d90")]
+
+
+def test_the_knowledge_node_api_perceive_query_history_problem() -> None:
+    from artiplan.ontology import LinkReading, PerceptionInput, Source
+
+    kb = KnowledgeBase(OBJ, GRID, Model.BASIC, Configuration((1, 1, 1), GRID),
+                       Configuration((0, 0, 0), GRID))
+    refused = kb.perceive(PerceptionInput(Source.DEPTH, (LinkReading("l1", 90.0),)))
+    assert not refused.accepted and "l2" in refused.report()
+    assert kb.belief == Configuration((0, 0, 0), GRID)
+    seen = PerceptionInput(Source.DEPTH, tuple(LinkReading(f"l{i}", 91.0) for i in (1, 2, 3)))
+    assert kb.perceive(seen).accepted and kb.belief == Configuration((1, 1, 1), GRID)
+    assert kb.at_goal
+    assert [e.accepted for e in kb.history()] == [True, False, True]
+    assert kb.query("SELECT (COUNT(?p) AS ?n) WHERE { ?p a ap:Perception }").rows == ((3,),)
+    assert "(angle-joint d90 j1)" in kb.problem_text()  # basic: the relative angles
+    assert "(angle-joint d90 j3)" in kb.problem_text(Model.CONDITIONAL)
