@@ -37,7 +37,7 @@ from artiplan.formulations import Model, Variant
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.ontology import abox, journal, problem, resources, shapes
-from artiplan.ontology.perception import PerceptionInput, now, perception_quads
+from artiplan.ontology.perception import PerceptionInput, header_quads, perception_quads
 from artiplan.ontology.sparql import construct, solutions, update
 from artiplan.ontology.vocabulary import AP, RDF_TYPE, SCENE, Source, ap, scene, string
 from artiplan.pddl.syntax import Problem
@@ -389,18 +389,9 @@ def run_rules(store: Store, node: NamedNode, rules: Iterable[str]) -> list[Quad]
 
 def _refused_quads(perception: PerceptionInput, sequence: int,
                    found: tuple[shapes.Violation, ...]) -> list[Quad]:
-    p = scene(f"perception-{sequence}")
-    from artiplan.ontology.vocabulary import date_time, integer
-
-    return [
-        Quad(p, RDF_TYPE, ap("Perception")),
-        Quad(p, RDF_TYPE, ap("RefusedPerception")),
-        Quad(p, ap("sequence"), integer(sequence)),
-        Quad(p, ap("time"), date_time(perception.time or now())),
-        Quad(p, ap("source"), perception.source.term),
-        Quad(p, ap("describes"), abox.OBJECT),
-        Quad(p, ap("report"), string("; ".join(map(str, found)))),
-    ]
+    report = Quad(scene(f"perception-{sequence}"), ap("report"),
+                  string("; ".join(map(str, found))))
+    return [*header_quads(perception, sequence, "RefusedPerception"), report]
 
 
 def _ntriples(quads: Iterable[Quad]) -> bytes:

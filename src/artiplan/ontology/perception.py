@@ -163,17 +163,25 @@ def perception_from_json(text: str, source: str = "<string>") -> PerceptionInput
     )
 
 
-def perception_quads(perception: PerceptionInput, sequence: int) -> list[Quad]:
-    """The triples that state ``perception`` as the ``sequence``-th, before any rule."""
+def header_quads(perception: PerceptionInput, sequence: int, kind: str) -> list[Quad]:
+    """``perception`` as the ``sequence``-th, of class ``kind`` (``AcceptedPerception``
+    or ``RefusedPerception``): its time and source, no readings."""
     p = scene(f"perception-{sequence}")
-    quads = [
+    return [
         Quad(p, RDF_TYPE, ap("Perception")),
-        Quad(p, RDF_TYPE, ap("AcceptedPerception")),  # a candidate; removed if refused
+        Quad(p, RDF_TYPE, ap(kind)),
         Quad(p, ap("sequence"), integer(sequence)),
         Quad(p, ap("time"), date_time(perception.time or now())),
         Quad(p, ap("source"), perception.source.term),
         Quad(p, ap("describes"), scene("object")),
     ]
+
+
+def perception_quads(perception: PerceptionInput, sequence: int) -> list[Quad]:
+    """The triples that state ``perception`` as the ``sequence``-th, before any rule (a
+    candidate ``AcceptedPerception``: removed if the shapes refuse it)."""
+    p = scene(f"perception-{sequence}")
+    quads = header_quads(perception, sequence, "AcceptedPerception")
     for k, reading in enumerate(perception.links):
         # Numbered, not named by link: two readings of one link stay two (and are refused).
         o = scene(f"perception-{sequence}-o{k}")

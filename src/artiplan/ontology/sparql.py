@@ -13,8 +13,9 @@ from __future__ import annotations
 import functools
 import re
 from collections.abc import Mapping
+from typing import TypeVar
 
-from pyoxigraph import BlankNode, Literal, NamedNode, QuerySolutions, QueryTriples, Store
+from pyoxigraph import Literal, NamedNode, QuerySolutions, QueryTriples, Store
 
 from artiplan.errors import InternalError
 
@@ -47,22 +48,27 @@ def bind(query: str, bindings: Mapping[str, Term] | None) -> str:
     return "".join(out)
 
 
+Answer = TypeVar("Answer", QuerySolutions, QueryTriples)
+
+
+def _answer(store: Store, query: str, bindings: Mapping[str, Term] | None,
+            kind: type[Answer]) -> Answer:
+    answer = store.query(bind(query, bindings))
+    if not isinstance(answer, kind):
+        raise InternalError(f"not a {kind.__name__} answer: {query[:60]!r}")
+    return answer
+
+
 def solutions(store: Store, query: str, bindings: Mapping[str, Term] | None = None,
               ) -> QuerySolutions:
     """The solutions of the SELECT ``query``, ``$name`` pre-bound from ``bindings``."""
-    answer = store.query(bind(query, bindings))
-    if not isinstance(answer, QuerySolutions):
-        raise InternalError(f"not a SELECT query: {query[:60]!r}")
-    return answer
+    return _answer(store, query, bindings, QuerySolutions)
 
 
 def construct(store: Store, query: str, bindings: Mapping[str, Term] | None = None,
               ) -> QueryTriples:
     """The triples of the CONSTRUCT ``query``, ``$name`` pre-bound from ``bindings``."""
-    answer = store.query(bind(query, bindings))
-    if not isinstance(answer, QueryTriples):
-        raise InternalError(f"not a CONSTRUCT query: {query[:60]!r}")
-    return answer
+    return _answer(store, query, bindings, QueryTriples)
 
 
 def update(store: Store, query: str, bindings: Mapping[str, Term] | None = None) -> None:
@@ -70,4 +76,4 @@ def update(store: Store, query: str, bindings: Mapping[str, Term] | None = None)
     store.update(bind(query, bindings))
 
 
-__all__ = ["BlankNode", "Term", "bind", "construct", "solutions", "update"]
+__all__ = ["Term", "bind", "construct", "solutions", "update"]
