@@ -38,28 +38,29 @@ BAD = [
 ]
 
 
-@pytest.mark.parametrize("readings", BAD)
-def test_pyshacl_agrees_with_the_knowledge_base(readings: tuple[tuple[str, float], ...]
-                                                ) -> None:
+@pytest.mark.slow
+def test_pyshacl_agrees_with_the_knowledge_base() -> None:
     pyshacl = pytest.importorskip("pyshacl")
-    kb = _kb()
-    node = scene("perception-1")
-    perception = PerceptionInput(Source.TAGS, tuple(LinkReading(n, d) for n, d in readings))
-    kb.store.extend(perception_quads(perception, 1))
-    run_rules(kb.store, node, resources.STATE_RULES[:1])
-    ours = {(v.constraint, v.link) for v in shapes.violations(kb.store, node)}
-    data = rdflib.Graph().parse(data=kb.export(RdfFormat.TURTLE), format="turtle")
     shapes_graph = rdflib.Graph().parse(data=resources.text("shapes.ttl"), format="turtle")
-    _, report, _ = pyshacl.validate(data, shacl_graph=shapes_graph, advanced=True)
     sh = rdflib.Namespace("http://www.w3.org/ns/shacl#")
-    theirs = set()
-    for result in report.subjects(rdflib.RDF.type, sh.ValidationResult):
-        assert report.value(result, sh.focusNode) == rdflib.URIRef(node.value)
-        constraint = str(report.value(result, sh.sourceConstraint)).rsplit("#", 1)[-1]
-        message = str(report.value(result, sh.resultMessage))
-        theirs.add((constraint, message.split(":", 1)[0]))
-    assert ours == theirs
-    assert bool(ours) == (readings != BAD[-1])
+    for readings in BAD:
+        kb = _kb()
+        node = scene("perception-1")
+        perception = PerceptionInput(Source.TAGS,
+                                     tuple(LinkReading(n, d) for n, d in readings))
+        kb.store.extend(perception_quads(perception, 1))
+        run_rules(kb.store, node, resources.STATE_RULES[:1])
+        ours = {(v.constraint, v.link) for v in shapes.violations(kb.store, node)}
+        data = rdflib.Graph().parse(data=kb.export(RdfFormat.TURTLE), format="turtle")
+        _, report, _ = pyshacl.validate(data, shacl_graph=shapes_graph, advanced=True)
+        theirs = set()
+        for result in report.subjects(rdflib.RDF.type, sh.ValidationResult):
+            assert report.value(result, sh.focusNode) == rdflib.URIRef(node.value)
+            constraint = str(report.value(result, sh.sourceConstraint)).rsplit("#", 1)[-1]
+            message = str(report.value(result, sh.resultMessage))
+            theirs.add((constraint, message.split(":", 1)[0]))
+        assert ours == theirs, readings
+        assert bool(ours) == (readings != BAD[-1])
 
 
 def test_the_export_loads_in_rdflib_and_owlready2(tmp_path: Path) -> None:
