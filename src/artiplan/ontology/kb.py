@@ -39,7 +39,7 @@ from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.ontology import abox, journal, problem, resources, shapes
 from artiplan.ontology.perception import PerceptionInput, header_quads, perception_quads
 from artiplan.ontology.sparql import construct, solutions, update
-from artiplan.ontology.vocabulary import AP, RDF_TYPE, SCENE, Source, ap, scene, string
+from artiplan.ontology.vocabulary import AP, RDF_TYPE, SCENE, Source, ap, integer, scene, string
 from artiplan.pddl.syntax import Problem
 from artiplan.plan import PlanStep
 
@@ -348,6 +348,32 @@ class SceneKB:
         quads += run_rules(self.store, scene(name), resources.STATE_RULES)
         self._persist(quads)
         return scene(name)
+
+    def record_plan(self, name: str, steps: Iterable[PlanStep]) -> NamedNode:
+        """Record a plan found for the problem ``name``: its steps in order, each the
+        manipulation it performs (the joint, the turned and the held link, the
+        direction); the plan's node."""
+        plan = scene(f"plan-{name}")
+        quads = [Quad(plan, RDF_TYPE, ap("Plan")), Quad(plan, ap("pddlName"), string(name))]
+        for k, step in enumerate(steps):
+            node, action = scene(f"plan-{name}-step{k}"), scene(f"plan-{name}-action{k}")
+            turned, held, joint = step.args[:3]
+            direction = "Increase" if step.action == "increase-angle" else "Decrease"
+            quads += [
+                Quad(plan, ap("hasStep"), node),
+                Quad(node, RDF_TYPE, ap("PlanStep")),
+                Quad(node, ap("stepIndex"), integer(k)),
+                Quad(node, ap("performs"), action),
+                Quad(action, RDF_TYPE, ap("Manipulation")),
+                Quad(action, ap("pddlAction"), string(str(step))),
+                Quad(action, ap("aboutJoint"), scene(joint)),
+                Quad(action, ap("turnedLink"), scene(turned)),
+                Quad(action, ap("heldLink"), scene(held)),
+                Quad(action, ap("direction"), ap(direction)),
+            ]
+        self.store.extend(quads)
+        self._persist(quads)
+        return plan
 
     def deviations(self, expected: NamedNode) -> tuple[Deviation, ...]:
         """The links whose belief differs from the expected state ``expected``: the

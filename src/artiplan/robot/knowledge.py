@@ -161,6 +161,8 @@ class KnowledgeBase:
             domain.write_text(domain_text, encoding="utf-8")
             problem.write_text(problem_text, encoding="utf-8")
             result = planner.solve(domain, problem, limits)
+        if result.plan is not None:
+            self.scene.record_plan(instance.name, result.plan.steps)
         return instance, replace(result, log_path=None)
 
     def expected(self, step: PlanStep) -> Configuration:

@@ -71,3 +71,20 @@ def test_the_knowledge_node_api_perceive_query_history_problem() -> None:
     assert kb.query("SELECT (COUNT(?p) AS ?n) WHERE { ?p a ap:Perception }").rows == ((3,),)
     assert "(angle-joint d90 j1)" in kb.problem_text()  # basic: the relative angles
     assert "(angle-joint d90 j3)" in kb.problem_text(Model.CONDITIONAL)
+
+
+def test_a_plan_found_is_recorded_with_its_manipulations() -> None:
+    from artiplan.engines.protocol import Limits
+    from artiplan.engines.registry import create
+
+    kb = KnowledgeBase(OBJ, GRID, Model.CONDITIONAL, Configuration((1, 1, 0), GRID),
+                       Configuration((0, 0, 0), GRID))
+    instance, result = kb.plan(create("builtin", search="astar"), Limits(cpu_seconds=30.0))
+    assert result.plan is not None
+    rows = kb.query(
+        "SELECT ?action ?joint ?turned WHERE { ?p a ap:Plan ; ap:pddlName ?n ; ap:hasStep ?s . "
+        f"FILTER (?n = '{instance.name}') ?s ap:stepIndex ?k ; ap:performs ?m . "
+        "?m ap:pddlAction ?action ; ap:aboutJoint/ap:pddlName ?joint ; "
+        "ap:turnedLink/ap:pddlName ?turned } ORDER BY ?k").rows
+    assert [r[0] for r in rows] == [str(s) for s in result.plan.steps]
+    assert [r[1:] for r in rows] == [(s.args[2], s.args[0]) for s in result.plan.steps]
