@@ -196,8 +196,10 @@ def perception_quads(perception: PerceptionInput, sequence: int) -> list[Quad]:
             quads.append(Quad(o, ap("valueDeg"), decimal(reading.degrees)))
         if reading.confidence is not None:
             quads.append(Quad(o, ap("confidence"), decimal(reading.confidence)))
-    for k, angle in enumerate(perception.joints):
-        ja = scene(f"perception-{sequence}-a{k}")
+    for angle in perception.joints:
+        # Named by joint, as the rules name derived joint angles: two readings of one
+        # joint are one node with two values (and are refused).
+        ja = scene(f"perception-{sequence}-{angle.joint}")
         quads += [
             Quad(p, ap("jointAngle"), ja),
             Quad(ja, RDF_TYPE, ap("JointAngle")),

@@ -12,6 +12,7 @@ STATE_RULES = (
     "rules/state/00-orientations-from-joint-angles.rq",
     "rules/state/01-bins.rq",
     "rules/state/02-joint-angles.rq",
+    "rules/state/03-first-joint-angle.rq",
 )
 #: The rules run once on the object: the facts of its structure the PDDL needs.
 STRUCTURE_RULES = (
