@@ -1,19 +1,19 @@
 """The scene knowledge base as an OWL ontology: TBox, scene, shapes, rules and queries as
 data files, a SPARQL store, an append-only journal on disk (docs/ontology.md)."""
 
-from artiplan.ontology.kb import (
-    Deviation,
-    HistoryEntry,
-    PerceptionResult,
-    QueryResult,
-    SceneKB,
-    Verdict,
-)
+from artiplan.ontology.kb import SceneKB
 from artiplan.ontology.perception import (
     JointReading,
     LinkReading,
     PerceptionInput,
     perception_from_json,
+)
+from artiplan.ontology.results import (
+    Deviation,
+    HistoryEntry,
+    PerceptionResult,
+    QueryResult,
+    Verdict,
 )
 from artiplan.ontology.shapes import Violation
 from artiplan.ontology.vocabulary import Source
