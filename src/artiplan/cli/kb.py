@@ -6,10 +6,12 @@
   artiplan kb query KB 'SPARQL' [--json]             a table (or JSON rows)
   artiplan kb history KB [--json]                    every perception, in order
   artiplan kb export KB --format turtle|xml -o FILE  the ontology and the scene
+                                  [--reason]         (with its OWL 2 RL closure)
   artiplan kb problem KB --model M -o problem.pddl   the PDDL problem, by SPARQL
 
 Exit codes: 0 done; 1 ``add``: a perception was refused (its report on stdout, the belief
-unchanged, the refusal kept in the history); 2 bad input: a missing or malformed file, a
+unchanged, the refusal kept in the history), ``export --reason``: the reasoner found the
+scene inconsistent with the ontology (listed on stderr); 2 bad input: a missing or malformed file, a
 corrupted knowledge base (never replaced), a query that does not parse (one line on
 stderr). The perception JSON is described in docs/ontology.md.
 """
@@ -60,6 +62,8 @@ def add_parser(subparsers: Any) -> None:
     export.add_argument("kb", help="knowledge-base file")
     export.add_argument("--format", choices=("turtle", "xml"), default="turtle",
                         help="Turtle or RDF/XML (default turtle)")
+    export.add_argument("--reason", action="store_true",
+                        help="add the OWL 2 RL closure (owlrl); exit 1 if inconsistent")
     export.add_argument("-o", "--output", required=True, help="output file ('-': stdout)")
     export.set_defaults(func=_export)
     problem = commands.add_parser("problem", help="the PDDL problem of the belief, by SPARQL")
@@ -174,8 +178,20 @@ def _export(args: argparse.Namespace) -> int:
     from artiplan.ontology import SceneKB
 
     kind = RdfFormat.TURTLE if args.format == "turtle" else RdfFormat.RDF_XML
-    write_output(args.output, SceneKB.open(args.kb, writable=False).export(kind))
-    return 0
+    kb = SceneKB.open(args.kb, writable=False)
+    if not args.reason:
+        write_output(args.output, kb.export(kind))
+        return 0
+    from artiplan.ontology.reasoning import owl_rl_closure
+
+    closure = owl_rl_closure(kb.export(RdfFormat.TURTLE))
+    data = closure.graph.serialize(format="turtle" if args.format == "turtle" else "xml")
+    write_output(args.output, data)
+    print(f"OWL 2 RL closure: {closure.inferred} triples inferred, "
+          f"{len(closure.errors)} inconsistencies", file=sys.stderr)
+    for error in closure.errors:
+        print(f"  {error}", file=sys.stderr)
+    return 1 if closure.errors else 0
 
 
 def _problem(args: argparse.Namespace) -> int:

@@ -101,3 +101,20 @@ def test_owlrl_derives_what_the_rules_derive_and_finds_no_inconsistency() -> Non
     graph.add((rdflib.URIRef(scene("l1").value), rdflib.RDF.type, ap.Joint))
     owlrl.DeductiveClosure(owlrl.OWLRL_Semantics).expand(graph)
     assert any("Disjoint" in str(e) for e in graph.objects(None, errors))
+
+
+def test_kb_export_reason_writes_the_closure(tmp_path: Path,
+                                             capsys: pytest.CaptureFixture[str]) -> None:
+    pytest.importorskip("owlrl")
+    from artiplan.cli.main import main
+
+    task = Instance("two", ArticulatedObject.uniform(2), GRID, Configuration((0, 1), GRID),
+                    Configuration((1, 1), GRID), Model.BASIC)
+    SceneKB.create(task, tmp_path / "scene.kb").close()
+    out = tmp_path / "closed.ttl"
+    assert main(["kb", "export", str(tmp_path / "scene.kb"), "--reason", "-o", str(out)]) == 0
+    assert "0 inconsistencies" in capsys.readouterr().err
+    closed = rdflib.Graph().parse(out, format="turtle")
+    ap = rdflib.Namespace(AP)
+    # l0 is stated a ReferenceLink only: the subclass axiom makes it a Link.
+    assert (rdflib.URIRef(scene("l0").value), rdflib.RDF.type, ap.Link) in closed
