@@ -60,7 +60,10 @@ class SceneKB:
         self.store = store
         self._writer = writer
         self._sequence = sequence  # the next perception's number
-        self._expected = 0
+        # Expected states are numbered across the file's life: a reopened file goes on.
+        counted = next(iter(solutions(store, f"SELECT (COUNT(?e) AS ?n) WHERE {{ ?e a "
+                                             f"<{AP}ExpectedState> }}")))["n"]
+        self._expected = int(counted.value) if isinstance(counted, Literal) else 0
         self._belief_cache: Configuration | None = None
         task = problem.select(store, "scene")[0]
         self.task = problem.SceneTask(task[0], int(task[3]) if task[3] else None)
@@ -248,8 +251,8 @@ class SceneKB:
         """Record the manipulation ``step`` and its expected effect ``configuration``; the
         expected state's node (for :meth:`deviations`)."""
         self._expected += 1
-        name = f"expected-{self._sequence}-{self._expected}"
-        action = scene(f"manipulation-{self._sequence}-{self._expected}")
+        name = f"expected-{self._expected}"
+        action = scene(f"manipulation-{self._expected}")
         quads = [
             Quad(action, RDF_TYPE, ap("Manipulation")),
             Quad(action, ap("pddlAction"), string(str(step))),

@@ -117,3 +117,19 @@ def test_a_corrupted_file_is_refused_with_one_line_and_left_alone(
     assert message.count("\n") == 1 and "corrupted knowledge base" in message
     assert str(path) in message
     assert path.read_bytes() == data  # never replaced
+
+
+def test_a_reopened_file_goes_on_numbering_expectations(tmp_path: Path) -> None:
+    from artiplan.plan import PlanStep
+
+    path = tmp_path / "scene.kb"
+    _make(path)
+    step = PlanStep("increase-angle", ("l1", "l0", "j1", "d0", "d30"))
+    kb = SceneKB.open(path)
+    first = kb.expect(step, Configuration((1, 1, 1, 1, 1), GRID))
+    kb.close()
+    kb = SceneKB.open(path)
+    second = kb.expect(step, Configuration((1, 0, 0, 0, 0), GRID))
+    assert first != second
+    assert [d.link for d in kb.deviations(second)] == ["l1"]
+    assert len(kb.deviations(first)) == 5
