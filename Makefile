@@ -8,21 +8,32 @@ STAMP  := $(VENV)/.artiplan-setup
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 PYTEST_WORKERS ?= 2
 EGL_PACKAGES := libegl1 libgl1-mesa-dri
+BUILD_PACKAGES := cmake g++
 
 .PHONY: setup demo test lint typecheck unit fuzz
 
 $(STAMP): pyproject.toml Makefile
-	@# gringo for the ASP checks; libegl1 and libgl1-mesa-dri for MuJoCo's headless (EGL) rendering.
-	@{ command -v gringo && dpkg -s $(EGL_PACKAGES); } >/dev/null 2>&1 || \
-	  { $(SUDO) apt-get update -qq && $(SUDO) apt-get install -y -qq gringo $(EGL_PACKAGES); }
+	@# gringo for the ASP checks; cmake and g++ build the ROS 2 interfaces; libegl1 and libgl1-mesa-dri for MuJoCo's headless (EGL) rendering.
+	@{ command -v gringo && dpkg -s $(EGL_PACKAGES) $(BUILD_PACKAGES); } >/dev/null 2>&1 || \
+	  { $(SUDO) apt-get update -qq && $(SUDO) apt-get install -y -qq gringo $(EGL_PACKAGES) $(BUILD_PACKAGES); }
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q -e '.[all]'
 	@touch $(STAMP)
 
+# The ROS 2 interface package (ros/artiplan_interfaces) built from the PyPI wheels with plain
+# CMake into the venv's prefix (about a minute); again only when its files change.
+ROS_IFACES := $(shell find ros/artiplan_interfaces -type f) ros/build_interfaces.sh
+ROS_STAMP  := $(VENV)/.artiplan-interfaces
+
+$(ROS_STAMP): $(STAMP) $(ROS_IFACES)
+	@echo "building the ROS 2 interfaces (artiplan_interfaces)"
+	@sh ros/build_interfaces.sh $(VENV)
+	@touch $(ROS_STAMP)
+
 # Bytecode for every module, also where PYTHONDONTWRITEBYTECODE is set: otherwise each
 # `artiplan` process compiles ~75 modules again (0.05-0.1 s CPU of a small task's 0.2 s).
-setup: $(STAMP)
+setup: $(STAMP) $(ROS_STAMP)
 	@$(BIN)/python -m compileall -q src/artiplan
 
 demo: setup

@@ -1,0 +1,2 @@
+# One row of a query answer, a cell per column.
+QueryCell[] cells
