@@ -1,87 +1,139 @@
-"""``artiplan ros``: run the ROSPlan-style planning node (optional extra ``ros``).
-
-The node keeps DDS discovery on this machine: ``ROS_AUTOMATIC_DISCOVERY_RANGE`` defaults
-to ``LOCALHOST`` (these wheels ignore ``ROS_LOCALHOST_ONLY``).
-"""
+"""``artiplan ros up|run|node``: the paper's architecture as ROS 2 nodes (extra ``ros``;
+docs/ros.md). DDS discovery stays on this machine: ``ROS_AUTOMATIC_DISCOVERY_RANGE``
+defaults to ``LOCALHOST``."""
 
 from __future__ import annotations
 
 import argparse
-import os
-import time
+import sys
+from pathlib import Path
 from typing import Any
 
 from artiplan.errors import InputError
 
 
 def add_parser(subparsers: Any) -> None:
-    """Register ``ros``."""
+    """Register ``ros`` and its commands."""
     parser = subparsers.add_parser(
-        "ros",
-        help="serve planning and dispatch over ROS 2 topics and services (extra 'ros')",
-        description="Topics and services under /artiplan; see artiplan.robot.ros_node.",
-    )
-    parser.add_argument("--goal", required=True, metavar="DEG,…", help="goal orientations")
-    parser.add_argument("--step", default="90", metavar="DEG", help="angle step (default 90)")
-    from artiplan.formulations import Model
+        "ros", help="the robot as ROS 2 nodes: bring them up, run a task (extra 'ros')",
+        description="World, perception, knowledge, planner and executive as ROS 2 nodes "
+                    "under /artiplan (docs/ros.md).")
+    commands = parser.add_subparsers(dest="ros_command", metavar="COMMAND", required=True)
+    up = commands.add_parser("up", help="start every node, restart one that dies")
+    from artiplan.robot.registry import BACKENDS
+    from artiplan.robot.scene import PRESETS
 
-    models = " or ".join(m.value for m in Model)
-    parser.add_argument("--model", default="conditional", help=models)
-    parser.add_argument("--link-length", default="0.2", metavar="M", help="metres (default 0.2)")
-    parser.add_argument("--planner", default="builtin", help="registered planner")
-    parser.add_argument("--duration", metavar="S", help="stop after S seconds (default: never)")
-    parser.add_argument("--force", action="store_true",
-                        help="an object beyond the robot loop's size limit (README, Limits)")
-    parser.set_defaults(func=run)
+    up.add_argument("--backend", choices=list(BACKENDS), default="kinematic")
+    up.add_argument("--preset", choices=list(PRESETS), default="seven-stiff")
+    up.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
+    up.add_argument("--model", default="conditional", help="basic or conditional")
+    up.add_argument("--step", default="90", metavar="DEG", help="angle step δ (default 90)")
+    up.add_argument("--seed", default="1", help="the task's seed (default 1)")
+    up.add_argument("--noise", default="2", metavar="DEG",
+                    help="kinematic tag noise σ (default 2)")
+    up.add_argument("--slip", default="0", metavar="P", help="slip probability per grasp")
+    up.add_argument("--camera-rate", default="0.5", metavar="HZ",
+                    help="frames a second without being asked (default 0.5; 0: on demand only)")
+    up.add_argument("--bag", metavar="DIR", help="record every topic to a rosbag2 directory")
+    up.set_defaults(func=run_up)
+    run = commands.add_parser("run", help="send ExecuteTask, show progress, print the result")
+    run.add_argument("--goal", metavar="DEG,…", help="goal orientations (default: the task's)")
+    run.add_argument("--model", default="", help="basic or conditional (default: the nodes')")
+    run.add_argument("--planner", default="", help="registered planner (default: the nodes')")
+    run.add_argument("--wait", default="60", metavar="S", help="seconds to wait for the nodes")
+    run.set_defaults(func=run_task)
+    node = commands.add_parser("node", help="run one node (ros up does this)")
+    node.add_argument("name", choices=["world", "perception", "knowledge", "planner",
+                                       "executive", "recorder"])
+    node.add_argument("--bag", metavar="DIR", help="the recorder's directory")
+    node.add_argument("ros_args", nargs=argparse.REMAINDER, help="--ros-args …")
+    node.set_defaults(func=run_node)
 
 
-def run(args: argparse.Namespace) -> int:
-    """Spin the node until interrupted (or ``--duration`` elapses)."""
+def _settings(args: argparse.Namespace) -> Any:
     from artiplan import values
-    from artiplan.cli.run import number
     from artiplan.cli.values import checked
-    from artiplan.formulations import Model
-    from artiplan.model import ArticulatedObject, Configuration, Grid
-    from artiplan.robot.size import check_run_size
+    from artiplan.ros.settings import Settings
 
-    grid = Grid(checked(values.angle_step, args.step, "--step"))
+    def number(text: str, option: str) -> float:
+        try:
+            return float(text)
+        except ValueError:
+            raise InputError(f"{option} must be a number, got {text!r}") from None
+
+    slip = number(args.slip, "--slip")
+    if not 0 <= slip <= 1:
+        raise InputError(f"--slip must be in [0, 1], got {args.slip}")
+    noise = number(args.noise, "--noise")
+    if not noise >= 0:
+        raise InputError(f"--noise must be ≥ 0, got {args.noise}")
+    rate = number(args.camera_rate, "--camera-rate")
+    if not 0 <= rate <= 30:
+        raise InputError(f"--camera-rate must be in [0, 30], got {args.camera_rate}")
     try:
-        goal_deg = [int(part) % 360 for part in args.goal.split(",")]
+        seed = int(args.seed)
     except ValueError:
-        raise InputError(
-            f"--goal must be comma-separated whole degrees, got {args.goal!r}"
-        ) from None
-    goal = Configuration.from_degrees(goal_deg, grid)
-    length = number(args.link_length, "--link-length")
-    check_run_size(len(goal_deg), length, force=args.force)  # the node runs the loop's steps
-    obj = ArticulatedObject.uniform(len(goal_deg), length, name="ros-object")
-    duration = checked(values.seconds, args.duration, "--duration") if args.duration else None
+        raise InputError(f"--seed must be an integer, got {args.seed!r}") from None
+    step = int(checked(values.angle_step, args.step, "--step"))
     from artiplan.engines import registry
 
     if args.planner not in registry.PLANNERS:
         registry.create(args.planner)  # the usual one-line unknown-planner error
-    try:
-        import rclpy
-        from rclpy.executors import ExternalShutdownException
-    except ImportError as exc:
-        raise InputError(f"ROS 2 is not available ({exc}); install the 'ros' extra") from None
-    from artiplan.robot.ros_node import NodeConfig, make_node
+    return Settings(preset=args.preset, backend=args.backend, model=args.model, step=step,
+                    planner=args.planner, seed=seed, noise_deg=noise, slip=slip,
+                    camera_rate=rate)
 
-    os.environ.setdefault("ROS_AUTOMATIC_DISCOVERY_RANGE", "LOCALHOST")
-    rclpy.init()
-    node = make_node(NodeConfig(obj, grid, Model.parse(args.model), goal, args.planner))
-    print(
-        f"artiplan ros: node {node.get_name()} serving /artiplan/plan and /artiplan/dispatch",
-        flush=True,
-    )
-    end = None if duration is None else time.monotonic() + duration
+
+def run_up(args: argparse.Namespace) -> int:
+    """``ros up``."""
+    from artiplan.ros.up import UpConfig, bring_up, check_environment
+
+    settings = _settings(args)
+    bag = Path(args.bag) if args.bag else None
+    if bag is not None and bag.exists():
+        raise InputError(f"{bag}: the bag directory exists already")
+    check_environment()
+    return bring_up(UpConfig(settings, bag))
+
+
+def run_task(args: argparse.Namespace) -> int:
+    """``ros run``."""
+    from artiplan.ros.client import Task, run_task
+    from artiplan.ros.up import check_environment
+
+    goal: tuple[float, ...] = ()
+    if args.goal:
+        try:
+            goal = tuple(float(int(part)) for part in args.goal.split(","))
+        except ValueError:
+            raise InputError(f"--goal must be comma-separated whole degrees, "
+                             f"got {args.goal!r}") from None
     try:
-        while rclpy.ok() and (end is None or time.monotonic() < end):
-            rclpy.spin_once(node, timeout_sec=0.1)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        if rclpy.ok():
-            rclpy.shutdown()
-    return 0
+        wait = float(args.wait)
+    except ValueError:
+        raise InputError(f"--wait must be a number, got {args.wait!r}") from None
+    check_environment()
+    return run_task(Task(goal, args.model, args.planner, wait), sys.stdout)
+
+
+def run_node(args: argparse.Namespace) -> int:
+    """``ros node NAME``: one node in this process."""
+    import importlib
+
+    from artiplan.ros.up import check_environment
+
+    check_environment()
+    ros_args = list(args.ros_args)
+    if args.name == "recorder":
+        if not args.bag:
+            raise InputError("the recorder needs --bag DIR")
+        from artiplan.ros.bag import main as record
+
+        return record(Path(args.bag), ros_args)
+    if args.name == "world" and "backend:=physics" in ros_args:
+        from artiplan.physics.camera import use_headless_rendering
+
+        use_headless_rendering()
+    module = importlib.import_module(f"artiplan.ros.{args.name}")
+    code: int = module.main(ros_args)
+    return code

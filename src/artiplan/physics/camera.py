@@ -12,6 +12,7 @@ import atexit
 import math
 import os
 import weakref
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
@@ -123,19 +124,25 @@ class Cameras:
             t = (tag_height - origin[2]) / ray[2]
             return np.asarray(origin + t * ray, dtype=float)
 
-        observations = []
-        for detection in detect_tags(image):
-            corners = [to_table(u, v) for u, v in detection.corners]
-            # Top and bottom edges (0 → 1, 3 → 2) run along the link, the left and right
-            # edges (0 → 3, 1 → 2) across it: all four, the side ones turned by 90°.
-            across = (corners[3] - corners[0]) + (corners[2] - corners[1])
-            along = (corners[1] - corners[0]) + (corners[2] - corners[3])
-            along = along + np.array([-across[1], across[0], 0.0])
-            theta = math.degrees(math.atan2(along[1], along[0])) % 360.0
-            centre = np.mean(corners, axis=0)
-            observations.append(
-                TagObservation(
-                    detection.link, theta, (float(centre[0]), float(centre[1])), detection
-                )
-            )
-        return observations
+        return tag_observations(detect_tags(image), to_table)
+
+
+def tag_observations(
+    detections: list[TagDetection], to_table: Callable[[float, float], np.ndarray]
+) -> list[TagObservation]:
+    """Each detected tag as a link pose on the table, its corners mapped from pixels onto
+    the plane of the tags by ``to_table`` (a camera's back-projection)."""
+    observations = []
+    for detection in detections:
+        corners = [to_table(u, v) for u, v in detection.corners]
+        # Top and bottom edges (0 → 1, 3 → 2) run along the link, the left and right
+        # edges (0 → 3, 1 → 2) across it: all four, the side ones turned by 90°.
+        across = (corners[3] - corners[0]) + (corners[2] - corners[1])
+        along = (corners[1] - corners[0]) + (corners[2] - corners[3])
+        along = along + np.array([-across[1], across[0], 0.0])
+        theta = math.degrees(math.atan2(along[1], along[0])) % 360.0
+        centre = np.mean(corners, axis=0)
+        observations.append(
+            TagObservation(detection.link, theta, (float(centre[0]), float(centre[1])), detection)
+        )
+    return observations

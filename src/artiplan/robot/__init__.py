@@ -5,6 +5,6 @@ tag sensing, reach, execution, frames) with ``registry`` (backends by name) and 
 implementation ``kinematic`` (``scene``, ``execute``: the world simulated here) →
 ``perception`` (looks → belief) → ``knowledge`` (belief, problem regeneration) → planner →
 ``dispatch`` (the one dispatcher: primitive sequences, arm choice, contact check) →
-``loop`` (monitor, replanning; ``events`` for the trace); ``trials`` for robustness,
-``ros_session`` and ``ros_node`` for ROS 2.
+``loop`` (monitor, replanning; ``events`` for the trace); ``trials`` for robustness. The
+ROS 2 nodes around them are :mod:`artiplan.ros`.
 """

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import enum
 import random
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 from artiplan.engines.protocol import Limits, Planner, Status
@@ -27,7 +28,7 @@ from artiplan.formulations import Model, Rotation, formulation
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.plan import Plan
-from artiplan.robot.backend import BackendSetup, Faults, Frame
+from artiplan.robot.backend import BackendSetup, Faults, Frame, RobotBackend
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal
 from artiplan.robot.events import (
     ActionEvent,
@@ -119,28 +120,44 @@ class RunResult:
     frames: list[Frame]
 
 
-class RobotLoop:
-    """One run of the loop for ``config`` with ``planner``."""
+def backend_setup(config: RunConfig) -> BackendSetup:
+    """What the run's world is made for (the same for a backend in this process and for the
+    world node of :mod:`artiplan.ros`)."""
+    return BackendSetup(
+        config.preset,
+        config.faults,
+        config.noise_deg,
+        config.dropout,
+        config.workspace,
+        model=config.model,
+        step=config.step,
+        record_frames=config.record_frames,
+        lay_at=config.lay_at,
+        image_noise=config.image_noise,
+    )
 
-    def __init__(self, config: RunConfig, planner: Planner) -> None:
+
+class RobotLoop:
+    """One run of the loop for ``config`` with ``planner``, in the backend named by the
+    config unless ``backend`` is given (a world elsewhere, as the ROS executive's);
+    ``on_event`` hears every event as it is recorded."""
+
+    def __init__(
+        self,
+        config: RunConfig,
+        planner: Planner,
+        backend: RobotBackend | None = None,
+        on_event: Callable[[Event], None] | None = None,
+    ) -> None:
         self.config = config
         self.planner = planner
         self.rng = random.Random(config.seed)
         self.grid = Grid(config.step)
         self.formulation = formulation(config.model)
-        setup = BackendSetup(
-            config.preset,
-            config.faults,
-            config.noise_deg,
-            config.dropout,
-            config.workspace,
-            model=config.model,
-            step=config.step,
-            record_frames=config.record_frames,
-            lay_at=config.lay_at,
-            image_noise=config.image_noise,
-        )
-        self.backend = make_backend(config.backend, setup, self.rng)
+        if backend is None:
+            backend = make_backend(config.backend, backend_setup(config), self.rng)
+        self.backend = backend
+        self.on_event = on_event
         self.obj = self.backend.obj
         self.perception = Perception(self.formulation.frame, self.grid)
         self.dispatcher = Dispatcher(
@@ -156,6 +173,11 @@ class RobotLoop:
         self.blocked_why = BLOCKED  # and why
         self.percept: Percept
         self._fallback: Planner | None = None
+
+    def _note(self, event: Event) -> None:
+        self.events.append(event)
+        if self.on_event is not None:
+            self.on_event(event)
 
     @property
     def fallback(self) -> Planner:
@@ -176,7 +198,7 @@ class RobotLoop:
             result.planner, result.status, instance.name, kb.belief, result.wall_seconds
         )
         if result.status is not Status.SOLVED or result.plan is None:
-            self.events.append(event)
+            self._note(event)
             if result.status is Status.UNSOLVABLE and kb.forget_elsewhere():
                 return self._plan(kb)  # what was refused where the object lay before may go
             if result.status is Status.UNSOLVABLE and kb.excluded:
@@ -185,7 +207,7 @@ class RobotLoop:
             reason = f"planner {result.planner}: {result.status.value} {result.message}"
             return Ending(Stop.PLANNER_FAILED, reason.strip())
         valid = self._validate(instance, result.plan) if self.config.validate_plans else None
-        self.events.append(replace(event, steps=result.plan.steps, valid=valid))
+        self._note(replace(event, steps=result.plan.steps, valid=valid))
         return [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
 
     def _validate(self, instance: Instance, plan: Plan) -> bool:
@@ -209,7 +231,7 @@ class RobotLoop:
             return Ending(Stop.REPLAN_LIMIT, f"replan limit ({self.config.max_replans}) reached")
         self.replans += 1
         self.replans_around += around
-        self.events.append(ReplanEvent(self.replans, why))
+        self._note(ReplanEvent(self.replans, why))
         if self.config.record_frames:
             self.frames.append(self.backend.snapshot(f"replan {self.replans}: {why}"))
         return self._plan(kb)
@@ -238,7 +260,7 @@ class RobotLoop:
             self.arms.remove(execution.failed_arm)
         self.percept = self._perceive(expected)
         event = ActionEvent(self.actions, chosen, refusals, execution, expected, self.percept)
-        self.events.append(event)
+        self._note(event)
         kb.belief = self.percept.configuration
         return event
 
@@ -258,7 +280,7 @@ class RobotLoop:
                 for twin in self.formulation.same_manipulation(self.obj, r.step)
             )
             new = kb.exclude(refused) if around else ()
-            self.events.append(BlockedEvent(selection.refusals, new))
+            self._note(BlockedEvent(selection.refusals, new))
             why = sorted({r.kind.value for r in selection.refusals})
             reason = f"{BLOCKED} ({'; '.join(why)})" if why else BLOCKED
             self.blocked_why = reason
@@ -284,7 +306,7 @@ class RobotLoop:
         if config.record_frames:
             self.frames.append(self.backend.snapshot("initial configuration"))
         self.percept = self._perceive(None)
-        self.events.append(PerceiveEvent("initial", start, self.percept))
+        self._note(PerceiveEvent("initial", start, self.percept))
         kb = KnowledgeBase(self.obj, self.grid, config.model, goal, self.percept.configuration)
         planned = self._plan(kb)
         while not kb.at_goal and not isinstance(planned, Ending):

@@ -1,0 +1,101 @@
+"""What every artiplan node shares: a lifecycle node with the bring-up's settings, its
+process (spin until SIGINT/SIGTERM), waiting on another node with a timeout, and the
+log line of a rejected message.
+
+Nodes are configured and activated by :mod:`artiplan.ros.up` in dependency order, as
+PlanSys2's lifecycle manager does; while not active a node answers nothing (its services
+say so) and publishes nothing.
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from typing import Any
+
+from artiplan.errors import ArtiplanError
+from artiplan.ros.settings import Settings, declare
+
+
+class NodeLost(ArtiplanError):
+    """Another node did not answer in time (it died, or is restarting)."""
+
+
+def make_base() -> type:
+    """rclpy's ``LifecycleNode`` (imported only when a node is made)."""
+    from rclpy.lifecycle import LifecycleNode
+
+    return LifecycleNode
+
+
+def callback_group() -> Any:
+    """A reentrant group: an action callback may wait on a service answer meanwhile."""
+    from rclpy.callback_groups import ReentrantCallbackGroup
+
+    return ReentrantCallbackGroup()
+
+
+def settings_of(node: Any) -> Settings:
+    """Declare the settings on ``node`` and read them (``use_sim_time`` is rclpy's own)."""
+    return declare(node)
+
+
+def wait_future(future: Any, seconds: float, what: str) -> Any:
+    """The result of ``future`` (spun by the node's executor), or :class:`NodeLost`."""
+    done = threading.Event()
+    future.add_done_callback(lambda _: done.set())
+    if not done.wait(seconds):
+        future.cancel()
+        raise NodeLost(f"{what}: no answer within {seconds:g} s")
+    result = future.result()
+    if result is None:
+        raise NodeLost(f"{what}: no answer")
+    return result
+
+
+def call(client: Any, request: Any, seconds: float, what: str) -> Any:
+    """Call a service, waiting for it to appear; :class:`NodeLost` when it does not answer."""
+    if not client.wait_for_service(timeout_sec=seconds):
+        raise NodeLost(f"{what}: the service is not available")
+    return wait_future(client.call_async(request), seconds, what)
+
+
+def rejection(node: Any, where: str) -> Callable[[str], None]:
+    """A logger of messages refused on ``where`` (a reason announced once a second at most
+    per kind, so a flood stays readable)."""
+    import time
+
+    last: dict[str, float] = {}
+    suppressed: dict[str, int] = {}
+
+    def log(reason: str) -> None:
+        kind, now = reason.split(":", maxsplit=1)[0][:40], time.monotonic()
+        if now - last.get(kind, -1e9) < 1.0:
+            suppressed[kind] = suppressed.get(kind, 0) + 1
+            return
+        last[kind] = now
+        more = suppressed.pop(kind, 0)
+        extra = f" ({more} more like it suppressed)" if more else ""
+        node.get_logger().warning(f"rejected on {where}: {reason}{extra}")
+
+    return log
+
+
+def spin(factory: Callable[[], Any], args: list[str] | None = None) -> int:
+    """Run one node in this process until SIGINT or SIGTERM; 0 on a clean stop."""
+    import rclpy
+    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+
+    rclpy.init(args=args)
+    node = factory()
+    executor = MultiThreadedExecutor(num_threads=4)
+    executor.add_node(node)
+    try:
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        executor.shutdown(timeout_sec=1.0)
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0

@@ -1,0 +1,183 @@
+"""The ``perception`` node: camera frames → ``ObjectState`` on ``/artiplan/object_state``.
+
+Physics: each ``/artiplan/overhead/color`` frame's ArUco tags are found
+(:func:`artiplan.physics.tags.detect_tags`) and back-projected onto the plane of the tags
+through the pinhole of ``/artiplan/overhead/camera_info`` placed at
+``/artiplan/overhead/pose`` (the optical frame on the table). Kinematic: that world's
+simulated tag sensor already gives link readings (``/artiplan/world/tags``); they are
+checked and passed on. The depth path of the perception issue plugs in here, as another
+``source``. A state keeps its frame's stamp, so the executive knows which frame it shows.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+
+from artiplan.robot.scene import preset
+from artiplan.ros import convert
+from artiplan.ros.node import callback_group, make_base, rejection, settings_of, spin
+from artiplan.ros.settings import topic
+
+
+def quaternion_matrix(w: float, x: float, y: float, z: float) -> np.ndarray:
+    """The rotation matrix of a unit quaternion."""
+    return np.array([
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+    ])
+
+
+class Pinhole:
+    """A camera's back-projection onto a horizontal plane: intrinsics K and the optical
+    frame's pose on the table."""
+
+    def __init__(self, k: list[float], origin: np.ndarray, rotation: np.ndarray) -> None:
+        self.fx, self.cx, self.fy, self.cy = k[0], k[2], k[4], k[5]
+        self.origin, self.rotation = origin, rotation
+
+    def to_plane(self, height: float) -> Any:
+        """The map from a pixel (u right, v down) to the point it sees at ``height``."""
+
+        def to_table(u: float, v: float) -> np.ndarray:
+            ray = self.rotation @ np.array([(u - self.cx) / self.fx, (v - self.cy) / self.fy, 1])
+            t = (height - self.origin[2]) / ray[2]
+            return np.asarray(self.origin + t * ray, dtype=float)
+
+        return to_table
+
+
+def image_array(msg: Any) -> np.ndarray:
+    """An ``rgb8`` ``Image`` as height × width × 3 uint8, or :class:`convert.Rejected`."""
+    if msg.encoding != "rgb8":
+        raise convert.Rejected(f"expected an rgb8 image, got encoding {msg.encoding!r}")
+    if msg.width == 0 or msg.height == 0 or msg.step != 3 * msg.width:
+        raise convert.Rejected(f"image {msg.width}×{msg.height} with step {msg.step}")
+    if len(msg.data) != msg.step * msg.height:
+        raise convert.Rejected(f"image data has {len(msg.data)} bytes, expected "
+                               f"{msg.step * msg.height}")
+    return np.frombuffer(bytes(msg.data), dtype=np.uint8).reshape(msg.height, msg.width, 3)
+
+
+class PerceptionNode(make_base()):  # type: ignore[misc]
+    """Perception as a lifecycle node (module docstring)."""
+
+    def __init__(self) -> None:
+        super().__init__("perception", namespace="/artiplan")
+        self.settings = settings_of(self)
+        self.obj = preset(self.settings.preset).object()
+        self.active = False
+        self.info: Any = None
+        self.camera_pose: Any = None
+        self.count = 0
+        self._reject = rejection(self, "the perception's inputs")
+
+    def on_configure(self, state: Any) -> Any:
+        from artiplan_interfaces.msg import ObjectState
+        from geometry_msgs.msg import PoseStamped
+        from rclpy.lifecycle import TransitionCallbackReturn
+        from rclpy.qos import DurabilityPolicy, QoSProfile
+        from sensor_msgs.msg import CameraInfo, Image
+
+        self.ObjectState = ObjectState
+        g = callback_group()
+        self.state_pub = self.create_lifecycle_publisher(ObjectState, topic("object_state"), 10)
+        if self.settings.backend == "physics":
+            from artiplan.physics.scene import DEFAULT_CONFIG
+
+            self.tag_height = DEFAULT_CONFIG.link_thickness + 0.001
+            latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+            self.create_subscription(CameraInfo, topic("overhead/camera_info"), self._on_info,
+                                     2, callback_group=g)
+            self.create_subscription(PoseStamped, topic("overhead/pose"), self._on_pose,
+                                     latched, callback_group=g)
+            self.create_subscription(Image, topic("overhead/color"), self._on_image, 2,
+                                     callback_group=g)
+        else:
+            self.create_subscription(ObjectState, topic("world/tags"), self._on_tags, 10,
+                                     callback_group=g)
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_activate(self, state: Any) -> Any:
+        self.active = True
+        return super().on_activate(state)
+
+    def on_deactivate(self, state: Any) -> Any:
+        self.active = False
+        return super().on_deactivate(state)
+
+    def _publish(self, msg: Any) -> None:
+        self.count += 1
+        msg.sequence = self.count
+        self.state_pub.publish(msg)
+
+    def _on_tags(self, msg: Any) -> None:
+        if not self.active:
+            return
+        try:
+            convert.check_object_state(msg, self.obj.joints)
+            if msg.source != self.ObjectState.SOURCE_TAGS:
+                raise convert.Rejected(f"expected the tag sensor's source, got {msg.source}")
+        except convert.Rejected as exc:
+            self._reject(f"world/tags: {exc}")
+            return
+        self._publish(msg)
+
+    def _on_info(self, msg: Any) -> None:
+        k = list(msg.k)
+        if len(k) != 9 or not all(math.isfinite(v) for v in k) or k[0] <= 0 or k[4] <= 0:
+            self._reject(f"camera_info: K {k} is not a pinhole's")
+            return
+        self.info = msg
+
+    def _on_pose(self, msg: Any) -> None:
+        p, o = msg.pose.position, msg.pose.orientation
+        values = (p.x, p.y, p.z, o.w, o.x, o.y, o.z)
+        norm = math.sqrt(o.w ** 2 + o.x ** 2 + o.y ** 2 + o.z ** 2)
+        if not all(math.isfinite(v) for v in values) or abs(norm - 1) > 1e-3:
+            self._reject(f"overhead/pose: not a finite pose with a unit quaternion: {values}")
+            return
+        self.camera_pose = (np.array([p.x, p.y, p.z]), quaternion_matrix(o.w, o.x, o.y, o.z))
+
+    def _on_image(self, msg: Any) -> None:
+        if not self.active:
+            return
+        try:
+            image = image_array(msg)
+            if self.info is None or self.camera_pose is None:
+                raise convert.Rejected("no camera_info or camera pose yet")
+            if (self.info.width, self.info.height) != (msg.width, msg.height):
+                raise convert.Rejected("the image and camera_info sizes differ")
+        except convert.Rejected as exc:
+            self._reject(f"overhead/color: {exc}")
+            return
+        self._publish(self.state_of_image(image, msg.header))
+
+    def state_of_image(self, image: np.ndarray, header: Any) -> Any:
+        """The object's state as the tags in ``image`` show it."""
+        from artiplan.physics.camera import tag_observations
+        from artiplan.physics.tags import detect_tags
+
+        camera = Pinhole(list(self.info.k), *self.camera_pose)
+        found = tag_observations(detect_tags(image), camera.to_plane(self.tag_height))
+        seen = {o.link: o for o in found if 1 <= o.link <= self.obj.joints}
+        thetas = [seen[i].orientation_deg if i in seen else None
+                  for i in range(1, self.obj.joints + 1)]
+        centres = [seen[i].centre if i in seen else None for i in range(1, self.obj.joints + 1)]
+        base = (0.0, 0.0)
+        if 1 in seen:
+            half, rad = self.obj.lengths[0] / 2, math.radians(seen[1].orientation_deg)
+            base = (seen[1].centre[0] - half * math.cos(rad),
+                    seen[1].centre[1] - half * math.sin(rad))
+        msg = convert.object_state(self.ObjectState, self.obj, base, thetas, centres,
+                                   source=self.ObjectState.SOURCE_TAGS)
+        msg.header.stamp, msg.header.frame_id = header.stamp, "table"
+        return msg
+
+
+def main(args: list[str] | None = None) -> int:
+    """Run the perception node in this process."""
+    return spin(PerceptionNode, args)

@@ -1,0 +1,386 @@
+"""The ``world`` node: the robot and its world (MuJoCo and two UR10 arms, or the kinematic
+world) behind ROS interfaces.
+
+* ``/artiplan/manipulate`` (action ``Manipulate``): one planned step run as the primitive
+  sequence by the backend (IK, motion check and contact dynamics in physics); feedback per
+  phase, the outcome as the result. A step runs to its end once started (the arms then
+  release and return home): that is how the arms stop safely.
+* ``/artiplan/world/reach`` (``Reach``): which arm pair reaches a step on an estimate.
+* ``/artiplan/world/capture`` (``Capture``): one camera frame now, published (on demand, as
+  the paper's perception); frames are also published ``camera_rate`` times a second.
+* physics: ``/artiplan/overhead/color`` (``rgb8``), ``/artiplan/overhead/depth`` (``32FC1``,
+  metres along the optical axis, REP 118), ``/artiplan/overhead/camera_info`` (K and P from
+  the field of view) in ``overhead_optical_frame`` (REP 103), and the camera's pose on the
+  table as ``/artiplan/overhead/pose``; kinematic: the simulated tag sensor's looks as
+  ``ObjectState`` on ``/artiplan/world/tags`` (that world has no camera).
+* ``/artiplan/joint_states`` (arms, hands and the object's hinges), ``/artiplan/world/truth``
+  (the true ``ObjectState``, for judging and recording only) and ``/clock``.
+
+The frames taken on demand draw their noise from the run's random numbers, in the order
+the in-process loop would; the frames published unasked draw from their own, so they do
+not change a run.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+import threading
+import time
+from collections.abc import Callable
+from typing import Any
+
+import numpy as np
+
+from artiplan.formulations import AngleFrame
+from artiplan.model import Grid
+from artiplan.robot.backend import PrimitiveRecord, RobotBackend
+from artiplan.robot.dispatch import ArmChoice, Kind, primitives
+from artiplan.robot.loop import backend_setup
+from artiplan.robot.registry import make_backend
+from artiplan.robot.tasks import lying_task
+from artiplan.ros import convert
+from artiplan.ros.node import callback_group, make_base, rejection, settings_of, spin
+from artiplan.ros.settings import topic
+
+CAMERA = "overhead"
+OPTICAL_FRAME = f"{CAMERA}_optical_frame"
+ARMS = ("left", "right")
+#: The phases of a grasp, the rotation and the release, as the feedback reports them.
+_PHASES = {Kind.HOLD: (0, 1, 2), Kind.GRASP: (0, 1, 2), Kind.ROTATE: (3,), Kind.RELEASE: (4, 5)}
+#: MuJoCo's camera axes (x right, y up, looking along −z) to the optical frame's
+#: (x right, y down, z forward).
+MUJOCO_TO_OPTICAL = np.diag([1.0, -1.0, -1.0])
+
+
+class SimClock:
+    """Simulated time: the physics' own while it steps, wall time while the world idles
+    (a resting world does not stop the clock the other nodes follow)."""
+
+    def __init__(self, simulated: Callable[[], float]) -> None:
+        self._simulated = simulated
+        self._start = time.monotonic()
+        self._busy = 0.0
+        self._since: float | None = None
+
+    def busy(self, on: bool) -> None:
+        """Mark the start (or end) of simulated motion."""
+        now = time.monotonic()
+        if on:
+            self._since = now
+        elif self._since is not None:
+            self._busy += now - self._since
+            self._since = None
+
+    def now(self) -> float:
+        """Seconds since the world started."""
+        idle = (self._since or time.monotonic()) - self._start - self._busy
+        return self._simulated() + idle
+
+
+def render_depth(renderer: Any, data: Any, camera: str) -> np.ndarray:
+    """The depth image of ``camera``: metres along the optical axis (MuJoCo's linearised
+    depth buffer), float32. The noisy depth camera replaces this one function."""
+    renderer.enable_depth_rendering()
+    renderer.update_scene(data, camera=camera)
+    depth = np.asarray(renderer.render(), dtype=np.float32)
+    renderer.disable_depth_rendering()
+    return depth
+
+
+def intrinsics(width: int, height: int, fovy_deg: float) -> tuple[float, float, float]:
+    """Focal length and principal point (pixels) of a pinhole with MuJoCo's vertical field
+    of view, pixel centres at integer coordinates: ``(f, cx, cy)``."""
+    focal = (height / 2) / math.tan(math.radians(fovy_deg) / 2)
+    return focal, width / 2 - 0.5, height / 2 - 0.5
+
+
+def _stamp(seconds: float) -> Any:
+    from builtin_interfaces.msg import Time
+
+    whole = int(seconds)
+    return Time(sec=whole, nanosec=int((seconds - whole) * 1e9))
+
+
+class WorldNode(make_base()):  # type: ignore[misc]
+    """The world as a lifecycle node (module docstring)."""
+
+    def __init__(self) -> None:
+        super().__init__("world", namespace="/artiplan")
+        self.settings = settings_of(self)
+        self.group = callback_group()
+        self.lock = threading.Lock()  # the backend is one simulator: one user at a time
+        self.active = False
+        self.sequence = 0
+        self.backend: RobotBackend
+        self._reject = rejection(self, "the world's inputs")
+
+    # -- lifecycle ----------------------------------------------------------------------
+    def on_configure(self, state: Any) -> Any:
+        from rclpy.lifecycle import TransitionCallbackReturn
+
+        config = self.settings.run_config()
+        self.grid = Grid(config.step)
+        self.rng = random.Random(config.seed)
+        self.backend = make_backend(config.backend, backend_setup(config), self.rng)
+        self.obj = self.backend.obj
+        initial, goal = lying_task(self.obj, self.grid, self.rng)
+        self.backend.reset(initial, goal)
+        self.physics = config.backend == "physics"
+        self.clock = SimClock(self._simulated_seconds)
+        self._make_interfaces()
+        # The unasked frames draw their noise from their own numbers (module docstring).
+        self.idle_rng = random.Random(config.seed + 1_000_003)
+        return TransitionCallbackReturn.SUCCESS
+
+    def on_activate(self, state: Any) -> Any:
+        self.active = True
+        self._publish_truth()
+        return super().on_activate(state)
+
+    def on_deactivate(self, state: Any) -> Any:
+        self.active = False
+        return super().on_deactivate(state)
+
+    def _simulated_seconds(self) -> float:
+        return float(self.backend.world.data.time) if self.physics else 0.0  # type: ignore[attr-defined]
+
+    def _make_interfaces(self) -> None:
+        from artiplan_interfaces.action import Manipulate
+        from artiplan_interfaces.msg import ObjectState
+        from artiplan_interfaces.srv import Capture, Reach
+        from rclpy.action.server import ActionServer, CancelResponse
+        from rclpy.qos import DurabilityPolicy, QoSProfile
+        from rosgraph_msgs.msg import Clock
+        from sensor_msgs.msg import CameraInfo, Image, JointState
+
+        self.ObjectState = ObjectState
+        g = self.group
+        self.truth_pub = self.create_lifecycle_publisher(ObjectState, topic("world/truth"), 10)
+        self.joints_pub = self.create_lifecycle_publisher(JointState, topic("joint_states"), 10)
+        self.clock_pub = self.create_publisher(Clock, "/clock", 10)
+        if self.physics:
+            from geometry_msgs.msg import PoseStamped
+
+            latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+            self.color_pub = self.create_lifecycle_publisher(Image, topic(f"{CAMERA}/color"), 2)
+            self.depth_pub = self.create_lifecycle_publisher(Image, topic(f"{CAMERA}/depth"), 2)
+            self.info_pub = self.create_lifecycle_publisher(
+                CameraInfo, topic(f"{CAMERA}/camera_info"), 2)
+            self.pose_pub = self.create_publisher(PoseStamped, topic(f"{CAMERA}/pose"), latched)
+            self._depth_renderer: Any = None
+        else:
+            self.tags_pub = self.create_lifecycle_publisher(ObjectState, topic("world/tags"), 10)
+        self.create_service(Capture, topic("world/capture"), self._on_capture,
+                            callback_group=g)
+        self.create_service(Reach, topic("world/reach"), self._on_reach, callback_group=g)
+        self.manipulate = ActionServer(
+            self, Manipulate, topic("manipulate"), self._on_manipulate, callback_group=g,
+            cancel_callback=lambda _: CancelResponse.ACCEPT)
+        self.create_timer(0.05, self._tick_clock, callback_group=g)
+        self.create_timer(0.2, self._tick_joints, callback_group=g)
+        if self.settings.camera_rate > 0:
+            self.create_timer(1.0 / self.settings.camera_rate, self._tick_camera,
+                              callback_group=g)
+
+    # -- what is published --------------------------------------------------------------
+    def _tick_clock(self) -> None:
+        from rosgraph_msgs.msg import Clock
+
+        self.clock_pub.publish(Clock(clock=_stamp(self.clock.now())))
+
+    def _tick_joints(self) -> None:
+        if not self.active:
+            return
+        from sensor_msgs.msg import JointState
+
+        msg = JointState()
+        msg.header.stamp = _stamp(self.clock.now())
+        names: list[str] = []
+        positions: list[float] = []
+        if self.physics:
+            world = self.backend.world  # type: ignore[attr-defined]
+            for arm in ARMS:
+                q = world.arm_q(arm)
+                names += [f"{arm}/joint{i}" for i in range(1, len(q) + 1)] + [f"{arm}/fingers"]
+                positions += [float(v) for v in q] + [float(world.finger_opening(arm))]
+        pose = self.backend.pose
+        angles = convert.state_of_pose(self.ObjectState, self.obj, pose, 2).joint_angles_deg
+        names += [f"object/j{i}" for i in range(1, self.obj.joints + 1)]
+        positions += [math.radians(a) for a in angles]
+        msg.name, msg.position = names, positions
+        self.joints_pub.publish(msg)
+
+    def _publish_truth(self) -> None:
+        msg = convert.state_of_pose(self.ObjectState, self.obj, self.backend.pose,
+                                    self.ObjectState.SOURCE_TRUTH)
+        msg.header.stamp, msg.header.frame_id = _stamp(self.clock.now()), "table"
+        self.truth_pub.publish(msg)
+
+    def _tick_camera(self) -> None:
+        if self.active and self.lock.acquire(blocking=False):
+            try:
+                self._frame(unasked=True)
+            finally:
+                self.lock.release()
+
+    def _frame(self, *, unasked: bool, clear_view: bool = False) -> tuple[int, float]:
+        """Take and publish one frame (the lock held): its number and stamp."""
+        self.sequence += 1
+        stamp = self.clock.now()
+        if self.physics:
+            self._camera_frame(stamp, clear_view)
+        else:
+            self._tag_frame(stamp, unasked)
+        self._publish_truth()
+        return self.sequence, stamp
+
+    def _tag_frame(self, stamp: float, unasked: bool) -> None:
+        from artiplan.robot.kinematic import SimulatedTags
+
+        if unasked:
+            s = self.settings
+            look = SimulatedTags(s.noise_deg, 0.0, self.idle_rng).look(
+                self.backend.pose, AngleFrame.ABSOLUTE)
+        else:
+            look = self.backend.look(AngleFrame.ABSOLUTE)
+        centres = self.backend.pose.midpoints(self.obj)
+        seen = [c if r is not None else None for c, r in zip(centres, look.readings, strict=True)]
+        msg = convert.object_state(self.ObjectState, self.obj, look.base, look.readings, seen,
+                                   source=self.ObjectState.SOURCE_TAGS)
+        msg.header.stamp, msg.header.frame_id = _stamp(stamp), "table"
+        msg.sequence = self.sequence
+        self.tags_pub.publish(msg)
+
+    def _camera_frame(self, stamp_s: float, clear_view: bool) -> None:
+        import mujoco
+        from geometry_msgs.msg import PoseStamped
+        from sensor_msgs.msg import CameraInfo, Image
+
+        backend: Any = self.backend
+        world, cameras = backend.world, backend.cameras
+        raised = clear_view and backend.executor.clear_view()
+        color = cameras.render(world.data, CAMERA)
+        height, width = color.shape[:2]
+        if self._depth_renderer is None:
+            self._depth_renderer = mujoco.Renderer(world.model, height=height, width=width)
+        depth = render_depth(self._depth_renderer, world.data, CAMERA)
+        if raised:
+            backend.executor.go_home()
+        stamp = _stamp(stamp_s)
+        header = {"stamp": stamp, "frame_id": OPTICAL_FRAME}
+        image = Image(height=height, width=width, encoding="rgb8", step=3 * width)
+        image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
+        image.data = color.tobytes()
+        dimage = Image(height=height, width=width, encoding="32FC1", step=4 * width)
+        dimage.header.stamp, dimage.header.frame_id = stamp, OPTICAL_FRAME
+        dimage.data = depth.astype("<f4").tobytes()
+        focal, cx, cy = intrinsics(width, height, float(world.model.camera(CAMERA).fovy[0]))
+        info = CameraInfo(height=height, width=width, distortion_model="plumb_bob")
+        info.header.stamp, info.header.frame_id = header["stamp"], header["frame_id"]
+        info.d = [0.0] * 5
+        info.k = [focal, 0.0, cx, 0.0, focal, cy, 0.0, 0.0, 1.0]
+        info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
+        info.p = [focal, 0.0, cx, 0.0, 0.0, focal, cy, 0.0, 0.0, 0.0, 1.0, 0.0]
+        cam = world.data.camera(CAMERA)
+        rotation = np.asarray(cam.xmat, dtype=float).reshape(3, 3) @ MUJOCO_TO_OPTICAL
+        quat = np.zeros(4)
+        mujoco.mju_mat2Quat(quat, rotation.ravel())
+        pose = PoseStamped()
+        pose.header.stamp, pose.header.frame_id = stamp, "table"
+        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = map(float, cam.xpos)
+        o = pose.pose.orientation
+        o.w, o.x, o.y, o.z = map(float, quat)
+        self.pose_pub.publish(pose)
+        self.info_pub.publish(info)
+        self.depth_pub.publish(dimage)
+        self.color_pub.publish(image)
+
+    # -- services and the action --------------------------------------------------------
+    def _on_capture(self, request: Any, response: Any) -> Any:
+        if not self.active:
+            response.success, response.message = False, "the world is not active"
+            return response
+        with self.lock:
+            number, stamp = self._frame(unasked=False, clear_view=bool(request.clear_view))
+        response.success, response.sequence, response.stamp = True, number, _stamp(stamp)
+        return response
+
+    def _checked(self, step: Any, estimate: Any, arms: list[str]) -> tuple[Any, Any]:
+        convert.check_object_state(estimate, self.obj.joints)
+        m = convert.manipulation_of_step(step, self.obj)
+        if any(a not in ARMS for a in arms):
+            raise convert.Rejected(f"unknown arm among {arms} (known: {', '.join(ARMS)})")
+        return m, convert.pose_of_state(estimate)
+
+    def _on_reach(self, request: Any, response: Any) -> Any:
+        response.reachable = False
+        if not self.active:
+            return response
+        try:
+            m, estimate = self._checked(request.step, request.estimate,
+                                        list(request.available_arms))
+            if not math.isfinite(request.command_deg):
+                raise convert.Rejected("command_deg is not finite")
+        except convert.Rejected as exc:
+            self._reject(f"reach: {exc}")
+            return response
+        with self.lock:
+            choice = self.backend.reach(m, estimate, list(request.available_arms),
+                                        request.command_deg)
+        if choice is not None:
+            response.reachable, response.turn_arm = True, choice.turn
+            response.hold_arm = choice.hold or ""
+        return response
+
+    def _on_manipulate(self, goal_handle: Any) -> Any:
+        from artiplan_interfaces.action import Manipulate
+
+        goal, result = goal_handle.request, Manipulate.Result()
+        try:
+            if not self.active:
+                raise convert.Rejected("the world is not active")
+            m, estimate = self._checked(goal.step, goal.estimate,
+                                        [a for a in (goal.turn_arm, goal.hold_arm) if a])
+            if not goal.turn_arm or not math.isfinite(goal.command_deg):
+                raise convert.Rejected("no turning arm, or a command that is not finite")
+        except convert.Rejected as exc:
+            self._reject(f"manipulate: {exc}")
+            result.outcome, result.message = Manipulate.Result.OUTCOME_REJECTED, str(exc)
+            goal_handle.abort()
+            return result
+        if goal_handle.is_cancel_requested:
+            result.outcome, result.message = Manipulate.Result.OUTCOME_ABORTED, "cancelled"
+            goal_handle.canceled()
+            return result
+        arms = ArmChoice(goal.turn_arm, goal.hold_arm or None)
+        sequence = primitives(m, arms, self.grid.step)
+        with self.lock:
+            self.clock.busy(True)
+            try:
+                execution = self.backend.execute(m, sequence, estimate=estimate,
+                                                 command_deg=goal.command_deg,
+                                                 action_number=int(goal.action_number))
+            finally:
+                self.clock.busy(False)
+            self._publish_truth()
+        for p in sequence:
+            for phase in _PHASES[p.kind]:
+                goal_handle.publish_feedback(Manipulate.Feedback(phase=phase, arm=p.arm))
+        result.outcome = convert.OUTCOME_CODES[execution.outcome]
+        result.message = str(execution.details.get("message", "")) or execution.outcome.value
+        result.failed_arm = execution.failed_arm or ""
+        turned = [r.actual for r in execution.records
+                  if isinstance(r, PrimitiveRecord) and r.actual is not None]
+        result.turned_deg = float(turned[0]) if turned else 0.0
+        # The step ran to its end either way; a cancel that came meanwhile is answered now.
+        if goal_handle.is_cancel_requested:
+            goal_handle.canceled()
+        else:
+            goal_handle.succeed()
+        return result
+
+
+def main(args: list[str] | None = None) -> int:
+    """Run the world node in this process."""
+    return spin(WorldNode, args)
