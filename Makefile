@@ -26,7 +26,7 @@ $(STAMP): pyproject.toml Makefile
 ROS_IFACES := $(shell find ros/artiplan_interfaces -type f) ros/build_interfaces.sh
 ROS_STAMP  := $(VENV)/.artiplan-interfaces
 
-$(ROS_STAMP): $(STAMP) $(ROS_IFACES)
+$(ROS_STAMP): $(ROS_IFACES) | $(STAMP)
 	@echo "building the ROS 2 interfaces (artiplan_interfaces)"
 	@sh ros/build_interfaces.sh $(VENV)
 	@touch $(ROS_STAMP)

@@ -42,11 +42,16 @@ def add_parser(subparsers: Any) -> None:
     run.add_argument("--planner", default="", help="registered planner (default: the nodes')")
     run.add_argument("--wait", default="60", metavar="S", help="seconds to wait for the nodes")
     run.set_defaults(func=run_task)
+    graph = commands.add_parser("graph", help="print the table of every topic, service and "
+                                              "action; draw the node graph")
+    graph.add_argument("-o", "--output", metavar="PNG", help="write the node graph picture")
+    graph.set_defaults(func=run_graph)
     node = commands.add_parser("node", help="run one node (ros up does this)")
     node.add_argument("name", choices=["world", "perception", "knowledge", "planner",
                                        "executive", "recorder"])
     node.add_argument("--bag", metavar="DIR", help="the recorder's directory")
-    node.add_argument("ros_args", nargs=argparse.REMAINDER, help="--ros-args …")
+    node.add_argument("ros_args", nargs=argparse.REMAINDER,
+                      help="--ros-args and ROS arguments (ros up passes the parameters)")
     node.set_defaults(func=run_node)
 
 
@@ -116,14 +121,27 @@ def run_task(args: argparse.Namespace) -> int:
     return run_task(Task(goal, args.model, args.planner, wait), sys.stdout)
 
 
+def run_graph(args: argparse.Namespace) -> int:
+    """``ros graph``: the interface table on stdout, the picture to ``--output``."""
+    from artiplan.ros.graph import draw, table
+
+    if args.output:
+        draw(Path(args.output))
+    print(table(), end="")
+    return 0
+
+
 def run_node(args: argparse.Namespace) -> int:
     """``ros node NAME``: one node in this process."""
     import importlib
 
     from artiplan.ros.up import check_environment
 
-    check_environment()
     ros_args = list(args.ros_args)
+    if ros_args and ros_args[0] != "--ros-args":
+        raise InputError(f"unexpected arguments {' '.join(ros_args)} (ROS arguments start "
+                         "with --ros-args)")
+    check_environment()
     if args.name == "recorder":
         if not args.bag:
             raise InputError("the recorder needs --bag DIR")

@@ -113,5 +113,6 @@ def run_task(task: Task, out: IO[str], argv: Sequence[str] | None = None) -> int
         for s, handler in previous.items():
             signal.signal(s, handler)
         executor.shutdown(timeout_sec=1.0)
+        spinner.join(2.0)  # a spinning thread left at exit aborts the process
         node.destroy_node()
         rclpy.try_shutdown()

@@ -33,6 +33,8 @@ OUTCOME_CODES = {
     Outcome.IK_FAILED: 6,
 }
 OUTCOMES = {code: outcome for outcome, code in OUTCOME_CODES.items()}
+#: The ``Manipulate`` outcomes of a goal that moved nothing.
+MANIPULATE_ABORTED, MANIPULATE_REJECTED = 7, 8
 
 
 class Rejected(ArtiplanError):

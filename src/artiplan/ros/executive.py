@@ -314,7 +314,7 @@ def task_goal(settings: Settings, goal: Any) -> tuple[Configuration | None, Mode
     if not all(math.isfinite(a) and a == round(a) and round(a) % grid.step == 0
                for a in angles):
         raise convert.Rejected(f"goal angles must be whole multiples of {grid.step}°")
-    return Configuration.from_degrees([int(a) % 360 for a in angles], grid), model, planner
+    return Configuration.from_relative([int(a) // grid.step for a in angles], grid), model, planner
 
 
 class ExecutiveNode(make_base()):  # type: ignore[misc]
@@ -414,7 +414,7 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
             if step is not None:
                 fb.step = step
             if belief is not None:
-                fb.belief_deg = [float(d) for d in belief.degrees()]
+                fb.belief_deg = [float(d) for d in belief.relative_degrees()]
             handle.publish_feedback(fb)
 
         def on_event(event: Event) -> None:

@@ -63,7 +63,7 @@ class SceneKnowledge:
                     [grid.nearest(r) for r in self.frame.readings(thetas)], grid)
                 with self.lock:
                     self.kb.belief = belief
-                report.append(f"belief {list(belief.degrees())}")
+                report.append(f"belief {list(belief.relative_degrees())} (joint angles)")
         except convert.Rejected as exc:
             report.append(f"rejected: {exc}")
         record = Record(msg, report[0].startswith("belief"), tuple(report))
@@ -156,7 +156,7 @@ class KnowledgeNode(make_base()):  # type: ignore[misc]
             response.success, response.message = False, str(exc)
             return response
         response.success, response.domain_pddl, response.problem_pddl = True, domain, problem
-        response.belief_deg = [float(d) for d in belief.degrees()]
+        response.belief_deg = [float(d) for d in belief.relative_degrees()]
         return response
 
     def _on_history(self, request: Any, response: Any) -> Any:

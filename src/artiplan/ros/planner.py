@@ -54,6 +54,8 @@ class PlannerNode(make_base()):  # type: ignore[misc]
         self.problems = self.create_client(GetProblem, topic("knowledge/problem"),
                                            callback_group=g)
         self.create_service(Plan, topic("plan"), self._on_plan, callback_group=g)
+        # The node's own planner is made when configured, not on the first request.
+        self.default = registry.create(self.settings.planner)
         return TransitionCallbackReturn.SUCCESS
 
     def on_activate(self, state: Any) -> Any:
@@ -98,7 +100,8 @@ class PlannerNode(make_base()):  # type: ignore[misc]
             d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
             d.write_text(domain, encoding="utf-8")
             p.write_text(problem, encoding="utf-8")
-            result = registry.create(name).solve(d, p, limits)
+            chosen = self.default if name == self.settings.planner else registry.create(name)
+            result = chosen.solve(d, p, limits)
         response.planning_time = time.perf_counter() - start
         response.status = STATUS_CODES.get(result.status, STATUS_CODES[Status.ERROR])
         response.planner, response.message = result.planner, result.message

@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from artiplan.errors import ArtiplanError, InputError
-from artiplan.ros.node import NodeLost, call
+from artiplan.ros.node import NodeLost
 from artiplan.ros.settings import NODES, Settings, topic
 
 #: Seconds a node may take to stop after SIGTERM before it is killed.
@@ -96,10 +96,23 @@ class Launcher:
     stopping: threading.Event = field(default_factory=threading.Event)
     children: list[Child] = field(default_factory=list)
     manager: Any = None
+    executor: Any = None
 
     def say(self, text: str) -> None:
         """One line of what the launcher does."""
         print(f"artiplan ros up: {text}", file=self.out, flush=True)
+
+    def _call(self, client: Any, request: Any, seconds: float, name: str) -> Any:
+        """One ``change_state`` call, spun here (the launcher has no other work)."""
+        what = f"{name}/change_state"
+        if not client.wait_for_service(timeout_sec=seconds):
+            raise NodeLost(f"{what}: the service is not available")
+        future = client.call_async(request)
+        self.executor.spin_until_future_complete(future, timeout_sec=seconds)
+        if not future.done() or future.result() is None:
+            future.cancel()
+            raise NodeLost(f"{what}: no answer within {seconds:g} s")
+        return future.result()
 
     def _bring_up(self, child: Child, deadline: float) -> None:
         """Configure and activate ``child`` (its process started)."""
@@ -118,7 +131,7 @@ class Launcher:
                         raise NodeLost(f"node {child.name} exited "
                                        f"(code {child.process.returncode}) while starting")
                     try:
-                        answer = call(client, request, 5.0, f"{child.name}/change_state")
+                        answer = self._call(client, request, 5.0, child.name)
                         break
                     except NodeLost:
                         if time.monotonic() > deadline:
@@ -136,25 +149,26 @@ class Launcher:
 
         rclpy.init(signal_handler_options=SignalHandlerOptions.NO)
         self.manager = rclpy.create_node("lifecycle_manager", namespace="/artiplan")
-        executor = SingleThreadedExecutor()
-        executor.add_node(self.manager)
-        spinner = threading.Thread(target=executor.spin, daemon=True)
-        spinner.start()
+        self.executor = SingleThreadedExecutor()
+        self.executor.add_node(self.manager)
         try:
             return self._watch(ready)
         finally:
             for child in reversed(self.children):
                 child.stop()
-            executor.shutdown(timeout_sec=1.0)
+            self.executor.shutdown(timeout_sec=1.0)
             self.manager.destroy_node()
             rclpy.try_shutdown()
 
     def _watch(self, ready: Callable[[], None] | None) -> int:
         s, bag = self.config.settings, self.config.bag
+        # The processes start together (importing is most of their start-up); they are
+        # configured and activated one after the other, in dependency order.
         for name in self.config.nodes:
             child = Child(name, node_command(name, s))
             self.children.append(child)
             child.start()
+        for child in self.children:
             self._bring_up(child, time.monotonic() + s.timeout + 60.0)
         if bag is not None:
             recorder = Child("recorder", node_command("recorder", s, bag), lifecycle=False)

@@ -346,11 +346,11 @@ class WorldNode(make_base()):  # type: ignore[misc]
                 raise convert.Rejected("no turning arm, or a command that is not finite")
         except convert.Rejected as exc:
             self._reject(f"manipulate: {exc}")
-            result.outcome, result.message = Manipulate.Result.OUTCOME_REJECTED, str(exc)
+            result.outcome, result.message = convert.MANIPULATE_REJECTED, str(exc)
             goal_handle.abort()
             return result
         if goal_handle.is_cancel_requested:
-            result.outcome, result.message = Manipulate.Result.OUTCOME_ABORTED, "cancelled"
+            result.outcome, result.message = convert.MANIPULATE_ABORTED, "cancelled"
             goal_handle.canceled()
             return result
         arms = ArmChoice(goal.turn_arm, goal.hold_arm or None)

@@ -18,6 +18,7 @@ from artiplan.bench.suites import (
     physics,
     planner,
     planners,
+    ros,
     teriyaki,
     validator,
 )
@@ -44,6 +45,8 @@ SUITES: dict[str, Suite[Any]] = {
                      extensions.SpatialOptions, extensions.run),
     "physics": Suite("the physics backend: reach per arm model, perception, loop figures",
                      physics.PhysicsOptions, physics.run),
+    "ros": Suite("the same trials through the ROS 2 nodes and in process: success, wall, latency",
+                 ros.RosOptions, ros.run),
     "extensions": Suite("beyond the paper: joint limits, ropes, 3D; report, figures",
                         extensions.ExtensionsOptions, extensions.run),
 }

@@ -1,0 +1,134 @@
+"""The ROS 2 nodes as separate processes (``artiplan ros up``) driven by a client that
+uses only ``artiplan_interfaces`` and the documented names, inside a private network
+namespace (loopback only) with DDS discovery limited to localhost (issue 18, item 5).
+
+One kinematic bring-up serves the task (the perception process killed after the first
+dispatch, restarted, the task still reaching its goal with the knowledge base's history
+intact), the cancel, the bad traffic, and the SIGTERM at the end; one physics bring-up
+(``slow``) reaches the goal through MuJoCo and shows the camera."""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+pytest.importorskip("rclpy", reason="the 'ros' extra (ros-rclpy and friends) is not installed")
+pytest.importorskip("artiplan_interfaces", reason="the ROS 2 interfaces are not built "
+                                                  "(make setup)")
+
+pytestmark = [pytest.mark.integration, pytest.mark.ros]
+
+DRIVER = Path(__file__).parent / "ros" / "bringup.py"
+SEVEN = 7
+
+
+def bring_up(spec: dict[str, Any], timeout: float) -> dict[str, Any]:
+    if shutil.which("unshare") is None or os.geteuid() != 0:
+        pytest.fail("the ROS tests need root and unshare(1) for a private network namespace")
+    env = {**os.environ, "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST", "MUJOCO_GL": "egl"}
+    script = f"ip link set lo up; exec {sys.executable} {DRIVER} '{json.dumps(spec)}'"
+    done = subprocess.run(["unshare", "-n", "sh", "-c", script], capture_output=True,
+                          text=True, timeout=timeout, env=env, check=False)
+    lines = [line for line in done.stdout.splitlines() if line.startswith("{")]
+    assert lines, f"no report; stdout={done.stdout[-2000:]!r} stderr={done.stderr[-3000:]!r}"
+    report: dict[str, Any] = json.loads(lines[-1])
+    report["output"] = "\n".join(report["up_output"])
+    return report
+
+
+def scenario(report: dict[str, Any], name: str) -> dict[str, Any]:
+    found = [r for r in report["results"] if r["scenario"] == name]
+    assert found and found[0]["report"] is not None, (found, report["output"][-3000:])
+    result: dict[str, Any] = found[0]["report"]
+    return result
+
+
+@pytest.fixture(scope="module")
+def kinematic() -> dict[str, Any]:
+    spec = {"up": ["--backend", "kinematic", "--preset", "seven-stiff", "--camera-rate", "2"],
+            "scenarios": [["task", "--kill-perception"], ["bad", SEVEN], ["cancel"]]}
+    return bring_up(spec, timeout=400)
+
+
+def test_the_nodes_come_up_in_order_and_say_so_once(kinematic: dict[str, Any]) -> None:
+    assert kinematic["ready"], kinematic["output"][-3000:]
+    ready = [line for line in kinematic["up_output"] if "ros up: ready" in line]
+    assert len(ready) == 1
+    assert "world, perception, knowledge, planner, executive" in ready[0]
+
+
+def test_execute_task_reaches_the_goal_though_perception_died(
+        kinematic: dict[str, Any]) -> None:
+    task = scenario(kinematic, "task")
+    assert task["killed"] is True
+    assert task["success"] is True and task["outcome"] == 0, task
+    assert task["final_error_deg"] < 10
+    assert "node perception died" in kinematic["output"]
+    assert "node perception is active again" in kinematic["output"]
+    # Feedback: planned (0), dispatched (1) and achieved (2) were all announced.
+    assert {0, 1, 2} <= set(task["events"])
+    # Nothing lost from the knowledge base: its history grew across the restart.
+    assert task["history_after"] > task["history_before"] >= 1
+    assert task["accepted"] >= 1 and task["problem_ok"]
+    assert task["joint_states"] > 0 and task["object_states"] > 0
+
+
+def test_a_cancel_aborts_the_task_cleanly(kinematic: dict[str, Any]) -> None:
+    cancel = scenario(kinematic, "cancel")
+    assert cancel["accepted"] is True
+    assert cancel["outcome"] == 6, cancel  # OUTCOME_ABORTED
+    assert cancel["success"] is False
+    assert cancel["status"] == 5  # GoalStatus.STATUS_CANCELED
+
+
+def test_bad_messages_are_rejected_with_a_reason_and_every_node_stays_up(
+        kinematic: dict[str, Any]) -> None:
+    bad = scenario(kinematic, "bad")
+    out = kinematic["output"]
+    assert bad["update_accepted"] is False
+    assert bad["update_report"][0].startswith("rejected: expected 7 links, got 6")
+    assert bad["plan_status"] == 5 and "unknown planner" in bad["plan_message"]
+    assert bad["reach_reachable"] is False
+    assert bad["manipulate_outcome"] == 8  # OUTCOME_REJECTED
+    assert "joint 99" in bad["manipulate_message"]
+    assert bad["task_outcome"] == 8 and "expected 7 goal angles" in bad["task_reason"]
+    assert "rejected on object_state: expected 7 links, got 6" in out
+    assert "rejected on the perception's inputs: world/tags: link 2 has a value" in out
+    assert "rejected on the executive's inputs: world/truth: expected 7 links, got 9" in out
+    # A flood of 50 is announced about once a second, not echoed.
+    assert out.count("rejected on object_state: expected 7 links") <= 3
+    assert "died" not in out.replace("node perception died", "")
+    assert "Traceback" not in out
+
+
+def test_sigterm_leaves_no_process(kinematic: dict[str, Any]) -> None:
+    assert kinematic["children"] >= 5
+    assert kinematic["left"] == []
+    assert kinematic["up_exit"] == 0
+
+
+@pytest.mark.slow
+def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
+    spec = {"up": ["--backend", "physics", "--preset", "seven-stiff", "--camera-rate", "0"],
+            "scenarios": [["camera"], ["task"]], "ready_seconds": 180}
+    report = bring_up(spec, timeout=600)
+    task = scenario(report, "task")
+    assert task["success"] is True, (task, report["output"][-3000:])
+    camera = scenario(report, "camera")
+    assert camera["frames"] is True
+    assert (camera["color_encoding"], camera["depth_encoding"]) == ("rgb8", "32FC1")
+    assert camera["frame_id"] == "overhead_optical_frame"
+    # K from the field of view: fx = fy, the principal point at the image's centre.
+    k = camera["k"]
+    assert k[0] == pytest.approx(k[4]) and k[2] == pytest.approx(camera["width"] / 2 - 0.5)
+    # The overhead camera is 2.2 m above the table top: the depth at the centre is ~2.2 m
+    # (less where an object or arm is in the way), never more.
+    assert 1.0 < camera["depth_centre"] <= 2.21
+    assert report["left"] == []
