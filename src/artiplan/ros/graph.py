@@ -65,6 +65,8 @@ INTERFACES: tuple[Interface, ...] = (
               "every perception received, accepted or not"),
     Interface("plan", Kind.SERVICE, f"{_A}/Plan", "planner", ("executive",),
               "any registered planner, as a service"),
+    Interface("<node>/change_state", Kind.SERVICE, "lifecycle_msgs/ChangeState", "every node",
+              ("ros up",), "configure and activate (rclpy.lifecycle)"),
     Interface("execute_task", Kind.ACTION, f"{_A}/ExecuteTask", "executive", ("ros run",),
               "plan, dispatch, monitor, replan; cancel aborts"),
 )
@@ -105,7 +107,7 @@ def draw(path: Path) -> None:
     pairs: dict[tuple[str, str], list[Interface]] = {}
     for i in INTERFACES:
         for user in i.users:
-            if i.name != "/clock":
+            if i.by in _PLACES and i.name != "/clock":
                 pairs.setdefault((i.by, user), []).append(i)
     for (a, b), names in pairs.items():
         (x0, y0), (x1, y1) = _PLACES[a], _PLACES[b]

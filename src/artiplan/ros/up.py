@@ -102,16 +102,27 @@ class Launcher:
         """One line of what the launcher does."""
         print(f"artiplan ros up: {text}", file=self.out, flush=True)
 
-    def _call(self, client: Any, request: Any, seconds: float, name: str) -> Any:
-        """One ``change_state`` call, spun here (the launcher has no other work)."""
-        what = f"{name}/change_state"
-        if not client.wait_for_service(timeout_sec=seconds):
-            raise NodeLost(f"{what}: the service is not available")
+    def _call(self, client: Any, request: Any, child: Child, deadline: float) -> Any:
+        """One ``change_state`` call, spun here (the launcher has no other work): waits for
+        the service while the process lives, then for the answer (configuring the world
+        compiles its scene) until ``deadline``."""
+        what = f"{child.name}/change_state"
+        while not client.wait_for_service(timeout_sec=1.0):
+            if self.stopping.is_set():
+                return None
+            if child.process is not None and child.process.poll() is not None:
+                raise NodeLost(f"node {child.name} exited (code {child.process.returncode}) "
+                               "while starting")
+            if time.monotonic() > deadline:
+                raise NodeLost(f"{what}: the service is not available")
         future = client.call_async(request)
-        self.executor.spin_until_future_complete(future, timeout_sec=seconds)
-        if not future.done() or future.result() is None:
-            future.cancel()
-            raise NodeLost(f"{what}: no answer within {seconds:g} s")
+        while not future.done():
+            self.executor.spin_until_future_complete(future, timeout_sec=1.0)
+            if self.stopping.is_set():
+                return None
+            if time.monotonic() > deadline:
+                future.cancel()
+                raise NodeLost(f"{what}: no answer")
         return future.result()
 
     def _bring_up(self, child: Child, deadline: float) -> None:
@@ -124,18 +135,9 @@ class Launcher:
             for transition in (Transition.TRANSITION_CONFIGURE, Transition.TRANSITION_ACTIVATE):
                 request = ChangeState.Request()
                 request.transition.id = transition
-                while True:
-                    if self.stopping.is_set():
-                        return
-                    if child.process is not None and child.process.poll() is not None:
-                        raise NodeLost(f"node {child.name} exited "
-                                       f"(code {child.process.returncode}) while starting")
-                    try:
-                        answer = self._call(client, request, 5.0, child.name)
-                        break
-                    except NodeLost:
-                        if time.monotonic() > deadline:
-                            raise
+                answer = self._call(client, request, child, deadline)
+                if answer is None:
+                    return
                 if not answer.success:
                     raise NodeLost(f"node {child.name} refused transition {transition}")
         finally:

@@ -28,6 +28,7 @@ import random
 import threading
 import time
 from collections.abc import Callable
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import numpy as np
@@ -109,7 +110,10 @@ class WorldNode(make_base()):  # type: ignore[misc]
         super().__init__("world", namespace="/artiplan")
         self.settings = settings_of(self)
         self.group = callback_group()
-        self.lock = threading.Lock()  # the backend is one simulator: one user at a time
+        # The backend is one simulator, and an EGL context belongs to the thread that made it
+        # current: everything that touches the backend runs on this one thread.
+        self.worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="world")
+        self.busy = threading.Event()
         self.active = False
         self.sequence = 0
         self.backend: RobotBackend
@@ -210,6 +214,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
         positions += [math.radians(a) for a in angles]
         msg.name, msg.position = names, positions
         self.joints_pub.publish(msg)
+        self._publish_truth()  # a node that came up later hears it too
 
     def _publish_truth(self) -> None:
         msg = convert.state_of_pose(self.ObjectState, self.obj, self.backend.pose,
@@ -217,15 +222,24 @@ class WorldNode(make_base()):  # type: ignore[misc]
         msg.header.stamp, msg.header.frame_id = _stamp(self.clock.now()), "table"
         self.truth_pub.publish(msg)
 
-    def _tick_camera(self) -> None:
-        if self.active and self.lock.acquire(blocking=False):
+    def _on_world(self, work: Callable[[], Any]) -> Any:
+        """Run ``work`` on the world's thread and wait for its result."""
+        def marked() -> Any:
+            self.busy.set()
             try:
-                self._frame(unasked=True)
+                return work()
             finally:
-                self.lock.release()
+                self.busy.clear()
+
+        return self.worker.submit(marked).result()
+
+    def _tick_camera(self) -> None:
+        # A frame unasked waits for nothing: skipped while the world is busy.
+        if self.active and not self.busy.is_set():
+            self._on_world(lambda: self._frame(unasked=True))
 
     def _frame(self, *, unasked: bool, clear_view: bool = False) -> tuple[int, float]:
-        """Take and publish one frame (the lock held): its number and stamp."""
+        """Take and publish one frame (on the world's thread): its number and stamp."""
         self.sequence += 1
         stamp = self.clock.now()
         if self.physics:
@@ -301,8 +315,8 @@ class WorldNode(make_base()):  # type: ignore[misc]
         if not self.active:
             response.success, response.message = False, "the world is not active"
             return response
-        with self.lock:
-            number, stamp = self._frame(unasked=False, clear_view=bool(request.clear_view))
+        number, stamp = self._on_world(
+            lambda: self._frame(unasked=False, clear_view=bool(request.clear_view)))
         response.success, response.sequence, response.stamp = True, number, _stamp(stamp)
         return response
 
@@ -325,9 +339,8 @@ class WorldNode(make_base()):  # type: ignore[misc]
         except convert.Rejected as exc:
             self._reject(f"reach: {exc}")
             return response
-        with self.lock:
-            choice = self.backend.reach(m, estimate, list(request.available_arms),
-                                        request.command_deg)
+        choice = self._on_world(lambda: self.backend.reach(
+            m, estimate, list(request.available_arms), request.command_deg))
         if choice is not None:
             response.reachable, response.turn_arm = True, choice.turn
             response.hold_arm = choice.hold or ""
@@ -355,15 +368,17 @@ class WorldNode(make_base()):  # type: ignore[misc]
             return result
         arms = ArmChoice(goal.turn_arm, goal.hold_arm or None)
         sequence = primitives(m, arms, self.grid.step)
-        with self.lock:
+        def run() -> Any:
             self.clock.busy(True)
             try:
-                execution = self.backend.execute(m, sequence, estimate=estimate,
-                                                 command_deg=goal.command_deg,
-                                                 action_number=int(goal.action_number))
+                return self.backend.execute(m, sequence, estimate=estimate,
+                                            command_deg=goal.command_deg,
+                                            action_number=int(goal.action_number))
             finally:
                 self.clock.busy(False)
-            self._publish_truth()
+
+        execution = self._on_world(run)
+        self._publish_truth()
         for p in sequence:
             for phase in _PHASES[p.kind]:
                 goal_handle.publish_feedback(Manipulate.Feedback(phase=phase, arm=p.arm))

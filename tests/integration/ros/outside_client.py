@@ -23,7 +23,14 @@ from typing import Any
 import rclpy
 from artiplan_interfaces.action import ExecuteTask, Manipulate
 from artiplan_interfaces.msg import LinkState, ObjectState, PlanStep
-from artiplan_interfaces.srv import GetHistory, GetProblem, KnowledgeUpdate, Plan, Reach
+from artiplan_interfaces.srv import (
+    Capture,
+    GetHistory,
+    GetProblem,
+    KnowledgeUpdate,
+    Plan,
+    Reach,
+)
 from rclpy.action import ActionClient
 from rclpy.executors import MultiThreadedExecutor
 from sensor_msgs.msg import CameraInfo, Image, JointState
@@ -38,7 +45,8 @@ class Client:
         self.node = rclpy.create_node("outside_client")
         self.executor = MultiThreadedExecutor(num_threads=3)
         self.executor.add_node(self.node)
-        threading.Thread(target=self.executor.spin, daemon=True).start()
+        self.spinner = threading.Thread(target=self.executor.spin, daemon=True)
+        self.spinner.start()
         self.seen: dict[str, int] = {}
         self.last: dict[str, Any] = {}
 
@@ -192,13 +200,15 @@ def scenario_bad(c: Client, joints: int) -> dict[str, Any]:
 def scenario_camera(c: Client) -> dict[str, Any]:
     for name, kind in (("color", Image), ("depth", Image), ("camera_info", CameraInfo)):
         c.listen(kind, f"{NS}/overhead/{name}")
+    time.sleep(1.0)  # discovery
+    taken = c.call(Capture, f"{NS}/world/capture", Capture.Request())
     end = time.monotonic() + 60
     names = [f"{NS}/overhead/{n}" for n in ("color", "depth", "camera_info")]
     while time.monotonic() < end and not all(n in c.last for n in names):
         time.sleep(0.1)
     color, depth, info = (c.last.get(n) for n in names)
     if color is None or depth is None or info is None:
-        return {"frames": False}
+        return {"frames": False, "captured": bool(taken and taken.success)}
     import numpy as np
 
     d = np.frombuffer(bytes(depth.data), dtype="<f4").reshape(depth.height, depth.width)
@@ -223,6 +233,7 @@ def main() -> int:
         out = scenario_camera(c)
     print(json.dumps(out), flush=True)
     c.executor.shutdown(timeout_sec=1.0)
+    c.spinner.join(2.0)
     c.node.destroy_node()
     rclpy.try_shutdown()
     return 0
