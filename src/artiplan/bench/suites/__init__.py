@@ -14,6 +14,7 @@ from artiplan.bench.suites import (
     exact,
     extensions,
     ipc,
+    kb,
     paper,
     physics,
     planner,
@@ -47,6 +48,8 @@ SUITES: dict[str, Suite[Any]] = {
                      physics.PhysicsOptions, physics.run),
     "ros": Suite("the same trials through the ROS 2 nodes and in process: success, wall, latency",
                  ros.RosOptions, ros.run),
+    "kb": Suite("the ontology knowledge base: accept a perception, problem by SPARQL",
+                kb.KbOptions, kb.run),
     "extensions": Suite("beyond the paper: joint limits, ropes, 3D; report, figures",
                         extensions.ExtensionsOptions, extensions.run),
 }
