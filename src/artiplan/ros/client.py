@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import signal
 import threading
+import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import IO, Any
@@ -90,10 +91,18 @@ def run_task(task: Task, out: IO[str], argv: Sequence[str] | None = None) -> int
         def show(message: Any) -> None:
             print(feedback_line(message.feedback), file=out, flush=True)
 
-        handle = wait_future(client.send_goal_async(goal, feedback_callback=show), 30.0,
-                             "execute_task")
-        if not handle.accepted:
-            raise InputError("the executive refused the goal (a task is running already?)")
+        # A goal is refused while the executive is not active yet (ros up still bringing the
+        # nodes up) or busy with another task: asked again until the wait is over.
+        end = time.monotonic() + task.wait_seconds
+        while True:
+            handle = wait_future(client.send_goal_async(goal, feedback_callback=show), 30.0,
+                                 "execute_task")
+            if handle.accepted:
+                break
+            if time.monotonic() > end or cancel.is_set():
+                raise InputError("the executive refused the goal (not active yet, or a task "
+                                 "is running already)")
+            time.sleep(1.0)
         future = handle.get_result_async()
         done = threading.Event()
         future.add_done_callback(lambda _: done.set())
