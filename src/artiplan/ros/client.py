@@ -59,6 +59,22 @@ def result_line(result: Any) -> str:
             f"error {result.final_error_deg:.2f}°")
 
 
+def _send(client: Any, goal: Any, show: Any, wait: float, cancel: threading.Event) -> Any:
+    """The accepted goal's handle. A goal is refused while the executive is not active yet
+    (ros up still bringing the nodes up) or busy with another task: asked again until
+    ``wait`` seconds are over."""
+    end = time.monotonic() + wait
+    while True:
+        handle = wait_future(client.send_goal_async(goal, feedback_callback=show), 30.0,
+                             "execute_task")
+        if handle.accepted:
+            return handle
+        if time.monotonic() > end or cancel.is_set():
+            raise InputError("the executive refused the goal (not active yet, or a task is "
+                             "running already)")
+        time.sleep(1.0)
+
+
 def run_task(task: Task, out: IO[str], argv: Sequence[str] | None = None) -> int:
     """Send one ``ExecuteTask`` goal and follow it to its result; the exit code."""
     import rclpy
@@ -91,18 +107,7 @@ def run_task(task: Task, out: IO[str], argv: Sequence[str] | None = None) -> int
         def show(message: Any) -> None:
             print(feedback_line(message.feedback), file=out, flush=True)
 
-        # A goal is refused while the executive is not active yet (ros up still bringing the
-        # nodes up) or busy with another task: asked again until the wait is over.
-        end = time.monotonic() + task.wait_seconds
-        while True:
-            handle = wait_future(client.send_goal_async(goal, feedback_callback=show), 30.0,
-                                 "execute_task")
-            if handle.accepted:
-                break
-            if time.monotonic() > end or cancel.is_set():
-                raise InputError("the executive refused the goal (not active yet, or a task "
-                                 "is running already)")
-            time.sleep(1.0)
+        handle = _send(client, goal, show, task.wait_seconds, cancel)
         future = handle.get_result_async()
         done = threading.Event()
         future.add_done_callback(lambda _: done.set())
