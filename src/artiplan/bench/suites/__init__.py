@@ -19,6 +19,7 @@ from artiplan.bench.suites import (
     physics,
     planner,
     planners,
+    ros,
     teriyaki,
     validator,
 )
@@ -45,6 +46,8 @@ SUITES: dict[str, Suite[Any]] = {
                      extensions.SpatialOptions, extensions.run),
     "physics": Suite("the physics backend: reach per arm model, perception, loop figures",
                      physics.PhysicsOptions, physics.run),
+    "ros": Suite("the same trials through the ROS 2 nodes and in process: success, wall, latency",
+                 ros.RosOptions, ros.run),
     "kb": Suite("the ontology knowledge base: accept a perception, problem by SPARQL",
                 kb.KbOptions, kb.run),
     "extensions": Suite("beyond the paper: joint limits, ropes, 3D; report, figures",
