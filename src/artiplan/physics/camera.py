@@ -9,6 +9,7 @@ hiding tags; an optional pixel-noise and blur knob (:class:`ImageNoise`) degrade
 from __future__ import annotations
 
 import atexit
+import enum
 import math
 import os
 import weakref
@@ -42,10 +43,19 @@ def _close_before_egl_exits(finalizer: weakref.finalize) -> None:  # type: ignor
         atexit.register(finalizer)
 
 
-def _close_all(renderers: dict[tuple[int, int], Any]) -> None:
+def _close_all(renderers: dict[tuple[int, int, RenderMode], Any]) -> None:
     for renderer in renderers.values():
         renderer.close()
     renderers.clear()
+
+
+class RenderMode(enum.Enum):
+    """What a frame holds: colour, depth (metres along the optical axis) or, per pixel,
+    the geom seen (for measuring perception against the truth, never for perceiving)."""
+
+    RGB = "rgb"
+    DEPTH = "depth"
+    SEGMENTATION = "segmentation"
 
 
 @dataclass(frozen=True, slots=True)
@@ -86,7 +96,7 @@ class Cameras:
         use_headless_rendering()
         self._model = model
         self._sizes = dict(sizes)
-        self._renderers: dict[tuple[int, int], Any] = {}
+        self._renderers: dict[tuple[int, int, RenderMode], Any] = {}
         self.width, self.height = self._sizes["overhead"]
         self._finalizer = weakref.finalize(self, _close_all, self._renderers)
 
@@ -94,16 +104,27 @@ class Cameras:
         """Release the GL contexts now (otherwise when collected, or at exit)."""
         self._finalizer()
 
-    def render(self, data: Any, camera: str, *, arms: bool = True) -> np.ndarray:
-        """An RGB frame (height × width × 3, uint8) from ``camera``."""
-        size = self._sizes[camera]
-        renderer = self._renderers.get(size)
+    def render(
+        self, data: Any, camera: str, *, arms: bool = True, mode: RenderMode = RenderMode.RGB
+    ) -> np.ndarray:
+        """A frame from ``camera``: RGB (height × width × 3, uint8), depth (height × width,
+        float32 metres along the optical axis) or segmentation (height × width × 2: geom
+        id, object type; id −1 where nothing is seen)."""
+        width, height = self._sizes[camera]
+        key = (width, height, mode)
+        renderer = self._renderers.get(key)
         if renderer is None:
-            renderer = mujoco.Renderer(self._model, height=size[1], width=size[0])
-            self._renderers[size] = renderer
+            renderer = mujoco.Renderer(self._model, height=height, width=width)
+            if mode is RenderMode.DEPTH:
+                renderer.enable_depth_rendering()
+            elif mode is RenderMode.SEGMENTATION:
+                renderer.enable_segmentation_rendering()
+            self._renderers[key] = renderer
             _close_before_egl_exits(self._finalizer)
         option = mujoco.MjvOption()
         option.geomgroup[ARM_GROUP] = 1 if arms else 0
+        if mode is not RenderMode.RGB:
+            option.sitegroup[:] = 0  # sites (the arms' tool frames) are not surfaces
         renderer.update_scene(data, camera=camera, scene_option=option)
         return np.array(renderer.render(), copy=True)
 

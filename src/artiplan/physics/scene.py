@@ -57,6 +57,12 @@ class SceneConfig:
     tag_size: float = 0.046  # side of the printed tag, its white margin included
     camera_height: float = 2.2  # overhead camera above the table top
     camera_pixels: tuple[int, int] = (2400, 1600)  # the whole table top, ~1 mm a pixel
+    # The depth camera: an Intel RealSense D435's depth stream (848 × 480, 58° vertical
+    # field of view; square pixels make it 88.8° wide, the datasheet's 87° ± 3°), looking
+    # straight down from 1.5 m, where the table just fills its view (physics.depth).
+    depth_pixels: tuple[int, int] = (848, 480)
+    depth_fovy_deg: float = 58.0
+    depth_camera_height: float = 1.5
     timestep: float = 0.002
 
 
@@ -218,6 +224,12 @@ def _add_cameras(spec: Any, config: SceneConfig) -> None:
     fovy = 2 * math.degrees(math.atan(hy * 1.05 / config.camera_height))
     spec.worldbody.add_camera(
         name="overhead", pos=[0.0, 0.0, config.camera_height], quat=[1, 0, 0, 0], fovy=fovy
+    )
+    spec.worldbody.add_camera(
+        name="depth",
+        pos=[0.0, 0.0, config.depth_camera_height],
+        quat=[1, 0, 0, 0],
+        fovy=config.depth_fovy_deg,
     )
     # The video camera: beyond the table's short end, looking down over it, the two arms
     # (facing each other across the table) left and right in the picture. Pitched 45° down
