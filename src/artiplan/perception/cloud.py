@@ -154,7 +154,7 @@ def fit_plane(
     rng: np.random.Generator,
     *,
     threshold: float = 0.006,
-    iterations: int = 200,
+    iterations: int = 100,
     sample: int = 20000,
 ) -> PlaneFit:
     """The dominant plane of ``points`` (N × 3): RANSAC on three-point samples (inliers
@@ -183,9 +183,9 @@ def fit_plane(
     if best is None:
         raise InputError("plane fit: every sample of three points was collinear")
     plane = best
-    for _ in range(3):  # refit on the inliers; they move a little as the plane does
-        inliers = np.abs(plane.height(pts)) < threshold
-        plane = _least_squares_plane(pts[inliers])
+    for _ in range(2):  # refit on the inliers; they move a little as the plane does
+        inliers = np.abs(plane.height(subset)) < threshold
+        plane = _least_squares_plane(subset[inliers])
     inliers = np.abs(plane.height(pts)) < threshold
     rms = float(np.sqrt(np.mean(plane.height(pts[inliers]) ** 2)))
     return PlaneFit(plane, inliers, rms)
