@@ -34,6 +34,12 @@ def add_parser(subparsers: Any) -> None:
         action="store_true",
         help="in MuJoCo with two UR10 arms and camera perception (writes execution.mp4)",
     )
+    parser.add_argument(
+        "--perception",
+        default="tags",
+        metavar="MODE",
+        help="with --physics: tags (default) or depth (the chain fitted to the depth image)",
+    )
     parser.set_defaults(func=run)
 
 
@@ -78,7 +84,7 @@ def run(args: argparse.Namespace) -> int:
     from artiplan.engines import registry
     from artiplan.fileio import staged_directory
     from artiplan.formulations import Model, formulation
-    from artiplan.robot.backend import Faults
+    from artiplan.robot.backend import Faults, PerceptionMode
     from artiplan.robot.loop import RunConfig, run_loop
     from artiplan.robot.scene import preset
 
@@ -92,6 +98,7 @@ def run(args: argparse.Namespace) -> int:
         seed=PHYSICS_SEED if args.physics else SEED,
         validate_plans=True,
         backend="physics" if args.physics else "kinematic",
+        perception=PerceptionMode.parse(args.perception) if args.physics else None,
     )
     planner = registry.create(args.planner)
     result = run_loop(config, planner)
@@ -102,7 +109,8 @@ def run(args: argparse.Namespace) -> int:
         (stage / "domain.pddl").write_text(made.domain_text(), encoding="utf-8")
         (stage / "problem.pddl").write_text(made.problem_text(instance), encoding="utf-8")
         (stage / "plan.ipc").write_text("\n".join(steps) + "\n", encoding="utf-8")
-    sensing = "camera + ArUco tags" if args.physics else f"perception σ = {NOISE_DEG:g}°"
+    camera = "depth camera, chain fit" if args.perception == "depth" else "camera + ArUco tags"
+    sensing = camera if args.physics else f"perception σ = {NOISE_DEG:g}°"
     print(
         f"object: {PRESET} ({result.obj.joints} × {result.obj.lengths[0] * 100:.0f} cm links), "
         f"δ = {STEP}°, conditional model, backend {config.backend}, {sensing}, "

@@ -58,6 +58,20 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
         help="physics backend: Gaussian noise σ in grey levels added to each camera frame, "
         "and optionally a Gaussian blur σ in pixels (default none)",
     )
+    parser.add_argument(
+        "--perception",
+        metavar="MODE",
+        help="physics backend: tags (ArUco tags in the colour image) or depth (the chain "
+        "fitted to the depth camera's image); default tags, depth for an untagged preset "
+        "(three-loose)",
+    )
+    parser.add_argument(
+        "--depth-noise",
+        metavar="SCALE",
+        default="1",
+        help="physics backend, depth perception: the depth sensor's noise model scaled "
+        "(default 1, 0 = off; with --trials a list a,b,… is the robustness plot's axis)",
+    )
     parser.add_argument("--slip", metavar="P", default="0.05", help="grasp-slip probability")
     parser.add_argument("--dropout", metavar="P", default="0", help="tag dropout probability")
     parser.add_argument("--actuation", metavar="DEG", default="1", help="actuation error σ")
@@ -100,10 +114,10 @@ def number(text: str, option: str, *, whole: bool = False, lo: float = 0.0) -> f
     return value
 
 
-def noise_levels(text: str) -> list[float]:
-    """``--noise`` as a comma-separated list of σ values, each ≥ 0."""
-    return [number(part.strip(), "--noise") for part in text.split(",") if part.strip()] or [
-        number(text, "--noise")
+def noise_levels(text: str, option: str = "--noise") -> list[float]:
+    """``--noise`` (or ``option``) as a comma-separated list of values, each ≥ 0."""
+    return [number(part.strip(), option) for part in text.split(",") if part.strip()] or [
+        number(text, option)
     ]
 
 
@@ -115,7 +129,7 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
     from artiplan.cli.values import checked
     from artiplan.formulations import Model, Variant
     from artiplan.instances.size import check_task_size
-    from artiplan.robot.backend import Faults
+    from artiplan.robot.backend import Faults, PerceptionMode
     from artiplan.robot.loop import RunConfig
     from artiplan.robot.registry import BACKENDS
     from artiplan.robot.scene import preset
@@ -160,6 +174,8 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         backend=args.backend,
         lay_at=_point(args.lay_at, "--lay-at") if args.lay_at is not None else None,
         image_noise=_image_noise(args.image_noise),
+        perception=None if args.perception is None else PerceptionMode.parse(args.perception),
+        depth_noise=noise_levels(args.depth_noise, "--depth-noise")[0],
     )
 
 
@@ -229,14 +245,19 @@ def _trials(args: argparse.Namespace) -> int:
     from artiplan.engines import registry
     from artiplan.fileio import staged_directory
     from artiplan.render.robustness import robustness_png
-    from artiplan.robot.trials import run_trials
+    from artiplan.robot.trials import NoiseAxis, run_trials
 
     trials = int(number(args.trials, "--trials", whole=True, lo=1))
     noises = noise_levels(args.noise)
+    scales = noise_levels(args.depth_noise, "--depth-noise")
     base = config(args, noises[0])
+    # A physics run perceiving by depth ignores σ: its noise axis is the depth sensor's.
+    axis = NoiseAxis.TAG_SIGMA
+    if base.backend != "kinematic" and _perceives_by_depth(base):
+        axis, noises = NoiseAxis.DEPTH_SCALE, scales
     name = args.planner or next((p for p in TRIAL_PLANNERS if p in registry.PLANNERS), "builtin")
     planner = registry.create(name)
-    rows = run_trials(base, planner, noises, trials)
+    rows = run_trials(base, planner, noises, trials, axis=axis)
     with staged_directory(args.output) as stage:
         lines = [",".join(rows[0].to_dict())]
         lines += [",".join(str(v) for v in row.to_dict().values()) for row in rows]
@@ -249,11 +270,20 @@ def _trials(args: argparse.Namespace) -> int:
     for row in rows:
         d = row.to_dict()
         print(
-            f"{d['model']:>11} σ={d['noise_deg']:<4g} success {100 * row.success_rate:5.1f}%  "
+            f"{d['model']:>11} {axis.value}={row.noise_deg:<4g} "
+            f"success {100 * row.success_rate:5.1f}%  "
             f"median error {d['median_error_deg']:6.2f}°  mean replans {d['mean_replans']}"
         )
     print(f"{args.output}/: robustness.png robustness.csv (planner {planner.name})")
     return 0
+
+
+def _perceives_by_depth(cfg: Any) -> bool:
+    from artiplan.robot.backend import PerceptionMode
+
+    if cfg.perception is not None:
+        return bool(cfg.perception is PerceptionMode.DEPTH)
+    return not cfg.preset.tagged
 
 
 def run(args: argparse.Namespace) -> int:
@@ -265,8 +295,8 @@ def run(args: argparse.Namespace) -> int:
     from artiplan.robot.loop import run_loop
 
     noises = noise_levels(args.noise)
-    if len(noises) != 1:
-        raise InputError("--noise takes one value unless --trials is given")
+    if len(noises) != 1 or len(noise_levels(args.depth_noise, "--depth-noise")) != 1:
+        raise InputError("--noise and --depth-noise take one value unless --trials is given")
     cfg = config(args, noises[0])
     planner = registry.create(args.planner or "builtin")
     result = run_loop(cfg, planner)

@@ -12,6 +12,7 @@ name from :data:`artiplan.robot.registry.BACKENDS`.
 from __future__ import annotations
 
 import enum
+import math
 import random
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -35,6 +36,23 @@ class Outcome(enum.Enum):
     BLOCKED = "blocked"  # contact: the links jammed and the motion stopped
     UNREACHABLE = "unreachable"  # a grasp point is out of the assigned arm's reach
     IK_FAILED = "ik-failed"  # no joint trajectory was found for a primitive
+
+
+class PerceptionMode(enum.Enum):
+    """How a camera backend perceives the object: its links' tags in a colour image, or
+    the chain fitted to a depth image (no tags needed; README "Physics")."""
+
+    TAGS = "tags"
+    DEPTH = "depth"
+
+    @classmethod
+    def parse(cls, text: str) -> PerceptionMode:
+        """The mode called ``text``; anything else is an :class:`InputError`."""
+        try:
+            return cls(text)
+        except ValueError:
+            known = " or ".join(m.value for m in cls)
+            raise InputError(f"--perception must be {known}, got {text!r}") from None
 
 
 @dataclass(frozen=True, slots=True)
@@ -74,6 +92,8 @@ class BackendSetup:
     in a look) are the simulated sensor's; an image-based sensor may ignore them.
     ``image_noise`` is a camera's: Gaussian pixel noise (σ in grey levels) and blur (σ in
     pixels) added to each frame before the tags are read; a simulated sensor ignores it.
+    ``perception`` chooses a camera backend's tags or depth (``None``: depth for an
+    untagged preset), ``depth_noise`` scales the depth sensor's noise model.
     """
 
     preset: Preset
@@ -86,8 +106,19 @@ class BackendSetup:
     record_frames: bool = True
     lay_at: Point | None = None  # where to lay the object instead of where both arms reach
     image_noise: tuple[float, float] = (0.0, 0.0)  # (pixel σ, blur σ px), cameras only
+    perception: PerceptionMode | None = None  # None: the preset's own (depth if untagged)
+    depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off), depth only
+
+    @property
+    def perceive_by(self) -> PerceptionMode:
+        """The perception asked for, or the preset's: an untagged object is seen by depth."""
+        if self.perception is not None:
+            return self.perception
+        return PerceptionMode.TAGS if self.preset.tagged else PerceptionMode.DEPTH
 
     def __post_init__(self) -> None:
+        if not (self.depth_noise >= 0 and math.isfinite(self.depth_noise)):
+            raise InputError(f"depth noise scale must be finite and ≥ 0, got {self.depth_noise}")
         if not self.noise_deg >= 0:
             raise InputError(f"perception noise must be ≥ 0 degrees, got {self.noise_deg}")
         if not all(v >= 0 for v in self.image_noise):

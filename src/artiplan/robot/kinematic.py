@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from artiplan.errors import InputError
 from artiplan.formulations import AngleFrame
 from artiplan.model import ArticulatedObject, Configuration
-from artiplan.robot.backend import BackendSetup, Execution, Frame, TagLook
+from artiplan.robot.backend import BackendSetup, Execution, Frame, PerceptionMode, TagLook
 from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive, WorkspaceReach
 from artiplan.robot.execute import Executor
 from artiplan.robot.scene import Point, Pose
@@ -50,6 +50,11 @@ class KinematicWorld:
             raise InputError(
                 "image noise needs a camera; the kinematic backend's tag sensor has none "
                 "(its error is the noise σ)"
+            )
+        if setup.perception is PerceptionMode.DEPTH:
+            raise InputError(
+                "depth perception needs a camera; the kinematic backend has only its "
+                "simulated tag sensor (use --backend physics)"
             )
         self._obj = setup.preset.object()
         self._rng = rng

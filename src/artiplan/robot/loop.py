@@ -27,7 +27,7 @@ from artiplan.formulations import Model, Rotation, formulation
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.plan import Plan
-from artiplan.robot.backend import BackendSetup, Faults, Frame
+from artiplan.robot.backend import BackendSetup, Faults, Frame, PerceptionMode
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal
 from artiplan.robot.events import (
     ActionEvent,
@@ -71,6 +71,8 @@ class RunConfig:
     lay_at: Point | None = None
     plan_around: bool = True  # exclude the steps refused when blocked, and replan around them
     image_noise: tuple[float, float] = (0.0, 0.0)  # a camera's pixel σ and blur σ (px)
+    perception: PerceptionMode | None = None  # a camera's tags or depth; None: the preset's
+    depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off)
 
 
 class Stop(enum.Enum):
@@ -139,6 +141,8 @@ class RobotLoop:
             record_frames=config.record_frames,
             lay_at=config.lay_at,
             image_noise=config.image_noise,
+            perception=config.perception,
+            depth_noise=config.depth_noise,
         )
         self.backend = make_backend(config.backend, setup, self.rng)
         self.obj = self.backend.obj
@@ -353,6 +357,8 @@ class RobotLoop:
             "variant": self.formulation.variant.value,
             "noise_deg": c.noise_deg,
             "image_noise": list(c.image_noise),
+            "perception": None if c.perception is None else c.perception.value,
+            "depth_noise": c.depth_noise,
             "dropout": c.dropout,
             "slip": c.faults.slip,
             "forced_slips": list(c.faults.forced_slips),

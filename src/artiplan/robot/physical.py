@@ -23,10 +23,12 @@ import numpy as np
 
 from artiplan.formulations import AngleFrame
 from artiplan.model import ArticulatedObject, Configuration
+from artiplan.perception.chain import ChainEstimate, ChainPrior, ChainStructure, perceive_chain
 from artiplan.physics.arm_model import Mount
 from artiplan.physics.arms import DEFAULT_ARM
 from artiplan.physics.camera import Cameras, ImageNoise, TagObservation
 from artiplan.physics.control import Executor
+from artiplan.physics.depth import DepthCamera, DepthNoise
 from artiplan.physics.manipulation import (
     DEFAULT_SPOTS,
     SPOT_CHOICES,
@@ -47,6 +49,7 @@ from artiplan.robot.backend import (
     Execution,
     Frame,
     Outcome,
+    PerceptionMode,
     PrimitiveRecord,
     TagLook,
     TagSighting,
@@ -98,6 +101,12 @@ class PhysicalWorld:
         # Drawn only when there is noise, so that a run without it keeps its fault draws.
         active = any(setup.image_noise)
         self._pixels = np.random.default_rng(rng.getrandbits(64) if active else 0)
+        self._depth: DepthCamera | None = None
+        if setup.perceive_by is PerceptionMode.DEPTH:
+            # Its own generator, drawn once: the run's fault draws stay as they were.
+            noise = np.random.default_rng(rng.getrandbits(64))
+            self._depth = DepthCamera(self.world.model, DepthNoise(setup.depth_noise), noise)
+        self._stated: tuple[float, ...] | None = None  # the task's initial orientations
 
     @property
     def obj(self) -> ArticulatedObject:
@@ -131,6 +140,10 @@ class PhysicalWorld:
         )
         self.world.place(chain_pose(pose))
         self.world.step(100)
+        # As a person states it: which end is l1 of an object that looks the same from
+        # both (depth perception of a symmetric chain needs it before the first look).
+        self._stated = tuple(float(d) for d in configuration.degrees())
+        self._orientations = [None] * self._obj.joints
 
     # -- sensing ----------------------------------------------------------------------
     def look(self, frame: AngleFrame) -> TagLook:
@@ -140,16 +153,14 @@ class PhysicalWorld:
         The arms wait at home, where each hides a patch of the table by its own edge: when
         a tag is missing the robot raises them out of the camera's view, looks again and
         brings them back."""
+        if self._depth is not None:
+            return self._look_by_depth(frame, self._depth)
         seen = self._tags()
         if len(seen) < self._obj.joints and self.executor.clear_view():
             seen = self._tags()
-            self.executor.go_home()
-            caption = "a tag hidden: the arms rise out of the camera's view and it looks again"
-            pose = self.pose
-            self._looking += [
-                Frame(pose, caption, picture=captioned(i, caption)) for i in self._raw
-            ]
-            self._raw = []
+            self._back_home(
+                "a tag hidden: the arms rise out of the camera's view and it looks again"
+            )
         orientations: list[float | None] = []
         for link in range(1, self._obj.joints + 1):
             observation = seen.get(link)
@@ -169,6 +180,44 @@ class PhysicalWorld:
             )
         sightings = tuple(TagSighting(o.link, o.orientation_deg, o.centre) for o in seen.values())
         return TagLook(self._base, _in_frame(frame, orientations), sightings)
+
+    def _back_home(self, caption: str) -> None:
+        """Bring the raised arms home; the frames of looking, captioned."""
+        self.executor.go_home()
+        pose = self.pose
+        self._looking += [Frame(pose, caption, picture=captioned(i, caption)) for i in self._raw]
+        self._raw = []
+
+    def _look_by_depth(self, frame: AngleFrame, camera: DepthCamera) -> TagLook:
+        """One depth frame, the chain fitted to it; when a link is unseen the arms rise out
+        of the view and the camera looks again, as for a hidden tag."""
+        fit = self._chain(camera)
+        if None in fit.orientations and self.executor.clear_view():
+            fit = self._chain(camera)
+            self._back_home("a link hidden: the arms rise out of the depth camera's view")
+        orientations = [
+            None if theta is None else _unwrapped(theta, self._orientations[i])
+            for i, theta in enumerate(fit.orientations)
+        ]
+        for i, theta in enumerate(orientations):
+            if theta is not None:
+                self._orientations[i] = theta
+        if fit.orientations[0] is not None:
+            self._base = fit.base
+        return TagLook(self._base, _in_frame(frame, orientations))
+
+    def _chain(self, camera: DepthCamera) -> ChainEstimate:
+        """The chain in one depth frame; the belief (or, before the first look, the
+        stated configuration) tells which end is ``l1``."""
+        shot = camera.frame(self.world.data)
+        believed = tuple(self._orientations)
+        if all(theta is None for theta in believed) and self._stated is not None:
+            prior = ChainPrior(None, self._stated)
+        else:
+            prior = ChainPrior(self._base, believed)
+        config = self.world.config
+        structure = ChainStructure(self._obj.lengths, config.link_width, config.link_thickness)
+        return perceive_chain(shot.depth, shot.intrinsics, shot.pose, structure, prior)
 
     def _tags(self) -> dict[int, TagObservation]:
         """The object's tags found in one overhead frame (with the setup's image noise)."""
@@ -248,6 +297,8 @@ class PhysicalWorld:
     def close(self) -> None:
         """Release the renderers' GL contexts."""
         self.cameras.close()
+        if self._depth is not None:
+            self._depth.close()
 
     # -- helpers ----------------------------------------------------------------------
     def _physical(

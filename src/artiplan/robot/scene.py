@@ -40,6 +40,7 @@ class Preset:
     joints: int
     link_length: float
     kind: JointKind
+    tagged: bool = True  # tags on its links (the paper's seven-link object); else depth
 
     def object(self) -> ArticulatedObject:
         """The object, with its first joint at the table origin."""
@@ -48,7 +49,8 @@ class Preset:
 
 #: The paper's objects: three 40 cm links (loose joints), seven 20 cm links (stiff joints).
 PRESETS: dict[str, Preset] = {
-    "three-loose": Preset("three-loose", 3, 0.40, JointKind.LOOSE),
+    # The paper's three-link wooden object carried no tags: it is perceived by depth.
+    "three-loose": Preset("three-loose", 3, 0.40, JointKind.LOOSE, tagged=False),
     "seven-stiff": Preset("seven-stiff", 7, 0.20, JointKind.STIFF),
 }
 

@@ -7,6 +7,7 @@ executed with the basic (relative) and the conditional (absolute) knowledge base
 
 from __future__ import annotations
 
+import enum
 import statistics
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -16,9 +17,31 @@ from artiplan.formulations import Model
 from artiplan.robot.loop import RunConfig, Stop, run_loop
 
 
+class NoiseAxis(enum.Enum):
+    """What a trial's noise level is: the simulated tag sensor's σ (degrees), or the
+    depth sensor's noise model scaled (a camera backend perceiving by depth)."""
+
+    TAG_SIGMA = "noise_deg"
+    DEPTH_SCALE = "depth_noise_scale"
+
+    @property
+    def label(self) -> str:
+        """The axis label of a plot."""
+        if self is NoiseAxis.TAG_SIGMA:
+            return "perception noise σ (degrees)"
+        return "depth sensor noise (× Nguyen et al. 2012)"
+
+    def apply(self, config: RunConfig, level: float) -> RunConfig:
+        """``config`` at noise ``level`` on this axis."""
+        if self is NoiseAxis.TAG_SIGMA:
+            return replace(config, noise_deg=level)
+        return replace(config, depth_noise=level)
+
+
 @dataclass(frozen=True, slots=True)
 class TrialRow:
-    """Aggregate of ``trials`` runs of one model at one noise level."""
+    """Aggregate of ``trials`` runs of one model at one noise level (``noise_deg``, on
+    ``axis``: a σ in degrees, or the depth noise scale)."""
 
     model: Model
     noise_deg: float
@@ -28,6 +51,7 @@ class TrialRow:
     mean_error_deg: float
     mean_replans: float
     blocked: int
+    axis: NoiseAxis = NoiseAxis.TAG_SIGMA
 
     @property
     def success_rate(self) -> float:
@@ -38,7 +62,7 @@ class TrialRow:
         """JSON/CSV-ready form."""
         return {
             "model": self.model.value,
-            "noise_deg": self.noise_deg,
+            self.axis.value: self.noise_deg,
             "trials": self.trials,
             "successes": self.successes,
             "success_rate": round(self.success_rate, 4),
@@ -54,9 +78,12 @@ def run_trials(
     planner: Planner,
     noises: Sequence[float],
     trials: int,
+    *,
     models: Sequence[Model] = (Model.BASIC, Model.CONDITIONAL),
+    axis: NoiseAxis = NoiseAxis.TAG_SIGMA,
 ) -> list[TrialRow]:
-    """``trials`` runs (seeds ``base.seed …``) per model and noise level, without frames."""
+    """``trials`` runs (seeds ``base.seed …``) per model and noise level on ``axis``,
+    without frames."""
     rows = []
     for model in models:
         for noise in noises:
@@ -64,7 +91,7 @@ def run_trials(
             successes = blocked = 0
             for k in range(trials):
                 config = replace(
-                    base, model=model, noise_deg=noise, seed=base.seed + k, record_frames=False
+                    axis.apply(base, noise), model=model, seed=base.seed + k, record_frames=False
                 )
                 result = run_loop(config, planner)
                 successes += result.success
@@ -81,6 +108,7 @@ def run_trials(
                     statistics.fmean(errors),
                     statistics.fmean(replans),
                     blocked,
+                    axis,
                 )
             )
     return rows

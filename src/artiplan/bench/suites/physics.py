@@ -8,7 +8,10 @@ Three parts, each a table:
   collision-free motion (the backend's own ``reach``, the object laid as for a run);
 * **perception** — tag orientation error (median, 95th percentile) and detection rate of
   the overhead camera on random poses, with the arms hidden, retreated, and down on their
-  grasp points (occlusion during grasps);
+  grasp points (occlusion during grasps); with ``--perception depth``, the chain fitted to
+  the depth camera's image beside the tags on the same poses, for the paper's objects and
+  a chain of 20 short links, at each ``--depth-noise`` scale
+  (:mod:`artiplan.bench.depth_figures`);
 * **loop** — ``N`` runs of the loop per model at perception σ 0: success, how many runs
   planned around refused steps (reach-aware replanning), the agreement of each executed
   step's discretised result with the PDDL effect the validator's simulator predicts, the
@@ -34,6 +37,14 @@ if TYPE_CHECKING:
 PARTS = ("reach", "perception", "loop")
 
 
+def scale_list(text: str) -> tuple[float, ...]:
+    """``1,2,4`` → (1.0, 2.0, 4.0), each finite and ≥ 0."""
+    scales = tuple(values.nonnegative(part) for part in text.split(",") if part.strip())
+    if not scales:
+        raise ValueError("expected at least one noise scale")
+    return scales
+
+
 @dataclass(frozen=True, slots=True)
 class PhysicsOptions:
     """The options of ``bench physics``."""
@@ -48,6 +59,11 @@ class PhysicsOptions:
                              parse=values.count)
     poses: int = option(20, "random poses for perception", parse=values.count)
     arms: tuple[str, ...] = option((), "arm models for reach (default: all)", parse=name_list)
+    perception: str = option("tags", "perception and loop: tags, or depth (the chain fitted "
+                             "to the depth camera's image)", choices=("tags", "depth"))
+    depth_noise: tuple[float, ...] = option((1.0,), "depth sensor noise scales, comma-"
+                                            "separated (loop: a row per scale)",
+                                            parse=scale_list)
 
 
 def _reach_row(arm: str, preset: Preset, tasks: int) -> list[str]:
@@ -157,16 +173,19 @@ def _angle_error(a: float, b: float) -> float:
     return min(d, 360.0 - d)
 
 
-def _loop_rows(preset: Preset, trials: int, first: int) -> list[list[str]]:
+def _loop_rows(  # noqa: PLR0917  (one call, in run)
+    preset: Preset, trials: int, first: int, perception: str, depth_noise: float, log: TextIO
+) -> list[list[str]]:
     from artiplan.engines import registry
     from artiplan.formulations import Model
-    from artiplan.robot.backend import Faults
+    from artiplan.robot.backend import Faults, PerceptionMode
     from artiplan.robot.events import ActionEvent, BlockedEvent, PerceiveEvent
     from artiplan.robot.loop import RunConfig, run_loop
 
     rows = []
     for model in (Model.CONDITIONAL, Model.BASIC):
         successes, matches, actions, around = 0, 0, 0, 0
+        errors: list[float] = []
         simulated: list[float] = []
         wall: list[float] = []
         tags = [0, 0]  # tags found in the loop's looks, tags there were
@@ -175,9 +194,14 @@ def _loop_rows(preset: Preset, trials: int, first: int) -> list[list[str]]:
                 preset, model=model, noise_deg=0.0, seed=seed, faults=Faults(slip=0.05),
                 backend="physics",
                 record_frames=False,
+                perception=PerceptionMode(perception),
+                depth_noise=depth_noise,
             )
             result = run_loop(config, registry.create("exact"))
             successes += result.success
+            errors.append(result.final_error_deg)
+            log.write(f"  {preset.name} {model.value} seed {seed}: {result.success} "
+                      f"({result.reason or 'goal'}; error {result.final_error_deg:.1f}°)\n")
             around += any(isinstance(e, BlockedEvent) and e.excluded for e in result.events)
             for event in result.events:
                 if isinstance(event, ActionEvent | PerceiveEvent):
@@ -190,8 +214,10 @@ def _loop_rows(preset: Preset, trials: int, first: int) -> list[list[str]]:
                     details: Any = event.execution.details
                     simulated.append(float(details.get("simulated_seconds", 0.0)))
                     wall.append(float(details.get("wall_seconds", 0.0)))
+        sensing = "tags" if perception == "tags" else f"depth × {depth_noise:g}"
         rows.append([
-            preset.name, model.value, f"{successes}/{trials}", f"{100 * successes / trials:.0f} %",
+            preset.name, model.value, sensing, f"{successes}/{trials}",
+            f"{100 * successes / trials:.0f} %", f"{statistics.median(errors):.1f}°",
             str(around),
             f"{matches}/{actions}", f"{100 * matches / max(1, actions):.0f} %",
             f"{100 * tags[0] / max(1, tags[1]):.1f} %",
@@ -225,7 +251,14 @@ def run(options: PhysicsOptions, log: TextIO) -> str:
                 rows.append(_reach_row(arm, chosen, options.tasks))
         out += ["## Reach (conditional model, optimal plans, δ = 90°)", ""]
         out += _table(["arm", "mounts (m)", "preset", "tasks reached", "rate"], rows)
-    if "perception" in options.parts:
+    if "perception" in options.parts and options.perception == "depth":
+        from artiplan.bench.depth_figures import PERCEPTION_HEADER, perception_rows
+
+        for scale in options.depth_noise:
+            out += [f"## Depth perception (RealSense D435 model × {scale:g}, arms at home; "
+                    "tags on the same poses)", ""]
+            out += _table(PERCEPTION_HEADER, perception_rows(options.poses, scale, log))
+    elif "perception" in options.parts:
         log.write("perception\n")
         out += ["## Perception (7 links of 20 cm, overhead camera, arms as stated)", ""]
         header = ["arms", "poses", "median error", "p95 error", "tags detected"]
@@ -234,11 +267,14 @@ def run(options: PhysicsOptions, log: TextIO) -> str:
         rows = []
         for chosen in presets:
             log.write(f"loop: {chosen.name}\n")
-            rows += _loop_rows(chosen, options.trials, options.first_seed)
+            for scale in options.depth_noise if options.perception == "depth" else (1.0,):
+                rows += _loop_rows(chosen, options.trials, options.first_seed,
+                                   options.perception, scale, log)
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         seeds = f"seeds {options.first_seed}–{options.first_seed + options.trials - 1}"
         out += [f"## Loop (σ 0, slip 0.05 as `artiplan run`, exact planner, {seeds})", ""]
-        header = ["preset", "model", "success", "rate", "runs planned around",
+        header = ["preset", "model", "perception", "success", "rate", "median final error",
+                  "runs planned around",
                   "steps as predicted", "agreement", "tags seen when the loop looks",
                   "simulated s/action", "wall s/action"]
         out += _table(header, rows)
