@@ -22,7 +22,10 @@ from artiplan.pddl.syntax import (
     And,
     Atom,
     Constant,
+    DerivedPredicate,
     Domain,
+    Equals,
+    Formula,
     Not,
     Predicate,
     Problem,
@@ -38,11 +41,7 @@ PREFIX = "excluded-"
 def exclusion_predicate(domain: Domain, action: str) -> str:
     """The name of the predicate that lists ``action``'s excluded ground actions: ``excluded-``
     and the action's name, with ``-`` appended until no declared predicate has that name."""
-    name = PREFIX + action
-    declared = {p.name for p in domain.predicates} | domain.derived_predicates
-    while name in declared:
-        name += "-"
-    return name
+    return _fresh(domain, PREFIX + action)
 
 
 def exclude(
@@ -89,8 +88,79 @@ def exclude(
 
 def _guarded(action: Action, predicate: str) -> Action:
     """``action`` with ``(not (predicate ?p1 … ?pk))`` added to its precondition."""
-    guard = Not(Atom(predicate, tuple(Variable(p.name) for p in action.parameters)))
+    return _with(action, [Not(Atom(predicate, tuple(Variable(p.name) for p in action.parameters)))])
+
+
+#: A ground action refused in one state: the action, and the fluents of that state.
+ScopedAction = tuple[GroundAction, frozenset[tuple[str, ...]]]
+
+
+def exclude_in_states(
+    domain: Domain, problem: Problem, scoped: Collection[ScopedAction]
+) -> tuple[Domain, Problem]:
+    """``domain`` and ``problem`` with each ground action forbidden only in the state it
+    was refused in (README "Robot loop"): a derived predicate ``refused-NAME`` over the
+    action's parameters holds for those arguments while those fluents all hold, one
+    ``:derived`` rule ``(and (= ?p1 c1) … (= ?pk ck) f1 … fm)`` per refusal, and the
+    action gains ``(not (refused-NAME ?p1 … ?pk))``. The same action stays open wherever
+    a fluent has changed. The objects the rules name move from the problem's objects to
+    the domain's constants (a domain may name only those)."""
+    if not scoped:
+        return domain, problem
+    rules: dict[str, list[Formula]] = {}
+    for (name, args), fluents in scoped:
+        schema = domain.action(name)
+        if schema is None:
+            raise InputError(f"cannot exclude ({name} …): the domain has no action {name!r}")
+        if len(args) != len(schema.parameters):
+            raise InputError(
+                f"cannot exclude ({name} {' '.join(args)}): {name} takes "
+                f"{len(schema.parameters)} arguments"
+            )
+        same = [
+            Equals(Variable(p.name), Constant(a))
+            for p, a in zip(schema.parameters, args, strict=True)
+        ]
+        state = [Atom(f[0], tuple(Constant(t) for t in f[1:])) for f in sorted(fluents)]
+        rules.setdefault(name, []).append(And((*same, *state)))
+    heads = {name: _fresh(domain, "refused-" + name) for name in rules}
+    actions, declarations, derived = [], [], []
+    for action in domain.actions:
+        if action.name not in rules:
+            actions.append(action)
+            continue
+        head = heads[action.name]
+        params = tuple(Variable(p.name) for p in action.parameters)
+        actions.append(_with(action, [Not(Atom(head, params))]))
+        declarations.append(Predicate(head, action.parameters))
+        derived += [DerivedPredicate(head, action.parameters, body) for body in rules[action.name]]
+    named = {
+        t for (_, args), fluents in scoped for t in (*args, *(x for f in fluents for x in f[1:]))
+    }
+    known = {c.name for c in domain.constants}
+    moved = tuple(o for o in problem.objects if o.name in named and o.name not in known)
+    new_domain = replace(
+        domain,
+        requirements=domain.requirements
+        | {":negative-preconditions", ":derived-predicates", ":equality"},
+        predicates=(*domain.predicates, *declarations),
+        derived=(*domain.derived, *derived),
+        actions=tuple(actions),
+        constants=(*domain.constants, *moved),
+    )
+    objects = tuple(o for o in problem.objects if o not in moved)
+    return new_domain, replace(problem, objects=objects)
+
+
+def _fresh(domain: Domain, name: str) -> str:
+    declared = {p.name for p in domain.predicates} | domain.derived_predicates
+    while name in declared:
+        name += "-"
+    return name
+
+
+def _with(action: Action, guards: list[Formula]) -> Action:
     parts = action.precondition.parts if isinstance(action.precondition, And) else (
         action.precondition,
     )
-    return replace(action, precondition=And((*parts, guard)))
+    return replace(action, precondition=And((*parts, *guards)))

@@ -38,8 +38,9 @@ class KnowledgeBase:
     belief: Configuration
     variant: Variant = Variant.EXACT
     generation: int = field(default=0)  # how many problems have been generated
-    #: The ground steps found infeasible, each with the belief it was found at.
-    excluded: dict[PlanStep, Configuration] = field(default_factory=dict)
+    #: The ground steps found infeasible, each with the belief it was found at: a step is
+    #: forbidden only in that belief's state (it may go once the pose has changed).
+    excluded: dict[tuple[PlanStep, Configuration], None] = field(default_factory=dict)
     _simulator: Any = field(default=None, repr=False)  # built once: the objects never change
 
     @property
@@ -61,15 +62,17 @@ class KnowledgeBase:
         )
 
     def exclude(self, steps: Iterable[PlanStep]) -> tuple[PlanStep, ...]:
-        """Record ``steps`` as ground manipulations the robot cannot do; the new ones."""
-        new = tuple(sorted({s for s in steps if s not in self.excluded}, key=str))
-        self.excluded.update(dict.fromkeys(new, self.belief))
+        """Record ``steps`` as ground manipulations the robot cannot do in the belief's
+        state; the new ones."""
+        new = tuple(sorted({s for s in steps if (s, self.belief) not in self.excluded}, key=str))
+        self.excluded.update(dict.fromkeys((s, self.belief) for s in new))
         return new
 
     def forget_elsewhere(self) -> bool:
         """Drop the exclusions found at other beliefs; whether there were any. Reach and
-        the table's edges depend on the whole chain's pose, which has changed since."""
-        here = {s: b for s, b in self.excluded.items() if b == self.belief}
+        the table's edges depend on the whole chain's continuous pose, which a belief
+        seen again need not have."""
+        here = {key: None for key in self.excluded if key[1] == self.belief}
         dropped = len(here) < len(self.excluded)
         self.excluded = here
         return dropped
@@ -80,15 +83,21 @@ class KnowledgeBase:
         made = self.formulation
         if not self.excluded:
             return made.domain_text(), made.problem_text(instance)
-        from artiplan.pddl.exclusion import exclude
+        from artiplan.pddl.exclusion import exclude_in_states
         from artiplan.pddl.writer import format_domain, format_problem
 
-        domain, problem = exclude(
+        domain, problem = exclude_in_states(
             made.domain(),
             made.problem(instance),
-            [(s.action, s.args) for s in sorted(self.excluded, key=str)],
+            [
+                ((s.action, s.args), made.fluent_atoms(belief))
+                for s, belief in sorted(self.excluded, key=lambda k: (str(k[0]), k[1].orientations))
+            ],
         )
-        note = f"{len(self.excluded)} ground actions excluded: the robot cannot do them here"
+        note = (
+            f"{len(self.excluded)} ground actions excluded in the states they were refused "
+            "in: the robot cannot do them there"
+        )
         return (
             format_domain(domain, comments=(*made.domain_comments(), note)),
             format_problem(problem, comments=(*made.problem_comments(instance), note)),

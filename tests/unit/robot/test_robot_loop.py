@@ -8,7 +8,7 @@ from dataclasses import replace
 import pytest
 
 from artiplan.engines import registry
-from artiplan.engines.protocol import Planner
+from artiplan.engines.protocol import Limits, Planner
 from artiplan.formulations import Model
 from artiplan.model import Configuration, Grid
 from artiplan.robot.backend import Faults
@@ -148,16 +148,21 @@ def test_a_step_no_arm_pair_reaches_is_planned_around(planner: Planner) -> None:
 
 def test_planning_around_forbids_both_bindings_of_a_basic_step(planner: Planner) -> None:
     grid = Grid(90)
-    # As above, but the basic model can change j6 only by turning l6..l7 about it: once
-    # both bindings of those turns are refused, no plan is left, and the run says so.
+    # As above, but the basic model can change j6 only by turning l6..l7 about it: both
+    # bindings of that turn are refused, in the state it was refused in only, so the
+    # replan changes the pose first (turning j1) and tries the turn of j6 from there.
     initial = Configuration.from_degrees((0, 0, 0, 0, 0, 0, 90), grid)
     goal = Configuration.from_degrees((0, 90, 180, 180, 180, 90, 180), grid)
     config = RunConfig(SEVEN, model=Model.BASIC, noise_deg=0, seed=1, initial=initial, goal=goal)
     result = run_loop(config, planner)
-    excluded = {s for e in result.trace["events"] if e["event"] == "blocked" for s in e["excluded"]}
-    assert "(increase-angle l6 l5 j6 d0 d90)" in excluded
-    assert "(increase-angle l5 l6 j6 d0 d90)" in excluded
-    assert not result.success and "no plan avoids the 4 steps refused" in result.reason
+    events = result.trace["events"]
+    blocked = next(e for e in events if e["event"] == "blocked")
+    assert set(blocked["excluded"]) == {
+        "(decrease-angle l6 l5 j6 d0 d270)", "(decrease-angle l5 l6 j6 d0 d270)"
+    }
+    replanned = [e for e in events if e["event"] == "plan"][1]["steps"]
+    assert replanned[0].endswith("j1 d0 d90)") and "(decrease-angle l6 l5 j6 d0 d270)" in replanned
+    assert not result.success and result.reason.startswith("blocked")
 
 
 def test_the_problem_is_the_formulation_s_own_until_a_step_is_excluded() -> None:
@@ -175,12 +180,44 @@ def test_the_problem_is_the_formulation_s_own_until_a_step_is_excluded() -> None
     step = PlanStep("increase-angle", ("l7", "l6", "j7", "d0", "d90"))
     assert kb.exclude([step, step]) == (step,) and kb.exclude([step]) == ()
     domain, problem = kb.texts(instance)
-    assert "(excluded-increase-angle l7 l6 j7 d0 d90)" in problem
+    assert "excluded-" not in problem  # the guard is the action's own, in the domain
+    assert "(:constants" in domain  # where the objects it names are declared
+    # Forbidden only in the state it was refused in: these arguments and these angles.
+    guard = domain.split("(:derived (refused-increase-angle", 1)[1].split("(:action", 1)[0]
+    assert all(f" {name})" in guard for name in ("l7", "l6", "j7", "d0", "d90"))
+    assert "(angle-joint d0 j7)" in guard
     assert domain.startswith(made.domain_text().split("(define")[0])  # same header comments
-    assert "1 ground actions excluded" in domain
+    assert "1 ground actions excluded in the states they were refused in" in domain
     # Once the object has moved, what was refused where it lay before may be possible.
     assert not kb.forget_elsewhere()
     kb.belief = goal
     later = PlanStep("decrease-angle", ("l7", "l6", "j7", "d90", "d0"))
     assert kb.exclude([later]) == (later,)
-    assert kb.forget_elsewhere() and set(kb.excluded) == {later}
+    assert kb.forget_elsewhere() and set(kb.excluded) == {(later, goal)}
+
+
+def test_a_refused_step_is_planned_again_once_the_pose_has_changed() -> None:
+    """Basic model: a turn of j2 refused while l1 lies at 0° is the same ground action
+    after l1 has turned, where it may go: the plan turns l1 first, then j2."""
+    from artiplan.engines.registry import create
+    from artiplan.robot.knowledge import KnowledgeBase
+
+    grid = Grid(90)
+    three = Preset("three", 3, 0.2, JointKind.STIFF)
+    start = Configuration.from_degrees((0, 0, 0), grid)
+    goal = Configuration.from_degrees((90, 180, 180), grid)
+    kb = KnowledgeBase(three.object(), grid, Model.BASIC, goal, start)
+    planner = create("builtin", search="astar")
+    _, first = kb.plan(planner, Limits(cpu_seconds=30.0))
+    assert first.plan is not None
+    refused = first.plan.steps[0]
+    assert len(first.plan.steps) == 2
+    # Refused as the loop refuses it: every binding that is the same manipulation.
+    twins = kb.formulation.same_manipulation(three.object(), refused)
+    assert kb.exclude(twins)
+    _, second = kb.plan(planner, Limits(cpu_seconds=30.0))
+    # Still two steps: the other joint first, then the refused turn from the state it
+    # was not refused in (a global exclusion would need a longer way round).
+    assert second.plan is not None and len(second.plan.steps) == 2
+    assert second.plan.steps[0].args[2] != refused.args[2]
+    assert second.plan.steps[1] in twins
