@@ -33,9 +33,9 @@ from artiplan.physics.manipulation import (
     PrimitiveRecord,
 )
 from artiplan.physics.motion import MotionPlan, continuous, plan_motion
-from artiplan.physics.world import ContactEvent, ContactKind, PhysicsWorld
+from artiplan.physics.world import ArmWorld, ContactEvent, ContactKind
 
-FrameHook = Callable[[PhysicsWorld], None]
+FrameHook = Callable[[ArmWorld], None]
 
 _SECONDS_PER_90_DEG = 2.0
 _SETTLE_SECONDS = 0.3
@@ -43,10 +43,10 @@ _FRAME_EVERY = 0.4  # simulated seconds between video frames (rendering is the c
 
 
 class Executor:
-    """Runs manipulations in a :class:`PhysicsWorld`, calling ``on_frame`` every
+    """Runs manipulations in a :class:`~artiplan.physics.world.ArmWorld`, calling ``on_frame`` every
     ``_FRAME_EVERY`` simulated seconds (for video)."""
 
-    def __init__(self, world: PhysicsWorld, on_frame: FrameHook | None = None) -> None:
+    def __init__(self, world: ArmWorld, on_frame: FrameHook | None = None) -> None:
         self.world = world
         self._on_frame = on_frame
         self._steps_per_frame = max(1, round(_FRAME_EVERY / world.config.timestep))

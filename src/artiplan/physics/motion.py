@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 
 from artiplan.physics.ik import GripperTarget, IkStatus
 from artiplan.physics.manipulation import Grasp, Manipulation, ManipulationResult, Outcome
-from artiplan.physics.world import ContactKind, PhysicsWorld
+from artiplan.physics.world import ArmWorld, ContactKind
 
 APPROACH_HEIGHT = 0.12  # metres above the grasp point
 ARC_STEP_DEG = 5.0
@@ -44,7 +44,7 @@ class MotionPlan:
     arc: list[Joints] = field(default_factory=list)
 
 
-def grasp_height(world: PhysicsWorld) -> float:
+def grasp_height(world: ArmWorld) -> float:
     """Tool-centre height for a grasp: fingertips 4 mm above the table, so the finger
     pads close on the link's sides."""
     return 0.006 + world.arm.tips_below_tcp
@@ -57,7 +57,7 @@ OTHER_BRANCH_SEEDS = 12
 Candidate = tuple[Joints, Joints, Joints, list[Joints]]  # high, above, at, arc
 
 
-def plan_motion(world: PhysicsWorld, m: Manipulation) -> MotionPlan | ManipulationResult:
+def plan_motion(world: ArmWorld, m: Manipulation) -> MotionPlan | ManipulationResult:
     """The waypoints of ``m``, or the refusal (``UNREACHABLE``/``IK_FAILURE``) if some
     pose has no IK solution."""
     plan = MotionPlan()
@@ -76,7 +76,7 @@ def plan_motion(world: PhysicsWorld, m: Manipulation) -> MotionPlan | Manipulati
     return plan
 
 
-def _grasp_motion(world: PhysicsWorld, m: Manipulation, grasp: Grasp) -> Candidate | None:
+def _grasp_motion(world: ArmWorld, m: Manipulation, grasp: Grasp) -> Candidate | None:
     """The first solved motion of one grasp's arm, from home first; when that one has the
     arm touching itself or the table, the first from a spread seed that does not."""
     kin = world.kinematics[grasp.arm]
@@ -98,7 +98,7 @@ def _grasp_motion(world: PhysicsWorld, m: Manipulation, grasp: Grasp) -> Candida
 
 
 def _candidate(
-    world: PhysicsWorld, m: Manipulation, grasp: Grasp, yaw: float, seed: Joints | None
+    world: ArmWorld, m: Manipulation, grasp: Grasp, yaw: float, seed: Joints | None
 ) -> Candidate | None:
     """High, above, at the grasp and (turning hand) the arc, each on the branch of the one
     before; from ``seed``, or from home with :meth:`~ArmKinematics.solve`'s fallbacks."""
@@ -121,7 +121,7 @@ def _candidate(
     return None if arc is None else (high.q, above.q, at.q, arc)
 
 
-def _arm_clash(world: PhysicsWorld, grasp: Grasp, found: Candidate) -> bool:
+def _arm_clash(world: ArmWorld, grasp: Grasp, found: Candidate) -> bool:
     """Whether the arm touches itself or the table at a waypoint of ``found``."""
     high, above, at, arc = found
     own = (ContactKind.ARM_SELF, ContactKind.ARM_TABLE)
@@ -135,7 +135,7 @@ def _arm_clash(world: PhysicsWorld, grasp: Grasp, found: Candidate) -> bool:
 _SAMPLES = 4  # configurations checked per joint-space segment
 
 
-def _collision(world: PhysicsWorld, m: Manipulation, plan: MotionPlan) -> str | None:
+def _collision(world: ArmWorld, m: Manipulation, plan: MotionPlan) -> str | None:
     """The first unintended contact along the plan, in words (``None``: there is none)."""
     grasps = [g for g in (m.hold, m.turn) if g is not None]
     grasped = {g.arm: g.link for g in grasps}
@@ -163,7 +163,7 @@ def _collision(world: PhysicsWorld, m: Manipulation, plan: MotionPlan) -> str | 
     return None
 
 
-def _unreachable(world: PhysicsWorld, grasp: Grasp, m: Manipulation) -> ManipulationResult:
+def _unreachable(world: ArmWorld, grasp: Grasp, m: Manipulation) -> ManipulationResult:
     kin = world.kinematics[grasp.arm]
     z = grasp_height(world)
     reach = any(
@@ -180,7 +180,7 @@ def _unreachable(world: PhysicsWorld, grasp: Grasp, m: Manipulation) -> Manipula
     return ManipulationResult(outcome, message, IkStatus.UNREACHABLE)
 
 
-def _arc(world: PhysicsWorld, m: Manipulation, yaw: float, q0: Joints) -> list[Joints] | None:
+def _arc(world: ArmWorld, m: Manipulation, yaw: float, q0: Joints) -> list[Joints] | None:
     """IK along the arc of the turning hand, every ``ARC_STEP_DEG``; ``None`` if any pose
     along it has no solution, or none within ``MAX_ARC_JOINT_STEP`` of the one before."""
     kin = world.kinematics[m.turn.arm]

@@ -86,8 +86,18 @@ def build_scene(
     """
     if config.link_width >= 0.08:
         raise InputError("links wider than 8 cm do not fit between the Franka Hand's fingers")
+    spec = room_spec(f"artiplan-{obj.name}", arm_model, mounts, config)
+    _add_object(spec, obj, character, config)
+    return spec
+
+
+def room_spec(
+    name: str, arm_model: str, mounts: tuple[Mount, ...], config: SceneConfig = DEFAULT_CONFIG
+) -> Any:
+    """A MuJoCo spec of the room without an object: table, lights, the mounted arms and
+    the cameras (every scene's shared part; the object is added by its builder)."""
     spec = mujoco.MjSpec()
-    spec.modelname = f"artiplan-{obj.name}"
+    spec.modelname = name
     spec.option.timestep = config.timestep
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     spec.option.cone = mujoco.mjtCone.mjCONE_ELLIPTIC
@@ -95,7 +105,6 @@ def build_scene(
     # No shadow maps: on a CPU-only machine (Mesa llvmpipe) they cost ~8× per frame.
     spec.visual.quality.shadowsize = 0
     _add_room(spec, config)
-    _add_object(spec, obj, character, config)
     for mount in mounts:
         _add_arm(spec, arm_model, mount)
     _add_cameras(spec, config)

@@ -75,30 +75,33 @@ class ContactEvent:
         return f"{self.first} touches {self.second} at t = {self.time:.2f} s"
 
 
-class PhysicsWorld:
-    """The compiled scene for one object, with both arms (``mounts``: the arm model's
-    layout unless given), ready to step."""
+class ArmWorld:
+    """A compiled scene with both arms (``mounts``) and graspable ``bodies`` (the object's,
+    named in the scene; body ``i`` is grasp target ``i``, 1-based), ready to step: what
+    motion planning and the primitives need, whatever the object is (a chain of links,
+    a cable).
+
+    One inactive weld per hand and body is declared before compiling (MuJoCo cannot add
+    an equality constraint at run time); a grasp switches one on.
+    """
 
     def __init__(
         self,
-        obj: ArticulatedObject,
-        character: JointCharacter,
-        arm: str = DEFAULT_ARM,
-        mounts: tuple[Mount, ...] | None = None,
+        spec: Any,
+        arm: ArmModel,
+        mounts: tuple[Mount, ...],
+        bodies: tuple[str, ...],
         config: SceneConfig = DEFAULT_CONFIG,
     ) -> None:
-        self.arm: ArmModel = arm_model(arm)[1]
-        mounts = self.arm.layout if mounts is None else mounts
-        self.obj, self.character, self.config, self.mounts = obj, character, config, mounts
-        spec = build_scene(obj, character, arm, mounts, config)
+        self.arm, self.mounts, self.config, self.bodies = arm, mounts, config, bodies
         for mount in mounts:
-            for link in range(1, obj.joints + 1):
+            for index, body in enumerate(bodies, start=1):
                 spec.add_equality(
-                    name=_weld_name(mount.name, link),
+                    name=_weld_name(mount.name, index),
                     type=mujoco.mjtEq.mjEQ_WELD,
                     objtype=mujoco.mjtObj.mjOBJ_BODY,
                     name1=mount.prefix + self.arm.hand_body,
-                    name2=link_body(link),
+                    name2=body,
                     active=False,
                 )
         self.model: Any = compile_spec(spec)
@@ -107,16 +110,23 @@ class PhysicsWorld:
         self.model.eq_solimp[:] = [0.95, 0.99, 0.001, 0.5, 2.0]
         self.data: Any = mujoco.MjData(self.model)
         self._scratch: Any = mujoco.MjData(self.model)
-        self._body_owner = [self._owner(self.model.body(b).name) for b in range(self.model.nbody)]
+        owners = {body: link_body(i) for i, body in enumerate(bodies, start=1)}
+        self._body_owner = [
+            self._owner(self.model.body(b).name, owners) for b in range(self.model.nbody)
+        ]
+        self._body_ids = [int(self.model.body(b).id) for b in bodies]
+        # Per geom: does it belong to the table (0), the object (1) or an arm (2)? An
+        # object-on-table contact is never reported, and a cable has dozens every step.
+        kinds = [0 if o == "table" else 1 if o in owners.values() else 2 for o in self._body_owner]
+        self._geom_kind = np.array(kinds, dtype=np.int8)[self.model.geom_bodyid]
         self._arm_qpos = {m.name: self._addresses(m, self.arm.arm_joints) for m in mounts}
         self._finger_qpos = {m.name: self._addresses(m, self.arm.finger_joints) for m in mounts}
         self._arm_ctrl = {m.name: self._actuators(m, self.arm.arm_joints) for m in mounts}
         self._finger_ctrl = {m.name: self._actuators(m, self.arm.finger_joints) for m in mounts}
-        self._hinge_qpos = [
-            int(self.model.joint(hinge(i)).qposadr[0]) for i in range(2, obj.joints + 1)
-        ]
-        self._free_qpos = int(self.model.joint("j1").qposadr[0])
         self.kinematics = {m.name: ArmKinematics(self.arm, m) for m in mounts}
+        #: Fingers on a body this close to the grasped one are part of the grasp: a cable's
+        #: bodies are shorter than the finger pads are wide.
+        self.grasp_span = 0
 
     def _addresses(self, mount: Mount, joints: tuple[str, ...]) -> list[int]:
         return [int(self.model.joint(mount.prefix + j).qposadr[0]) for j in joints]
@@ -124,45 +134,19 @@ class PhysicsWorld:
     def _actuators(self, mount: Mount, joints: tuple[str, ...]) -> list[int]:
         return [int(self.model.actuator(mount.prefix + j).id) for j in joints]
 
-    def _owner(self, body: str) -> str:
+    def _owner(self, body: str, owners: dict[str, str]) -> str:
+        """Who a scene body belongs to: an arm (its prefix), object body ``i`` (``l<i>``),
+        or the table (everything else)."""
+        if body in owners:
+            return owners[body]
         if "/" in body:
             return body.split("/", 1)[0]
-        return body if body.startswith("l") and body[1:].isdigit() else "table"
+        return "table"
 
     @property
     def time(self) -> float:
         """Simulated time since the world was made, in seconds."""
         return float(self.data.time)
-
-    def place(self, pose: ChainPose) -> None:
-        """Put the object at ``pose`` (at rest) and both arms at home, fingers open."""
-        mujoco.mj_resetData(self.model, self.data)
-        yaw = math.radians(pose.orientations[0])
-        adr = self._free_qpos
-        self.data.qpos[adr : adr + 3] = [pose.base[0], pose.base[1], self.config.link_thickness / 2]
-        self.data.qpos[adr + 3 : adr + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
-        for adr, (a, b) in zip(
-            self._hinge_qpos,
-            zip(pose.orientations, pose.orientations[1:], strict=False),
-            strict=True,
-        ):
-            self.data.qpos[adr] = math.radians(b - a)
-        for mount in self.mounts:
-            self.set_arm(mount.name, self.kinematics[mount.name].home, qpos=True)
-            self.set_fingers(mount.name, self.arm.finger_open, qpos=True)
-        mujoco.mj_forward(self.model, self.data)
-
-    def pose(self) -> ChainPose:
-        """The object's true pose, orientations continuous from ``l1``'s yaw and the hinges."""
-        adr = self._free_qpos
-        w, _, _, z = self.data.qpos[adr + 3 : adr + 7]
-        theta = math.degrees(2 * math.atan2(z, w))
-        orientations = [theta]
-        for hinge_adr in self._hinge_qpos:
-            theta += math.degrees(float(self.data.qpos[hinge_adr]))
-            orientations.append(theta)
-        base = (float(self.data.qpos[adr]), float(self.data.qpos[adr + 1]))
-        return ChainPose(base, tuple(orientations))
 
     def arm_q(self, arm: str) -> tuple[float, ...]:
         """The arm's measured joint angles, radians."""
@@ -195,9 +179,9 @@ class PhysicsWorld:
         mujoco.mj_step(self.model, self.data, nstep=steps)
 
     def fingers_on(self, arm: str, link: int) -> bool:
-        """Whether both of the arm's fingers touch link ``l_link`` (a pinch, not a poke)."""
+        """Whether both of the arm's fingers touch object body ``link`` (a pinch, not a poke)."""
         fingers = {self.model.body(self.arm_body(arm, f)).id for f in self.arm.finger_bodies}
-        target = self.model.body(link_body(link)).id
+        target = self._body_ids[link - 1]
         touching: set[int] = set()
         for contact in self.data.contact[: self.data.ncon]:
             b1 = int(self.model.geom_bodyid[contact.geom1])
@@ -217,7 +201,7 @@ class PhysicsWorld:
         eq = self.model.equality(_weld_name(arm, link)).id
         if on:
             hand = self.model.body(self.arm_body(arm, self.arm.hand_body)).id
-            target = self.model.body(link_body(link)).id
+            target = self._body_ids[link - 1]
             self.model.eq_data[eq, :10] = _relative_pose(self.data, hand, target)
         self.data.eq_active[eq] = 1 if on else 0
 
@@ -226,7 +210,7 @@ class PhysicsWorld:
         return [
             (m.name, link)
             for m in self.mounts
-            for link in range(1, self.obj.joints + 1)
+            for link in range(1, len(self.bodies) + 1)
             if self.data.eq_active[self.model.equality(_weld_name(m.name, link)).id]
         ]
 
@@ -250,9 +234,14 @@ class PhysicsWorld:
         return self._events(self.data, grasped)
 
     def _events(self, data: Any, grasped: dict[str, int]) -> list[ContactEvent]:
-        events = []
-        for contact in data.contact[: data.ncon]:
-            g1, g2 = int(contact.geom1), int(contact.geom2)
+        events: list[ContactEvent] = []
+        if data.ncon == 0:
+            return events
+        pairs = data.contact.geom[: data.ncon]
+        kinds = self._geom_kind[pairs]
+        # Only contacts with an arm, or between two object bodies, can be reported.
+        wanted = (kinds.max(axis=1) == 2) | (kinds.min(axis=1) == 1)
+        for g1, g2 in pairs[wanted].tolist():
             b1, b2 = int(self.model.geom_bodyid[g1]), int(self.model.geom_bodyid[g2])
             kind = self._classify(b1, b2, grasped)
             if kind is not None:
@@ -282,12 +271,68 @@ class PhysicsWorld:
         if arms and links:
             arm, link = arms[0], int(links[0][1:])
             body = self.model.body(b1 if o1 == arm else b2).name.split("/", 1)[1]
-            if grasped.get(arm) == link and body in self.arm.finger_bodies:
+            held = grasped.get(arm)
+            near = held is not None and abs(held - link) <= self.grasp_span
+            if near and body in self.arm.finger_bodies:
                 return None
             return ContactKind.ARM_OBJECT
         if arms:
             return ContactKind.ARM_TABLE
         return None
+
+
+class PhysicsWorld(ArmWorld):
+    """The compiled scene for one articulated object (:mod:`artiplan.physics.scene`), with
+    both arms (``mounts``: the arm model's layout unless given), ready to step."""
+
+    def __init__(
+        self,
+        obj: ArticulatedObject,
+        character: JointCharacter,
+        arm: str = DEFAULT_ARM,
+        mounts: tuple[Mount, ...] | None = None,
+        config: SceneConfig = DEFAULT_CONFIG,
+    ) -> None:
+        model = arm_model(arm)[1]
+        mounts = model.layout if mounts is None else mounts
+        self.obj, self.character = obj, character
+        spec = build_scene(obj, character, arm, mounts, config)
+        links = tuple(link_body(i) for i in range(1, obj.joints + 1))
+        super().__init__(spec, model, mounts, links, config)
+        self._hinge_qpos = [
+            int(self.model.joint(hinge(i)).qposadr[0]) for i in range(2, obj.joints + 1)
+        ]
+        self._free_qpos = int(self.model.joint("j1").qposadr[0])
+
+    def place(self, pose: ChainPose) -> None:
+        """Put the object at ``pose`` (at rest) and both arms at home, fingers open."""
+        mujoco.mj_resetData(self.model, self.data)
+        yaw = math.radians(pose.orientations[0])
+        adr = self._free_qpos
+        self.data.qpos[adr : adr + 3] = [pose.base[0], pose.base[1], self.config.link_thickness / 2]
+        self.data.qpos[adr + 3 : adr + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
+        for adr, (a, b) in zip(
+            self._hinge_qpos,
+            zip(pose.orientations, pose.orientations[1:], strict=False),
+            strict=True,
+        ):
+            self.data.qpos[adr] = math.radians(b - a)
+        for mount in self.mounts:
+            self.set_arm(mount.name, self.kinematics[mount.name].home, qpos=True)
+            self.set_fingers(mount.name, self.arm.finger_open, qpos=True)
+        mujoco.mj_forward(self.model, self.data)
+
+    def pose(self) -> ChainPose:
+        """The object's true pose, orientations continuous from ``l1``'s yaw and the hinges."""
+        adr = self._free_qpos
+        w, _, _, z = self.data.qpos[adr + 3 : adr + 7]
+        theta = math.degrees(2 * math.atan2(z, w))
+        orientations = [theta]
+        for hinge_adr in self._hinge_qpos:
+            theta += math.degrees(float(self.data.qpos[hinge_adr]))
+            orientations.append(theta)
+        base = (float(self.data.qpos[adr]), float(self.data.qpos[adr + 1]))
+        return ChainPose(base, tuple(orientations))
 
 
 def _weld_name(arm: str, link: int) -> str:
