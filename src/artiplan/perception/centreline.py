@@ -108,7 +108,7 @@ def rope_cells(
     keys = np.floor(np.asarray(points)[below, :2] / s.cell).astype(np.int64)
     cells, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
     mean = np.bincount(inverse.ravel(), weights=np.asarray(heights)[below], minlength=len(cells))
-    mean /= counts
+    mean = mean / counts
     # Hysteresis (as Canny's edges): cells above ``low`` belong to the rope when they
     # are connected to one above ``strong``; a lone cell of noise rarely is.
     weak = (mean > s.low) & (counts >= 4)
