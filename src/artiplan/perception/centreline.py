@@ -107,8 +107,8 @@ def rope_cells(
     below = np.asarray(heights) < s.high  # an arm above the table is not the rope
     keys = np.floor(np.asarray(points)[below, :2] / s.cell).astype(np.int64)
     cells, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
-    mean = np.bincount(inverse.ravel(), weights=np.asarray(heights)[below], minlength=len(cells))
-    mean = mean / counts
+    total = np.bincount(inverse.ravel(), weights=np.asarray(heights)[below], minlength=len(cells))
+    mean = np.asarray(total, dtype=float) / counts
     # Hysteresis (as Canny's edges): cells above ``low`` belong to the rope when they
     # are connected to one above ``strong``; a lone cell of noise rarely is.
     weak = (mean > s.low) & (counts >= 4)
