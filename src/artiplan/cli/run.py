@@ -38,9 +38,17 @@ def add_parser(subparsers: Any) -> None:
 
 def add_run_options(parser: argparse.ArgumentParser) -> None:
     """Options shared with ``demo``; numbers are read as text and checked in :func:`config`."""
-    parser.add_argument("--preset", default="seven-stiff", help="seven-stiff or three-loose")
-    parser.add_argument("--joints", metavar="N", help="links (default: the preset's)")
-    parser.add_argument("--step", metavar="DEG", default="90", help="angle step δ (default 90)")
+    parser.add_argument(
+        "--preset", default="seven-stiff", help="seven-stiff, three-loose or rope (docs/rope.md)"
+    )
+    parser.add_argument("--joints", metavar="N", help="links (default: the preset's; rope: k)")
+    parser.add_argument(
+        "--step", metavar="DEG", help="angle step δ (default 90; rope 15)"
+    )
+    parser.add_argument(
+        "--goal-shape", metavar="NAME", help="rope: u, s, l, arc, circle or random (default s)"
+    )
+    parser.add_argument("--goal-file", metavar="FILE", help="rope: a JSON goal centreline")
     from artiplan.formulations import Model
 
     models = " or ".join(m.value for m in Model)
@@ -65,7 +73,9 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--gripper-fails-at", metavar="K", default="1", help="from action K on (default 1)"
     )
-    parser.add_argument("--max-replans", metavar="K", default="5", help="abort after K replans")
+    parser.add_argument(
+        "--max-replans", metavar="K", help="abort after K replans (default 5; rope 40)"
+    )
     parser.add_argument("--seed", metavar="S", default="1", help="random seed (default 1)")
     parser.add_argument(
         "--planner", help="registered planner (default: builtin; for --trials: exact, the fastest)"
@@ -109,7 +119,6 @@ def noise_levels(text: str) -> list[float]:
 
 def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...] = ()) -> Any:
     """The :class:`RunConfig` the options describe (validated before anything is written)."""
-    from dataclasses import replace
 
     from artiplan import values
     from artiplan.cli.values import checked
@@ -118,7 +127,7 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
     from artiplan.robot.backend import Faults
     from artiplan.robot.loop import RunConfig
     from artiplan.robot.registry import BACKENDS
-    from artiplan.robot.scene import preset
+    from artiplan.robot.scene import JointKind, preset
     from artiplan.robot.size import check_run_size
 
     if args.backend not in BACKENDS:  # before anything runs, like every other option
@@ -127,10 +136,9 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
 
     chosen = preset(args.preset)
     if args.joints is not None:
-        joints = int(number(args.joints, "--joints", whole=True, lo=1))
-        if joints != chosen.joints:
-            chosen = replace(chosen, joints=joints, name=f"{joints}-link-{chosen.kind.value}")
-    step = checked(values.angle_step, args.step, "--step")
+        chosen = chosen.with_joints(int(number(args.joints, "--joints", whole=True, lo=1)))
+    rope = chosen.kind is JointKind.FLEXIBLE
+    step = checked(values.angle_step, args.step or ("15" if rope else "90"), "--step")
     model = Model.parse(args.model)
     check_run_size(chosen.joints, chosen.link_length, force=args.force)
     # Every planning call regenerates the task's PDDL.
@@ -148,7 +156,11 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         failing_gripper=args.failing_gripper,
         gripper_fails_at=int(number(args.gripper_fails_at, "--gripper-fails-at", whole=True, lo=1)),
     )
+    task = _rope_task(args, chosen, step) if rope else {}
+    if not rope and (args.goal_shape or args.goal_file):
+        raise InputError("--goal-shape and --goal-file are for the rope preset (--preset rope)")
     return RunConfig(
+        **task,
         preset=chosen,
         step=step,
         model=model,
@@ -156,11 +168,38 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         dropout=dropout,
         faults=faults,
         seed=int(number(args.seed, "--seed", whole=True)),
-        max_replans=int(number(args.max_replans, "--max-replans", whole=True)),
+        max_replans=int(
+            number(args.max_replans or ("40" if rope else "5"), "--max-replans", whole=True)
+        ),
         backend=args.backend,
         lay_at=_point(args.lay_at, "--lay-at") if args.lay_at is not None else None,
         image_noise=_image_noise(args.image_noise),
     )
+
+
+def _rope_task(args: argparse.Namespace, chosen: Any, step: int) -> dict[str, Any]:
+    """The rope's start, goal configuration and goal centreline, from ``--goal-shape``
+    (default ``s``; ``random`` draws from ``--seed``) or ``--goal-file``."""
+    from pathlib import Path
+
+    from artiplan.instances.rope_goals import GoalShape, goal_centreline, read_goal
+    from artiplan.model import Grid
+    from artiplan.robot.backend import BackendSetup
+    from artiplan.robot.tasks import rope_task
+
+    if args.backend != "physics":
+        raise InputError("the rope preset runs in the physics backend (--backend physics)")
+    length = chosen.joints * chosen.link_length
+    if args.goal_file is not None:
+        if args.goal_shape is not None:
+            raise InputError("give --goal-shape or --goal-file, not both")
+        line = read_goal(Path(args.goal_file))
+    else:
+        seed = int(number(args.seed, "--seed", whole=True))
+        line = goal_centreline(GoalShape.parse(args.goal_shape or "s"), length, seed)
+    initial, goal = rope_task(line, chosen.joints, Grid(step))
+    BackendSetup(chosen, goal_line=tuple(line))  # checked like every other option
+    return {"initial": initial, "goal": goal, "goal_line": tuple(line)}
 
 
 def _image_noise(text: str | None) -> tuple[float, float]:

@@ -86,6 +86,9 @@ class BackendSetup:
     record_frames: bool = True
     lay_at: Point | None = None  # where to lay the object instead of where both arms reach
     image_noise: tuple[float, float] = (0.0, 0.0)  # (pixel σ, blur σ px), cameras only
+    #: A flexible object's goal centreline (metres, from its first end; empty: the goal
+    #: configuration's chain).
+    goal_line: tuple[Point, ...] = ()
 
     def __post_init__(self) -> None:
         if not self.noise_deg >= 0:
@@ -245,6 +248,11 @@ class RobotBackend(Protocol):
 
     def snapshot(self, caption: str) -> Frame:
         """A picture of the current true state."""
+        ...
+
+    def judge(self) -> Mapping[str, object]:
+        """What the backend measures of the final state beyond the configuration, for
+        the trace's summary (a rope: the shape error); empty when nothing."""
         ...
 
 

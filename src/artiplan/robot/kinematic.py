@@ -124,6 +124,10 @@ class KinematicWorld:
         self._pose = execution.pose
         return execution
 
+    def judge(self) -> dict[str, object]:
+        """Nothing beyond the configuration is measured."""
+        return {}
+
     def snapshot(self, caption: str) -> Frame:
         """A picture of the true pose."""
         return Frame(self._pose, caption)

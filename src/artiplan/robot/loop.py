@@ -71,6 +71,7 @@ class RunConfig:
     lay_at: Point | None = None
     plan_around: bool = True  # exclude the steps refused when blocked, and replan around them
     image_noise: tuple[float, float] = (0.0, 0.0)  # a camera's pixel σ and blur σ (px)
+    goal_line: tuple[Point, ...] = ()  # a rope's goal centreline (BackendSetup.goal_line)
 
 
 class Stop(enum.Enum):
@@ -139,6 +140,7 @@ class RobotLoop:
             record_frames=config.record_frames,
             lay_at=config.lay_at,
             image_noise=config.image_noise,
+            goal_line=config.goal_line,
         )
         self.backend = make_backend(config.backend, setup, self.rng)
         self.obj = self.backend.obj
@@ -318,6 +320,7 @@ class RobotLoop:
             "final_error_deg": round(error, 2),
             "reason": ending.reason or "goal reached",
             "final_true_deg": degrees(pose),
+            **self.backend.judge(),
         }
         if self.config.record_frames:
             caption = "final configuration" if success else f"stopped: {ending.reason}"

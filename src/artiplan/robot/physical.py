@@ -41,7 +41,7 @@ from artiplan.physics.manipulation import Outcome as PhysicsOutcome
 from artiplan.physics.motion import plan_motion
 from artiplan.physics.scene import JointCharacter
 from artiplan.physics.video import VIDEO_PIXELS, captioned
-from artiplan.physics.world import PhysicsWorld
+from artiplan.physics.world import ArmWorld, PhysicsWorld
 from artiplan.robot.backend import (
     BackendSetup,
     Execution,
@@ -239,6 +239,10 @@ class PhysicalWorld:
         }
         return Execution(after, outcome, records, frames, failed, details)
 
+    def judge(self) -> dict[str, object]:
+        """Nothing beyond the configuration is measured."""
+        return {}
+
     def snapshot(self, caption: str) -> Frame:
         """A picture of the front camera now, captioned."""
         image = self.cameras.render(self.world.data, "front")
@@ -276,7 +280,7 @@ class PhysicalWorld:
             failed = frozenset({faults.failing_gripper})
         return PhysicsFaults(slip_at, failed)
 
-    def _capture(self, world: PhysicsWorld) -> None:
+    def _capture(self, world: ArmWorld) -> None:
         self._raw.append(self.cameras.render(world.data, "front"))
 
     def _captioned_frames(self, pose: Pose, result: ManipulationResult) -> tuple[Frame, ...]:

@@ -25,7 +25,14 @@ def kinematic(setup: BackendSetup, rng: random.Random) -> RobotBackend:
 
 
 def physics(setup: BackendSetup, rng: random.Random) -> RobotBackend:
-    """MuJoCo, two published arms, camera and ArUco tags (:mod:`artiplan.robot.physical`)."""
+    """MuJoCo, two published arms, camera and ArUco tags (:mod:`artiplan.robot.physical`);
+    a flexible preset's cable and depth camera (:mod:`artiplan.robot.rope`)."""
+    from artiplan.robot.scene import JointKind
+
+    if setup.preset.kind is JointKind.FLEXIBLE:
+        from artiplan.robot.rope import RopeBackend
+
+        return RopeBackend(setup, rng)
     from artiplan.robot.physical import PhysicalWorld
 
     return PhysicalWorld(setup, rng)

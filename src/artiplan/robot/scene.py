@@ -25,11 +25,13 @@ class JointKind(enum.Enum):
 
     LOOSE = "loose"
     STIFF = "stiff"
+    FLEXIBLE = "flexible"  # a rope: its links are an abstraction (docs/rope.md)
 
     @property
     def drift_deg(self) -> float:
-        """Standard deviation of a dragged link's lag, per joint, in degrees."""
-        return 3.0 if self is JointKind.LOOSE else 0.3
+        """Standard deviation of a dragged link's lag, per joint, in degrees (a rope in
+        the kinematic world: a loose chain)."""
+        return 0.3 if self is JointKind.STIFF else 3.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -45,11 +47,22 @@ class Preset:
         """The object, with its first joint at the table origin."""
         return ArticulatedObject.uniform(self.joints, self.link_length, name=self.name)
 
+    def with_joints(self, joints: int) -> Preset:
+        """The preset with ``joints`` links: a rope keeps its length (its links are an
+        abstraction), a wooden object its links' length."""
+        if joints == self.joints:
+            return self
+        length = self.link_length * self.joints / joints if self.kind is JointKind.FLEXIBLE \
+            else self.link_length
+        return Preset(f"{joints}-link-{self.kind.value}", joints, length, self.kind)
+
 
 #: The paper's objects: three 40 cm links (loose joints), seven 20 cm links (stiff joints).
 PRESETS: dict[str, Preset] = {
     "three-loose": Preset("three-loose", 3, 0.40, JointKind.LOOSE),
     "seven-stiff": Preset("seven-stiff", 7, 0.20, JointKind.STIFF),
+    # A 1 m MuJoCo cable seen as 10 links (physics backend; docs/rope.md).
+    "rope": Preset("rope", 10, 0.10, JointKind.FLEXIBLE),
 }
 
 

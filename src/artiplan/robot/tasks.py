@@ -4,9 +4,11 @@ few bends away, placed where both arms reach."""
 from __future__ import annotations
 
 import random
+from collections.abc import Sequence
 
 from artiplan.errors import InputError
 from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.perception.centreline import abstraction
 from artiplan.robot.geometry import self_contact
 from artiplan.robot.scene import Pose
 
@@ -49,3 +51,15 @@ def centred_pose(obj: ArticulatedObject, config: Configuration) -> Pose:
     ys = [y for _, y in pose.points(obj)]
     shift_x, shift_y = -(min(xs) + max(xs)) / 2, -(min(ys) + max(ys)) / 2
     return Pose((pose.base[0] + shift_x, pose.base[1] + shift_y), pose.orientations)
+
+
+def rope_task(
+    goal_line: Sequence[tuple[float, float]], links: int, grid: Grid
+) -> tuple[Configuration, Configuration]:
+    """A rope's task: laid straight along +x, to the abstraction of ``goal_line`` (``links``
+    links of equal arc length, each orientation on the grid)."""
+    goal = abstraction(goal_line, links)
+    return (
+        Configuration(tuple(0 for _ in range(links)), grid),
+        Configuration(tuple(grid.nearest(t) for t in goal.orientations), grid),
+    )

@@ -1,0 +1,303 @@
+"""The rope backend: the robot loop's world with a real cable in MuJoCo (docs/rope.md).
+
+The object the loop plans for is the rope's abstraction, ``k`` links of equal arc length
+(the preset's links); the world is :class:`~artiplan.physics.cable.RopeWorld`. Sensing is
+the depth camera: its cloud → the rope's cells → the ordered centreline → the
+abstraction's orientations (:mod:`artiplan.perception.centreline`); a centreline that is
+not found (a crossing, too little seen) is a look with every reading missing, which the
+loop's perception treats as stale tags. A rotation of joint ``j_i`` is: one hand pins the
+cable at the joint point, the other takes it on the turning side :data:`TURN_REACH`
+metres along from the pin (a lever long enough for the two hands not to touch) and sweeps
+it through the arc, dragging the rest; both release and the cable settles. Every action's
+execution details carry the shape error (Yu et al.) of the true cable against the goal.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import random
+import time
+from collections.abc import Mapping, Sequence
+
+import cv2
+import numpy as np
+
+from artiplan.formulations import AngleFrame
+from artiplan.instances.rope_goals import ShapeError, placed, shape_error
+from artiplan.model import ArticulatedObject, Configuration, Side
+from artiplan.perception.centreline import (
+    Centreline,
+    CentrelineStatus,
+    abstraction,
+    chain_points,
+    extract,
+    rope_cells,
+)
+from artiplan.perception.cloud import back_project, fit_plane
+from artiplan.physics.cable import CableConfig, RopeWorld
+from artiplan.physics.camera import Cameras
+from artiplan.physics.control import Executor
+from artiplan.physics.depth import DepthCamera, DepthNoise
+from artiplan.physics.manipulation import Faults as PhysicsFaults
+from artiplan.physics.manipulation import Grasp, ManipulationResult
+from artiplan.physics.manipulation import Manipulation as PhysicsManipulation
+from artiplan.physics.manipulation import Outcome as PhysicsOutcome
+from artiplan.physics.motion import plan_motion
+from artiplan.physics.video import VIDEO_PIXELS, captioned
+from artiplan.physics.world import ArmWorld
+from artiplan.robot.backend import BackendSetup, Execution, Frame, Outcome, TagLook
+from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive
+from artiplan.robot.scene import Point, Pose
+
+#: How far along the cable from the pin the turning hand takes it (metres, at least one
+#: link): two Franka Hands side by side need ~12 cm between their fingers.
+TURN_REACH = 0.12
+#: Depth frames averaged per look: the sensor's σ ≈ 3.5 mm is a third of the rope's
+#: height, and the mean of two frames halves the stray cells.
+FRAMES_PER_LOOK = 2
+
+_OUTCOMES = {
+    PhysicsOutcome.DONE: Outcome.DONE,
+    PhysicsOutcome.SLIPPED: Outcome.SLIPPED,
+    PhysicsOutcome.MISSED_GRASP: Outcome.MISSED,
+    PhysicsOutcome.GRIPPER_FAILED: Outcome.GRIPPER_FAILED,
+    PhysicsOutcome.JAMMED: Outcome.BLOCKED,
+    PhysicsOutcome.UNREACHABLE: Outcome.UNREACHABLE,
+    PhysicsOutcome.IK_FAILURE: Outcome.IK_FAILED,
+    PhysicsOutcome.COLLISION: Outcome.IK_FAILED,
+}
+
+
+class RopeBackend:
+    """The rope backend (the :class:`~artiplan.robot.backend.RobotBackend` protocol)."""
+
+    def __init__(self, setup: BackendSetup, rng: random.Random) -> None:
+        self._setup, self._rng = setup, rng
+        self._obj = setup.preset.object()
+        self.cable = CableConfig(length=sum(self._obj.lengths))
+        self.world = RopeWorld(self.cable)
+        # Renderers are made when first used: the overhead one (tags) never is here.
+        sizes = {"overhead": self.world.config.camera_pixels, "front": VIDEO_PIXELS}
+        self.cameras = Cameras(self.world.model, sizes)
+        self.depth = DepthCamera(
+            self.world.model, DepthNoise(1.0), np.random.default_rng(rng.getrandbits(64))
+        )
+        self._planes = np.random.default_rng(rng.getrandbits(64))
+        self._raw: list[np.ndarray] = []
+        hook = self._capture if setup.record_frames else None
+        self.executor = Executor(self.world, on_frame=hook)
+        self._spots: dict[tuple[Manipulation, str, str], PhysicsManipulation] = {}
+        self.goal_line: list[Point] = []
+        self._first: Point = (0.0, 0.0)
+        self.last_centreline: Centreline | None = None
+
+    # -- the state --------------------------------------------------------------------
+    @property
+    def obj(self) -> ArticulatedObject:
+        """The rope's abstraction: k links of equal length."""
+        return self._obj
+
+    @property
+    def table(self) -> Point:
+        """The table top's half-sizes."""
+        return self.world.config.table_half_size
+
+    @property
+    def pose(self) -> Pose:
+        """The abstraction of the true centreline (for judging and traces only)."""
+        a = abstraction(self.world.centreline(), self._obj.joints)
+        return Pose(a.base, a.orientations)
+
+    def error(self) -> ShapeError:
+        """The shape error of the true cable against the goal centreline."""
+        return shape_error(self.world.centreline(), self.goal_line)
+
+    def judge(self) -> Mapping[str, object]:
+        """The shape error at the end of a run, for the trace's summary."""
+        return {"shape": self.error().to_dict()}
+
+    def reset(self, configuration: Configuration, goal: Configuration) -> None:
+        """Lay the cable along ``configuration``'s chain, the work (start and goal
+        shapes together) centred on the arms' shared workspace, and let it settle."""
+        link = self._obj.lengths[0]
+        start = chain_points((0.0, 0.0), [float(d) for d in configuration.degrees()], link)
+        goal_rel = list(self._setup.goal_line) or chain_points(
+            (0.0, 0.0), [float(d) for d in goal.degrees()], link
+        )
+        both = np.array(start + goal_rel)
+        centre = (both.min(axis=0) + both.max(axis=0)) / 2
+        work = self.world.arm.work_centre
+        base = (work[0] - float(centre[0]), work[1] - float(centre[1]))
+        self.goal_line = placed(goal_rel, base)
+        self.world.place(placed(start, base))
+        self.world.step(200)
+        self._first = base
+
+    # -- sensing ----------------------------------------------------------------------
+    def look(self, frame: AngleFrame) -> TagLook:
+        """One look of the depth camera: the abstraction's orientations in ``frame``, or
+        every reading missing when no centreline was found."""
+        line = self.centreline()
+        self.last_centreline = line
+        if line.status is not CentrelineStatus.FOUND:
+            return TagLook(self._first, (None,) * self._obj.joints)
+        a = abstraction(line.points, self._obj.joints)
+        self._first = a.base
+        readings: tuple[float | None, ...] = a.orientations
+        if frame is AngleFrame.RELATIVE:
+            readings = tuple(t - p for t, p in zip(a.orientations, (0.0, *a.orientations[:-1]),
+                                                   strict=True))
+        return TagLook(a.base, readings)
+
+    def centreline(self) -> Centreline:
+        """The rope's centreline from :data:`FRAMES_PER_LOOK` averaged depth frames."""
+        frames = [self.depth.frame(self.world.data) for _ in range(FRAMES_PER_LOOK)]
+        stack = np.stack([f.depth for f in frames])
+        seen = np.isfinite(stack).sum(axis=0)
+        # A pixel no frame returned stays NaN (no return), without nanmean's warning.
+        depth = np.where(seen > 0, np.nansum(stack, axis=0) / np.maximum(seen, 1), np.nan)
+        points, _ = back_project(depth, frames[0].intrinsics)
+        world = frames[0].pose.to_world(points)
+        plane = fit_plane(world, self._planes, iterations=60).plane.facing(np.array([0, 0, 1.0]))
+        cells = rope_cells(world, plane.height(world))
+        return extract(cells, self.cable.length, first_near=self._first)
+
+    # -- reach and execution ----------------------------------------------------------
+    def _physical(
+        self, m: Manipulation, estimate: Pose, degrees: float, turn: str, hold: str
+    ) -> PhysicsManipulation:
+        """Pin at the joint point, take the turning side :data:`TURN_REACH` along."""
+        link = self._obj.lengths[0]
+        points = chain_points(estimate.base, estimate.orientations, link)
+        pivot = points[m.joint - 1]
+        along = (m.joint - 1) * link  # the pin's arc length from the first end
+        reach = max(TURN_REACH, link)
+        if m.side is Side.DOWNSTREAM:
+            at = min(along + reach, self.cable.length - 0.02)
+        else:
+            at = max(along - reach, 0.02)
+        turn_point, turn_deg = _point_at(points, estimate.orientations, link, at)
+        pin_point, pin_deg = _point_at(points, estimate.orientations, link, max(along, 0.02))
+        world = self.world
+        pin = Grasp(hold, world.nearest_body(pin_point), pin_point, pin_deg)
+        grip = Grasp(turn, world.nearest_body(turn_point), turn_point, turn_deg)
+        return PhysicsManipulation(grip, pin, pivot, degrees)
+
+    def reach(
+        self,
+        manipulation: Manipulation,
+        estimate: Pose,
+        available: Sequence[str],
+        command_deg: float,
+    ) -> ArmChoice | None:
+        """The first arm pair whose pin and sweep have IK solutions and no collision."""
+        for turn, hold in itertools.permutations(available, 2):
+            m = self._physical(manipulation, estimate, command_deg, turn, hold)
+            if not isinstance(plan_motion(self.world, m), ManipulationResult):
+                self._spots[(manipulation, turn, hold)] = m
+                return ArmChoice(turn, hold)
+        return None
+
+    def execute(
+        self,
+        manipulation: Manipulation,
+        primitives: Sequence[Primitive],
+        *,
+        estimate: Pose,
+        command_deg: float,
+        action_number: int,
+    ) -> Execution:
+        """Pin, sweep, release, settle; the outcome, frames and the shape error after."""
+        from artiplan.robot.dispatch import Kind
+
+        turn = next(p.arm for p in primitives if p.kind is Kind.GRASP)
+        hold = next((p.arm for p in primitives if p.kind is Kind.HOLD), None)
+        if hold is None:  # the dispatcher's table-held l1: the rope still needs a pin
+            hold = next(a for a in ("left", "right") if a != turn)
+        m = self._spots.pop((manipulation, turn, hold), None) or self._physical(
+            manipulation, estimate, command_deg, turn, hold
+        )
+        slip_at = 0.5 if action_number in self._setup.faults.forced_slips else None
+        wall = time.perf_counter()
+        result = self.executor.execute(m, PhysicsFaults(slip_at))
+        self.world.step(250)  # the cable settles
+        wall = time.perf_counter() - wall
+        outcome = _OUTCOMES[result.outcome]
+        error = self.error()
+        caption = (
+            f"action {action_number}: {manipulation} - pin {hold}, sweep {turn}; "
+            f"error {100 * error.norm_m:.1f} cm"
+        )
+        alert = result.outcome is not PhysicsOutcome.DONE
+        if alert:
+            caption += f" >> {result.outcome.value.upper()}: {result.message}"
+        pose = self.pose
+        frames = tuple(
+            Frame(pose, caption, picture=captioned(image, caption, alert=alert))
+            for image in self._raw
+        )
+        self._raw = []
+        details: dict[str, object] = {
+            "ik_status": result.ik_status.value,
+            "message": result.message,
+            "pin": {"body": m.hold.link if m.hold else None, "point": _rounded(m.pivot)},
+            "sweep": {"body": m.turn.link, "point": _rounded(m.turn.point)},
+            "shape_error": error.to_dict(),
+            "simulated_seconds": round(result.seconds, 3),
+            "wall_seconds": round(wall, 3),
+        }
+        return Execution(pose, outcome, (), frames, None, details)
+
+    def snapshot(self, caption: str) -> Frame:
+        """The front camera now, the goal drawn over it, captioned with the error."""
+        error = self.error()
+        caption = f"{caption}; error {100 * error.norm_m:.1f} cm"
+        alert = caption.startswith(("replan", "stopped"))
+        image = self._overlaid(self.cameras.render(self.world.data, "front"))
+        return Frame(self.pose, caption, picture=captioned(image, caption, alert=alert))
+
+    def close(self) -> None:
+        """Release the renderers' GL contexts."""
+        self.cameras.close()
+        self.depth.close()
+
+    def _capture(self, world: ArmWorld) -> None:
+        self._raw.append(self._overlaid(self.cameras.render(self.world.data, "front")))
+
+    def _overlaid(self, image: np.ndarray) -> np.ndarray:
+        """``image`` of the front camera with the goal centreline drawn on the table."""
+        pixels = project(self.world, "front", self.goal_line, image.shape[1], image.shape[0])
+        out = np.ascontiguousarray(image)
+        cv2.polylines(out, [pixels], False, (40, 200, 60), 2, cv2.LINE_AA)
+        return out
+
+
+def project(world: RopeWorld, camera: str, points: Sequence[Point], width: int, height: int
+            ) -> np.ndarray:
+    """Pixels (N × 2, int32) of table points seen by MuJoCo camera ``camera``."""
+    cam = world.data.camera(camera)
+    rotation = np.array(cam.xmat).reshape(3, 3)  # columns: camera x, y (up), −view
+    fovy = math.radians(float(world.model.cam_fovy[world.model.camera(camera).id]))
+    f = height / 2 / math.tan(fovy / 2)
+    xyz = np.column_stack([np.asarray(points), np.full(len(points), 0.01)])
+    local = (xyz - np.array(cam.xpos)) @ rotation
+    u = width / 2 + f * local[:, 0] / -local[:, 2]
+    v = height / 2 - f * local[:, 1] / -local[:, 2]
+    return np.column_stack([u, v]).round().astype(np.int32)
+
+
+def _point_at(points: Sequence[Point], orientations: Sequence[float], link: float, s: float
+              ) -> tuple[Point, float]:
+    """The point ``s`` metres along the chain and its link's orientation (degrees)."""
+    index = min(len(orientations) - 1, max(0, int(s // link)))
+    rest = s - index * link
+    x, y = points[index]
+    theta = orientations[index]
+    rad = math.radians(theta)
+    return (x + rest * math.cos(rad), y + rest * math.sin(rad)), theta
+
+
+def _rounded(p: Point) -> list[float]:
+    return [round(p[0], 4), round(p[1], 4)]
+
