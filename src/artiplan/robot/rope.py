@@ -34,7 +34,7 @@ from artiplan.perception.centreline import (
     extract,
     rope_cells,
 )
-from artiplan.perception.cloud import back_project, fit_plane
+from artiplan.perception.cloud import Plane, back_project, fit_plane
 from artiplan.physics.cable import CableConfig, RopeWorld
 from artiplan.physics.camera import Cameras
 from artiplan.physics.control import Executor
@@ -53,9 +53,9 @@ from artiplan.robot.scene import Point, Pose
 #: How far along the cable from the pin the turning hand takes it (metres, at least one
 #: link): two Franka Hands side by side need ~12 cm between their fingers.
 TURN_REACH = 0.12
-#: Depth frames averaged per look: the sensor's σ ≈ 3.5 mm is a third of the rope's
-#: height, and the mean of two frames halves the stray cells.
-FRAMES_PER_LOOK = 2
+#: Depth frames averaged per look (the loop's perception averages up to three looks of
+#: the orientations themselves when a reading is near a bin boundary).
+FRAMES_PER_LOOK = 1
 
 _OUTCOMES = {
     PhysicsOutcome.DONE: Outcome.DONE,
@@ -84,6 +84,7 @@ class RopeBackend:
             self.world.model, DepthNoise(1.0), np.random.default_rng(rng.getrandbits(64))
         )
         self._planes = np.random.default_rng(rng.getrandbits(64))
+        self._table: Plane | None = None  # fitted once: the camera and the table stay put
         self._raw: list[np.ndarray] = []
         hook = self._capture if setup.record_frames else None
         self.executor = Executor(self.world, on_frame=hook)
@@ -159,8 +160,10 @@ class RopeBackend:
         depth = np.where(seen > 0, np.nansum(stack, axis=0) / np.maximum(seen, 1), np.nan)
         points, _ = back_project(depth, frames[0].intrinsics)
         world = frames[0].pose.to_world(points)
-        plane = fit_plane(world, self._planes, iterations=60).plane.facing(np.array([0, 0, 1.0]))
-        cells = rope_cells(world, plane.height(world))
+        if self._table is None:
+            fit = fit_plane(world, self._planes, iterations=60)
+            self._table = fit.plane.facing(np.array([0.0, 0.0, 1.0]))
+        cells = rope_cells(world, self._table.height(world))
         return extract(cells, self.cable.length, first_near=self._first)
 
     # -- reach and execution ----------------------------------------------------------

@@ -31,15 +31,15 @@ from artiplan.bench.options import name_list, option
 if TYPE_CHECKING:
     from artiplan.robot.scene import Preset
 
-PARTS = ("reach", "perception", "loop")
+PARTS = ("reach", "perception", "loop", "rope")
 
 
 @dataclass(frozen=True, slots=True)
 class PhysicsOptions:
     """The options of ``bench physics``."""
 
-    parts: tuple[str, ...] = option(PARTS, "comma-separated parts: reach,perception,loop",
-                                    parse=name_list)
+    parts: tuple[str, ...] = option(PARTS[:3], "comma-separated parts: reach,perception,loop "
+                                    "(default), rope (hours: docs/rope.md)", parse=name_list)
     presets: tuple[str, ...] = option(("seven-stiff", "three-loose"), "comma-separated presets",
                                       parse=name_list)
     tasks: int = option(100, "tasks per preset for reach", parse=values.count)
@@ -48,6 +48,14 @@ class PhysicsOptions:
                              parse=values.count)
     poses: int = option(20, "random poses for perception", parse=values.count)
     arms: tuple[str, ...] = option((), "arm models for reach (default: all)", parse=name_list)
+    rope_links: tuple[str, ...] = option(("5", "10", "20"), "rope: abstraction sizes k",
+                                         parse=name_list)
+    rope_models: tuple[str, ...] = option(("basic", "conditional"), "rope: models",
+                                          parse=name_list)
+    rope_shapes: tuple[str, ...] = option(("u", "s", "l", "arc", "circle"),
+                                          "rope: named goal shapes", parse=name_list)
+    rope_random: int = option(20, "rope: random goals (hidden seeds), 0 or more",
+                              parse=lambda text: values.whole(text, 0))
 
 
 def _reach_row(arm: str, preset: Preset, tasks: int) -> list[str]:
@@ -243,4 +251,11 @@ def run(options: PhysicsOptions, log: TextIO) -> str:
                   "simulated s/action", "wall s/action"]
         out += _table(header, rows)
         out += [f"Peak memory of this process: {peak:.0f} MB.", ""]
+    if "rope" in options.parts:
+        from artiplan.bench.suites.physics_rope import ROPE_HEADER, goal_list, rope_rows
+
+        links = [int(values.count(k)) for k in options.rope_links]
+        goals = goal_list(options.rope_shapes, options.rope_random)
+        out += [f"## Rope (a 1 m cable, {len(goals)} goals, exact planner, δ = 15°)", ""]
+        out += _table(ROPE_HEADER, rope_rows(links, options.rope_models, goals, log))
     return "\n".join(out)
