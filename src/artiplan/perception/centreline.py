@@ -1,13 +1,15 @@
 """A rope seen from above: its points → its ordered centreline → the articulated
 abstraction (docs/rope.md).
 
-The points of the cloud that stand above the table plane by a band around the rope's
-height are the rope's. They are binned on the table into cells of ``cell`` metres (the
-depth image's ~3.5 mm pixels make a 1 cm rope a few points wide); the cells' minimum
-spanning tree is computed, and its longest path (the tree's diameter) is the centreline:
-its two ends are the rope's ends. A tree whose side branches are long is a rope that
-crosses itself (or two strands): refused with :attr:`CentrelineStatus.CROSSING`, never
-guessed. The path is smoothed and resampled by arc length.
+The rope's cells are found on the table by their height above the fitted table plane
+(:func:`rope_cells`: sliding windows of a cell, hysteresis against the sensor's noise).
+Its ordered centreline (:func:`extract`): one end is the cell farthest along the cells'
+neighbour graph from any cell; the cells are binned by their distance along the graph
+from that end, and each bin's centre, moved to the height-weighted centre of the points
+around it, is a point of the centreline; the other end is the last bin. A bin whose cells
+lie far apart is a strand crossing the rope (or two ropes): refused with
+:attr:`CentrelineStatus.CROSSING`, never guessed. The line is smoothed, and a line much
+shorter than the rope is :attr:`CentrelineStatus.TOO_SHORT`.
 
 The abstraction of a centreline is ``k`` links of equal arc length: the points at arc
 lengths 0, L/k, …, L and each chord's absolute orientation (degrees, continuous); the
@@ -23,8 +25,9 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.ndimage import label, uniform_filter
 from scipy.sparse import coo_matrix
-from scipy.sparse.csgraph import connected_components, minimum_spanning_tree, shortest_path
+from scipy.sparse.csgraph import connected_components, shortest_path
 from scipy.spatial import cKDTree
 
 from artiplan.errors import InputError
@@ -47,7 +50,8 @@ class CentrelineSettings:
     """Extraction parameters (metres): the lowest mean height of a rope cell above the
     table, and of the cells that make a part of it the rope's (hysteresis); the height
     above which points are not the rope, the cell size, how close cells are neighbours,
-    the longest side branch tolerated (a crossing strand is longer); the shortest share
+    the widest spread of rope cells at one distance along it (a crossing strand's is
+    wider); the shortest share
     of the known length, and the smoothing window (cells)."""
 
     low: float = 0.0015
@@ -55,7 +59,7 @@ class CentrelineSettings:
     high: float = 0.03
     cell: float = 0.015
     gap: float = 0.035  # bridges one lost cell
-    branch: float = 0.15
+    branch: float = 0.06
     min_share: float = 0.8
     smoothing: int = 2
 
@@ -99,25 +103,37 @@ def rope_cells(
     """The centres (M × 2, on the table) of the cells the rope covers, from the cloud's
     points (N × 3, table frame) and their ``heights`` above the fitted table plane.
 
-    A cell is the rope's when its points' mean height is above ``low``: a depth sensor's
-    noise (σ ≈ 3.5 mm at 1.5 m) lifts a few per cent of the table's own points that high,
-    but a cell's mean of ~18 points (1.5 cm cells, ~3.5 mm pixels) only 0.8 mm (σ), and a
-    1 cm rope over a third of a cell lifts it by ~3 mm."""
+    A window of a cell's size is the rope's when its points' mean height is above
+    ``low``: a depth sensor's noise (σ ≈ 3.5 mm at 1.5 m) lifts a few per cent of the
+    table's own points that high, but a window's mean of ~18 points (1.5 cm, ~3.5 mm
+    pixels) only 0.8 mm (σ), while a 1 cm rope across it lifts it by ~5 mm. The cells
+    returned are those holding a rope window's centre."""
     s = settings or CentrelineSettings()
     below = np.asarray(heights) < s.high  # an arm above the table is not the rope
-    keys = np.floor(np.asarray(points)[below, :2] / s.cell).astype(np.int64)
-    cells, inverse, counts = np.unique(keys, axis=0, return_inverse=True, return_counts=True)
-    total = np.bincount(inverse.ravel(), weights=np.asarray(heights)[below], minlength=len(cells))
-    mean = np.asarray(total, dtype=float) / counts
-    # Hysteresis (as Canny's edges): cells above ``low`` belong to the rope when they
-    # are connected to one above ``strong``; a lone cell of noise rarely is.
-    weak = (mean > s.low) & (counts >= 4)
-    centres = (cells[weak] + 0.5) * s.cell
-    if len(centres) == 0:
+    fine = s.cell / 3
+    keys = np.floor(np.asarray(points)[below, :2] / fine).astype(np.int64)
+    if len(keys) == 0:
         return np.zeros((0, 2))
-    labels = _parts(centres, 1.5 * s.cell)
-    strong = np.bincount(labels, weights=mean[weak] > s.strong)
-    return np.asarray(centres[strong[labels] >= 2])
+    origin = keys.min(axis=0)
+    keys -= origin
+    shape = tuple(int(v) + 1 for v in keys.max(axis=0))
+    total, count = np.zeros(shape), np.zeros(shape)
+    np.add.at(total, (keys[:, 0], keys[:, 1]), np.asarray(heights)[below])
+    np.add.at(count, (keys[:, 0], keys[:, 1]), 1.0)
+    # Windows of a cell, sliding by a third of one: a rope along a cell boundary is still
+    # most of the window centred on it.
+    with np.errstate(invalid="ignore", divide="ignore"):
+        mean = uniform_filter(total, 3, mode="constant") / uniform_filter(count, 3, mode="constant")
+    mean = np.where(uniform_filter(count, 3, mode="constant") * 9 >= 4, mean, 0.0)
+    # Hysteresis (as Canny's edges): windows above ``low`` belong to the rope when they
+    # are connected to ones above ``strong``; a lone window of noise rarely is.
+    labels, _ = label(mean > s.low, structure=np.ones((3, 3)))
+    strong = np.bincount(labels.ravel(), weights=(mean > s.strong).ravel())
+    strong[0] = 0
+    kept = np.argwhere(strong[labels] >= 3)
+    centres = (kept + origin + 0.5) * fine
+    cells = np.unique(np.floor(centres / s.cell).astype(np.int64), axis=0)
+    return np.asarray((cells + 0.5) * s.cell)
 
 
 def extract(
@@ -125,11 +141,14 @@ def extract(
     length: float,
     first_near: Point | None = None,
     settings: CentrelineSettings | None = None,
+    cloud: tuple[np.ndarray, np.ndarray] | None = None,
 ) -> Centreline:
     """The ordered centreline of the rope cells ``cells`` (M × 2, their centres on the
     table; :func:`rope_cells`) of a rope ``length`` metres long; the end nearer
     ``first_near`` comes first (the rope's first end as last seen), else the end with
-    the smaller x."""
+    the smaller x. With the ``cloud`` (its points and their heights, as given to
+    :func:`rope_cells`) each cell of the path moves to the height-weighted centre of the
+    points around it: the rope's axis, finer than a cell."""
     s = settings or CentrelineSettings()
     centres = np.asarray(cells, dtype=float)
     if len(centres) < 4:
@@ -138,21 +157,20 @@ def extract(
         detail = f"{len(centres)} rope cells, far more than a {length:g} m rope covers"
         return Centreline(CentrelineStatus.TOO_MANY_POINTS, detail=detail)
     centres = _largest_part(centres, s.gap)
-    tree = _spanning_tree(centres, s.gap)
-    path = _diameter(tree)
-    if path is None:
-        return Centreline(CentrelineStatus.CROSSING, detail="the rope's cells are not connected")
-    branch = _longest_branch(tree, path)
-    if branch > s.branch:
-        detail = f"a side branch of {100 * branch:.0f} cm leaves the centreline"
+    ordered, spread = _slices(centres, s)
+    if ordered is None:
+        return Centreline(CentrelineStatus.TOO_FEW_POINTS, detail="the rope's cells are scattered")
+    if spread > s.branch:
+        detail = f"rope cells {100 * spread:.0f} cm apart at one distance along it"
         return Centreline(CentrelineStatus.CROSSING, detail=detail)
-    ordered = centres[path]
     if first_near is not None:
         flip = math.dist(tuple(ordered[-1]), first_near) < math.dist(tuple(ordered[0]), first_near)
     else:
         flip = ordered[-1][0] < ordered[0][0]
     if flip:
         ordered = ordered[::-1]
+    if cloud is not None:
+        ordered = _refined(ordered, cloud, s)
     smooth = _smoothed(ordered, s.smoothing)
     line = tuple((float(x), float(y)) for x, y in smooth)
     found = polyline_length(line)
@@ -179,39 +197,47 @@ def _largest_part(centres: np.ndarray, gap: float) -> np.ndarray:
     return np.asarray(centres[labels == largest])
 
 
-def _spanning_tree(centres: np.ndarray, gap: float) -> np.ndarray:
-    """The minimum spanning tree of the cells (neighbours within ``gap``), as a dense
-    symmetric adjacency of edge lengths (0: no edge)."""
+def _slices(centres: np.ndarray, s: CentrelineSettings) -> tuple[np.ndarray | None, float]:
+    """The rope's cells ordered from one end: the end is the cell farthest (along the
+    cells' neighbour graph) from any cell, and the cells are binned by their distance
+    along the graph from it, each bin's centre one point of the centreline. Returns the
+    points and the largest spread of a bin (a strand crossing the rope puts cells far
+    apart at one distance)."""
     n = len(centres)
-    pairs = cKDTree(centres).query_pairs(gap, output_type="ndarray")
-    rows, cols = pairs[:, 0], pairs[:, 1]
-    gaps = np.linalg.norm(centres[rows] - centres[cols], axis=1)
-    graph = coo_matrix((gaps, (rows, cols)), shape=(n, n)).tocsr()
-    mst = minimum_spanning_tree(graph).toarray()
-    return np.asarray(mst + mst.T)
+    pairs = cKDTree(centres).query_pairs(s.gap, output_type="ndarray")
+    gaps = np.linalg.norm(centres[pairs[:, 0]] - centres[pairs[:, 1]], axis=1)
+    graph = coo_matrix((gaps, (pairs[:, 0], pairs[:, 1])), shape=(n, n)).tocsr()
+    first = shortest_path(graph, directed=False, indices=0)
+    end = int(np.argmax(np.where(np.isfinite(first), first, -1.0)))
+    along = shortest_path(graph, directed=False, indices=end)
+    bins = np.floor(along / s.cell).astype(np.int64)
+    points, spread = [], 0.0
+    for b in np.unique(bins):
+        members = centres[bins == b]
+        centre = members.mean(axis=0)
+        spread = max(spread, float(np.max(np.linalg.norm(members - centre, axis=1))))
+        points.append(centre)
+    if len(points) < 2:
+        return None, spread
+    return np.array(points), spread
 
 
-def _diameter(tree: np.ndarray) -> list[int] | None:
-    """The tree's longest path, end to end (``None``: the cells are not connected)."""
-    far = shortest_path(tree, directed=False, indices=0)
-    if not np.all(np.isfinite(far)):
-        return None
-    a = int(np.argmax(far))
-    distances, predecessors = shortest_path(
-        tree, directed=False, indices=a, return_predecessors=True
-    )
-    b = int(np.argmax(distances))
-    path = [b]
-    while path[-1] != a:
-        path.append(int(predecessors[path[-1]]))
-    return path[::-1]
-
-
-def _longest_branch(tree: np.ndarray, path: list[int]) -> float:
-    """How far (metres, along the tree) the farthest cell is from ``path``: the longest
-    side branch."""
-    distances = shortest_path(tree, directed=False, indices=path)
-    return float(np.max(np.min(distances, axis=0)))
+def _refined(
+    ordered: np.ndarray, cloud: tuple[np.ndarray, np.ndarray], s: CentrelineSettings
+) -> np.ndarray:
+    """Each path cell moved to the centre of the points within a cell of it, weighted
+    by their height above ``low`` (the table's points weigh nothing, the rope's top
+    most)."""
+    points, heights = np.asarray(cloud[0])[:, :2], np.asarray(cloud[1])
+    keep = (heights > s.low) & (heights < s.high)
+    points, weights = points[keep], heights[keep] - s.low
+    tree = cKDTree(points)
+    out = ordered.copy()
+    for i, near in enumerate(tree.query_ball_point(ordered, s.cell)):
+        if near:
+            w = weights[near]
+            out[i] = (points[near] * w[:, None]).sum(axis=0) / w.sum()
+    return out
 
 
 def _smoothed(points: np.ndarray, window: int) -> np.ndarray:

@@ -163,8 +163,9 @@ class RopeBackend:
         if self._table is None:
             fit = fit_plane(world, self._planes, iterations=60)
             self._table = fit.plane.facing(np.array([0.0, 0.0, 1.0]))
-        cells = rope_cells(world, self._table.height(world))
-        return extract(cells, self.cable.length, first_near=self._first)
+        heights = self._table.height(world)
+        cells = rope_cells(world, heights)
+        return extract(cells, self.cable.length, self._first, cloud=(world, heights))
 
     # -- reach and execution ----------------------------------------------------------
     def _physical(
