@@ -199,7 +199,9 @@ def _rope_task(args: argparse.Namespace, chosen: Any, step: int) -> dict[str, An
         line = goal_centreline(GoalShape.parse(args.goal_shape or "s"), length, seed)
     initial, goal = rope_task(line, chosen.joints, Grid(step))
     BackendSetup(chosen, goal_line=tuple(line))  # checked like every other option
-    return {"initial": initial, "goal": goal, "goal_line": tuple(line)}
+    # A rotation of the abstraction drags the rest of the cable: the loop replans often,
+    # and each replan's first actions redo what the drag undid.
+    return {"initial": initial, "goal": goal, "goal_line": tuple(line), "max_actions": 150}
 
 
 def _image_noise(text: str | None) -> tuple[float, float]:

@@ -50,9 +50,13 @@ from artiplan.robot.backend import BackendSetup, Execution, Frame, Outcome, TagL
 from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive
 from artiplan.robot.scene import Point, Pose
 
-#: How far along the cable from the pin the turning hand takes it (metres, at least one
-#: link): two Franka Hands side by side need ~12 cm between their fingers.
+#: How far along the cable from the pin the turning hand takes it (metres): at least one
+#: link and 12 cm (two Franka Hands side by side need that between their fingers), and
+#: up to half the turning side, at most :data:`LONGEST_LEVER`: a longer lever drags less
+#: of the cable behind it, so the turning side turns more as one piece (what the
+#: abstraction's rotation means).
 TURN_REACH = 0.12
+LONGEST_LEVER = 0.35
 #: Depth frames averaged per look (the loop's perception averages up to three looks of
 #: the orientations themselves when a reading is near a bin boundary).
 FRAMES_PER_LOOK = 1
@@ -176,7 +180,8 @@ class RopeBackend:
         points = chain_points(estimate.base, estimate.orientations, link)
         pivot = points[m.joint - 1]
         along = (m.joint - 1) * link  # the pin's arc length from the first end
-        reach = max(TURN_REACH, link)
+        side = self.cable.length - along if m.side is Side.DOWNSTREAM else along
+        reach = max(TURN_REACH, link, min(LONGEST_LEVER, side / 2))
         if m.side is Side.DOWNSTREAM:
             at = min(along + reach, self.cable.length - 0.02)
         else:
