@@ -47,6 +47,7 @@ def run_one(links: int, model: str, shape: str, seed: int) -> dict[str, Any]:
     config = RunConfig(
         chosen, step=step, model=Model.parse(model), noise_deg=0.0, seed=seed,
         faults=Faults(slip=0.0), backend="physics", record_frames=False, max_replans=40,
+        max_actions=150,
         initial=initial, goal=goal, goal_line=tuple(line),
     )
     wall = time.perf_counter()
