@@ -198,7 +198,10 @@ class Executor:
                 self._fingers((arm,), self.world.arm.finger_open, 0.2)
                 self._move({arm: plan.above[arm]}, 0.5, None)
                 break
-            if not self._move({arm: q}, seconds, None, stop_on=self_contact):
+            targets = {arm: q}
+            if m.hold is not None and plan.hold_arc:
+                targets[m.hold.arm] = plan.hold_arc[index]
+            if not self._move(targets, seconds, None, stop_on=self_contact):
                 jammed = True
                 break
         if not jammed:

@@ -55,12 +55,15 @@ class Grasp:
 @dataclass(frozen=True, slots=True)
 class Manipulation:
     """Turn the link grasped by ``turn`` by ``degrees`` about ``pivot`` (the believed
-    joint position) while ``hold`` keeps the other side still (``None``: the table does)."""
+    joint position) while ``hold`` keeps the other side still (``None``: the table does).
+    With ``hold_turns`` the holding hand turns in place with the sweep: a cable's pin,
+    so that the bend is made at the joint point and not past the pin."""
 
     turn: Grasp
     hold: Grasp | None
     pivot: Point
     degrees: float
+    hold_turns: bool = False
 
 
 @dataclass(frozen=True, slots=True)

@@ -42,6 +42,7 @@ class MotionPlan:
     above: dict[str, Joints] = field(default_factory=dict)
     at: dict[str, Joints] = field(default_factory=dict)
     arc: list[Joints] = field(default_factory=list)
+    hold_arc: list[Joints] = field(default_factory=list)  # a pin turning in place
 
 
 def grasp_height(world: ArmWorld) -> float:
@@ -70,6 +71,8 @@ def plan_motion(world: ArmWorld, m: Manipulation) -> MotionPlan | ManipulationRe
         plan.high[grasp.arm], plan.above[grasp.arm], plan.at[grasp.arm], arc_q = best
         if grasp is m.turn:
             plan.arc = arc_q
+        else:
+            plan.hold_arc = arc_q
     clash = _collision(world, m, plan)
     if clash is not None:
         return ManipulationResult(Outcome.COLLISION, clash, IkStatus.SOLVED)
@@ -117,7 +120,8 @@ def _candidate(
         and continuous(high.q, above.q, math.pi)
     ):
         return None
-    arc = _arc(world, m, yaw, at.q) if grasp is m.turn else []
+    turns = grasp is m.turn or m.hold_turns
+    arc = _arc(world, m, grasp, yaw, at.q) if turns else []
     return None if arc is None else (high.q, above.q, at.q, arc)
 
 
@@ -151,7 +155,11 @@ def _collision(world: ArmWorld, m: Manipulation, plan: MotionPlan) -> str | None
                     for arm in start
                 }
             )
-    configurations += [{**plan.at, m.turn.arm: q} for q in plan.arc]
+    for index, q in enumerate(plan.arc):
+        arms = {**plan.at, m.turn.arm: q}
+        if m.hold is not None and plan.hold_arc:
+            arms[m.hold.arm] = plan.hold_arc[index]
+        configurations.append(arms)
     for arms in configurations:
         events = [
             e
@@ -180,13 +188,16 @@ def _unreachable(world: ArmWorld, grasp: Grasp, m: Manipulation) -> Manipulation
     return ManipulationResult(outcome, message, IkStatus.UNREACHABLE)
 
 
-def _arc(world: ArmWorld, m: Manipulation, yaw: float, q0: Joints) -> list[Joints] | None:
-    """IK along the arc of the turning hand, every ``ARC_STEP_DEG``; ``None`` if any pose
-    along it has no solution, or none within ``MAX_ARC_JOINT_STEP`` of the one before."""
-    kin = world.kinematics[m.turn.arm]
+def _arc(
+    world: ArmWorld, m: Manipulation, grasp: Grasp, yaw: float, q0: Joints
+) -> list[Joints] | None:
+    """IK along the arc of ``grasp``'s hand about the pivot, every ``ARC_STEP_DEG``;
+    ``None`` if any pose along it has no solution, or none within ``MAX_ARC_JOINT_STEP``
+    of the one before."""
+    kin = world.kinematics[grasp.arm]
     steps = max(1, math.ceil(abs(m.degrees) / ARC_STEP_DEG))
     px, py = m.pivot
-    dx, dy = m.turn.point[0] - px, m.turn.point[1] - py
+    dx, dy = grasp.point[0] - px, grasp.point[1] - py
     z = grasp_height(world)
     q, waypoints = q0, []
     for k in range(1, steps + 1):

@@ -191,7 +191,7 @@ class RopeBackend:
         world = self.world
         pin = Grasp(hold, world.nearest_body(pin_point), pin_point, pin_deg)
         grip = Grasp(turn, world.nearest_body(turn_point), turn_point, turn_deg)
-        return PhysicsManipulation(grip, pin, pivot, degrees)
+        return PhysicsManipulation(grip, pin, pivot, degrees, hold_turns=True)
 
     def reach(
         self,
