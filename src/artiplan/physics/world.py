@@ -179,16 +179,18 @@ class ArmWorld:
         mujoco.mj_step(self.model, self.data, nstep=steps)
 
     def fingers_on(self, arm: str, link: int) -> bool:
-        """Whether both of the arm's fingers touch object body ``link`` (a pinch, not a poke)."""
+        """Whether both of the arm's fingers touch object body ``link`` (a pinch, not a
+        poke), or a body within :attr:`grasp_span` of it (a cable's short bodies)."""
         fingers = {self.model.body(self.arm_body(arm, f)).id for f in self.arm.finger_bodies}
-        target = self._body_ids[link - 1]
+        lo, hi = max(0, link - 1 - self.grasp_span), link + self.grasp_span
+        targets = set(self._body_ids[lo:hi])
         touching: set[int] = set()
         for contact in self.data.contact[: self.data.ncon]:
             b1 = int(self.model.geom_bodyid[contact.geom1])
             b2 = int(self.model.geom_bodyid[contact.geom2])
-            if b1 == target and b2 in fingers:
+            if b1 in targets and b2 in fingers:
                 touching.add(b2)
-            elif b2 == target and b1 in fingers:
+            elif b2 in targets and b1 in fingers:
                 touching.add(b1)
         return touching == fingers
 
