@@ -57,6 +57,8 @@ from artiplan.robot.scene import Point, Pose
 #: abstraction's rotation means).
 TURN_REACH = 0.12
 LONGEST_LEVER = 0.35
+#: The shortest held side the pin turns with (metres; see :meth:`RopeBackend._physical`).
+PIN_TURNS = 0.25
 #: Depth frames averaged per look (the loop's perception averages up to three looks of
 #: the orientations themselves when a reading is near a bin boundary).
 FRAMES_PER_LOOK = 1
@@ -191,7 +193,11 @@ class RopeBackend:
         world = self.world
         pin = Grasp(hold, world.nearest_body(pin_point), pin_point, pin_deg)
         grip = Grasp(turn, world.nearest_body(turn_point), turn_point, turn_deg)
-        return PhysicsManipulation(grip, pin, pivot, degrees, hold_turns=True)
+        # The pin turns in place with the sweep, so that the cable bends at the joint
+        # point, when the side it holds is long enough for the table's friction to keep
+        # that side still; a short end would only swing with it.
+        held_side = along if m.side is Side.DOWNSTREAM else self.cable.length - along
+        return PhysicsManipulation(grip, pin, pivot, degrees, hold_turns=held_side >= PIN_TURNS)
 
     def reach(
         self,
