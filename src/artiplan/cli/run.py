@@ -260,10 +260,18 @@ def write_run(result: Any, workspace: Any, directory: Any) -> list[str]:
 def summary(result: Any) -> str:
     """The one-line summary printed after a run."""
     state = "yes" if result.success else f"no ({result.reason})"
-    return (
+    line = (
         f"success: {state}; actions: {result.actions}; replans: {result.replans}; "
         f"final error: {result.final_error_deg:.1f}°"
     )
+    shape = result.trace["summary"].get("shape")
+    if shape:  # a rope: the shape error of the cable against the goal centreline
+        verdict = "below" if shape["success"] else "not below"
+        line += (
+            f"; shape error {shape['error_cm']:.1f} cm ({verdict} 5 cm; "
+            f"{shape['mean_point_cm']:.1f} cm a feature point)"
+        )
+    return line
 
 
 def _trials(args: argparse.Namespace) -> int:
