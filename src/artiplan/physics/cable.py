@@ -31,6 +31,7 @@ import mujoco
 import numpy as np
 
 from artiplan.errors import InputError
+from artiplan.perception.centreline import resample
 from artiplan.physics.arm_model import Mount
 from artiplan.physics.arms import DEFAULT_ARM, arm_model
 from artiplan.physics.scene import DEFAULT_CONFIG, SceneConfig, room_spec
@@ -108,18 +109,6 @@ def rope_scene(
     return spec
 
 
-def resampled(points: Sequence[Point], count: int) -> list[Point]:
-    """``count`` + 1 points equally spaced by arc length along the polyline ``points``."""
-    xy = np.asarray(points, dtype=float)
-    steps = np.hypot(*np.diff(xy, axis=0).T)
-    arc = np.concatenate([[0.0], np.cumsum(steps)])
-    if arc[-1] <= 0:
-        raise InputError("a polyline of zero length has no shape")
-    wanted = np.linspace(0.0, arc[-1], count + 1)
-    return [(float(x), float(y)) for x, y in zip(np.interp(wanted, arc, xy[:, 0]),
-                                                  np.interp(wanted, arc, xy[:, 1]), strict=True)]
-
-
 class RopeWorld(ArmWorld):
     """The room with the cable and both arms (the arm model's layout unless ``mounts``)."""
 
@@ -150,7 +139,7 @@ class RopeWorld(ArmWorld):
         cable keeps its own length, so a longer polyline is followed only as far as the
         cable reaches), at rest, both arms at home with their fingers open."""
         mujoco.mj_resetData(self.model, self.data)
-        points = resampled(centreline, self.cable.bodies)
+        points = resample(centreline, self.cable.bodies)
         headings = [
             math.atan2(b[1] - a[1], b[0] - a[0]) for a, b in itertools.pairwise(points)
         ]

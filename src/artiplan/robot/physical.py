@@ -58,7 +58,8 @@ from artiplan.robot.scene import JointKind, Point, Pose
 #: The robot's joint kinds as the physics scene's joint characters.
 CHARACTERS = {JointKind.STIFF: JointCharacter.STIFF, JointKind.LOOSE: JointCharacter.LOOSE}
 
-_OUTCOMES = {
+#: The physics layer's outcomes as the loop's.
+OUTCOMES = {
     PhysicsOutcome.DONE: Outcome.DONE,
     PhysicsOutcome.SLIPPED: Outcome.SLIPPED,
     PhysicsOutcome.MISSED_GRASP: Outcome.MISSED,
@@ -216,7 +217,7 @@ class PhysicalWorld:
         result = self.executor.execute(m, faults)
         wall = time.perf_counter() - wall
         after = self.pose
-        outcome = _OUTCOMES[result.outcome]
+        outcome = OUTCOMES[result.outcome]
         frames = self._captioned_frames(after, result)
         actual = _turned_by(before, after, manipulation)
         records = tuple(_record(p, m, command_deg, actual, outcome) for p in primitives)

@@ -46,8 +46,9 @@ from artiplan.physics.manipulation import Outcome as PhysicsOutcome
 from artiplan.physics.motion import plan_motion
 from artiplan.physics.video import VIDEO_PIXELS, captioned
 from artiplan.physics.world import ArmWorld
-from artiplan.robot.backend import BackendSetup, Execution, Frame, Outcome, TagLook
+from artiplan.robot.backend import BackendSetup, Execution, Frame, TagLook
 from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive
+from artiplan.robot.physical import OUTCOMES
 from artiplan.robot.scene import Point, Pose
 
 #: How far along the cable from the pin the turning hand takes it (metres): at least one
@@ -62,18 +63,6 @@ PIN_TURNS = 0.25
 #: Depth frames averaged per look (the loop's perception averages up to three looks of
 #: the orientations themselves when a reading is near a bin boundary).
 FRAMES_PER_LOOK = 1
-
-_OUTCOMES = {
-    PhysicsOutcome.DONE: Outcome.DONE,
-    PhysicsOutcome.SLIPPED: Outcome.SLIPPED,
-    PhysicsOutcome.MISSED_GRASP: Outcome.MISSED,
-    PhysicsOutcome.GRIPPER_FAILED: Outcome.GRIPPER_FAILED,
-    PhysicsOutcome.JAMMED: Outcome.BLOCKED,
-    PhysicsOutcome.UNREACHABLE: Outcome.UNREACHABLE,
-    PhysicsOutcome.IK_FAILURE: Outcome.IK_FAILED,
-    PhysicsOutcome.COLLISION: Outcome.IK_FAILED,
-}
-
 
 class RopeBackend:
     """The rope backend (the :class:`~artiplan.robot.backend.RobotBackend` protocol)."""
@@ -238,7 +227,7 @@ class RopeBackend:
         result = self.executor.execute(m, PhysicsFaults(slip_at))
         self.world.step(250)  # the cable settles
         wall = time.perf_counter() - wall
-        outcome = _OUTCOMES[result.outcome]
+        outcome = OUTCOMES[result.outcome]
         error = self.error()
         caption = (
             f"action {action_number}: {manipulation} - pin {hold}, sweep {turn}; "
