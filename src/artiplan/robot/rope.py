@@ -6,9 +6,10 @@ the depth camera: its cloud → the rope's cells → the ordered centreline → 
 abstraction's orientations (:mod:`artiplan.perception.centreline`); a centreline that is
 not found (a crossing, too little seen) is a look with every reading missing, which the
 loop's perception treats as stale tags. A rotation of joint ``j_i`` is: one hand pins the
-cable at the joint point, the other takes it on the turning side :data:`TURN_REACH`
-metres along from the pin (a lever long enough for the two hands not to touch) and sweeps
-it through the arc, dragging the rest; both release and the cable settles. Every action's
+cable at the joint point (turning in place with the sweep when the side it holds is long
+enough to stay), the other takes the turning side at its free end (half-way along when
+that arc is out of reach, :data:`LEVER_SHARES`) and sweeps it through the arc; both
+release and the cable settles. Every action's
 execution details carry the shape error (Yu et al.) of the true cable against the goal.
 """
 
@@ -51,13 +52,14 @@ from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive
 from artiplan.robot.physical import OUTCOMES
 from artiplan.robot.scene import Point, Pose
 
-#: How far along the cable from the pin the turning hand takes it (metres): at least one
-#: link and 12 cm (two Franka Hands side by side need that between their fingers), and
-#: up to half the turning side, at most :data:`LONGEST_LEVER`: a longer lever drags less
-#: of the cable behind it, so the turning side turns more as one piece (what the
-#: abstraction's rotation means).
+#: Where the turning hand takes the cable, as shares of the turning side from the pin,
+#: tried in order: at its free end (2 cm in) the whole side turns about the pin as one
+#: piece (measured: every link within 4° of a 30° turn); a hand part-way along drags
+#: the cable beyond it the other way (the links past a hand half-way along turned −31°),
+#: so half-way is only the fallback when the end's arc is out of reach.
+LEVER_SHARES = (1.0, 0.5)
+#: The shortest lever (metres): two Franka Hands side by side need 12 cm between them.
 TURN_REACH = 0.12
-LONGEST_LEVER = 0.35
 #: The shortest held side the pin turns with (metres; see :meth:`RopeBackend._physical`).
 PIN_TURNS = 0.25
 #: Depth frames averaged per look (the loop's perception averages up to three looks of
@@ -164,15 +166,22 @@ class RopeBackend:
 
     # -- reach and execution ----------------------------------------------------------
     def _physical(
-        self, m: Manipulation, estimate: Pose, degrees: float, turn: str, hold: str
+        self,
+        m: Manipulation,
+        estimate: Pose,
+        degrees: float,
+        arms: tuple[str, str],
+        share: float = LEVER_SHARES[0],
     ) -> PhysicsManipulation:
-        """Pin at the joint point, take the turning side :data:`TURN_REACH` along."""
+        """Pin at the joint point, take the turning side ``share`` of its length along
+        (:data:`LEVER_SHARES`)."""
+        turn, hold = arms
         link = self._obj.lengths[0]
         points = chain_points(estimate.base, estimate.orientations, link)
         pivot = points[m.joint - 1]
         along = (m.joint - 1) * link  # the pin's arc length from the first end
         side = self.cable.length - along if m.side is Side.DOWNSTREAM else along
-        reach = max(TURN_REACH, link, min(LONGEST_LEVER, side / 2))
+        reach = max(TURN_REACH, link, side * share)
         if m.side is Side.DOWNSTREAM:
             at = min(along + reach, self.cable.length - 0.02)
         else:
@@ -195,9 +204,11 @@ class RopeBackend:
         available: Sequence[str],
         command_deg: float,
     ) -> ArmChoice | None:
-        """The first arm pair whose pin and sweep have IK solutions and no collision."""
-        for turn, hold in itertools.permutations(available, 2):
-            m = self._physical(manipulation, estimate, command_deg, turn, hold)
+        """The first lever (:data:`LEVER_SHARES`) and arm pair whose pin and sweep have IK
+        solutions and no collision."""
+        pairs = itertools.permutations(available, 2)
+        for share, (turn, hold) in itertools.product(LEVER_SHARES, list(pairs)):
+            m = self._physical(manipulation, estimate, command_deg, (turn, hold), share)
             if not isinstance(plan_motion(self.world, m), ManipulationResult):
                 self._spots[(manipulation, turn, hold)] = m
                 return ArmChoice(turn, hold)
@@ -220,7 +231,7 @@ class RopeBackend:
         if hold is None:  # the dispatcher's table-held l1: the rope still needs a pin
             hold = next(a for a in ("left", "right") if a != turn)
         m = self._spots.pop((manipulation, turn, hold), None) or self._physical(
-            manipulation, estimate, command_deg, turn, hold
+            manipulation, estimate, command_deg, (turn, hold)
         )
         slip_at = 0.5 if action_number in self._setup.faults.forced_slips else None
         wall = time.perf_counter()
