@@ -133,6 +133,31 @@ class RopeWorld(ArmWorld):
         self._ball_qpos = [
             int(self.model.jnt_qposadr[self.model.body(b).jntadr[0]]) for b in bodies[1:]
         ]
+        # Softer grasps than a wooden link's: the cable cannot stretch, so two hands
+        # welded to it whose paths disagree by millimetres (the pin and the sweep planned
+        # on a perceived pose) would otherwise fight through it until the solver blows
+        # up; 20 ms lets the pinch give as a real one does.
+        self.model.eq_solref[:] = [0.02, 1.0]
+        self.model.eq_solimp[:] = [0.9, 0.95, 0.001, 0.5, 2.0]
+
+    def state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
+        """The simulation's state (positions, velocities, controls, time), to restore."""
+        d = self.data
+        return (d.qpos.copy(), d.qvel.copy(), d.ctrl.copy(), float(d.time))
+
+    def restore(self, state: tuple[np.ndarray, np.ndarray, np.ndarray, float]) -> None:
+        """Go back to a :meth:`state`, every grasp weld off."""
+        d = self.data
+        d.qpos[:], d.qvel[:], d.ctrl[:] = state[0], state[1], state[2]
+        d.time = state[3]
+        d.eq_active[:] = 0
+        d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number = 0
+        mujoco.mj_forward(self.model, d)
+
+    def unstable(self) -> bool:
+        """Whether MuJoCo found the simulation unstable (and reset it) since the last
+        :meth:`restore` or placement."""
+        return int(self.data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number) > 0
 
     def place(self, centreline: Sequence[Point]) -> None:
         """Lay the cable along the polyline ``centreline`` (resampled to its bodies; the

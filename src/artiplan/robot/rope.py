@@ -20,6 +20,7 @@ import math
 import random
 import time
 from collections.abc import Mapping, Sequence
+from dataclasses import replace
 
 import cv2
 import numpy as np
@@ -47,7 +48,7 @@ from artiplan.physics.manipulation import Outcome as PhysicsOutcome
 from artiplan.physics.motion import plan_motion
 from artiplan.physics.video import VIDEO_PIXELS, captioned
 from artiplan.physics.world import ArmWorld
-from artiplan.robot.backend import BackendSetup, Execution, Frame, TagLook
+from artiplan.robot.backend import BackendSetup, Execution, Frame, Outcome, TagLook
 from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive
 from artiplan.robot.physical import OUTCOMES
 from artiplan.robot.scene import Point, Pose
@@ -234,17 +235,25 @@ class RopeBackend:
             manipulation, estimate, command_deg, (turn, hold)
         )
         slip_at = 0.5 if action_number in self._setup.faults.forced_slips else None
-        wall = time.perf_counter()
+        wall, before = time.perf_counter(), self.world.state()
         result = self.executor.execute(m, PhysicsFaults(slip_at))
         self.world.step(250)  # the cable settles
         wall = time.perf_counter() - wall
         outcome = OUTCOMES[result.outcome]
+        unstable = self.world.unstable()
+        if unstable:
+            # MuJoCo reset a diverged simulation to the model's start: nothing physical
+            # is left of the action, so the world goes back to before it, and says so.
+            self.world.restore(before)
+            self._raw, outcome = [], Outcome.BLOCKED
+        if unstable:
+            result = replace(result, message="the simulation became unstable: state restored")
         error = self.error()
         caption = (
             f"action {action_number}: {manipulation} - pin {hold}, sweep {turn}; "
             f"error {100 * error.norm_m:.1f} cm"
         )
-        alert = result.outcome is not PhysicsOutcome.DONE
+        alert = unstable or result.outcome is not PhysicsOutcome.DONE
         if alert:
             caption += f" >> {result.outcome.value.upper()}: {result.message}"
         pose = self.pose
@@ -259,6 +268,7 @@ class RopeBackend:
             "pin": {"body": m.hold.link if m.hold else None, "point": _rounded(m.pivot)},
             "sweep": {"body": m.turn.link, "point": _rounded(m.turn.point)},
             "shape_error": error.to_dict(),
+            "unstable": unstable,
             "simulated_seconds": round(result.seconds, 3),
             "wall_seconds": round(wall, 3),
         }
