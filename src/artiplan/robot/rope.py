@@ -54,11 +54,14 @@ from artiplan.robot.physical import OUTCOMES
 from artiplan.robot.scene import Point, Pose
 
 #: Where the turning hand takes the cable, as shares of the turning side from the pin,
-#: tried in order: at its free end (2 cm in) the whole side turns about the pin as one
+#: tried in order: at its free end (4 cm in) the whole side turns about the pin as one
 #: piece (measured: every link within 4° of a 30° turn); a hand part-way along drags
 #: the cable beyond it the other way (the links past a hand half-way along turned −31°),
 #: so half-way is only the fallback when the end's arc is out of reach.
 LEVER_SHARES = (1.0, 0.5)
+#: How far in from a free end the hand takes the cable (metres): the depth camera finds
+#: an end to a centimetre or two, and fingers past the end close on air.
+END_INSET = 0.04
 #: The shortest lever (metres): two Franka Hands side by side need 12 cm between them.
 TURN_REACH = 0.12
 #: The shortest held side the pin turns with (metres; see :meth:`RopeBackend._physical`).
@@ -184,9 +187,9 @@ class RopeBackend:
         side = self.cable.length - along if m.side is Side.DOWNSTREAM else along
         reach = max(TURN_REACH, link, side * share)
         if m.side is Side.DOWNSTREAM:
-            at = min(along + reach, self.cable.length - 0.02)
+            at = min(along + reach, self.cable.length - END_INSET)
         else:
-            at = max(along - reach, 0.02)
+            at = max(along - reach, END_INSET)
         turn_point, turn_deg = _point_at(points, estimate.orientations, link, at)
         pin_point, pin_deg = _point_at(points, estimate.orientations, link, max(along, 0.02))
         world = self.world
@@ -207,6 +210,11 @@ class RopeBackend:
     ) -> ArmChoice | None:
         """The first lever (:data:`LEVER_SHARES`) and arm pair whose pin and sweep have IK
         solutions and no collision."""
+        if manipulation.side is Side.UPSTREAM:
+            # The rope's first end is where the goal is laid from: the abstraction's
+            # goal has no place, so a sweep of the upstream side would move the shape
+            # off its goal. Refused, the loop plans around it.
+            return None
         pairs = itertools.permutations(available, 2)
         for share, (turn, hold) in itertools.product(LEVER_SHARES, list(pairs)):
             m = self._physical(manipulation, estimate, command_deg, (turn, hold), share)
