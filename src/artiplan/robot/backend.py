@@ -106,6 +106,9 @@ class BackendSetup:
     record_frames: bool = True
     lay_at: Point | None = None  # where to lay the object instead of where both arms reach
     image_noise: tuple[float, float] = (0.0, 0.0)  # (pixel σ, blur σ px), cameras only
+    #: A flexible object's goal centreline (metres, from its first end; empty: the goal
+    #: configuration's chain).
+    goal_line: tuple[Point, ...] = ()
     perception: PerceptionMode | None = None  # None: the preset's own (depth if untagged)
     depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off), depth only
 
@@ -276,6 +279,11 @@ class RobotBackend(Protocol):
 
     def snapshot(self, caption: str) -> Frame:
         """A picture of the current true state."""
+        ...
+
+    def judge(self) -> Mapping[str, object]:
+        """What the backend measures of the final state beyond the configuration, for
+        the trace's summary (a rope: the shape error); empty when nothing."""
         ...
 
 

@@ -74,6 +74,7 @@ class RunConfig:
     image_noise: tuple[float, float] = (0.0, 0.0)  # a camera's pixel σ and blur σ (px)
     perception: PerceptionMode | None = None  # a camera's tags or depth; None: the preset's
     depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off)
+    goal_line: tuple[Point, ...] = ()  # a rope's goal centreline (BackendSetup.goal_line)
 
 
 class Stop(enum.Enum):
@@ -138,6 +139,7 @@ def backend_setup(config: RunConfig) -> BackendSetup:
         image_noise=config.image_noise,
         perception=config.perception,
         depth_noise=config.depth_noise,
+        goal_line=config.goal_line,
     )
 
 
@@ -344,6 +346,7 @@ class RobotLoop:
             "final_error_deg": round(error, 2),
             "reason": ending.reason or "goal reached",
             "final_true_deg": degrees(pose),
+            **self.backend.judge(),
         }
         if self.config.record_frames:
             caption = "final configuration" if success else f"stopped: {ending.reason}"

@@ -43,7 +43,7 @@ from artiplan.physics.manipulation import Outcome as PhysicsOutcome
 from artiplan.physics.motion import plan_motion
 from artiplan.physics.scene import JointCharacter
 from artiplan.physics.video import VIDEO_PIXELS, captioned
-from artiplan.physics.world import PhysicsWorld
+from artiplan.physics.world import ArmWorld, PhysicsWorld
 from artiplan.robot.backend import (
     BackendSetup,
     Execution,
@@ -61,7 +61,8 @@ from artiplan.robot.scene import JointKind, Point, Pose
 #: The robot's joint kinds as the physics scene's joint characters.
 CHARACTERS = {JointKind.STIFF: JointCharacter.STIFF, JointKind.LOOSE: JointCharacter.LOOSE}
 
-_OUTCOMES = {
+#: The physics layer's outcomes as the loop's.
+OUTCOMES = {
     PhysicsOutcome.DONE: Outcome.DONE,
     PhysicsOutcome.SLIPPED: Outcome.SLIPPED,
     PhysicsOutcome.MISSED_GRASP: Outcome.MISSED,
@@ -265,7 +266,7 @@ class PhysicalWorld:
         result = self.executor.execute(m, faults)
         wall = time.perf_counter() - wall
         after = self.pose
-        outcome = _OUTCOMES[result.outcome]
+        outcome = OUTCOMES[result.outcome]
         frames = self._captioned_frames(after, result)
         actual = _turned_by(before, after, manipulation)
         records = tuple(_record(p, m, command_deg, actual, outcome) for p in primitives)
@@ -287,6 +288,10 @@ class PhysicalWorld:
             "wall_seconds": round(wall, 3),
         }
         return Execution(after, outcome, records, frames, failed, details)
+
+    def judge(self) -> dict[str, object]:
+        """Nothing beyond the configuration is measured."""
+        return {}
 
     def snapshot(self, caption: str) -> Frame:
         """A picture of the front camera now, captioned."""
@@ -327,7 +332,7 @@ class PhysicalWorld:
             failed = frozenset({faults.failing_gripper})
         return PhysicsFaults(slip_at, failed)
 
-    def _capture(self, world: PhysicsWorld) -> None:
+    def _capture(self, world: ArmWorld) -> None:
         self._raw.append(self.cameras.render(world.data, "front"))
 
     def _captioned_frames(self, pose: Pose, result: ManipulationResult) -> tuple[Frame, ...]:
