@@ -248,6 +248,10 @@ class RemoteWorld:
         """The true pose (the world node has the pictures)."""
         return Frame(self.pose, caption)
 
+    def judge(self) -> dict[str, object]:
+        """Nothing beyond the configuration: the executive judges by the measured angles."""
+        return {}
+
 
 def _in_frame(frame: AngleFrame, orientations: Sequence[float | None]) -> tuple[float | None, ...]:
     if frame is AngleFrame.ABSOLUTE:
