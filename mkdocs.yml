@@ -61,7 +61,7 @@ nav:
       - The robot loop in physics: tutorials/physics.md
       # --- nav slots for the pages of issues 18-22 (the lead uncomments each as it merges;
       # --- commented out because `mkdocs build --strict` fails on a missing file) ---
-      # - Driving it from ROS 2: ros.md                      # issue 18, artiplan.ros
+      - Driving it from ROS 2: ros.md
   - How-to guides:
       - Generate instances and suites: how-to/generate.md
       - Validate plans: how-to/validate.md
@@ -70,8 +70,8 @@ nav:
       - Add a planner, formulation, arm, suite: how-to/extend.md
       - Fuzz the commands: how-to/fuzz.md
       # - Depth perception: depth-perception.md              # issue 20, artiplan.perception
-      # - Ropes (physics): rope.md                           # issue 21
-      # - Landmarks: landmarks.md                            # issue 22
+      - Ropes (physics): rope.md
+      - Landmarks: landmarks.md
   - Reference:
       - Command line: reference/cli.md
       - Exit codes: reference/exit-codes.md
@@ -81,7 +81,7 @@ nav:
       - Solving and supported PDDL: reference/solving.md
       - Python API: reference/api/index.md
       - Long examples: reference/examples.md
-      # - OWL ontology: ontology.md                          # issue 19, artiplan.ontology
+      - OWL ontology: ontology.md
   - Explanation:
       - The two models: explanation/models.md
       - Exactness: explanation/exactness.md
