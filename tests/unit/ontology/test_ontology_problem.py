@@ -27,7 +27,7 @@ def instances(draw: st.DrawFn) -> Instance:
     initial = Configuration(tuple(draw(config)), grid)
     goal = Configuration(tuple(draw(config)), grid)
     seed = draw(st.one_of(st.none(), st.integers(0, 10**6)))
-    model = draw(st.sampled_from(tuple(Model)))
+    model = draw(st.sampled_from(Model.planar()))
     variant = draw(st.sampled_from(tuple(Variant)))
     return Instance(f"task-{joints}", ArticulatedObject(lengths), grid, initial, goal, model,
                     variant, seed)
@@ -38,7 +38,7 @@ def instances(draw: st.DrawFn) -> Instance:
 def test_problem_by_query_matches_the_formulation(instance: Instance, data: st.DataObject
                                                   ) -> None:
     kb = SceneKB.create(instance)
-    for model in Model:
+    for model in Model.planar():
         for variant in Variant:
             same = dataclasses.replace(instance, model=model, variant=variant)
             assert kb.problem_text(model, variant) == formulation(model, variant

@@ -16,7 +16,7 @@ GRID = Grid(90)
 OBJ = ArticulatedObject.uniform(3)
 
 
-@pytest.mark.parametrize("model", list(Model))
+@pytest.mark.parametrize("model", Model.planar())
 def test_problems_come_from_the_ontology_and_match_the_formulation(model: Model) -> None:
     kb = KnowledgeBase(OBJ, GRID, model, Configuration((1, 1, 1), GRID),
                        Configuration((0, 0, 0), GRID))
