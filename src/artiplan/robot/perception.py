@@ -69,6 +69,27 @@ class Percept:
         }
 
 
+def unwrapped(theta: float, previous: float | None) -> float:
+    """``theta`` (degrees, any turn) as the value nearest ``previous``, so that averaged
+    looks and successive readings stay continuous."""
+    if previous is None:
+        return theta
+    return previous + (theta - previous + 180.0) % 360.0 - 180.0
+
+
+def in_frame(frame: AngleFrame, orientations: Sequence[float | None]) -> tuple[float | None, ...]:
+    """Absolute link orientations (``None``: not seen) as readings in ``frame``: relative
+    readings need the upstream neighbour seen too."""
+    if frame is AngleFrame.ABSOLUTE:
+        return tuple(orientations)
+    readings: list[float | None] = []
+    previous: float | None = 0.0
+    for theta in orientations:
+        readings.append(None if theta is None or previous is None else theta - previous)
+        previous = theta
+    return tuple(readings)
+
+
 def belief_readings(frame: AngleFrame, configuration: Configuration) -> tuple[float, ...]:
     """The readings the knowledge base expects for a grid configuration (the fallback)."""
     return tuple(float(v) for v in frame.degrees(configuration))

@@ -53,6 +53,7 @@ from artiplan.robot.backend import (
 )
 from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, Primitive
 from artiplan.robot.laying import chain_pose, laid_for_task
+from artiplan.robot.perception import in_frame, unwrapped
 from artiplan.robot.scene import JointKind, Point, Pose
 
 #: The robot's joint kinds as the physics scene's joint characters.
@@ -156,7 +157,7 @@ class PhysicalWorld:
             if observation is None:
                 orientations.append(None)
                 continue
-            theta = _unwrapped(observation.orientation_deg, self._orientations[link - 1])
+            theta = unwrapped(observation.orientation_deg, self._orientations[link - 1])
             self._orientations[link - 1] = theta
             orientations.append(theta)
         first = seen.get(1)
@@ -168,7 +169,7 @@ class PhysicalWorld:
                 first.centre[1] - half * math.sin(rad),
             )
         sightings = tuple(TagSighting(o.link, o.orientation_deg, o.centre) for o in seen.values())
-        return TagLook(self._base, _in_frame(frame, orientations), sightings)
+        return TagLook(self._base, in_frame(frame, orientations), sightings)
 
     def _tags(self) -> dict[int, TagObservation]:
         """The object's tags found in one overhead frame (with the setup's image noise)."""
@@ -292,25 +293,6 @@ class PhysicalWorld:
         self._raw = []
         looking, self._looking = tuple(self._looking), []
         return looking + frames
-
-
-def _unwrapped(theta: float, previous: float | None) -> float:
-    """``theta`` (degrees, any turn) as the value nearest ``previous``, so that averaged
-    looks and successive readings stay continuous."""
-    if previous is None:
-        return theta
-    return previous + (theta - previous + 180.0) % 360.0 - 180.0
-
-
-def _in_frame(frame: AngleFrame, orientations: Sequence[float | None]) -> tuple[float | None, ...]:
-    if frame is AngleFrame.ABSOLUTE:
-        return tuple(orientations)
-    readings: list[float | None] = []
-    previous: float | None = 0.0
-    for theta in orientations:
-        readings.append(None if theta is None or previous is None else theta - previous)
-        previous = theta
-    return tuple(readings)
 
 
 def _pairs(

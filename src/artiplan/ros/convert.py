@@ -144,11 +144,3 @@ def manipulation_of_step(msg: Any, obj: ArticulatedObject) -> Manipulation:
         raise Rejected(f"links l{msg.turned_link}/l{msg.held_link} do not match joint "
                        f"j{msg.joint} turned {side.value}")
     return m
-
-
-def unwrapped(theta: float, previous: float | None) -> float:
-    """``theta`` (degrees) as the value nearest ``previous``, so that averaged looks and
-    successive readings stay continuous."""
-    if previous is None:
-        return theta
-    return previous + (theta - previous + 180.0) % 360.0 - 180.0

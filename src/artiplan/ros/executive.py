@@ -37,6 +37,7 @@ from artiplan.robot.events import (
     ReplanEvent,
 )
 from artiplan.robot.loop import RobotLoop, RunResult, Stop
+from artiplan.robot.perception import in_frame, unwrapped
 from artiplan.robot.scene import Point, Pose, preset
 from artiplan.ros import convert
 from artiplan.ros.node import (
@@ -179,13 +180,13 @@ class RemoteWorld:
             state = self._capture(clear_view=True)
         seen: list[float | None] = []
         for i, raw in enumerate(convert.orientations(state)):
-            theta = None if raw is None else convert.unwrapped(raw, self._orientations[i])
+            theta = None if raw is None else unwrapped(raw, self._orientations[i])
             if theta is not None:
                 self._orientations[i] = theta
             seen.append(theta)
         if state.links[0].seen:
             self._base = (state.base_x, state.base_y)
-        return TagLook(self._base, _in_frame(frame, seen))
+        return TagLook(self._base, in_frame(frame, seen))
 
     def _estimate(self, estimate: Pose) -> Any:
         return convert.state_of_pose(self.node.ObjectState, self._obj, estimate, 0)
@@ -247,17 +248,6 @@ class RemoteWorld:
     def snapshot(self, caption: str) -> Frame:
         """The true pose (the world node has the pictures)."""
         return Frame(self.pose, caption)
-
-
-def _in_frame(frame: AngleFrame, orientations: Sequence[float | None]) -> tuple[float | None, ...]:
-    if frame is AngleFrame.ABSOLUTE:
-        return tuple(orientations)
-    readings: list[float | None] = []
-    previous: float | None = 0.0
-    for theta in orientations:
-        readings.append(None if theta is None or previous is None else theta - previous)
-        previous = theta
-    return tuple(readings)
 
 
 class ServicePlanner:
@@ -325,7 +315,6 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.settings = settings_of(self)
         self.obj = preset(self.settings.preset).object()
         self.sensing = Sensing(self.obj.joints)
-        self.active = False
         self.busy = threading.Lock()  # one task at a time: there is one robot
         from artiplan.ros.node import rejection
 
@@ -364,14 +353,6 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
                                    goal_callback=accept, callback_group=g,
                                    cancel_callback=lambda _: CancelResponse.ACCEPT)
         return TransitionCallbackReturn.SUCCESS
-
-    def on_activate(self, state: Any) -> Any:
-        self.active = True
-        return super().on_activate(state)
-
-    def on_deactivate(self, state: Any) -> Any:
-        self.active = False
-        return super().on_deactivate(state)
 
     def _guarded(self, handler: Callable[[Any], None], where: str) -> Callable[[Any], None]:
         def guarded(msg: Any) -> None:

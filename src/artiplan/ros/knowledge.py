@@ -120,7 +120,6 @@ class KnowledgeNode(make_base()):  # type: ignore[misc]
     def __init__(self) -> None:
         super().__init__("knowledge", namespace="/artiplan")
         self.settings = settings_of(self)
-        self.active = False
         self._reject = rejection(self, "object_state")
 
     def on_configure(self, state: Any) -> Any:
@@ -151,14 +150,6 @@ class KnowledgeNode(make_base()):  # type: ignore[misc]
         self.create_service(GetHistory, topic("knowledge/history"), self._on_history,
                             callback_group=g)
         return TransitionCallbackReturn.SUCCESS
-
-    def on_activate(self, state: Any) -> Any:
-        self.active = True
-        return super().on_activate(state)
-
-    def on_deactivate(self, state: Any) -> Any:
-        self.active = False
-        return super().on_deactivate(state)
 
     def _on_state(self, msg: Any) -> None:
         if self.active:

@@ -9,6 +9,7 @@ say so) and publishes nothing.
 
 from __future__ import annotations
 
+import functools
 import threading
 from collections.abc import Callable
 from typing import Any
@@ -21,11 +22,24 @@ class NodeLost(ArtiplanError):
     """Another node did not answer in time (it died, or is restarting)."""
 
 
+@functools.cache
 def make_base() -> type:
-    """rclpy's ``LifecycleNode`` (imported only when a node is made)."""
+    """The nodes' base: rclpy's ``LifecycleNode`` (imported only when a node is made) that
+    knows whether it is active; a node answers and publishes only while it is."""
     from rclpy.lifecycle import LifecycleNode
 
-    return LifecycleNode
+    class ArtiplanNode(LifecycleNode):
+        active = False
+
+        def on_activate(self, state: Any) -> Any:
+            self.active = True
+            return super().on_activate(state)
+
+        def on_deactivate(self, state: Any) -> Any:
+            self.active = False
+            return super().on_deactivate(state)
+
+    return ArtiplanNode
 
 
 def callback_group() -> Any:

@@ -69,7 +69,6 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
         super().__init__("perception", namespace="/artiplan")
         self.settings = settings_of(self)
         self.obj = preset(self.settings.preset).object()
-        self.active = False
         self.info: Any = None
         self.camera_pose: Any = None
         self.count = 0
@@ -100,14 +99,6 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
             self.create_subscription(ObjectState, topic("world/tags"), self._on_tags, 10,
                                      callback_group=g)
         return TransitionCallbackReturn.SUCCESS
-
-    def on_activate(self, state: Any) -> Any:
-        self.active = True
-        return super().on_activate(state)
-
-    def on_deactivate(self, state: Any) -> Any:
-        self.active = False
-        return super().on_deactivate(state)
 
     def _publish(self, msg: Any) -> None:
         self.count += 1

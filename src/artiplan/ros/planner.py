@@ -43,7 +43,6 @@ class PlannerNode(make_base()):  # type: ignore[misc]
         super().__init__("planner", namespace="/artiplan")
         self.settings = settings_of(self)
         self.obj = preset(self.settings.preset).object()
-        self.active = False
 
     def on_configure(self, state: Any) -> Any:
         from artiplan_interfaces.srv import GetProblem, Plan
@@ -57,14 +56,6 @@ class PlannerNode(make_base()):  # type: ignore[misc]
         # The node's own planner is made when configured, not on the first request.
         self.default = registry.create(self.settings.planner)
         return TransitionCallbackReturn.SUCCESS
-
-    def on_activate(self, state: Any) -> Any:
-        self.active = True
-        return super().on_activate(state)
-
-    def on_deactivate(self, state: Any) -> Any:
-        self.active = False
-        return super().on_deactivate(state)
 
     def _on_plan(self, request: Any, response: Any) -> Any:
         response.status = STATUS_CODES[Status.ERROR]

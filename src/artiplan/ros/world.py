@@ -114,7 +114,6 @@ class WorldNode(make_base()):  # type: ignore[misc]
         # current: everything that touches the backend runs on this one thread.
         self.worker = ThreadPoolExecutor(max_workers=1, thread_name_prefix="world")
         self.busy = threading.Event()
-        self.active = False
         self.sequence = 0
         self.backend: RobotBackend
         self._reject = rejection(self, "the world's inputs")
@@ -136,15 +135,6 @@ class WorldNode(make_base()):  # type: ignore[misc]
         # The unasked frames draw their noise from their own numbers (module docstring).
         self.idle_rng = random.Random(config.seed + 1_000_003)
         return TransitionCallbackReturn.SUCCESS
-
-    def on_activate(self, state: Any) -> Any:
-        self.active = True
-        self._publish_truth()
-        return super().on_activate(state)
-
-    def on_deactivate(self, state: Any) -> Any:
-        self.active = False
-        return super().on_deactivate(state)
 
     def _simulated_seconds(self) -> float:
         return float(self.backend.world.data.time) if self.physics else 0.0  # type: ignore[attr-defined]

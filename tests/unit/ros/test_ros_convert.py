@@ -87,9 +87,13 @@ def test_a_malformed_plan_step_is_rejected(fields: dict[str, object], reason: st
 
 
 def test_unwrapping_keeps_successive_readings_continuous() -> None:
-    assert convert.unwrapped(359.0, 1.0) == pytest.approx(-1.0)
-    assert convert.unwrapped(181.0, 170.0) == pytest.approx(181.0)
-    assert convert.unwrapped(5.0, None) == 5.0
+    from artiplan.formulations import AngleFrame
+    from artiplan.robot.perception import in_frame, unwrapped
+
+    assert unwrapped(359.0, 1.0) == pytest.approx(-1.0)
+    assert unwrapped(181.0, 170.0) == pytest.approx(181.0)
+    assert unwrapped(5.0, None) == 5.0
+    assert in_frame(AngleFrame.RELATIVE, (10.0, None, 30.0, 50.0)) == (10.0, None, None, 20.0)
 
 
 def test_the_pinhole_of_camera_info_sees_what_the_physics_camera_sees() -> None:
