@@ -51,10 +51,16 @@ def scenario(report: dict[str, Any], name: str) -> dict[str, Any]:
 
 
 @pytest.fixture(scope="module")
-def kinematic() -> dict[str, Any]:
-    spec = {"up": ["--backend", "kinematic", "--preset", "seven-stiff", "--camera-rate", "2"],
+def bag(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    return tmp_path_factory.mktemp("ros") / "bag"
+
+
+@pytest.fixture(scope="module")
+def kinematic(bag: Path) -> dict[str, Any]:
+    spec = {"up": ["--backend", "kinematic", "--preset", "seven-stiff", "--camera-rate", "2",
+                   "--bag", str(bag)],
             "scenarios": [["task", "--kill-perception"], ["bad", SEVEN], ["cancel"]]}
-    return bring_up(spec, timeout=400)
+    return bring_up(spec, timeout=600)
 
 
 def test_the_nodes_come_up_in_order_and_say_so_once(kinematic: dict[str, Any]) -> None:
@@ -112,6 +118,27 @@ def test_sigterm_leaves_no_process(kinematic: dict[str, Any]) -> None:
     assert kinematic["children"] >= 5
     assert kinematic["left"] == []
     assert kinematic["up_exit"] == 0
+
+
+def test_the_bag_opens_with_rosbags_and_holds_the_typed_messages(
+        kinematic: dict[str, Any], bag: Path) -> None:
+    from rosbags.rosbag2 import Reader
+
+    from artiplan.ros.bag import typestore
+
+    assert kinematic["ready"]
+    store = typestore()
+    with Reader(bag) as reader:
+        topics = {c.topic: c.msgtype for c in reader.connections}
+        assert topics["/artiplan/object_state"] == "artiplan_interfaces/msg/ObjectState"
+        assert topics["/artiplan/joint_states"] == "sensor_msgs/msg/JointState"
+        assert "/clock" in topics
+        states = [store.deserialize_cdr(data, c.msgtype)
+                  for c, _, data in reader.messages()
+                  if c.topic == "/artiplan/object_state"]
+    assert len(states) > 3
+    assert all(len(s.links) == SEVEN for s in states[:3])
+    assert {s.links[0].name for s in states} == {"l1"}
 
 
 @pytest.mark.slow

@@ -18,6 +18,8 @@ from artiplan.errors import InputError
 from artiplan.ros.node import NodeLost, wait_future
 from artiplan.ros.settings import topic
 
+#: Seconds to wait for the result once the goal is cancelled (a physics step may be long).
+CANCEL_SECONDS = 120.0
 #: The feedback's events in words.
 EVENTS = ("planned", "dispatched", "achieved", "mismatch", "replanned", "blocked",
           "perceived")
@@ -111,13 +113,17 @@ def run_task(task: Task, out: IO[str], argv: Sequence[str] | None = None) -> int
         future = handle.get_result_async()
         done = threading.Event()
         future.add_done_callback(lambda _: done.set())
-        cancelled = False
+        cancelled: float | None = None
         while not done.wait(0.1):
-            if cancel.is_set() and not cancelled:
+            if cancel.is_set() and cancelled is None:
                 print("cancelling the task (the step in flight ends first)", file=out,
                       flush=True)
                 handle.cancel_goal_async()
-                cancelled = True
+                cancelled = time.monotonic()
+            if cancelled is not None and time.monotonic() - cancelled > CANCEL_SECONDS:
+                print(f"no result {CANCEL_SECONDS:g} s after the cancel: the executive is "
+                      "gone", file=out, flush=True)
+                return 1
         result = future.result().result
         print(result_line(result), file=out, flush=True)
         return 0 if result.success else 1

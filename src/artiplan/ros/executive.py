@@ -44,6 +44,7 @@ from artiplan.ros.node import (
     NodeLost,
     call,
     callback_group,
+    done_within,
     make_base,
     settings_of,
     spin,
@@ -228,13 +229,12 @@ class RemoteWorld:
             raise NodeLost("manipulate: the world refused the goal")
         # A step takes as long as its motion: the world is lost only when it stops being.
         future = handle.get_result_async()
-        while True:
-            try:
-                answer = wait_future(future, self.timeout, "manipulate result")
-                break
-            except NodeLost:
-                if not self.node.world_alive():
-                    raise
+        while not done_within(future, self.timeout):
+            if not self.node.world_alive():
+                raise NodeLost("manipulate: the world's action server is gone")
+        answer = future.result()
+        if answer is None:
+            raise NodeLost("manipulate: no result")
         result = answer.result
         outcome = convert.OUTCOMES.get(result.outcome, Outcome.IK_FAILED)
         records = tuple(

@@ -54,11 +54,16 @@ def settings_of(node: Any) -> Settings:
     return declare(node)
 
 
-def wait_future(future: Any, seconds: float, what: str) -> Any:
-    """The result of ``future`` (spun by the node's executor), or :class:`NodeLost`."""
+def done_within(future: Any, seconds: float) -> bool:
+    """Whether ``future`` (spun by the node's executor) is done within ``seconds``."""
     done = threading.Event()
     future.add_done_callback(lambda _: done.set())
-    if not done.wait(seconds):
+    return done.wait(seconds)
+
+
+def wait_future(future: Any, seconds: float, what: str) -> Any:
+    """The result of ``future`` (spun by the node's executor), or :class:`NodeLost`."""
+    if not done_within(future, seconds):
         future.cancel()
         raise NodeLost(f"{what}: no answer within {seconds:g} s")
     result = future.result()
