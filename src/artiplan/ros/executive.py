@@ -64,7 +64,7 @@ OUTCOME_CODES = {
 }
 ABORTED, NODE_LOST, REJECTED = 6, 7, 8
 #: Seconds between two requests of a frame while none comes back (perception restarting).
-RECAPTURE_SECONDS = 3.0
+RECAPTURE_SECONDS = 10.0
 
 
 class Aborted(ArtiplanError):
