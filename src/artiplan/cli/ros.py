@@ -34,6 +34,8 @@ def add_parser(subparsers: Any) -> None:
     up.add_argument("--slip", default="0", metavar="P", help="slip probability per grasp")
     up.add_argument("--camera-rate", default="0.5", metavar="HZ",
                     help="frames a second without being asked (default 0.5; 0: on demand only)")
+    up.add_argument("--timeout", default="120", metavar="S",
+                    help="seconds a node waits for another before it gives up (default 120)")
     up.add_argument("--bag", metavar="DIR", help="record every topic to a rosbag2 directory")
     up.set_defaults(func=run_up)
     run = commands.add_parser("run", help="send ExecuteTask, show progress, print the result")
@@ -75,6 +77,9 @@ def _settings(args: argparse.Namespace) -> Any:
     rate = number(args.camera_rate, "--camera-rate")
     if not 0 <= rate <= 30:
         raise InputError(f"--camera-rate must be in [0, 30], got {args.camera_rate}")
+    timeout = number(args.timeout, "--timeout")
+    if not 0 < timeout <= 3600:
+        raise InputError(f"--timeout must be in (0, 3600] seconds, got {args.timeout}")
     try:
         seed = int(args.seed)
     except ValueError:
@@ -86,7 +91,7 @@ def _settings(args: argparse.Namespace) -> Any:
         registry.create(args.planner)  # the usual one-line unknown-planner error
     return Settings(preset=args.preset, backend=args.backend, model=args.model, step=step,
                     planner=args.planner, seed=seed, noise_deg=noise, slip=slip,
-                    camera_rate=rate)
+                    camera_rate=rate, timeout=timeout)
 
 
 def run_up(args: argparse.Namespace) -> int:

@@ -42,7 +42,7 @@ class Settings:
     forced_slips: tuple[int, ...] = ()
     max_replans: int = 5
     camera_rate: float = 0.5  # frames a second published without being asked
-    timeout: float = 60.0  # seconds a node waits for another before it gives up
+    timeout: float = 120.0  # seconds a node waits for another before it gives up
 
     def __post_init__(self) -> None:
         preset(self.preset)  # an unknown preset is the usual one-line error

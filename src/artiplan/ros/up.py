@@ -50,9 +50,10 @@ class UpConfig:
 
 def node_command(name: str, settings: Settings, bag: Path | None = None) -> list[str]:
     """The command line of one node's process."""
-    command = [sys.executable, "-m", "artiplan.cli.main", "ros", "node", name]
+    command = [sys.executable, "-m", "artiplan.cli.main", "ros", "node"]
     if bag is not None:
         command += ["--bag", str(bag)]
+    command.append(name)
     command += settings.arguments()
     # Every node but the world follows the world's simulated clock.
     command += ["-p", f"use_sim_time:={'false' if name == 'world' else 'true'}"]
