@@ -103,46 +103,54 @@ class Launcher:
         """One line of what the launcher does."""
         print(f"artiplan ros up: {text}", file=self.out, flush=True)
 
-    def _call(self, client: Any, request: Any, child: Child, deadline: float) -> Any:
-        """One ``change_state`` call, spun here (the launcher has no other work): waits for
-        the service while the process lives, then for the answer (configuring the world
-        compiles its scene) until ``deadline``."""
-        what = f"{child.name}/change_state"
-        while not client.wait_for_service(timeout_sec=1.0):
-            if self.stopping.is_set():
-                return None
-            if child.process is not None and child.process.poll() is not None:
-                raise NodeLost(f"node {child.name} exited (code {child.process.returncode}) "
-                               "while starting")
-            if time.monotonic() > deadline:
-                raise NodeLost(f"{what}: the service is not available")
+    def _call(self, client: Any, request: Any, child: Child, seconds: float) -> Any:
+        """One call, spun here (the launcher has no other work); ``None`` when no answer
+        came within ``seconds`` (a request sent before a restarted node's service matched
+        is lost: the caller asks again)."""
+        if not client.wait_for_service(timeout_sec=1.0):
+            return None
         future = client.call_async(request)
-        while not future.done():
-            self.executor.spin_until_future_complete(future, timeout_sec=1.0)
-            if self.stopping.is_set():
-                return None
-            if time.monotonic() > deadline:
-                future.cancel()
-                raise NodeLost(f"{what}: no answer")
+        self.executor.spin_until_future_complete(future, timeout_sec=seconds)
+        if not future.done():
+            future.cancel()
+            return None
         return future.result()
 
     def _bring_up(self, child: Child, deadline: float) -> None:
-        """Configure and activate ``child`` (its process started)."""
-        from lifecycle_msgs.msg import Transition
-        from lifecycle_msgs.srv import ChangeState
+        """Configure and activate ``child`` (its process started), by its lifecycle state:
+        a transition is asked for only from the state it starts in, so a slow configure
+        (the world compiles its scene) or a lost answer is never asked twice."""
+        from lifecycle_msgs.msg import State, Transition
+        from lifecycle_msgs.srv import ChangeState, GetState
 
-        client = self.manager.create_client(ChangeState, topic(f"{child.name}/change_state"))
+        steps = {State.PRIMARY_STATE_UNCONFIGURED: Transition.TRANSITION_CONFIGURE,
+                 State.PRIMARY_STATE_INACTIVE: Transition.TRANSITION_ACTIVATE}
+        getter = self.manager.create_client(GetState, topic(f"{child.name}/get_state"))
+        changer = self.manager.create_client(ChangeState, topic(f"{child.name}/change_state"))
         try:
-            for transition in (Transition.TRANSITION_CONFIGURE, Transition.TRANSITION_ACTIVATE):
-                request = ChangeState.Request()
-                request.transition.id = transition
-                answer = self._call(client, request, child, deadline)
+            while not self.stopping.is_set():
+                if child.process is not None and child.process.poll() is not None:
+                    raise NodeLost(f"node {child.name} exited (code "
+                                   f"{child.process.returncode}) while starting")
+                if time.monotonic() > deadline:
+                    raise NodeLost(f"node {child.name} did not become active")
+                answer = self._call(getter, GetState.Request(), child, 5.0)
                 if answer is None:
+                    continue
+                state = answer.current_state.id
+                if state == State.PRIMARY_STATE_ACTIVE:
                     return
-                if not answer.success:
-                    raise NodeLost(f"node {child.name} refused transition {transition}")
+                if state not in steps:  # in a transition, or failed: look again
+                    time.sleep(0.5)
+                    continue
+                request = ChangeState.Request()
+                request.transition.id = steps[state]
+                done = self._call(changer, request, child, 10.0)
+                if done is not None and not done.success:
+                    raise NodeLost(f"node {child.name} refused transition {steps[state]}")
         finally:
-            self.manager.destroy_client(client)
+            self.manager.destroy_client(getter)
+            self.manager.destroy_client(changer)
 
     def run(self, ready: Callable[[], None] | None = None) -> int:
         """Bring everything up, watch it until stopped; the exit code."""
