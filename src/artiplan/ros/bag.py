@@ -75,7 +75,7 @@ def make_recorder(directory: Path) -> Any:
         def discover(self) -> None:
             for name, types in self.get_topic_names_and_types():
                 wanted = name.startswith(f"{NAMESPACE}/") or name == "/clock"
-                if name in connections or not wanted or name.startswith(f"{NAMESPACE}/_"):
+                if name in connections or not wanted or "/_" in name:
                     continue
                 if name.endswith("/transition_event") or name == "/rosout":
                     continue
@@ -108,4 +108,4 @@ def make_recorder(directory: Path) -> Any:
 
 def main(directory: Path, args: list[str] | None = None) -> int:
     """Record until SIGINT or SIGTERM."""
-    return spin(lambda: make_recorder(directory), args)
+    return spin(lambda: make_recorder(directory), args, single=True)

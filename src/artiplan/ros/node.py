@@ -100,14 +100,21 @@ def rejection(node: Any, where: str) -> Callable[[str], None]:
     return log
 
 
-def spin(factory: Callable[[], Any], args: list[str] | None = None) -> int:
-    """Run one node in this process until SIGINT or SIGTERM; 0 on a clean stop."""
+def spin(factory: Callable[[], Any], args: list[str] | None = None, *,
+         single: bool = False) -> int:
+    """Run one node in this process until SIGINT or SIGTERM; 0 on a clean stop. A
+    ``single``-threaded node runs its callbacks on this thread (a SQLite bag's writer
+    may be used only on the thread that opened it)."""
     import rclpy
-    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+    from rclpy.executors import (
+        ExternalShutdownException,
+        MultiThreadedExecutor,
+        SingleThreadedExecutor,
+    )
 
     rclpy.init(args=args)
     node = factory()
-    executor = MultiThreadedExecutor(num_threads=4)
+    executor = SingleThreadedExecutor() if single else MultiThreadedExecutor(num_threads=4)
     executor.add_node(node)
     try:
         executor.spin()

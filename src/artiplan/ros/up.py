@@ -203,6 +203,11 @@ class Launcher:
                 child.restarts += 1
                 self.say(f"node {child.name} died (exit code {code}); restarting it "
                          f"(restart {child.restarts})")
+                if not child.lifecycle and bag is not None:
+                    # A bag is never appended to: the recorder starts a new one.
+                    again = Path(f"{bag}-{child.restarts}")
+                    child.command = node_command(child.name, s, again)
+                    self.say(f"recording to {again} from now on")
                 child.start()
                 if child.lifecycle:
                     self._bring_up(child, time.monotonic() + s.timeout + 60.0)

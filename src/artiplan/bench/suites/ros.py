@@ -203,6 +203,7 @@ def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO) -> 
                 node, options.latency_samples)
         finally:
             executor.shutdown(timeout_sec=1.0)
+            spinner.join(2.0)  # destroyed under a spinning thread, the node's handles fail
             node.destroy_node()
             rclpy.try_shutdown()
     finally:
