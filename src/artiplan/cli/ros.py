@@ -23,8 +23,8 @@ def add_parser(subparsers: Any) -> None:
     from artiplan.robot.registry import BACKENDS
     from artiplan.robot.scene import PRESETS
 
-    up.add_argument("--backend", choices=list(BACKENDS), default="kinematic")
-    up.add_argument("--preset", choices=list(PRESETS), default="seven-stiff")
+    up.add_argument("--backend", default="kinematic", help=" or ".join(BACKENDS))
+    up.add_argument("--preset", default="seven-stiff", help=" or ".join(PRESETS))
     up.add_argument("--planner", default="builtin", help="registered planner (default builtin)")
     up.add_argument("--model", default="conditional", help="basic or conditional")
     up.add_argument("--step", default="90", metavar="DEG", help="angle step δ (default 90)")
