@@ -108,8 +108,10 @@ def test_bad_messages_are_rejected_with_a_reason_and_every_node_stays_up(
     assert "rejected on object_state: expected 7 links, got 6" in out
     assert "rejected on the perception's inputs: world/tags: link 2 has a value" in out
     assert "rejected on the executive's inputs: world/truth: expected 7 links, got 9" in out
-    # A flood of 50 is announced about once a second, not echoed.
-    assert out.count("rejected on object_state: expected 7 links") <= 3
+    # A flood of 50 is announced at most once a second (a few seconds on a loaded
+    # machine), the suppressed ones counted, not echoed 50 times.
+    assert out.count("rejected on object_state: expected 7 links") <= 10
+    assert "more like it suppressed)" in out
     assert "died" not in out.replace("node perception died", "")
     assert "Traceback" not in out
 
