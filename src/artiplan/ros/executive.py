@@ -37,12 +37,14 @@ from artiplan.robot.events import (
     ReplanEvent,
 )
 from artiplan.robot.loop import RobotLoop, RunResult, Stop
+from artiplan.robot.perception import in_frame, unwrapped
 from artiplan.robot.scene import Point, Pose, preset
 from artiplan.ros import convert
 from artiplan.ros.node import (
     NodeLost,
     call,
     callback_group,
+    done_within,
     make_base,
     settings_of,
     spin,
@@ -62,7 +64,7 @@ OUTCOME_CODES = {
 }
 ABORTED, NODE_LOST, REJECTED = 6, 7, 8
 #: Seconds between two requests of a frame while none comes back (perception restarting).
-RECAPTURE_SECONDS = 3.0
+RECAPTURE_SECONDS = 10.0
 
 
 class Aborted(ArtiplanError):
@@ -179,13 +181,13 @@ class RemoteWorld:
             state = self._capture(clear_view=True)
         seen: list[float | None] = []
         for i, raw in enumerate(convert.orientations(state)):
-            theta = None if raw is None else convert.unwrapped(raw, self._orientations[i])
+            theta = None if raw is None else unwrapped(raw, self._orientations[i])
             if theta is not None:
                 self._orientations[i] = theta
             seen.append(theta)
         if state.links[0].seen:
             self._base = (state.base_x, state.base_y)
-        return TagLook(self._base, _in_frame(frame, seen))
+        return TagLook(self._base, in_frame(frame, seen))
 
     def _estimate(self, estimate: Pose) -> Any:
         return convert.state_of_pose(self.node.ObjectState, self._obj, estimate, 0)
@@ -227,13 +229,12 @@ class RemoteWorld:
             raise NodeLost("manipulate: the world refused the goal")
         # A step takes as long as its motion: the world is lost only when it stops being.
         future = handle.get_result_async()
-        while True:
-            try:
-                answer = wait_future(future, self.timeout, "manipulate result")
-                break
-            except NodeLost:
-                if not self.node.world_alive():
-                    raise
+        while not done_within(future, self.timeout):
+            if not self.node.world_alive():
+                raise NodeLost("manipulate: the world's action server is gone")
+        answer = future.result()
+        if answer is None:
+            raise NodeLost("manipulate: no result")
         result = answer.result
         outcome = convert.OUTCOMES.get(result.outcome, Outcome.IK_FAILED)
         records = tuple(
@@ -251,17 +252,6 @@ class RemoteWorld:
     def judge(self) -> dict[str, object]:
         """Nothing beyond the configuration: the executive judges by the measured angles."""
         return {}
-
-
-def _in_frame(frame: AngleFrame, orientations: Sequence[float | None]) -> tuple[float | None, ...]:
-    if frame is AngleFrame.ABSOLUTE:
-        return tuple(orientations)
-    readings: list[float | None] = []
-    previous: float | None = 0.0
-    for theta in orientations:
-        readings.append(None if theta is None or previous is None else theta - previous)
-        previous = theta
-    return tuple(readings)
 
 
 class ServicePlanner:
@@ -329,7 +319,6 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.settings = settings_of(self)
         self.obj = preset(self.settings.preset).object()
         self.sensing = Sensing(self.obj.joints)
-        self.active = False
         self.busy = threading.Lock()  # one task at a time: there is one robot
         from artiplan.ros.node import rejection
 
@@ -368,14 +357,6 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
                                    goal_callback=accept, callback_group=g,
                                    cancel_callback=lambda _: CancelResponse.ACCEPT)
         return TransitionCallbackReturn.SUCCESS
-
-    def on_activate(self, state: Any) -> Any:
-        self.active = True
-        return super().on_activate(state)
-
-    def on_deactivate(self, state: Any) -> Any:
-        self.active = False
-        return super().on_deactivate(state)
 
     def _guarded(self, handler: Callable[[Any], None], where: str) -> Callable[[Any], None]:
         def guarded(msg: Any) -> None:

@@ -9,6 +9,7 @@ say so) and publishes nothing.
 
 from __future__ import annotations
 
+import functools
 import threading
 from collections.abc import Callable
 from typing import Any
@@ -21,11 +22,24 @@ class NodeLost(ArtiplanError):
     """Another node did not answer in time (it died, or is restarting)."""
 
 
+@functools.cache
 def make_base() -> type:
-    """rclpy's ``LifecycleNode`` (imported only when a node is made)."""
+    """The nodes' base: rclpy's ``LifecycleNode`` (imported only when a node is made) that
+    knows whether it is active; a node answers and publishes only while it is."""
     from rclpy.lifecycle import LifecycleNode
 
-    return LifecycleNode
+    class ArtiplanNode(LifecycleNode):
+        active = False
+
+        def on_activate(self, state: Any) -> Any:
+            self.active = True
+            return super().on_activate(state)
+
+        def on_deactivate(self, state: Any) -> Any:
+            self.active = False
+            return super().on_deactivate(state)
+
+    return ArtiplanNode
 
 
 def callback_group() -> Any:
@@ -40,11 +54,16 @@ def settings_of(node: Any) -> Settings:
     return declare(node)
 
 
-def wait_future(future: Any, seconds: float, what: str) -> Any:
-    """The result of ``future`` (spun by the node's executor), or :class:`NodeLost`."""
+def done_within(future: Any, seconds: float) -> bool:
+    """Whether ``future`` (spun by the node's executor) is done within ``seconds``."""
     done = threading.Event()
     future.add_done_callback(lambda _: done.set())
-    if not done.wait(seconds):
+    return done.wait(seconds)
+
+
+def wait_future(future: Any, seconds: float, what: str) -> Any:
+    """The result of ``future`` (spun by the node's executor), or :class:`NodeLost`."""
+    if not done_within(future, seconds):
         future.cancel()
         raise NodeLost(f"{what}: no answer within {seconds:g} s")
     result = future.result()
@@ -81,14 +100,21 @@ def rejection(node: Any, where: str) -> Callable[[str], None]:
     return log
 
 
-def spin(factory: Callable[[], Any], args: list[str] | None = None) -> int:
-    """Run one node in this process until SIGINT or SIGTERM; 0 on a clean stop."""
+def spin(factory: Callable[[], Any], args: list[str] | None = None, *,
+         single: bool = False) -> int:
+    """Run one node in this process until SIGINT or SIGTERM; 0 on a clean stop. A
+    ``single``-threaded node runs its callbacks on this thread (a SQLite bag's writer
+    may be used only on the thread that opened it)."""
     import rclpy
-    from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+    from rclpy.executors import (
+        ExternalShutdownException,
+        MultiThreadedExecutor,
+        SingleThreadedExecutor,
+    )
 
     rclpy.init(args=args)
     node = factory()
-    executor = MultiThreadedExecutor(num_threads=4)
+    executor = SingleThreadedExecutor() if single else MultiThreadedExecutor(num_threads=4)
     executor.add_node(node)
     try:
         executor.spin()
