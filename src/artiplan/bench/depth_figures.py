@@ -28,15 +28,16 @@ from artiplan.robot.scene import Pose
 class ChainSample:
     """An object of the perception figures and how its random configurations bend."""
 
+    key: str  # as ``--objects`` names it
     name: str
     obj: ArticulatedObject
     right_angles: bool  # bends of 0 or ±90° (± 20°), as the paper's tasks; else ± 40°
 
 
 SAMPLES = (
-    ChainSample("three-loose", ArticulatedObject.uniform(3, 0.40), right_angles=True),
-    ChainSample("seven-stiff", ArticulatedObject.uniform(7, 0.20), right_angles=True),
-    ChainSample("twenty 7 cm links", ArticulatedObject.uniform(20, 0.07), right_angles=False),
+    ChainSample("three-loose", "three-loose", ArticulatedObject.uniform(3, 0.40), True),
+    ChainSample("seven-stiff", "seven-stiff", ArticulatedObject.uniform(7, 0.20), True),
+    ChainSample("twenty", "twenty 7 cm links", ArticulatedObject.uniform(20, 0.07), False),
 )
 
 
@@ -105,7 +106,9 @@ def perception_rows(
         rng = random.Random(7)
         by_depth, by_tags = _Tally([]), _Tally([])
         ambiguous = 0
-        for _ in range(poses):
+        for done in range(poses):
+            if done and done % 20 == 0:
+                log.write(f"  {done}/{poses}\n")
             pose = random_pose(sample, rng, config.table_half_size)
             world.place(ChainPose(pose.base, pose.orientations))
             # What a person states: the configuration on the grid, which tells l1's end.

@@ -24,7 +24,6 @@ from artiplan.pddl.syntax import (
     Constant,
     DerivedPredicate,
     Domain,
-    Equals,
     Formula,
     Not,
     Predicate,
@@ -99,15 +98,17 @@ def exclude_in_states(
     domain: Domain, problem: Problem, scoped: Collection[ScopedAction]
 ) -> tuple[Domain, Problem]:
     """``domain`` and ``problem`` with each ground action forbidden only in the state it
-    was refused in (README "Robot loop"): a derived predicate ``refused-NAME`` over the
-    action's parameters holds for those arguments while those fluents all hold, one
-    ``:derived`` rule ``(and (= ?p1 c1) … (= ?pk ck) f1 … fm)`` per refusal, and the
-    action gains ``(not (refused-NAME ?p1 … ?pk))``. The same action stays open wherever
-    a fluent has changed. The objects the rules name move from the problem's objects to
-    the domain's constants (a domain may name only those)."""
+    was refused in (README "Robot loop"). The k-th refusal of action NAME is a static fact
+    ``(excluded-NAME-k c1 … ck)`` of the problem and a ``:derived`` rule
+    ``(refused-NAME ?p1 … ?pk) ← (and (excluded-NAME-k ?p1 … ?pk) f1 … fm)`` over the
+    fluents ``f1 … fm`` of its state; the action gains ``(not (refused-NAME ?p1 … ?pk))``.
+    The same action stays open wherever a fluent has changed. The static fact binds
+    every parameter, so a validator or grounder joins on it first; the objects the rules
+    name move from the problem's objects to the domain's constants (a domain may name
+    only those)."""
     if not scoped:
         return domain, problem
-    rules: dict[str, list[Formula]] = {}
+    by_name: dict[str, list[tuple[tuple[str, ...], frozenset[tuple[str, ...]]]]] = {}
     for (name, args), fluents in scoped:
         schema = domain.action(name)
         if schema is None:
@@ -117,39 +118,36 @@ def exclude_in_states(
                 f"cannot exclude ({name} {' '.join(args)}): {name} takes "
                 f"{len(schema.parameters)} arguments"
             )
-        same = [
-            Equals(Variable(p.name), Constant(a))
-            for p, a in zip(schema.parameters, args, strict=True)
-        ]
-        state = [Atom(f[0], tuple(Constant(t) for t in f[1:])) for f in sorted(fluents)]
-        rules.setdefault(name, []).append(And((*same, *state)))
-    heads = {name: _fresh(domain, "refused-" + name) for name in rules}
-    actions, declarations, derived = [], [], []
+        by_name.setdefault(name, []).append((tuple(args), fluents))
+    actions, declarations, derived, facts = [], [], [], []
     for action in domain.actions:
-        if action.name not in rules:
+        if action.name not in by_name:
             actions.append(action)
             continue
-        head = heads[action.name]
+        head = _fresh(domain, "refused-" + action.name)
         params = tuple(Variable(p.name) for p in action.parameters)
         actions.append(_with(action, [Not(Atom(head, params))]))
         declarations.append(Predicate(head, action.parameters))
-        derived += [DerivedPredicate(head, action.parameters, body) for body in rules[action.name]]
-    named = {
-        t for (_, args), fluents in scoped for t in (*args, *(x for f in fluents for x in f[1:]))
-    }
+        for k, (args, fluents) in enumerate(by_name[action.name], start=1):
+            marker = _fresh(domain, f"{PREFIX}{action.name}-{k}")
+            declarations.append(Predicate(marker, action.parameters))
+            state = [Atom(f[0], tuple(Constant(t) for t in f[1:])) for f in sorted(fluents)]
+            body = And((Atom(marker, params), *state))
+            derived.append(DerivedPredicate(head, action.parameters, body))
+            facts.append(Atom(marker, tuple(Constant(a) for a in args)))
+    named = {x for _, fluents in scoped for f in fluents for x in f[1:]}
     known = {c.name for c in domain.constants}
     moved = tuple(o for o in problem.objects if o.name in named and o.name not in known)
     new_domain = replace(
         domain,
-        requirements=domain.requirements
-        | {":negative-preconditions", ":derived-predicates", ":equality"},
+        requirements=domain.requirements | {":negative-preconditions", ":derived-predicates"},
         predicates=(*domain.predicates, *declarations),
         derived=(*domain.derived, *derived),
         actions=tuple(actions),
         constants=(*domain.constants, *moved),
     )
     objects = tuple(o for o in problem.objects if o not in moved)
-    return new_domain, replace(problem, objects=objects)
+    return new_domain, replace(problem, objects=objects, init=(*problem.init, *facts))
 
 
 def _fresh(domain: Domain, name: str) -> str:

@@ -28,6 +28,7 @@ from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.plan import Plan
 from artiplan.robot.backend import BackendSetup, Faults, Frame, PerceptionMode
+from artiplan.robot.correction import Tolerance, correction
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal
 from artiplan.robot.events import (
     ActionEvent,
@@ -73,6 +74,8 @@ class RunConfig:
     image_noise: tuple[float, float] = (0.0, 0.0)  # a camera's pixel σ and blur σ (px)
     perception: PerceptionMode | None = None  # a camera's tags or depth; None: the preset's
     depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off)
+    tolerance_deg: float = 10.0  # success: every link this close to its goal orientation
+    max_corrections: int = 6  # correction primitives at the goal's bin before giving up
 
 
 class Stop(enum.Enum):
@@ -84,6 +87,7 @@ class Stop(enum.Enum):
     ACTION_LIMIT = "action limit"
     BLOCKED = "blocked"
     WRONG_BELIEF = "wrong belief"  # believed at the goal, but the object is not
+    TOLERANCE = "tolerance"  # at the goal's bin, not within the tolerance, not correctable
 
 
 @dataclass(frozen=True, slots=True)
@@ -158,6 +162,8 @@ class RobotLoop:
         self.replans_around = 0  # of which planned around newly excluded steps
         self.blocked_on: Configuration | None = None  # the belief last blocked on
         self.blocked_why = BLOCKED  # and why
+        self.tolerance = Tolerance(config.tolerance_deg)
+        self.corrections = 0
         self.percept: Percept
         self._fallback: Planner | None = None
 
@@ -224,10 +230,15 @@ class RobotLoop:
         return self.perception.observe(self.backend.look, readings)
 
     def _act(
-        self, kb: KnowledgeBase, chosen: Dispatch, refusals: tuple[Refusal, ...]
+        self,
+        kb: KnowledgeBase,
+        chosen: Dispatch,
+        refusals: tuple[Refusal, ...],
+        expected: Configuration | None = None,
     ) -> ActionEvent:
-        """Execute one step, perceive, and compare with the expected state."""
-        expected = kb.expected(chosen.step)
+        """Execute one step (a correction has its ``expected`` state given), perceive, and
+        compare with the expected state."""
+        expected = kb.expected(chosen.step) if expected is None else expected
         self.actions += 1
         execution = self.backend.execute(
             chosen.manipulation,
@@ -278,6 +289,23 @@ class RobotLoop:
         planned.pop(selection.chosen.index)
         return planned
 
+    def _correct(self, kb: KnowledgeBase) -> list[Rotation] | Ending:
+        """At the goal's bin but not within the tolerance: turn the first link outside it
+        by the measured residual; replan if that leaves the bin."""
+        if self.corrections >= self.config.max_corrections:
+            limit = self.config.max_corrections
+            return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal "
+                          f"after {limit} corrections")
+        chosen = correction(
+            self.dispatcher, self.percept.estimate, kb.goal, self.tolerance, self.arms
+        )
+        if chosen is None:
+            return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal, "
+                          "and no correction can be made")
+        self.corrections += 1
+        self._act(kb, chosen, (), expected=kb.goal)
+        return [] if kb.at_goal else self._replan(kb, "a correction left the goal's bin")
+
     def run(self) -> RunResult:
         """Run the loop to the goal, or until it aborts."""
         config = self.config
@@ -291,13 +319,16 @@ class RobotLoop:
         self.events.append(PerceiveEvent("initial", start, self.percept))
         kb = KnowledgeBase(self.obj, self.grid, config.model, goal, self.percept.configuration)
         planned = self._plan(kb)
-        while not kb.at_goal and not isinstance(planned, Ending):
+        while not isinstance(planned, Ending):
+            if kb.at_goal and self.tolerance.met(self.percept.orientations, goal):
+                break
             if self.actions >= config.max_actions:
                 planned = Ending(Stop.ACTION_LIMIT, f"action limit ({config.max_actions}) reached")
                 break
-            planned = self._step(kb, planned)
+            planned = self._correct(kb) if kb.at_goal else self._step(kb, planned)
         # At the goal, a replan that could not happen any more does not matter.
-        ending = planned if isinstance(planned, Ending) and not kb.at_goal else GOAL
+        done = kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
+        ending = planned if isinstance(planned, Ending) and not done else GOAL
         return self._result(kb, initial, goal, start, ending)
 
     def _result(
@@ -309,9 +340,12 @@ class RobotLoop:
         ending: Ending,
     ) -> RunResult:
         pose = self.backend.pose
-        success = kb.at_goal and pose.nearest(self.grid) == goal
-        if kb.at_goal and not success:
-            reason = "believed at the goal, but the true configuration differs"
+        # Judged by angles, not bins: believed within the tolerance, and truly so.
+        believed = kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
+        success = believed and self.tolerance.met(pose.orientations, goal)
+        if believed and not success:
+            tolerance = self.tolerance.degrees
+            reason = f"believed within {tolerance:g}° of the goal, but the object is not"
             ending = Ending(Stop.WRONG_BELIEF, reason)
         error = final_error(pose, goal)
         summary = {
@@ -368,6 +402,7 @@ class RobotLoop:
             "planner": self.planner.name,
             "max_replans": c.max_replans,
             "plan_around": c.plan_around,
+            "tolerance_deg": c.tolerance_deg,
         }
 
 

@@ -180,12 +180,11 @@ def test_the_problem_is_the_formulation_s_own_until_a_step_is_excluded() -> None
     step = PlanStep("increase-angle", ("l7", "l6", "j7", "d0", "d90"))
     assert kb.exclude([step, step]) == (step,) and kb.exclude([step]) == ()
     domain, problem = kb.texts(instance)
-    assert "excluded-" not in problem  # the guard is the action's own, in the domain
-    assert "(:constants" in domain  # where the objects it names are declared
     # Forbidden only in the state it was refused in: these arguments and these angles.
+    assert "(excluded-increase-angle-1 l7 l6 j7 d0 d90)" in problem
     guard = domain.split("(:derived (refused-increase-angle", 1)[1].split("(:action", 1)[0]
-    assert all(f" {name})" in guard for name in ("l7", "l6", "j7", "d0", "d90"))
-    assert "(angle-joint d0 j7)" in guard
+    assert "(excluded-increase-angle-1 ?" in guard and "(angle-joint d0 j7)" in guard
+    assert "(:constants" in domain  # where the objects the rule names are declared
     assert domain.startswith(made.domain_text().split("(define")[0])  # same header comments
     assert "1 ground actions excluded in the states they were refused in" in domain
     # Once the object has moved, what was refused where it lay before may be possible.

@@ -61,6 +61,8 @@ class PhysicsOptions:
     arms: tuple[str, ...] = option((), "arm models for reach (default: all)", parse=name_list)
     perception: str = option("tags", "perception and loop: tags, or depth (the chain fitted "
                              "to the depth camera's image)", choices=("tags", "depth"))
+    objects: tuple[str, ...] = option((), "depth perception's objects (default all: "
+                                      "three-loose, seven-stiff, twenty)", parse=name_list)
     depth_noise: tuple[float, ...] = option((1.0,), "depth sensor noise scales, comma-"
                                             "separated (loop: a row per scale)",
                                             parse=scale_list)
@@ -252,12 +254,17 @@ def run(options: PhysicsOptions, log: TextIO) -> str:
         out += ["## Reach (conditional model, optimal plans, δ = 90°)", ""]
         out += _table(["arm", "mounts (m)", "preset", "tasks reached", "rate"], rows)
     if "perception" in options.parts and options.perception == "depth":
-        from artiplan.bench.depth_figures import PERCEPTION_HEADER, perception_rows
+        from artiplan.bench.depth_figures import PERCEPTION_HEADER, SAMPLES, perception_rows
 
+        chosen_samples = [s for s in SAMPLES if not options.objects or s.key in options.objects]
+        if not chosen_samples:
+            known = ", ".join(s.key for s in SAMPLES)
+            raise InputError(f"--objects: none of {', '.join(options.objects)} (known: {known})")
         for scale in options.depth_noise:
             out += [f"## Depth perception (RealSense D435 model × {scale:g}, arms at home; "
                     "tags on the same poses)", ""]
-            out += _table(PERCEPTION_HEADER, perception_rows(options.poses, scale, log))
+            rows = perception_rows(options.poses, scale, log, chosen_samples)
+            out += _table(PERCEPTION_HEADER, rows)
     elif "perception" in options.parts:
         log.write("perception\n")
         out += ["## Perception (7 links of 20 cm, overhead camera, arms as stated)", ""]

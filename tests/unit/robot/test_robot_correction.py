@@ -1,0 +1,65 @@
+"""Success by measured angles: the tolerance check and the correction primitive."""
+
+from __future__ import annotations
+
+import pytest
+
+from artiplan.engines import registry
+from artiplan.formulations import Model, formulation
+from artiplan.model import Configuration, Grid, Side
+from artiplan.robot.backend import Faults
+from artiplan.robot.correction import CORRECT, Tolerance, correction
+from artiplan.robot.dispatch import Dispatcher, Kind, WorkspaceReach
+from artiplan.robot.loop import RunConfig, Stop, run_loop
+from artiplan.robot.scene import Pose, Workspace, preset
+
+GRID = Grid(90)
+SEVEN = preset("seven-stiff")
+
+
+def test_the_tolerance_is_judged_on_every_link_s_measured_orientation() -> None:
+    goal = Configuration.from_degrees((0, 90, 90), GRID)
+    tolerance = Tolerance(10.0)
+    assert tolerance.met((3.0, 95.0, 81.0), goal)
+    # Inside the goal's grid bin (±45°), but 38° off: not at the goal any more.
+    assert not tolerance.met((3.0, 95.0, 52.0), goal)
+    assert tolerance.residuals((359.0, 95.0, 52.0), goal) == pytest.approx((-1.0, 5.0, -38.0))
+
+
+def test_the_correction_turns_the_first_link_outside_the_tolerance_by_its_residual() -> None:
+    three = preset("three-loose")
+    obj = three.object()
+    goal = Configuration.from_degrees((0, 90, 90), GRID)
+    dispatcher = Dispatcher(
+        formulation(Model.CONDITIONAL), obj, GRID, WorkspaceReach(obj, Workspace())
+    )
+    estimate = Pose((-0.5, -0.2), (2.0, 72.0, 80.0))  # l2 18° short, l3 10° short
+    chosen = correction(dispatcher, estimate, goal, Tolerance(10.0), ("left", "right"))
+    assert chosen is not None and chosen.step.action == CORRECT
+    m = chosen.manipulation
+    assert (m.joint, m.side, m.turned, m.held) == (2, Side.DOWNSTREAM, 2, 1)
+    assert chosen.command_deg == pytest.approx(18.0)
+    rotate = next(p for p in chosen.primitives if p.kind is Kind.ROTATE)
+    assert rotate.degrees == pytest.approx(18.0)
+    # Within the tolerance everywhere: nothing to correct.
+    fine = Pose((-0.5, -0.2), (2.0, 95.0, 88.0))
+    assert correction(dispatcher, fine, goal, Tolerance(10.0), ("left", "right")) is None
+
+
+@pytest.mark.slow
+def test_the_loop_corrects_until_every_link_is_within_the_tolerance() -> None:
+    # Large actuation errors leave links inside their goal's bin but far from the goal.
+    planner = registry.create("exact")
+    corrected = 0
+    for seed in range(1, 5):
+        config = RunConfig(SEVEN, model=Model.CONDITIONAL, noise_deg=0.5, seed=seed,
+                           faults=Faults(actuation_deg=12.0), record_frames=False)
+        result = run_loop(config, planner)
+        steps = [e["step"] for e in result.trace["events"] if e["event"] == "action"]
+        corrected += any(s.startswith(f"({CORRECT}") for s in steps)
+        if result.success:
+            assert result.final_error_deg <= 10.0
+        else:
+            assert result.stop is not Stop.GOAL_REACHED
+    assert corrected >= 1
+    assert result.trace["config"]["tolerance_deg"] == 10.0
