@@ -51,6 +51,10 @@ def test_trials_plot_both_models(tmp_path: Path, capsys: pytest.CaptureFixture[s
         (["--image-noise", "4"], "image noise needs a camera"),
         (["--image-noise", "4,1,2"], "--image-noise takes PIXEL or PIXEL,BLUR"),
         (["--image-noise", "-3"], "--image-noise must be ≥ 0"),
+        (["--perception", "sonar"], "--perception must be tags or depth, got 'sonar'"),
+        (["--perception", "depth"], "depth perception needs a camera"),
+        (["--depth-noise", "-1"], "--depth-noise must be ≥ 0"),
+        (["--depth-noise", "1,2"], "--depth-noise take one value unless --trials"),
     ],
 )
 def test_bad_arguments_one_line_no_files(

@@ -55,14 +55,7 @@ def exclude(
         return domain, problem
     by_name: dict[str, list[tuple[str, ...]]] = {}
     for name, args in actions:
-        schema = domain.action(name)
-        if schema is None:
-            raise InputError(f"cannot exclude ({name} …): the domain has no action {name!r}")
-        if len(args) != len(schema.parameters):
-            raise InputError(
-                f"cannot exclude ({name} {' '.join(args)}): {name} takes "
-                f"{len(schema.parameters)} arguments"
-            )
+        _check(domain, name, args)
         by_name.setdefault(name, []).append(tuple(args))
     predicates = {name: exclusion_predicate(domain, name) for name in by_name}
     new_actions = tuple(
@@ -110,14 +103,7 @@ def exclude_in_states(
         return domain, problem
     by_name: dict[str, list[tuple[tuple[str, ...], frozenset[tuple[str, ...]]]]] = {}
     for (name, args), fluents in scoped:
-        schema = domain.action(name)
-        if schema is None:
-            raise InputError(f"cannot exclude ({name} …): the domain has no action {name!r}")
-        if len(args) != len(schema.parameters):
-            raise InputError(
-                f"cannot exclude ({name} {' '.join(args)}): {name} takes "
-                f"{len(schema.parameters)} arguments"
-            )
+        _check(domain, name, args)
         by_name.setdefault(name, []).append((tuple(args), fluents))
     actions, declarations, derived, facts = [], [], [], []
     for action in domain.actions:
@@ -148,6 +134,18 @@ def exclude_in_states(
     )
     objects = tuple(o for o in problem.objects if o not in moved)
     return new_domain, replace(problem, objects=objects, init=(*problem.init, *facts))
+
+
+def _check(domain: Domain, name: str, args: tuple[str, ...]) -> None:
+    """An action the domain has, with as many arguments as it takes (else InputError)."""
+    schema = domain.action(name)
+    if schema is None:
+        raise InputError(f"cannot exclude ({name} …): the domain has no action {name!r}")
+    if len(args) != len(schema.parameters):
+        raise InputError(
+            f"cannot exclude ({name} {' '.join(args)}): {name} takes "
+            f"{len(schema.parameters)} arguments"
+        )
 
 
 def _fresh(domain: Domain, name: str) -> str:
