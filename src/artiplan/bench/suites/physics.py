@@ -222,7 +222,7 @@ def _loop_rows(  # noqa: PLR0917  (one call, in run)
             f"{100 * successes / trials:.0f} %", f"{statistics.median(errors):.1f}°",
             str(around),
             f"{matches}/{actions}", f"{100 * matches / max(1, actions):.0f} %",
-            f"{100 * tags[0] / max(1, tags[1]):.1f} %",
+            f"{100 * tags[0] / max(1, tags[1]):.1f} %" if perception == "tags" else "-",
             f"{statistics.median(simulated):.1f} s" if simulated else "-",
             f"{statistics.median(wall):.1f} s" if wall else "-",
         ])
