@@ -30,17 +30,14 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import ndimage
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra
 from scipy.spatial import cKDTree
 
 from artiplan.errors import InputError
 from artiplan.perception.cloud import CameraPose, Intrinsics, back_project, fit_plane
+from artiplan.perception.grid import ObjectGrid
 
 Point = tuple[float, float]
 
-_CELL = 0.005  # metres: the occupancy grid's cell
 _ANGLES = np.radians(np.arange(0.0, 360.0, 2.0))
 _ALONG = np.stack([np.cos(_ANGLES), np.sin(_ANGLES)], axis=1)  # each angle's direction
 _ACROSS = np.stack([-_ALONG[:, 1], _ALONG[:, 0]], axis=1)
@@ -151,7 +148,7 @@ def fit_chain(
     table_rms: float = 0.0,
 ) -> ChainEstimate:
     """The chain fitted to the object's points on the table plane (N × 2, metres)."""
-    grid = _Grid.of(np.asarray(xy, dtype=float), structure.width)
+    grid = ObjectGrid.of(np.asarray(xy, dtype=float), structure.width)
     if grid is None:
         unseen = LinkEstimate(None, 0.0, LinkStatus.UNSEEN)
         base = prior.base if prior is not None and prior.base is not None else (0.0, 0.0)
@@ -186,101 +183,6 @@ def fit_chain(
             best = min((best, rival), key=lambda p: _prior_distance(p, prior))
     links = _links(grid, tree, structure, best, min_confidence)
     return ChainEstimate((float(best[0]), float(best[1])), links, end, len(xy), table_rms)
-
-
-# -- the occupancy grid ------------------------------------------------------------------
-
-
-@dataclass(frozen=True, slots=True)
-class _Grid:
-    points: np.ndarray  # the object's points, N × 2
-    origin: np.ndarray
-    occupied: np.ndarray  # holes closed
-    support: np.ndarray  # occupied, grown by one cell
-
-    @classmethod
-    def of(cls, xy: np.ndarray, width: float) -> _Grid | None:
-        if len(xy) < 10:
-            return None
-        origin = xy.min(axis=0) - 4 * _CELL
-        shape = tuple(np.ceil((xy.max(axis=0) - origin) / _CELL).astype(int) + 5)
-        counts = np.zeros(shape, dtype=int)
-        cells = np.floor((xy - origin) / _CELL).astype(int)
-        np.add.at(counts, (cells[:, 0], cells[:, 1]), 1)
-        occupied = ndimage.binary_closing(counts > 0, iterations=2)
-        labels, n = ndimage.label(occupied, structure=np.ones((3, 3)))
-        if n == 0:
-            return None
-        sizes = ndimage.sum(occupied, labels, range(1, n + 1))
-        # Specks (stray returns, a few pixels) are not the object: a link's end alone
-        # covers (width / cell)² cells.
-        keep = np.isin(labels, 1 + np.flatnonzero(sizes >= (width / _CELL) ** 2 / 2))
-        if not keep.any():
-            return None
-        inside = keep[cells[:, 0], cells[:, 1]]
-        support = ndimage.binary_dilation(keep, iterations=1)
-        return cls(xy[inside], origin, keep, support)
-
-    def covered(self, pts: np.ndarray) -> np.ndarray:
-        """Whether each point (… × 2) lies on the object's grid."""
-        cells = np.floor((pts - self.origin) / _CELL).astype(int)
-        inside = (
-            (cells[..., 0] >= 0)
-            & (cells[..., 1] >= 0)
-            & (cells[..., 0] < self.support.shape[0])
-            & (cells[..., 1] < self.support.shape[1])
-        )
-        cx = np.clip(cells[..., 0], 0, self.support.shape[0] - 1)
-        cy = np.clip(cells[..., 1], 0, self.support.shape[1] - 1)
-        return np.asarray(inside & self.support[cx, cy])
-
-    def ends(self) -> list[tuple[np.ndarray, np.ndarray]]:
-        """For each end of the object's two largest pieces: the end (metres) and the
-        centreline from it (K × 2, ordered away from the end)."""
-        labels, n = ndimage.label(self.occupied, structure=np.ones((3, 3)))
-        sizes = ndimage.sum(self.occupied, labels, range(1, n + 1))
-        ends = []
-        for piece in 1 + np.argsort(sizes)[::-1][:2]:
-            cells = np.argwhere(labels == piece)
-            graph = _cell_graph(cells)
-            first = int(np.argmax(dijkstra(graph, directed=False, indices=0)))
-            from_first = dijkstra(graph, directed=False, indices=first)
-            second = int(np.argmax(from_first))
-            from_second = dijkstra(graph, directed=False, indices=second)
-            centres = self.origin + (cells + 0.5) * _CELL
-            for tip, along in ((first, from_first), (second, from_second)):
-                ends.append((centres[tip], _centreline(centres, along * _CELL)))
-        return ends
-
-
-_STEPS = ((1, 0, 1.0), (0, 1, 1.0), (1, 1, math.sqrt(2)), (1, -1, math.sqrt(2)))
-
-
-def _cell_graph(cells: np.ndarray) -> csr_matrix:
-    """The 8-connected grid graph of ``cells`` (K × 2 indices), edges in cell units."""
-    index = {(int(x), int(y)): i for i, (x, y) in enumerate(cells)}
-    rows, cols, weights = [], [], []
-    for i, (x, y) in enumerate(cells):
-        for dx, dy, weight in _STEPS:
-            j = index.get((int(x) + dx, int(y) + dy))
-            if j is not None:
-                rows.append(i)
-                cols.append(j)
-                weights.append(weight)
-    k = len(cells)
-    return csr_matrix((weights, (rows, cols)), shape=(k, k))
-
-
-def _centreline(centres: np.ndarray, along: np.ndarray) -> np.ndarray:
-    """The centroids of the cells in 1 cm steps of geodesic distance from an end: the
-    object's centreline, in order (the level sets cross the strip)."""
-    finite = np.isfinite(along)
-    bins = np.floor(along[finite] / 0.01).astype(int)
-    pts = centres[finite]
-    counts = np.bincount(bins)
-    sums = np.stack([np.bincount(bins, pts[:, 0]), np.bincount(bins, pts[:, 1])], axis=1)
-    used = counts > 0
-    return np.asarray(sums[used] / counts[used][:, None])
 
 
 def _walk(line: np.ndarray, structure: ChainStructure) -> np.ndarray | None:
@@ -322,7 +224,7 @@ def _samples(length: float, width: float) -> tuple[np.ndarray, np.ndarray]:
     return along, across
 
 
-def _beam(grid: _Grid, structure: ChainStructure, end: np.ndarray) -> np.ndarray:
+def _beam(grid: ObjectGrid, structure: ChainStructure, end: np.ndarray) -> np.ndarray:
     """Initial parameters (j1 x, y, then each orientation in radians) laid from ``end``."""
     width = structure.width
     # A state: (score, joints so far, orientations so far)
@@ -360,7 +262,7 @@ def _segments(
 
 
 def _best_angles(
-    grid: _Grid,
+    grid: ObjectGrid,
     structure: ChainStructure,
     link: int,
     starts: np.ndarray,
@@ -471,7 +373,7 @@ def _assign(
 
 
 def _refine(
-    grid: _Grid, tree: cKDTree, structure: ChainStructure, start: np.ndarray
+    grid: ObjectGrid, tree: cKDTree, structure: ChainStructure, start: np.ndarray
 ) -> np.ndarray:
     """Gauss–Newton on the chain's parameters: every point's signed distance from its
     link's centreline (zero on average across a link's width when the line is centred),
@@ -529,7 +431,7 @@ def _refine(
     return params
 
 
-def _cost(grid: _Grid, tree: cKDTree, structure: ChainStructure, params: np.ndarray) -> float:
+def _cost(grid: ObjectGrid, tree: cKDTree, structure: ChainStructure, params: np.ndarray) -> float:
     """How badly ``params`` explain the points: the uncovered centreline, and the points
     outside every link."""
     joints = _joints(params, structure)
@@ -563,7 +465,7 @@ def _prior_distance(params: np.ndarray, prior: ChainPrior) -> float:
 
 
 def _links(
-    grid: _Grid,
+    grid: ObjectGrid,
     tree: cKDTree,
     structure: ChainStructure,
     params: np.ndarray,
