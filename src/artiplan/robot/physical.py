@@ -198,7 +198,7 @@ class PhysicalWorld:
             fit = self._chain(camera)
             self._back_home("a link hidden: the arms rise out of the depth camera's view")
         orientations = [
-            None if theta is None else _unwrapped(theta, self._orientations[i])
+            None if theta is None else unwrapped(theta, self._orientations[i])
             for i, theta in enumerate(fit.orientations)
         ]
         for i, theta in enumerate(orientations):
@@ -206,7 +206,7 @@ class PhysicalWorld:
                 self._orientations[i] = theta
         if fit.orientations[0] is not None:
             self._base = fit.base
-        return TagLook(self._base, _in_frame(frame, orientations))
+        return TagLook(self._base, in_frame(frame, orientations))
 
     def _chain(self, camera: DepthCamera) -> ChainEstimate:
         """The chain in one depth frame; the belief (or, before the first look, the
