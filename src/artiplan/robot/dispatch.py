@@ -146,6 +146,12 @@ def primitives(rotation: Manipulation, arms: ArmChoice, step_deg: int) -> list[P
     return sequence
 
 
+def primitive_arms(sequence: Sequence[Primitive]) -> tuple[str, str | None]:
+    """The turning arm and the holding one (``None``: no hold) of a primitive sequence."""
+    turn = next(p.arm for p in sequence if p.kind is Kind.GRASP)
+    return turn, next((p.arm for p in sequence if p.kind is Kind.HOLD), None)
+
+
 #: Which arms (among the available ones) reach a manipulation's grasp points on a pose,
 #: turning by the rotation commanded (degrees).
 Reach = Callable[[Manipulation, Pose, Sequence[str], float], ArmChoice | None]

@@ -51,7 +51,7 @@ from artiplan.robot.backend import (
     TagLook,
     TagSighting,
 )
-from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, Primitive
+from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, Primitive, primitive_arms
 from artiplan.robot.laying import chain_pose, laid_for_task
 from artiplan.robot.scene import JointKind, Point, Pose
 
@@ -207,8 +207,7 @@ class PhysicalWorld:
         action_number: int,
     ) -> Execution:
         """Run the six primitives in the simulator; the outcome, records and frames."""
-        turn = next(p.arm for p in primitives if p.kind is Kind.GRASP)
-        hold = next((p.arm for p in primitives if p.kind is Kind.HOLD), None)
+        turn, hold = primitive_arms(primitives)
         spots = self._spots.pop((manipulation, turn, hold), DEFAULT_SPOTS)
         m = self._physical(manipulation, estimate, command_deg, turn, hold, spots=spots)
         faults = self._faults(action_number)

@@ -49,7 +49,7 @@ from artiplan.physics.motion import plan_motion
 from artiplan.physics.video import VIDEO_PIXELS, captioned
 from artiplan.physics.world import ArmWorld
 from artiplan.robot.backend import BackendSetup, Execution, Frame, Outcome, TagLook
-from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive
+from artiplan.robot.dispatch import ArmChoice, Manipulation, Primitive, primitive_arms
 from artiplan.robot.physical import OUTCOMES
 from artiplan.robot.scene import Point, Pose
 
@@ -233,10 +233,7 @@ class RopeBackend:
         action_number: int,
     ) -> Execution:
         """Pin, sweep, release, settle; the outcome, frames and the shape error after."""
-        from artiplan.robot.dispatch import Kind
-
-        turn = next(p.arm for p in primitives if p.kind is Kind.GRASP)
-        hold = next((p.arm for p in primitives if p.kind is Kind.HOLD), None)
+        turn, hold = primitive_arms(primitives)
         if hold is None:  # the dispatcher's table-held l1: the rope still needs a pin
             hold = next(a for a in ("left", "right") if a != turn)
         m = self._spots.pop((manipulation, turn, hold), None) or self._physical(
