@@ -67,6 +67,8 @@ INTERFACES: tuple[Interface, ...] = (
               "any registered planner, as a service"),
     Interface("<node>/change_state", Kind.SERVICE, "lifecycle_msgs/ChangeState", "every node",
               ("ros up",), "configure and activate (rclpy.lifecycle)"),
+    Interface("<node>/get_state", Kind.SERVICE, "lifecycle_msgs/GetState", "every node",
+              ("ros up",), "the lifecycle state, asked before a transition"),
     Interface("execute_task", Kind.ACTION, f"{_A}/ExecuteTask", "executive", ("ros run",),
               "plan, dispatch, monitor, replan; cancel aborts"),
 )
