@@ -69,7 +69,7 @@ nav:
       - Use artiplan from unified-planning: how-to/unified-planning.md
       - Add a planner, formulation, arm, suite: how-to/extend.md
       - Fuzz the commands: how-to/fuzz.md
-      # - Depth perception: depth-perception.md              # issue 20, artiplan.perception
+      - Depth perception: depth-perception.md
       - Ropes (physics): rope.md
       - Landmarks: landmarks.md
   - Reference:
