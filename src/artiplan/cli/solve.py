@@ -24,7 +24,7 @@ from typing import Any
 
 from artiplan.cli.choices import RegistryChoices
 from artiplan.cli.values import MEGABYTES, SECONDS
-from artiplan.engines.protocol import PlanResult, Status
+from artiplan.engines.protocol import Limits, PlanResult, Status
 
 #: Status -> exit code (documented in the README's ``## Solving``); ERROR is an internal
 #: error, 70.
@@ -97,6 +97,24 @@ def _progress(engine: str, counters: Mapping[str, float | int]) -> None:
     print(f"artiplan: {engine}: {text}", file=sys.stderr, flush=True)
 
 
+def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) -> PlanResult:
+    """``planner.solve``; an in-process planner under the CPU backstop of
+    :mod:`artiplan.cli.cpu_guard` (a timeout if it fires)."""
+    from artiplan.cli.cpu_guard import CpuLimitReached, cpu_guard
+    from artiplan.engines.external import ExternalPlanner
+
+    if isinstance(planner, ExternalPlanner):
+        outcome: PlanResult = planner.solve(domain, problem, limits)
+        return outcome
+    try:
+        with cpu_guard(limits.cpu_seconds):
+            result: PlanResult = planner.solve(domain, problem, limits)
+            return result
+    except CpuLimitReached:
+        return PlanResult(Status.TIMEOUT, planner.name,
+                          message="time limit reached (CPU backstop)")
+
+
 def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
     options: dict[str, Any] = {}
     if args.planner == "builtin":
@@ -159,7 +177,6 @@ def _readable_again(path: Path, text: str, copy: Path) -> Path:
 
 def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     from artiplan.engines import registry
-    from artiplan.engines.protocol import Limits
     from artiplan.errors import InternalError
     from artiplan.fileio import atomic_write_text, read_text
     from artiplan.pddl.checks import domain_mismatch
@@ -180,7 +197,7 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     with tempfile.TemporaryDirectory(prefix="artiplan-solve-input-") as tmp:
         files = [_readable_again(path, text, Path(tmp) / name) for path, text, name in
                  zip((domain, problem), texts, ("domain.pddl", "problem.pddl"), strict=True)]
-        result = planner.solve(files[0], files[1], limits)
+        result = _solve_guarded(planner, files[0], files[1], limits)
     if result.status is Status.ERROR:
         raise InternalError(f"planner {result.planner} failed: {result.message}")
     plan_text = ""

@@ -1,0 +1,28 @@
+"""The CPU backstop of in-process planners: SIGXCPU becomes an exception, then all is restored."""
+
+from __future__ import annotations
+
+import resource
+import signal
+
+import pytest
+
+from artiplan.cli.cpu_guard import CpuLimitReached, cpu_guard
+
+
+def test_busy_loop_past_the_budget_is_stopped_and_limits_restored() -> None:
+    before_limit = resource.getrlimit(resource.RLIMIT_CPU)
+    before_handler = signal.getsignal(signal.SIGXCPU)
+    spins = 0
+    with pytest.raises(CpuLimitReached), cpu_guard(0.05, grace=0.0):
+        while True:  # the soft limit is a whole second away at most
+            spins += 1
+    assert spins > 0
+    assert resource.getrlimit(resource.RLIMIT_CPU) == before_limit
+    assert signal.getsignal(signal.SIGXCPU) == before_handler
+
+
+def test_without_a_budget_nothing_changes() -> None:
+    before = resource.getrlimit(resource.RLIMIT_CPU)
+    with cpu_guard(None):
+        assert resource.getrlimit(resource.RLIMIT_CPU) == before
