@@ -41,9 +41,16 @@ def cpu_guard(seconds: float | None, grace: float = 1.0) -> Iterator[None]:
         wanted = min(wanted, hard)
     limit = wanted if soft == resource.RLIM_INFINITY else min(soft, wanted)
     previous = signal.signal(signal.SIGXCPU, _raise)
+    fired = False
     try:
         resource.setrlimit(resource.RLIMIT_CPU, (limit, hard))
         yield
+    except CpuLimitReached:
+        fired = True
+        raise
     finally:
         resource.setrlimit(resource.RLIMIT_CPU, (soft, hard))
-        signal.signal(signal.SIGXCPU, previous)
+        # Past a sandbox's soft limit the kernel repeats SIGXCPU every CPU second, and
+        # freeing a huge task alone can take that long: ignore it while the command
+        # reports (the hard limit still ends the process).
+        signal.signal(signal.SIGXCPU, signal.SIG_IGN if fired else previous)

@@ -19,10 +19,21 @@ def test_busy_loop_past_the_budget_is_stopped_and_limits_restored() -> None:
             spins += 1
     assert spins > 0
     assert resource.getrlimit(resource.RLIMIT_CPU) == before_limit
-    assert signal.getsignal(signal.SIGXCPU) == before_handler
+    # A sandbox's soft limit, once passed, keeps signalling: ignored from then on.
+    assert signal.getsignal(signal.SIGXCPU) == signal.SIG_IGN
+    signal.signal(signal.SIGXCPU, before_handler)
 
 
 def test_without_a_budget_nothing_changes() -> None:
     before = resource.getrlimit(resource.RLIMIT_CPU)
     with cpu_guard(None):
         assert resource.getrlimit(resource.RLIMIT_CPU) == before
+
+
+def test_a_block_ending_in_time_restores_everything() -> None:
+    before_limit = resource.getrlimit(resource.RLIMIT_CPU)
+    before_handler = signal.getsignal(signal.SIGXCPU)
+    with cpu_guard(60.0):
+        assert resource.getrlimit(resource.RLIMIT_CPU)[0] != before_limit[0]
+    assert resource.getrlimit(resource.RLIMIT_CPU) == before_limit
+    assert signal.getsignal(signal.SIGXCPU) == before_handler
