@@ -109,6 +109,9 @@ class BuiltinPlanner:
             task = ground(domain, problem, deadline, search_limits.clock.now,
                           search_limits.memory_mb)
             stats.update(task.stats)
+            left = search_limits.remaining()
+            if left is not None and left <= 0:
+                raise GroundingTimeout  # done, but too late to build heuristics
             spec = SEARCHES[self.search]
             heuristic = HEURISTICS[self.heuristic](adapt_costs(task, spec.costs))
             result = spec.engine(task, heuristic, search_limits, self.progress)
