@@ -81,9 +81,11 @@ def _ancestors(index: int, parents: list[dict[int, OrderingKind]], into: set[int
 
 
 def add_reasonable_orders(
-    task: Task, graph: LandmarkGraph, var_of: dict[int, int]
+    task: Task, graph: LandmarkGraph, var_of: dict[int, int],
+    deadline: float | None = None, clock: Callable[[], float] = time.process_time,
 ) -> LandmarkGraph:
-    """``graph`` with the approximate reasonable orderings added."""
+    """``graph`` with the approximate reasonable orderings added (those found by
+    ``deadline``, a reading of ``clock``)."""
     count = len(graph.landmarks)
     kinds: dict[tuple[int, int], OrderingKind] = {
         (o.before, o.after): o.kind for o in graph.orderings}
@@ -97,6 +99,8 @@ def add_reasonable_orders(
     for b, lm in enumerate(graph.landmarks):
         if not simple[b]:
             continue
+        if deadline is not None and clock() > deadline:
+            break
         if lm.goal:
             candidates: set[int] = set(range(count))
         else:
@@ -125,10 +129,11 @@ def lama_landmarks(
     reasonable: bool = True,
 ) -> LandmarkGraph:
     """RHW landmarks with their orderings and (``reasonable``) the reasonable ones, as LAMA's
-    ``lm_reasonable_orders_hps(lm_rhw())``; back-chaining stops at ``deadline``."""
+    ``lm_reasonable_orders_hps(lm_rhw())``; back-chaining and the orderings stop at
+    ``deadline`` (fewer landmarks and orderings, all of them sound)."""
     variables = sas_variables(task)
     graph, _ = rhw_graph(task, variables, deadline, clock)
     if not reasonable:
         return graph
     var_of = {f: i for i, var in enumerate(variables) for f in var.facts}
-    return add_reasonable_orders(task, graph, var_of)
+    return add_reasonable_orders(task, graph, var_of, deadline, clock)

@@ -311,13 +311,17 @@ class _Builder:
             return  # overlapping another disjunction: not added
         self.order(self._new(tuple(facts)), after, OrderingKind.GREEDY_NECESSARY)
 
+    def expired(self) -> bool:
+        """Whether the deadline has passed."""
+        return self.deadline is not None and self.clock() > self.deadline
+
     # -- back-chaining -----------------------------------------------------------------
     def run(self) -> None:
         """Back-chain from the goal facts until no landmark is left open."""
         for f in bits(self.task.goal):
             self._new((f,), goal=True)
         while self.open:
-            if self.deadline is not None and self.clock() > self.deadline:
+            if self.expired():
                 self.complete = False
                 return
             node_id = self.open.popleft()
@@ -403,6 +407,9 @@ class _Builder:
             candidates = node.unreachable & simple_mask
             if not candidates:
                 continue
+            if self.expired():
+                self.complete = False
+                return
             ops = 0
             for f in node.facts:
                 ops |= adding(f)
