@@ -28,7 +28,7 @@ from dataclasses import replace
 from artiplan.grounding.task import Task
 from artiplan.search import alternation, anytime, astar, general
 from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
-from artiplan.search.costs import plan_cost
+from artiplan.search.costs import is_unit_cost, plan_cost
 from artiplan.search.heuristics import Heuristic
 from artiplan.search.heuristics.ff import HFF
 from artiplan.search.heuristics.projection import ProjectionSum
@@ -39,13 +39,14 @@ IMPROVEMENT_WEIGHT = 2.0
 IMPROVEMENT = (2.0, 0.1, 1.0)
 
 
-def projection_guides(task: Task, heuristic: Heuristic) -> bool:
+def projection_guides(task: Task, heuristic: Heuristic, ff: HFF | None = None) -> bool:
     """The default's rule: the projection covers the goal and is at least as informed as
-    h_FF at the initial state (``heuristic`` itself is the projection by default)."""
+    h_FF (``ff``, built here if not given) at the initial state (``heuristic`` itself is the
+    projection by default)."""
     projection = heuristic if isinstance(heuristic, ProjectionSum) else ProjectionSum(task)
     if not projection.covers_goal:
         return False
-    ours, theirs = projection(task.init), HFF(task)(task.init)
+    ours, theirs = projection(task.init), (ff or HFF(task))(task.init)
     return ours is None or theirs is None or ours >= theirs
 
 
@@ -53,9 +54,12 @@ def search(
     task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
 ) -> SearchResult:
     """The projection pipeline or the general one, by :func:`projection_guides`."""
-    if projection_guides(task, heuristic):
+    ff = HFF(task)
+    if projection_guides(task, heuristic, ff):
         return articulated(task, heuristic, limits, progress)
-    return general.search(task, general.guidance(task), limits, progress)
+    # On a unit-cost task the general pipeline's h_FF is this one: not built twice.
+    guidance = ff if is_unit_cost(task) else general.guidance(task)
+    return general.search(task, guidance, limits, progress)
 
 
 def anytime_search(
