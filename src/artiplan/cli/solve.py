@@ -98,12 +98,12 @@ def _progress(engine: str, counters: Mapping[str, float | int]) -> None:
 
 
 def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) -> PlanResult:
-    """``planner.solve``; an in-process planner under the CPU backstop of
-    :mod:`artiplan.cli.cpu_guard` (a timeout if it fires)."""
+    """``planner.solve``; the built-in planner (in this process) under the CPU backstop
+    of :mod:`artiplan.cli.cpu_guard` (a timeout if it fires)."""
     from artiplan.cli.cpu_guard import CpuLimitReached, cpu_guard
-    from artiplan.engines.external import ExternalPlanner
+    from artiplan.engines.builtin import BuiltinPlanner  # loaded already when it is one
 
-    if isinstance(planner, ExternalPlanner):
+    if not isinstance(planner, BuiltinPlanner):
         outcome: PlanResult = planner.solve(domain, problem, limits)
         return outcome
     try:

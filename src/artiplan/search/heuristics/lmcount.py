@@ -21,9 +21,12 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 
 from artiplan.grounding.task import Task, bits
-from artiplan.search.landmarks.graph import LandmarkGraph, OrderingKind
+
+if TYPE_CHECKING:
+    from artiplan.search.landmarks.graph import LandmarkGraph
 
 
 class LMCount:
@@ -40,7 +43,9 @@ class LMCount:
         self, task: Task, graph: LandmarkGraph | None = None, *, reasonable: bool = True,
         deadline: float | None = None, clock: Callable[[], float] = time.process_time,
     ) -> None:
-        # Imported here: the landmark generation uses the relaxed graph of this package.
+        # Imported here: the landmark generation uses the relaxed graph of this package,
+        # and a solve that never counts landmarks does not load it.
+        from artiplan.search.landmarks.graph import OrderingKind
         from artiplan.search.landmarks.reasonable import lama_landmarks
 
         self.task = task
