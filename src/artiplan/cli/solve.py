@@ -15,9 +15,11 @@ validator rejects, or a planner that crashed).
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import tempfile
+import time
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -106,6 +108,11 @@ def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) ->
     if not isinstance(planner, BuiltinPlanner):
         outcome: PlanResult = planner.solve(domain, problem, limits)
         return outcome
+    if limits.cpu_seconds is not None:
+        # The limit is this process's, as RLIMIT_CPU counts it for an external planner:
+        # the interpreter's start, the imports and the parse above are spent already.
+        left = max(limits.cpu_seconds - time.process_time(), 0.001)
+        limits = dataclasses.replace(limits, cpu_seconds=left)
     try:
         with cpu_guard(limits.cpu_seconds):
             result: PlanResult = planner.solve(domain, problem, limits)
