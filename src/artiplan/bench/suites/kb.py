@@ -112,6 +112,17 @@ def _cell(links: int, history: int, repeats: int, *, rng: random.Random, folder:
     return Cell(links, history, accept, problem, peer)
 
 
+def _row(c: Cell) -> str:
+    return (
+        f"{c.links:>5} {c.history:>7}  "
+        f"{c.accept.median_ms:7.1f} / {c.accept.p95_ms:6.1f} ({c.accept.cpu_median_ms:5.1f})"
+        f"  {c.problem.median_ms:7.1f} / {c.problem.p95_ms:6.1f} "
+        f"({c.problem.cpu_median_ms:5.1f})  {c.formulation.median_ms:8.2f} "
+        f"({c.formulation.cpu_median_ms:6.2f})  "
+        f"{c.problem.cpu_median_ms / max(c.formulation.cpu_median_ms, 1e-6):6.1f}x"
+    )
+
+
 def report(cells: list[Cell]) -> str:
     """The table, and whether the 10 Hz target holds."""
     lines = [
@@ -122,15 +133,7 @@ def report(cells: list[Cell]) -> str:
         "",
         f"{'links':>5} {'history':>7}  {'accept':>22}  {'problem':>22}  {'peer':>18}  ratio",
     ]
-    for c in cells:
-        lines.append(
-            f"{c.links:>5} {c.history:>7}  "
-            f"{c.accept.median_ms:7.1f} / {c.accept.p95_ms:6.1f} ({c.accept.cpu_median_ms:5.1f})"
-            f"  {c.problem.median_ms:7.1f} / {c.problem.p95_ms:6.1f} "
-            f"({c.problem.cpu_median_ms:5.1f})  {c.formulation.median_ms:8.2f} "
-            f"({c.formulation.cpu_median_ms:6.2f})  "
-            f"{c.problem.cpu_median_ms / max(c.formulation.cpu_median_ms, 1e-6):6.1f}x"
-        )
+    lines += [_row(c) for c in cells]
     target = [c for c in cells if c.links == 50 and c.history == 1000]
     if target:
         cell = target[0].accept
@@ -154,6 +157,7 @@ def run(options: KbOptions, log: TextIO) -> str:
             for history in options.histories:
                 cells.append(_cell(links, history, options.repeats, rng=rng,
                                    folder=Path(tmp), log=log))
+                log.write(f"bench kb: {_row(cells[-1])}\n")  # a long run's rows as they come
     text = report(cells)
     if options.output is not None:
         write_output(options.output, text)
