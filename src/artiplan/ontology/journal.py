@@ -27,9 +27,12 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from artiplan.errors import InputError
-from artiplan.fileio import MAX_INPUT_BYTES
 
 HEADER = b"# artiplan knowledge base, format 1\n"
+#: The largest knowledge base opened: a perception of 200 links takes about 280 kB with
+#: what the rules derive, so 1,000 of them fit with room (the 256 MB of other inputs would
+#: not hold them).
+MAX_KB_BYTES = 1024 * 1024 * 1024
 _COMMIT = re.compile(rb"# commit (\d+) sha256=([0-9a-f]{64})\n\Z")
 
 
@@ -58,15 +61,15 @@ def read(path: str | os.PathLike[str]) -> Contents:
     where = Path(path)
     try:
         with open(where, "rb") as handle:
-            data = handle.read(MAX_INPUT_BYTES + 1)
+            data = handle.read(MAX_KB_BYTES + 1)
     except FileNotFoundError:
         raise InputError("no such knowledge base", file=str(where)) from None
     except IsADirectoryError:
         raise InputError("a knowledge base is a file, not a directory", file=str(where)) from None
     except OSError as exc:
         raise InputError(f"cannot read: {exc.strerror}", file=str(where)) from None
-    if len(data) > MAX_INPUT_BYTES:
-        raise InputError(f"refused: a knowledge base may hold at most {MAX_INPUT_BYTES:,} "
+    if len(data) > MAX_KB_BYTES:
+        raise InputError(f"refused: a knowledge base may hold at most {MAX_KB_BYTES:,} "
                          "bytes", file=str(where))
     if not data.startswith(HEADER):
         raise _corrupt(where, 1, "not an artiplan knowledge base (no header line)")
