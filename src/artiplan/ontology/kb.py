@@ -5,8 +5,8 @@ and on disk before it is acknowledged (docs/ontology.md).
 A perception goes: triples (:mod:`~artiplan.ontology.perception`) → the joint-angle rule
 back to orientations, if it gave joint angles → the shapes (refused: a report naming link
 and constraint, the previous belief untouched) → the state rules (bins, joint angles) →
-the journal (``fsync``) → the belief update. Each step touches the new perception only,
-so its cost does not grow with the history.
+the journal (``fsync``) → the belief update. Each step is bound to the new perception
+(measured, ``artiplan bench kb``, the cost still grows with the history: docs/ontology.md).
 """
 
 from __future__ import annotations
