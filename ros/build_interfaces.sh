@@ -10,6 +10,7 @@ VENV=$(cd "$1" && pwd)
 HERE=$(cd "$(dirname "$0")" && pwd)
 PY="$VENV/bin/python"
 BUILD="$VENV/build/artiplan_interfaces"
+mkdir -p "$VENV/build"
 
 PY_INCLUDE=$("$PY" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')
 NP_INCLUDE=$("$PY" -c 'import numpy; print(numpy.get_include())')
