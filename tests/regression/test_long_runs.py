@@ -82,11 +82,18 @@ def _fast_downward() -> None:
         pytest.skip(f"Fast Downward is not usable here: {available.reason}")
 
 
+def _as_in_a_terminal() -> None:
+    """SIGINT as a terminal's foreground job has it: a run started in the background of a
+    non-interactive shell (as CI may be) inherits SIGINT ignored, and rightly keeps it so."""
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+
+
 def _start(argv: list[str], cwd: Path, depth: int) -> tuple[subprocess.Popen[str], set[int]]:
     """Start ``artiplan argv`` in a session of its own; return once it has descendants
     ``depth`` levels down (its children's children for 2), and every descendant seen."""
     process = subprocess.Popen([*ARTIPLAN, *argv], cwd=cwd, stdout=subprocess.DEVNULL,
-                               stderr=subprocess.PIPE, text=True, start_new_session=True)
+                               stderr=subprocess.PIPE, text=True, start_new_session=True,
+                               preexec_fn=_as_in_a_terminal)  # noqa: PLW1509 - one sigaction
     seen: set[int] = set()
     deadline = time.monotonic() + 240
     main = psutil.Process(process.pid)

@@ -86,10 +86,11 @@ def test_a_huge_robot_run_is_refused_at_once(tmp_path: Path,
 
 
 def test_the_ros_nodes_take_only_the_presets(capsys: pytest.CaptureFixture[str]) -> None:
-    # The nodes' object is one of the paper's two (3 or 7 links): no size to guard, and
-    # anything else is a one-line usage error before a process starts.
+    # The nodes' object is a preset (the paper's two objects, or the rope): no size to
+    # guard, and anything else is a one-line usage error before a process starts.
     assert main(["ros", "up", "--preset", "hundred-links"]) == 2
-    assert "unknown preset 'hundred-links' (known: three-loose, seven-stiff)" in _one_line(capsys)
+    known = "(known: three-loose, seven-stiff, rope)"
+    assert f"unknown preset 'hundred-links' {known}" in _one_line(capsys)
 
 
 def _capped(megabytes: int) -> None:

@@ -35,7 +35,8 @@ def add_parser(subparsers: Any) -> None:
     up.add_argument("--camera-rate", default="0.5", metavar="HZ",
                     help="frames a second without being asked (default 0.5; 0: on demand only)")
     up.add_argument("--timeout", default="120", metavar="S",
-                    help="seconds a node waits for another before it gives up (default 120)")
+                    help="wall-clock seconds a node waits for another before it gives up "
+                         "(default 120)")
     up.add_argument("--bag", metavar="DIR", help="record every topic to a rosbag2 directory")
     up.set_defaults(func=run_up)
     run = commands.add_parser("run", help="send ExecuteTask, show progress, print the result")
