@@ -67,7 +67,8 @@ def main() -> int:
     every = set(pids) | set(alive_before)
     left = [pid for pid in every if psutil.pid_exists(pid)
             and psutil.Process(pid).status() != psutil.STATUS_ZOMBIE]
-    report.update(results=results, up_exit=code, up_output=lines[-400:], left=left,
+    # Every line: the checks look for early rejections, which a tail of the log can lose.
+    report.update(results=results, up_exit=code, up_output=lines, left=left,
                   children=len(every))
     print(json.dumps(report), flush=True)
     return 0
