@@ -71,6 +71,16 @@ class Client:
         answer = self.call(GetHistory, f"{NS}/knowledge/history", GetHistory.Request(last=1))
         return -1 if answer is None else int(answer.total)
 
+    def first_perception(self, timeout: float = 30.0) -> int:
+        """The history size once the knowledge base holds a perception: the nodes come up
+        together, so the first one may still be on its way when the client starts."""
+        end = time.monotonic() + timeout
+        total = self.history_total()
+        while total < 1 and time.monotonic() < end:
+            time.sleep(0.1)
+            total = self.history_total()
+        return total
+
     def task(self, goal: ExecuteTask.Goal, on_dispatch: Any = None) -> dict[str, Any]:
         client = ActionClient(self.node, ExecuteTask, f"{NS}/execute_task")
         assert client.wait_for_server(timeout_sec=60.0), "no executive"
@@ -107,7 +117,7 @@ class Client:
 def scenario_task(c: Client, kill: int | None) -> dict[str, Any]:
     c.listen(JointState, f"{NS}/joint_states")
     c.listen(ObjectState, f"{NS}/object_state")
-    before = c.history_total()
+    before = c.first_perception()
     killed: list[bool] = []
 
     def kill_perception(handle: Any) -> None:
