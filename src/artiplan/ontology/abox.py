@@ -5,7 +5,7 @@ from it (connections, angle order, ``affected`` facts, bins, joint angles) the r
 
 from __future__ import annotations
 
-from pyoxigraph import Quad
+from pyoxigraph import DefaultGraph, NamedNode, Quad
 
 from artiplan.formulations import Model, Variant
 from artiplan.model import ArticulatedObject, Configuration, Grid
@@ -78,21 +78,24 @@ def scene_quads(
     return quads
 
 
-def state_quads(node_name: str, kind: str, configuration: Configuration) -> list[Quad]:
+def state_quads(node_name: str, kind: str, configuration: Configuration,
+                graph: NamedNode | DefaultGraph | None = None) -> list[Quad]:
     """A state of class ``kind`` (``Goal``, ``ExpectedState``) at ``configuration``'s grid
-    orientations; its bins and joint angles are the state rules' to derive."""
+    orientations, in ``graph`` (the default graph if None); its bins and joint angles are
+    the state rules' to derive."""
     node = scene(node_name)
+    g = DefaultGraph() if graph is None else graph
     quads = [
-        Quad(node, RDF_TYPE, ap("State")),
-        Quad(node, RDF_TYPE, ap(kind)),
-        Quad(node, ap("describes"), OBJECT),
+        Quad(node, RDF_TYPE, ap("State"), g),
+        Quad(node, RDF_TYPE, ap(kind), g),
+        Quad(node, ap("describes"), OBJECT, g),
     ]
     for i, degrees in enumerate(configuration.degrees(), start=1):
         o = scene(f"{node_name}-l{i}")
         quads += [
-            Quad(node, ap("orientation"), o),
-            Quad(o, RDF_TYPE, ap("Orientation")),
-            Quad(o, ap("ofLink"), scene(f"l{i}")),
-            Quad(o, ap("valueDeg"), decimal(degrees)),
+            Quad(node, ap("orientation"), o, g),
+            Quad(o, RDF_TYPE, ap("Orientation"), g),
+            Quad(o, ap("ofLink"), scene(f"l{i}"), g),
+            Quad(o, ap("valueDeg"), decimal(degrees), g),
         ]
     return quads

@@ -1,11 +1,12 @@
-"""The knowledge base on disk: an append-only N-Triples file, one committed update after
+"""The knowledge base on disk: an append-only N-Quads file, one committed update after
 another, each on disk (``fsync``) before it is acknowledged.
 
-The file is plain N-Triples (any RDF tool reads it; ``#`` lines are comments) in which
-every update ends with a commit line::
+The file is plain N-Quads (any RDF tool reads it; ``#`` lines are comments; a perception's
+triples carry its own graph name) in which every update ends with a commit line::
 
-    # artiplan knowledge base, format 1
+    # artiplan knowledge base, format 2
     <…> <…> <…> .
+    <…> <…> <…> <…perception-1> .
     # commit 0 sha256=5f1c…
 
 A commit line names the update's number and the SHA-256 of its triples' bytes. Loading
@@ -28,7 +29,9 @@ from pathlib import Path
 
 from artiplan.errors import InputError
 
-HEADER = b"# artiplan knowledge base, format 1\n"
+HEADER = b"# artiplan knowledge base, format 2\n"
+#: Format 1 (N-Triples, every perception in the default graph) is refused, by name.
+_OLD_HEADER = b"# artiplan knowledge base, format 1\n"
 #: The largest knowledge base opened: a perception of 200 links takes about 280 kB with
 #: what the rules derive, so 1,000 of them fit with room (the 256 MB of other inputs would
 #: not hold them).
@@ -42,7 +45,7 @@ class CorruptKnowledgeBase(InputError):
 
 @dataclass(frozen=True, slots=True)
 class Contents:
-    """The committed part of a knowledge-base file: its updates' triples (N-Triples bytes,
+    """The committed part of a knowledge-base file: its updates' quads (N-Quads bytes,
     the header included, so that parse errors name file lines), how many updates, where
     the committed part ends, and whether an unacknowledged update was cut short after it."""
 
@@ -71,6 +74,9 @@ def read(path: str | os.PathLike[str]) -> Contents:
     if len(data) > MAX_KB_BYTES:
         raise InputError(f"refused: a knowledge base may hold at most {MAX_KB_BYTES:,} "
                          "bytes", file=str(where))
+    if data.startswith(_OLD_HEADER):
+        raise _corrupt(where, 1, "format 1, made by an earlier artiplan: make it again with "
+                                 "artiplan kb init")
     if not data.startswith(HEADER):
         raise _corrupt(where, 1, "not an artiplan knowledge base (no header line)")
     updates, end, line = 0, len(HEADER), 1

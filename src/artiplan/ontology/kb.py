@@ -5,8 +5,25 @@ and on disk before it is acknowledged (docs/ontology.md).
 A perception goes: triples (:mod:`~artiplan.ontology.perception`) → the joint-angle rule
 back to orientations, if it gave joint angles → the shapes (refused: a report naming link
 and constraint, the previous belief untouched) → the state rules (bins, joint angles) →
-the journal (``fsync``) → the belief update. Each step is bound to the new perception
-(measured, ``artiplan bench kb``, the cost still grows with the history: docs/ontology.md).
+the journal (``fsync``) → the belief update.
+
+Each perception is its own named graph (named by the perception's node), each expected
+effect and each plan too; the default graph holds what does not change (the TBox, the
+scene's structure, the goal), and the belief is the named graph ``scene:belief``.
+
+Two stores hold them. :attr:`SceneKB.store` holds every graph: the history, what
+``query``, ``history`` and ``export`` read. The *present* holds the scene's structure
+(``queries/present.rq``), the belief and the new perception, and is made afresh for every
+perception: the shapes, the rules and the belief update run in it, and once the perception
+is on disk it replaces the previous present at once (a refused one is dropped with it, the
+belief untouched). Why two: pyoxigraph's in-memory store finds a pattern through the list
+of its subject, object or predicate before its graph, and keeps what an update deleted in
+those lists; a rule run over the history's store walks every perception's ``ap:ofLink``
+however the query names the graph, and a belief updated in place a thousand times leaves a
+thousand dead values per link. The problem's facts of the default graph never change and
+are queried once (:class:`~artiplan.ontology.problem.SceneFacts`); its belief comes from
+the present. So accepting a perception and writing the problem cost the same with 1 or
+1,000 perceptions stored (``artiplan bench kb``, docs/ontology.md).
 """
 
 from __future__ import annotations
@@ -23,7 +40,6 @@ from pyoxigraph import (
     QueryTriples,
     RdfFormat,
     Store,
-    Triple,
     serialize,
 )
 
@@ -41,11 +57,24 @@ from artiplan.ontology.results import (
     Verdict,
     typed,
 )
-from artiplan.ontology.sparql import construct, solutions, update
-from artiplan.ontology.vocabulary import AP, RDF_TYPE, SCENE, Source, ap, integer, scene, string
+from artiplan.ontology.sparql import STATIC, construct, solutions, update
+from artiplan.ontology.vocabulary import (
+    AP,
+    BELIEF_GRAPH,
+    RDF_TYPE,
+    SCENE,
+    Source,
+    ap,
+    integer,
+    scene,
+    string,
+)
 from artiplan.pddl.syntax import Problem
+from artiplan.pddl.writer import format_problem
 from artiplan.plan import PlanStep
 
+#: What the problem's and the belief's queries read: the structure and the belief.
+BELIEVED: tuple[NamedNode | DefaultGraph, ...] = (DefaultGraph(), BELIEF_GRAPH)
 _PREFIXES = {"ap": AP, "scene": SCENE, "rdf": "http://www.w3.org/1999/02/22-rdf-syntax-ns#",
              "rdfs": "http://www.w3.org/2000/01/rdf-schema#",
              "owl": "http://www.w3.org/2002/07/owl#",
@@ -57,12 +86,18 @@ class SceneKB:
     journal, or None for a knowledge base in memory only (the robot loop's)."""
 
     def __init__(self, store: Store, writer: journal.Writer | None, sequence: int) -> None:
-        self.store = store
+        self.store = store  # every graph: the history (see the module docstring)
+        self._structure = [Quad(t.subject, t.predicate, t.object) for t in
+                           construct(store, resources.text("queries/present.rq"))]
+        self._present = self._fresh(store.quads_for_pattern(None, None, None, BELIEF_GRAPH))
+        self._belief_stored = True  # whether store's belief graph is the present's
+        self._facts: problem.SceneFacts | None = None
+        self._affected: dict[Variant, tuple[tuple[str, ...], ...]] = {}
         self._writer = writer
         self._sequence = sequence  # the next perception's number
         # Expected states are numbered across the file's life: a reopened file goes on.
         counted = next(iter(solutions(store, f"SELECT (COUNT(?e) AS ?n) WHERE {{ ?e a "
-                                             f"<{AP}ExpectedState> }}")))["n"]
+                                             f"<{AP}ExpectedState> }}", graphs=None)))["n"]
         self._expected = int(counted.value) if isinstance(counted, Literal) else 0
         self._belief_cache: Configuration | None = None
         task = problem.select(store, "scene")[0]
@@ -99,14 +134,14 @@ class SceneKB:
         quads += run_rules(store, abox.GOAL, resources.STATE_RULES)
         kb = cls(store, None, 0)
         first = PerceptionInput.of_configuration(instance.initial, source)
-        made = kb._candidate(first)
-        if made[1]:
-            raise InternalError(f"the task's own configuration was refused: {made[1]}")
-        quads += made[0]
+        made, found, present = kb._candidate(first)
+        if found:
+            raise InternalError(f"the task's own configuration was refused: {found}")
         if path is not None:
-            journal.create(path, _ntriples(quads), force=force)
+            journal.create(path, _nquads(quads + made), force=force)
             kb._writer = journal.Writer(path, journal.read(path))
-        kb._believe(scene("perception-0"))
+        store.extend(made)
+        kb._believe(scene("perception-0"), present)
         kb._sequence = 1
         return kb
 
@@ -117,17 +152,18 @@ class SceneKB:
         contents = journal.read(path)
         store = _new_store()
         try:
-            store.load(contents.triples, format=RdfFormat.N_TRIPLES)
+            store.load(contents.triples, format=RdfFormat.N_QUADS)
         except SyntaxError as error:
             line = error.lineno if isinstance(error.lineno, int) else None
             raise journal.CorruptKnowledgeBase(
-                f"corrupted knowledge base: not N-Triples ({error.msg})", file=str(path),
+                f"corrupted knowledge base: not N-Quads ({error.msg})", file=str(path),
                 line=line) from None
         if not problem.select(store, "scene"):
             raise journal.CorruptKnowledgeBase("corrupted knowledge base: no scene",
                                                file=str(path))
-        store.update(resources.text(resources.HISTORY_BELIEF_RULE))
-        count = solutions(store, f"SELECT (MAX(?s) AS ?m) WHERE {{ ?p <{AP}sequence> ?s }}")
+        store.update(resources.text(resources.HISTORY_BELIEF_RULE))  # the present's too
+        count = solutions(store, f"SELECT (MAX(?s) AS ?m) WHERE {{ ?p <{AP}sequence> ?s }}",
+                          graphs=None)
         last = next(iter(count))["m"]
         sequence = int(last.value) + 1 if isinstance(last, Literal) else 0
         writer = journal.Writer(path, contents) if writable else None
@@ -139,54 +175,68 @@ class SceneKB:
             self._writer.close()
 
     # -- perceptions -----------------------------------------------------------------
-    def _candidate(self, perception: PerceptionInput) -> tuple[list[Quad], tuple[
-            shapes.Violation, ...]]:
-        """Add ``perception`` as the next, check it and (if it passes) reason over it:
-        its quads, or the violations (and nothing left in the store)."""
+    def _fresh(self, *quads: Iterable[Quad]) -> Store:
+        """A new present: the structure and ``quads``."""
+        present = Store()
+        present.extend(self._structure)
+        for more in quads:
+            present.extend(more)
+        return present
+
+    def _candidate(self, perception: PerceptionInput) -> tuple[
+            list[Quad], tuple[shapes.Violation, ...], Store]:
+        """``perception`` as the next, checked and (if it passes) reasoned over in a new
+        present (with the belief): its quads, the violations, and that present."""
         node = scene(f"perception-{self._sequence}")
         quads = perception_quads(perception, self._sequence)
-        self.store.extend(quads)
-        quads += run_rules(self.store, node, resources.STATE_RULES[:1])
-        found = shapes.violations(self.store, node)
+        present = self._fresh(
+            self._present.quads_for_pattern(None, None, None, BELIEF_GRAPH), quads)
+        quads += run_rules(present, node, resources.STATE_RULES[:1], node)
+        found = shapes.violations(present, node, graphs=(DefaultGraph(), node))
         if found:
-            for quad in quads:
-                self.store.remove(quad)
-            return [], found
-        quads += run_rules(self.store, node, resources.STATE_RULES[1:])
-        return quads, ()
+            return [], found, present
+        quads += run_rules(present, node, resources.STATE_RULES[1:], node)
+        return quads, (), present
 
     def perceive(self, perception: PerceptionInput) -> PerceptionResult:
         """Check ``perception``, and accept it (the belief follows it; on disk when this
         returns) or refuse it with a report naming link and constraint (kept in the
         history as refused; the belief unchanged)."""
         sequence = self._sequence
-        quads, found = self._candidate(perception)
+        quads, found, present = self._candidate(perception)
         if found:
             quads = _refused_quads(perception, sequence, found)
-            self.store.extend(quads)
-        try:
-            self._persist(quads)
-        except BaseException:
-            for quad in quads:
-                self.store.remove(quad)
-            raise
+        self._persist(quads)  # the present is untouched until it is on disk
+        self.store.extend(quads)
         self._sequence += 1
         if found:
             return PerceptionResult(Verdict.REFUSED, sequence, found)
-        self._believe(scene(f"perception-{sequence}"))
+        self._believe(scene(f"perception-{sequence}"), present)
         return PerceptionResult(Verdict.ACCEPTED, sequence)
 
     def _persist(self, quads: list[Quad]) -> None:
         if self._writer is not None:
             try:
-                self._writer.append(_ntriples(quads))
+                self._writer.append(_nquads(quads))
             except OSError as exc:
                 raise InputError(f"cannot write: {exc.strerror}",
                                  file=str(self._writer.path)) from None
 
-    def _believe(self, node: NamedNode) -> None:
-        update(self.store, resources.text(resources.BELIEF_RULE), {"this": node})
+    def _believe(self, node: NamedNode, present: Store) -> None:
+        """The belief follows the accepted perception ``node`` in its ``present``, which
+        becomes the present."""
+        update(present, resources.text(resources.BELIEF_RULE), {"this": node})
+        self._present = present
         self._belief_cache = None
+        self._belief_stored = False
+
+    def _store_belief(self) -> None:
+        """Copy the belief into the history's store (before a query or an export reads
+        it): once per change of belief, not once per perception."""
+        if not self._belief_stored:
+            self.store.remove_graph(BELIEF_GRAPH)
+            self.store.extend(self._present.quads_for_pattern(None, None, None, BELIEF_GRAPH))
+            self._belief_stored = True
 
     def observe(self, configuration: Configuration, source: Source) -> PerceptionResult:
         """Perceive every link at ``configuration``'s grid orientations."""
@@ -196,28 +246,36 @@ class SceneKB:
     def belief(self) -> Configuration:
         """The current belief (rules/belief.ru: each link at its latest seen bin)."""
         if self._belief_cache is None:
-            rows = problem.state_rows(problem.select(self.store, "belief"))
+            rows = problem.state_rows(problem.select(self._present, "belief",
+                                                     graphs=BELIEVED))
             self._belief_cache = Configuration.from_degrees([r.degrees for r in rows],
                                                             self.grid)
         return self._belief_cache
 
     def goal(self) -> Configuration:
         """The goal configuration."""
-        rows = problem.state_rows(problem.select(self.store, "state", state=abox.GOAL))
+        rows = self._scene_facts().goal
         return Configuration.from_degrees([r.degrees for r in rows], self.grid)
+
+    def _scene_facts(self) -> problem.SceneFacts:
+        if self._facts is None:
+            self._facts = problem.scene_facts(self.store, abox.GOAL)
+        return self._facts
 
     def history(self) -> tuple[HistoryEntry, ...]:
         """Every perception received, in order."""
         return tuple(
             HistoryEntry(int(s), t, src, a == "true", int(n), r)
-            for s, t, src, a, n, r in problem.select(self.store, "history")
+            for s, t, src, a, n, r in problem.select(self.store, "history", graphs=None)
         )
 
     def query(self, sparql: str) -> QueryResult:
-        """Run a read-only SPARQL query (prefixes ap:, scene:, rdf:, rdfs:, owl:, xsd:
-        predefined); a query that does not parse is an :class:`InputError`."""
+        """Run a read-only SPARQL query over every graph at once (prefixes ap:, scene:,
+        rdf:, rdfs:, owl:, xsd: predefined); a query that does not parse is an
+        :class:`InputError`."""
+        self._store_belief()
         try:
-            answer = self.store.query(sparql, prefixes=_PREFIXES)
+            answer = self.store.query(sparql, prefixes=_PREFIXES, use_default_graph_as_union=True)
         except SyntaxError as error:
             first = str(error.msg).splitlines()[0] if error.msg else "does not parse"
             raise InputError(f"SPARQL: {first[:160]}") from None
@@ -237,55 +295,63 @@ class SceneKB:
         SPARQL (:mod:`~artiplan.ontology.problem`); the task's own model and variant by
         default, and its name."""
         task = self.task if name is None else problem.SceneTask(name, self.task.seed)
-        return problem.problem_parts(self.store, model or self.model, variant or self.variant,
-                                     task, abox.GOAL)
+        model, variant = model or self.model, variant or self.variant
+        affected: tuple[tuple[str, ...], ...] = ()
+        if model is Model.CONDITIONAL:
+            if variant not in self._affected:
+                self._affected[variant] = problem.affected_rows(self.store, variant)
+            affected = self._affected[variant]
+        belief = problem.state_rows(problem.select(self._present, "belief", graphs=BELIEVED))
+        return problem.problem_parts(self._scene_facts(), affected, belief, model, variant,
+                                     task)
 
     def problem_text(self, model: Model | None = None, variant: Variant | None = None,
                      name: str | None = None) -> str:
         """The problem file (see :meth:`problem`)."""
-        task = self.task if name is None else problem.SceneTask(name, self.task.seed)
-        return problem.problem_text(self.store, model or self.model, variant or self.variant,
-                                    task, abox.GOAL)
+        parts, comments = self.problem(model, variant, name)
+        return format_problem(parts, comments=comments)
 
     def expect(self, step: PlanStep, configuration: Configuration) -> NamedNode:
         """Record the manipulation ``step`` and its expected effect ``configuration``; the
         expected state's node (for :meth:`deviations`)."""
         self._expected += 1
         name = f"expected-{self._expected}"
-        action = scene(f"manipulation-{self._expected}")
+        node, action = scene(name), scene(f"manipulation-{self._expected}")
         quads = [
-            Quad(action, RDF_TYPE, ap("Manipulation")),
-            Quad(action, ap("pddlAction"), string(str(step))),
-            Quad(action, ap("expects"), scene(name)),
-            *abox.state_quads(name, "ExpectedState", configuration),
+            Quad(action, RDF_TYPE, ap("Manipulation"), node),
+            Quad(action, ap("pddlAction"), string(str(step)), node),
+            Quad(action, ap("expects"), node, node),
+            *abox.state_quads(name, "ExpectedState", configuration, node),
         ]
-        self.store.extend(quads)
-        quads += run_rules(self.store, scene(name), resources.STATE_RULES)
+        self._present.extend(quads)  # until the next perception makes a new present
+        quads += run_rules(self._present, node, resources.STATE_RULES, node)
         self._persist(quads)
-        return scene(name)
+        self.store.extend(quads)
+        return node
 
     def record_plan(self, name: str, steps: Iterable[PlanStep]) -> NamedNode:
         """Record a plan found for the problem ``name``: its steps in order, each the
         manipulation it performs (the joint, the turned and the held link, the
         direction); the plan's node."""
         plan = scene(f"plan-{name}")
-        quads = [Quad(plan, RDF_TYPE, ap("Plan")), Quad(plan, ap("pddlName"), string(name))]
+        quads = [Quad(plan, RDF_TYPE, ap("Plan"), plan),
+                 Quad(plan, ap("pddlName"), string(name), plan)]
         for k, step in enumerate(steps):
             node, action = scene(f"plan-{name}-step{k}"), scene(f"plan-{name}-action{k}")
             turned, held, joint = step.args[:3]
             direction = "Increase" if step.action == "increase-angle" else "Decrease"
-            quads += [
-                Quad(plan, ap("hasStep"), node),
-                Quad(node, RDF_TYPE, ap("PlanStep")),
-                Quad(node, ap("stepIndex"), integer(k)),
-                Quad(node, ap("performs"), action),
-                Quad(action, RDF_TYPE, ap("Manipulation")),
-                Quad(action, ap("pddlAction"), string(str(step))),
-                Quad(action, ap("aboutJoint"), scene(joint)),
-                Quad(action, ap("turnedLink"), scene(turned)),
-                Quad(action, ap("heldLink"), scene(held)),
-                Quad(action, ap("direction"), ap(direction)),
-            ]
+            quads += [Quad(s, p, o, plan) for s, p, o in (
+                (plan, ap("hasStep"), node),
+                (node, RDF_TYPE, ap("PlanStep")),
+                (node, ap("stepIndex"), integer(k)),
+                (node, ap("performs"), action),
+                (action, RDF_TYPE, ap("Manipulation")),
+                (action, ap("pddlAction"), string(str(step))),
+                (action, ap("aboutJoint"), scene(joint)),
+                (action, ap("turnedLink"), scene(turned)),
+                (action, ap("heldLink"), scene(held)),
+                (action, ap("direction"), ap(direction)),
+            )]
         self.store.extend(quads)
         self._persist(quads)
         return plan
@@ -293,14 +359,19 @@ class SceneKB:
     def deviations(self, expected: NamedNode) -> tuple[Deviation, ...]:
         """The links whose belief differs from the expected state ``expected``: the
         executive's comparison of observed and expected effects, as a query."""
-        return tuple(Deviation(*row) for row in problem.select(self.store, "deviations",
-                                                               state=expected))
+        if not self._present.contains_named_graph(expected):  # expected before a perception
+            self._present.extend(self.store.quads_for_pattern(None, None, None, expected))
+        return tuple(Deviation(*row) for row in problem.select(
+            self._present, "deviations", graphs=(*BELIEVED, expected), state=expected))
 
     # -- files -----------------------------------------------------------------------
     def export(self, rdf_format: RdfFormat) -> bytes:
-        """The ontology and the scene as one document (Turtle or RDF/XML)."""
-        data = self.store.dump(format=rdf_format, from_graph=DefaultGraph(),
-                               prefixes=_PREFIXES)
+        """The ontology and the scene as one document (Turtle or RDF/XML): every graph's
+        triples, merged (each perception's graph is named by the perception node, which
+        the triples already say they are about)."""
+        self._store_belief()
+        triples = dict.fromkeys(quad.triple for quad in self.store)
+        data = serialize(triples, format=rdf_format, prefixes=_PREFIXES)
         return data if isinstance(data, bytes) else b""
 
 
@@ -316,13 +387,17 @@ def _new_store() -> Store:
     return store
 
 
-def run_rules(store: Store, node: NamedNode, rules: Iterable[str]) -> list[Quad]:
-    """Run the CONSTRUCT ``rules`` (data file names) with ``$this`` = ``node``, adding to
-    ``store`` what each derives; the quads derived."""
+def run_rules(store: Store, node: NamedNode, rules: Iterable[str],
+              graph: NamedNode | DefaultGraph | None = None) -> list[Quad]:
+    """Run the CONSTRUCT ``rules`` (data file names) with ``$this`` = ``node`` over the
+    default graph and ``graph`` (the state's own named graph; None: the default graph
+    alone), adding to ``graph`` what each derives; the quads derived."""
+    target = DefaultGraph() if graph is None else graph
+    graphs = STATIC if isinstance(target, DefaultGraph) else (DefaultGraph(), target)
     derived: list[Quad] = []
     for name in rules:
-        triples = construct(store, resources.text(name), {"this": node})
-        quads = [Quad(t.subject, t.predicate, t.object) for t in triples]
+        triples = construct(store, resources.text(name), {"this": node}, graphs)
+        quads = [Quad(t.subject, t.predicate, t.object, target) for t in triples]
         store.extend(quads)
         derived += quads
     return derived
@@ -330,12 +405,11 @@ def run_rules(store: Store, node: NamedNode, rules: Iterable[str]) -> list[Quad]
 
 def _refused_quads(perception: PerceptionInput, sequence: int,
                    found: tuple[shapes.Violation, ...]) -> list[Quad]:
-    report = Quad(scene(f"perception-{sequence}"), ap("report"),
-                  string("; ".join(map(str, found))))
+    node = scene(f"perception-{sequence}")
+    report = Quad(node, ap("report"), string("; ".join(map(str, found))), node)
     return [*header_quads(perception, sequence, "RefusedPerception"), report]
 
 
-def _ntriples(quads: Iterable[Quad]) -> bytes:
-    data = serialize([Triple(q.subject, q.predicate, q.object) for q in quads],
-                     format=RdfFormat.N_TRIPLES)
+def _nquads(quads: Iterable[Quad]) -> bytes:
+    data = serialize(quads, format=RdfFormat.N_QUADS)
     return data if isinstance(data, bytes) else b""

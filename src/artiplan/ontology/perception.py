@@ -165,15 +165,16 @@ def perception_from_json(text: str, source: str = "<string>") -> PerceptionInput
 
 def header_quads(perception: PerceptionInput, sequence: int, kind: str) -> list[Quad]:
     """``perception`` as the ``sequence``-th, of class ``kind`` (``AcceptedPerception``
-    or ``RefusedPerception``): its time and source, no readings."""
+    or ``RefusedPerception``): its time and source, no readings; in its own named graph
+    (the perception's node names it), as everything said about it."""
     p = scene(f"perception-{sequence}")
     return [
-        Quad(p, RDF_TYPE, ap("Perception")),
-        Quad(p, RDF_TYPE, ap(kind)),
-        Quad(p, ap("sequence"), integer(sequence)),
-        Quad(p, ap("time"), date_time(perception.time or now())),
-        Quad(p, ap("source"), perception.source.term),
-        Quad(p, ap("describes"), scene("object")),
+        Quad(p, RDF_TYPE, ap("Perception"), p),
+        Quad(p, RDF_TYPE, ap(kind), p),
+        Quad(p, ap("sequence"), integer(sequence), p),
+        Quad(p, ap("time"), date_time(perception.time or now()), p),
+        Quad(p, ap("source"), perception.source.term, p),
+        Quad(p, ap("describes"), scene("object"), p),
     ]
 
 
@@ -186,24 +187,24 @@ def perception_quads(perception: PerceptionInput, sequence: int) -> list[Quad]:
         # Numbered, not named by link: two readings of one link stay two (and are refused).
         o = scene(f"perception-{sequence}-o{k}")
         quads += [
-            Quad(p, ap("orientation"), o),
-            Quad(o, RDF_TYPE, ap("Orientation")),
-            Quad(o, ap("ofLink"), scene(reading.link)),
+            Quad(p, ap("orientation"), o, p),
+            Quad(o, RDF_TYPE, ap("Orientation"), p),
+            Quad(o, ap("ofLink"), scene(reading.link), p),
         ]
         if reading.degrees is None:
-            quads.append(Quad(o, ap("unseen"), boolean(True)))
+            quads.append(Quad(o, ap("unseen"), boolean(True), p))
         else:
-            quads.append(Quad(o, ap("valueDeg"), decimal(reading.degrees)))
+            quads.append(Quad(o, ap("valueDeg"), decimal(reading.degrees), p))
         if reading.confidence is not None:
-            quads.append(Quad(o, ap("confidence"), decimal(reading.confidence)))
+            quads.append(Quad(o, ap("confidence"), decimal(reading.confidence), p))
     for angle in perception.joints:
         # Named by joint, as the rules name derived joint angles: two readings of one
         # joint are one node with two values (and are refused).
         ja = scene(f"perception-{sequence}-{angle.joint}")
         quads += [
-            Quad(p, ap("jointAngle"), ja),
-            Quad(ja, RDF_TYPE, ap("JointAngle")),
-            Quad(ja, ap("ofJoint"), scene(angle.joint)),
-            Quad(ja, ap("valueDeg"), decimal(angle.degrees)),
+            Quad(p, ap("jointAngle"), ja, p),
+            Quad(ja, RDF_TYPE, ap("JointAngle"), p),
+            Quad(ja, ap("ofJoint"), scene(angle.joint), p),
+            Quad(ja, ap("valueDeg"), decimal(angle.degrees), p),
         ]
     return quads

@@ -1,7 +1,8 @@
 """The PDDL problem of the current belief, built from SPARQL over the knowledge base.
 
 Every fact of the problem comes from a query of ``data/queries`` (objects, angle order,
-connections, ``affected`` facts, the belief and the goal, each in the model's frame); the
+connections, ``affected`` facts, the belief and the goal, each in the model's frame; those
+of the default graph, which never changes, once per knowledge base: :class:`SceneFacts`); the
 formulation gives only what the domain fixes (its name, its constants, its frame), and
 :mod:`artiplan.pddl.writer` prints the tree. For the same task the text is byte-identical
 to what ``artiplan generate`` writes (the tests compare them over random objects, both
@@ -21,10 +22,9 @@ from artiplan.formulations import Formulation, Model, Variant, formulation
 from artiplan.formulations.frames import AngleFrame
 from artiplan.formulations.terms import atom
 from artiplan.ontology import resources
-from artiplan.ontology.sparql import solutions
+from artiplan.ontology.sparql import STATIC, Graphs, solutions
 from artiplan.ontology.vocabulary import string
 from artiplan.pddl.syntax import And, Atom, Problem, TypedName
-from artiplan.pddl.writer import format_problem
 
 
 @dataclass(frozen=True, slots=True)
@@ -38,10 +38,12 @@ class StateRow:
     degrees: int
 
 
-def select(store: Store, name: str, **bindings: str | NamedNode) -> list[tuple[str, ...]]:
-    """The rows of ``queries/<name>.rq`` as strings, ``$var`` pre-bound from ``bindings``."""
+def select(store: Store, name: str, graphs: Graphs = STATIC, **bindings: str | NamedNode,
+           ) -> list[tuple[str, ...]]:
+    """The rows of ``queries/<name>.rq`` over ``graphs`` (:mod:`~artiplan.ontology.sparql`)
+    as strings, ``$var`` pre-bound from ``bindings``."""
     terms = {k: (v if isinstance(v, NamedNode) else string(v)) for k, v in bindings.items()}
-    answer = solutions(store, resources.text(f"queries/{name}.rq"), terms)
+    answer = solutions(store, resources.text(f"queries/{name}.rq"), terms, graphs)
     # SEP-0007 substitution needs the variable projected; it is not part of the answer.
     columns = [v.value for v in answer.variables if v.value not in bindings]
     return [tuple(_value(row[c]) for c in columns) for row in answer]
@@ -71,42 +73,71 @@ def _state_atoms(made: Formulation, rows: Sequence[StateRow]) -> list[Atom]:
     return [atom("angle-joint", r.absolute if absolute else r.relative, r.joint) for r in rows]
 
 
-def problem_parts(
-    store: Store,
+@dataclass(frozen=True, slots=True)
+class SceneFacts:
+    """What the problem takes from the default graph (the object, the grid, the goal), which
+    never changes: queried once per knowledge base, the ``affected`` facts once per variant
+    (:func:`affected_rows`)."""
+
+    links: tuple[str, ...]
+    joints: tuple[str, ...]
+    angles: tuple[str, ...]
+    angle_before: tuple[tuple[str, ...], ...]
+    connected: tuple[tuple[str, ...], ...]
+    goal: tuple[StateRow, ...]
+    step: int
+
+
+def scene_facts(store: Store, goal_node: NamedNode) -> SceneFacts:
+    """The problem's facts of ``store``'s default graph, the goal state ``goal_node``'s."""
+    return SceneFacts(
+        tuple(row[0] for row in select(store, "links")),
+        tuple(row[0] for row in select(store, "joints")),
+        tuple(row[0] for row in select(store, "angles")),
+        tuple(select(store, "angle-before")),
+        tuple(select(store, "connected")),
+        tuple(state_rows(select(store, "state", state=goal_node))),
+        int(select(store, "scene")[0][4]),
+    )
+
+
+def affected_rows(store: Store, variant: Variant) -> tuple[tuple[str, ...], ...]:
+    """The conditional model's ``affected`` facts of ``variant``, in the problem's order."""
+    return tuple(select(store, "affected", variant=variant.value))
+
+
+def problem_parts(  # noqa: PLR0917 - the parts a problem is made of
+    facts: SceneFacts,
+    affected: Sequence[tuple[str, ...]],
+    belief: Sequence[StateRow],
     model: Model,
     variant: Variant,
     task: SceneTask,
-    goal_node: NamedNode,
 ) -> tuple[Problem, tuple[str, ...]]:
-    """The problem's syntax tree from the belief to the goal state ``goal_node``, and its
-    comment lines."""
+    """The problem's syntax tree from the ``belief`` (rows of ``belief.rq``) to the goal,
+    and its comment lines; ``affected`` is :func:`affected_rows` (conditional model)."""
     made = formulation(model, variant)
     constants = {c.name for c in made.constants()}
-    links = [row[0] for row in select(store, "links")]
-    joints = [row[0] for row in select(store, "joints")]
-    angles = [row[0] for row in select(store, "angles")]
     objects = (
-        *(TypedName(n, "link") for n in links if n not in constants),
-        *(TypedName(n, "joint") for n in joints),
-        *(TypedName(n, "angle") for n in angles),
+        *(TypedName(n, "link") for n in facts.links if n not in constants),
+        *(TypedName(n, "joint") for n in facts.joints),
+        *(TypedName(n, "angle") for n in facts.angles),
     )
     init = [
-        *(atom("angle-before", a, b) for a, b in select(store, "angle-before")),
-        *(atom("connected", j, link) for j, link in select(store, "connected")),
+        *(atom("angle-before", a, b) for a, b in facts.angle_before),
+        *(atom("connected", j, link) for j, link in facts.connected),
     ]
     if model is Model.CONDITIONAL:
-        init += [atom("affected", *row) for row in select(store, "affected",
-                                                          variant=variant.value)]
-    belief = state_rows(select(store, "belief"))
-    goal = state_rows(select(store, "state", state=goal_node))
-    if len(belief) != len(joints) or len(goal) != len(joints):
-        raise InputError(f"the knowledge base believes {len(belief)} and aims at {len(goal)} "
-                         f"of the {len(joints)} joints: no problem can be written")
+        init += [atom("affected", *row) for row in affected]
+    joints = len(facts.joints)
+    if len(belief) != joints or len(facts.goal) != joints:
+        raise InputError(f"the knowledge base believes {len(belief)} and aims at "
+                         f"{len(facts.goal)} of the {joints} joints: no problem can be written")
     init += _state_atoms(made, belief)
     problem = Problem(task.name, made.name, objects, tuple(init),
-                      And(tuple(_state_atoms(made, goal))))
-    step = int(select(store, "scene")[0][4])
-    return problem, problem_comments(model, variant, task, step=step, belief=belief, goal=goal)
+                      And(tuple(_state_atoms(made, facts.goal))))
+    return problem, problem_comments(model, variant, task, step=facts.step, belief=belief,
+                                     goal=facts.goal)
 
 
 def problem_comments(
@@ -126,10 +157,3 @@ def problem_comments(
         f"initial orientations (deg, l1..ln): {' '.join(str(r.degrees) for r in belief)}",
         f"goal orientations (deg, l1..ln): {' '.join(str(r.degrees) for r in goal)}",
     )
-
-
-def problem_text(store: Store, model: Model, variant: Variant, task: SceneTask,
-                 goal_node: NamedNode) -> str:
-    """The problem file of the belief and the goal in ``model`` and ``variant``."""
-    problem, comments = problem_parts(store, model, variant, task, goal_node)
-    return format_problem(problem, comments=comments)

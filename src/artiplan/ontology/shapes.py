@@ -3,7 +3,8 @@
 The shapes are SHACL-SPARQL constraints on ``ap:AcceptedPerception``: every row a
 constraint's SELECT returns for a focus node ``$this`` is one violation (SHACL 1.0, §5).
 They are run here with ``$this`` pre-bound to the one perception being checked, on the
-scene's own store, so that checking costs the same with 1 or 1,000 perceptions stored;
+scene's own store over the structure and that perception's graph only, so that checking
+costs the same with 1 or 1,000 perceptions stored;
 ``pyshacl`` validates the same file unchanged (the tests compare the two).
 """
 
@@ -16,7 +17,7 @@ from dataclasses import dataclass
 from pyoxigraph import Literal, NamedNode, RdfFormat, Store
 
 from artiplan.ontology import resources
-from artiplan.ontology.sparql import solutions
+from artiplan.ontology.sparql import STATIC, Graphs, solutions
 
 SH = "http://www.w3.org/ns/shacl#"
 _PLACEHOLDER = re.compile(r"\{[?$](\w+)\}")
@@ -74,11 +75,13 @@ def _text(term: object) -> str:
     return str(term)
 
 
-def violations(store: Store, focus: NamedNode) -> tuple[Violation, ...]:
-    """Every violation of the shapes by the perception ``focus`` in ``store``."""
+def violations(store: Store, focus: NamedNode, graphs: Graphs = STATIC,
+               ) -> tuple[Violation, ...]:
+    """Every violation of the shapes by the perception ``focus`` in ``store``, read from
+    ``graphs`` (the structure and the perception's own graph)."""
     found: list[Violation] = []
     for constraint in constraints():
-        for row in solutions(store, constraint.select, {"this": focus}):
+        for row in solutions(store, constraint.select, {"this": focus}, graphs):
             def fill(match: re.Match[str], row: object = row) -> str:
                 value = row[match.group(1)]  # type: ignore[index]
                 return "?" if value is None else _text(value)

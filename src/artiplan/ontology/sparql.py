@@ -15,11 +15,17 @@ import re
 from collections.abc import Mapping
 from typing import TypeVar
 
-from pyoxigraph import Literal, NamedNode, QuerySolutions, QueryTriples, Store
+from pyoxigraph import DefaultGraph, Literal, NamedNode, QuerySolutions, QueryTriples, Store
 
 from artiplan.errors import InternalError
 
 Term = NamedNode | Literal
+#: Which graphs a query reads as its default graph: the store's default graph (the TBox,
+#: the scene's structure and the goal) and the named graphs given (a perception's own, the
+#: belief's); None for the union of every graph (the history).
+Graphs = tuple[NamedNode | DefaultGraph, ...] | None
+#: The store's default graph alone.
+STATIC: Graphs = (DefaultGraph(),)
 
 
 @functools.cache
@@ -52,23 +58,28 @@ Answer = TypeVar("Answer", QuerySolutions, QueryTriples)
 
 
 def _answer(store: Store, query: str, bindings: Mapping[str, Term] | None,
-            kind: type[Answer]) -> Answer:
-    answer = store.query(bind(query, bindings))
+            kind: type[Answer], graphs: Graphs) -> Answer:
+    if graphs is None:
+        answer = store.query(bind(query, bindings), use_default_graph_as_union=True)
+    else:
+        answer = store.query(bind(query, bindings), default_graph=list(graphs))
     if not isinstance(answer, kind):
         raise InternalError(f"not a {kind.__name__} answer: {query[:60]!r}")
     return answer
 
 
 def solutions(store: Store, query: str, bindings: Mapping[str, Term] | None = None,
-              ) -> QuerySolutions:
-    """The solutions of the SELECT ``query``, ``$name`` pre-bound from ``bindings``."""
-    return _answer(store, query, bindings, QuerySolutions)
+              graphs: Graphs = STATIC) -> QuerySolutions:
+    """The solutions of the SELECT ``query`` over ``graphs``, ``$name`` pre-bound from
+    ``bindings``."""
+    return _answer(store, query, bindings, QuerySolutions, graphs)
 
 
 def construct(store: Store, query: str, bindings: Mapping[str, Term] | None = None,
-              ) -> QueryTriples:
-    """The triples of the CONSTRUCT ``query``, ``$name`` pre-bound from ``bindings``."""
-    return _answer(store, query, bindings, QueryTriples)
+              graphs: Graphs = STATIC) -> QueryTriples:
+    """The triples of the CONSTRUCT ``query`` over ``graphs``, ``$name`` pre-bound from
+    ``bindings``."""
+    return _answer(store, query, bindings, QueryTriples, graphs)
 
 
 def update(store: Store, query: str, bindings: Mapping[str, Term] | None = None) -> None:
@@ -76,4 +87,4 @@ def update(store: Store, query: str, bindings: Mapping[str, Term] | None = None)
     store.update(bind(query, bindings))
 
 
-__all__ = ["Term", "bind", "construct", "solutions", "update"]
+__all__ = ["STATIC", "Graphs", "Term", "bind", "construct", "solutions", "update"]

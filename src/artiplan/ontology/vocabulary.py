@@ -25,6 +25,11 @@ def scene(name: str) -> NamedNode:
     return NamedNode(SCENE + name)
 
 
+#: The named graph of the current belief (``rules/belief.ru`` keeps it): each link's
+#: believed bin and the perception it was believed from.
+BELIEF_GRAPH = NamedNode(SCENE + "belief")
+
+
 def integer(value: int) -> Literal:
     """An ``xsd:integer`` literal."""
     return Literal(str(value), datatype=NamedNode(XSD + "integer"))

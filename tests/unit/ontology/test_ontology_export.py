@@ -7,7 +7,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import pytest
-from pyoxigraph import RdfFormat
+from pyoxigraph import DefaultGraph, RdfFormat
 
 from artiplan.formulations import Model
 from artiplan.instances import Instance
@@ -49,8 +49,9 @@ def test_pyshacl_agrees_with_the_knowledge_base() -> None:
         perception = PerceptionInput(Source.TAGS,
                                      tuple(LinkReading(n, d) for n, d in readings))
         kb.store.extend(perception_quads(perception, 1))
-        run_rules(kb.store, node, resources.STATE_RULES[:1])
-        ours = {(v.constraint, v.link) for v in shapes.violations(kb.store, node)}
+        run_rules(kb.store, node, resources.STATE_RULES[:1], node)
+        found = shapes.violations(kb.store, node, (DefaultGraph(), node))
+        ours = {(v.constraint, v.link) for v in found}
         data = rdflib.Graph().parse(data=kb.export(RdfFormat.TURTLE), format="turtle")
         _, report, _ = pyshacl.validate(data, shacl_graph=shapes_graph, advanced=True)
         theirs = set()
