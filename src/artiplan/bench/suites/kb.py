@@ -5,7 +5,8 @@ knowledge base on disk (its journal ``fsync``-ed) with ``--histories`` perceptio
 accepted (default 0 and 1,000): the median and 95th percentile of accepting one more
 perception of every link (validate by the shapes + reason by the rules + store on disk +
 the belief update) over ``--repeats`` perceptions, and of generating the problem by SPARQL
-(both in-process, wall and CPU time, :func:`time.perf_counter` / ``process_time`` per
+(the first problem alone, and the next ones; both in-process, wall and CPU time,
+:func:`time.perf_counter` / ``process_time`` per
 call). The peer in the same run: the formulation writing the same problem from Python
 objects (``Formulation.problem_text``). Target: ≤ 100 ms per accepted perception at 50
 links with 1,000 stored (a 10 Hz perception stream).
@@ -70,6 +71,7 @@ class Cell:
     links: int
     history: int
     accept: Latency
+    first: Latency  # the first problem: the default graph's facts queried (then kept)
     problem: Latency
     formulation: Latency  # the peer: the same problem written from Python objects
 
@@ -101,6 +103,7 @@ def _cell(links: int, history: int, repeats: int, *, rng: random.Random, folder:
     for _ in range(history):
         perceive()
     accept = _latency(perceive, repeats)
+    first = _latency(kb.problem_text, 1)
     problem = _latency(kb.problem_text, max(3, repeats // 3))
     current = Instance(task.name, task.obj, grid, kb.belief(), task.goal, Model.CONDITIONAL)
     if kb.problem_text() != formulation(Model.CONDITIONAL).problem_text(current):
@@ -109,13 +112,14 @@ def _cell(links: int, history: int, repeats: int, *, rng: random.Random, folder:
                     max(3, repeats // 3))
     kb.close()
     path.unlink()
-    return Cell(links, history, accept, problem, peer)
+    return Cell(links, history, accept, first, problem, peer)
 
 
 def _row(c: Cell) -> str:
     return (
         f"{c.links:>5} {c.history:>7}  "
         f"{c.accept.median_ms:7.1f} / {c.accept.p95_ms:6.1f} ({c.accept.cpu_median_ms:5.1f})"
+        f"  {c.first.median_ms:7.1f} ({c.first.cpu_median_ms:6.1f})"
         f"  {c.problem.median_ms:7.1f} / {c.problem.p95_ms:6.1f} "
         f"({c.problem.cpu_median_ms:5.1f})  {c.formulation.median_ms:8.2f} "
         f"({c.formulation.cpu_median_ms:6.2f})  "
@@ -128,10 +132,12 @@ def report(cells: list[Cell]) -> str:
     lines = [
         "artiplan bench kb: the ontology knowledge base (conditional model, 90°, on disk)",
         "accept = validate (shapes) + reason (rules) + store (fsync) + belief update;",
-        "problem = the PDDL problem by SPARQL; peer = Formulation.problem_text (Python).",
+        "problem = the PDDL problem by SPARQL (first: the first one, which also queries the",
+        "default graph's facts, kept for the next); peer = Formulation.problem_text (Python).",
         "Wall ms median / p95 (CPU ms median), in-process; ratio = problem / peer, CPU.",
         "",
-        f"{'links':>5} {'history':>7}  {'accept':>22}  {'problem':>22}  {'peer':>18}  ratio",
+        f"{'links':>5} {'history':>7}  {'accept':>22}  {'first':>16}  {'problem':>22}  "
+        f"{'peer':>18}  ratio",
     ]
     lines += [_row(c) for c in cells]
     target = [c for c in cells if c.links == 50 and c.history == 1000]
