@@ -76,11 +76,16 @@ def add_parser(subparsers: Any) -> None:
 
 
 def _init(args: argparse.Namespace) -> int:
-    from artiplan.instances import load_instance
+    from artiplan.errors import InputError
+    from artiplan.instances import Instance, load_task
     from artiplan.ontology import SceneKB
 
     task = Path(args.task)
-    instance = load_instance(task / "instance.json" if task.is_dir() else task)
+    path = task / "instance.json" if task.is_dir() else task
+    instance = load_task(path)
+    if not isinstance(instance, Instance):
+        raise InputError(f"the {instance.model.value} model (3D) is not covered by the "
+                         "knowledge base: its orientations are planar", file=str(path))
     kb = SceneKB.create(instance, args.output, force=args.force)
     kb.close()
     print(f"wrote {args.output} ({instance.name}: {instance.obj.joints} links, "

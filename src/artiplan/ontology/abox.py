@@ -1,7 +1,7 @@
 """The scene's asserted facts (ABox) from artiplan's model objects: the object and its
-structure, the grid, the task, the goal. Only what is given is asserted here; what follows
-from it (connections, angle order, ``affected`` facts, bins, joint angles) the rules derive
-(``data/rules``)."""
+structure (joint kinds and limits included), the grid, the task, the goal. Only what is
+given is asserted here; what follows from it (connections, angle order, ``affected``
+facts, the bends a limit allows, bins, joint angles) the rules derive (``data/rules``)."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ from pyoxigraph import DefaultGraph, NamedNode, Quad
 
 from artiplan.formulations import Model, Variant
 from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.model.limits import BendLimits
 from artiplan.ontology.vocabulary import RDF_TYPE, ap, decimal, integer, scene, string
 
 OBJECT = scene("object")
@@ -25,8 +26,10 @@ def scene_quads(
     *,
     name: str,
     seed: int | None,
+    limits: BendLimits | None = None,
 ) -> list[Quad]:
-    """The scene, its object (links, joints, lengths, base) and its grid of angles."""
+    """The scene, its object (links, joints, lengths, base, joint kinds and ``limits``) and
+    its grid of angles."""
     quads = [
         Quad(SCENE_NODE, RDF_TYPE, ap("Scene")),
         Quad(SCENE_NODE, ap("object"), OBJECT),
@@ -65,7 +68,11 @@ def scene_quads(
             Quad(node, ap("pddlName"), string(joint)),
             Quad(node, ap("upstreamLink"), scene(f"l{i - 1}")),
             Quad(node, ap("downstreamLink"), scene(f"l{i}")),
+            # The PDDL models' joints keep their angle while a neighbour turns.
+            Quad(node, ap("jointKind"), ap("Stiff")),
         ]
+    if limits is not None:
+        quads += _limit_quads(limits)
     for k in range(grid.size):
         node = scene(grid.angle_name(k))
         quads += [
@@ -75,6 +82,21 @@ def scene_quads(
             Quad(node, ap("degrees"), integer(grid.degrees(k))),
             Quad(node, ap("pddlName"), string(grid.angle_name(k))),
         ]
+    return quads
+
+
+def _limit_quads(limits: BendLimits) -> list[Quad]:
+    quads = [Quad(SCENE_NODE, ap("limitPreset"), string(limits.preset))]
+    if limits.encoding is not None:
+        quads.append(Quad(SCENE_NODE, ap("limitEncoding"), string(limits.encoding)))
+    for i, degrees in enumerate(limits.degrees(), start=1):
+        if degrees is not None:
+            limit = scene(f"limit-j{i}")
+            quads += [
+                Quad(scene(f"j{i}"), ap("limit"), limit),
+                Quad(limit, RDF_TYPE, ap("JointLimit")),
+                Quad(limit, ap("maxBendDeg"), integer(degrees)),
+            ]
     return quads
 
 

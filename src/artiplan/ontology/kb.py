@@ -92,7 +92,7 @@ class SceneKB:
         self._present = self._fresh(store.quads_for_pattern(None, None, None, BELIEF_GRAPH))
         self._belief_stored = True  # whether store's belief graph is the present's
         self._facts: problem.SceneFacts | None = None
-        self._affected: dict[Variant, tuple[tuple[str, ...], ...]] = {}
+        self._model_facts: dict[tuple[Model, Variant], problem.ModelFacts] = {}
         self._writer = writer
         self._sequence = sequence  # the next perception's number
         # Expected states are numbered across the file's life: a reopened file goes on.
@@ -121,12 +121,10 @@ class SceneKB:
     ) -> SceneKB:
         """A knowledge base for ``instance``: its object, grid and goal, and its initial
         configuration as perception 0 (from ``source``); in memory, or written to ``path``."""
-        if instance.limits is not None:
-            raise InputError("tasks with joint limits are not covered by the knowledge base "
-                             "(docs/ontology.md)")
+        _check_covered(instance)
         store = _new_store()
         quads = abox.scene_quads(instance.obj, instance.grid, instance.model, instance.variant,
-                                 name=instance.name, seed=instance.seed)
+                                 name=instance.name, seed=instance.seed, limits=instance.limits)
         quads += [Quad(abox.OBJECT, ap("goal"), abox.GOAL),
                   *abox.state_quads("goal", "Goal", instance.goal)]
         store.extend(quads)
@@ -295,15 +293,12 @@ class SceneKB:
         SPARQL (:mod:`~artiplan.ontology.problem`); the task's own model and variant by
         default, and its name."""
         task = self.task if name is None else problem.SceneTask(name, self.task.seed)
-        model, variant = model or self.model, variant or self.variant
-        affected: tuple[tuple[str, ...], ...] = ()
-        if model is Model.CONDITIONAL:
-            if variant not in self._affected:
-                self._affected[variant] = problem.affected_rows(self.store, variant)
-            affected = self._affected[variant]
+        key = (model or self.model, variant or self.variant)
+        facts = self._scene_facts()
+        if key not in self._model_facts:
+            self._model_facts[key] = problem.model_facts(self.store, facts, *key)
         belief = problem.state_rows(problem.select(self._present, "belief", graphs=BELIEVED))
-        return problem.problem_parts(self._scene_facts(), affected, belief, model, variant,
-                                     task)
+        return problem.problem_parts(facts, self._model_facts[key], belief, task)
 
     def problem_text(self, model: Model | None = None, variant: Variant | None = None,
                      name: str | None = None) -> str:
@@ -373,6 +368,15 @@ class SceneKB:
         triples = dict.fromkeys(quad.triple for quad in self.store)
         data = serialize(triples, format=rdf_format, prefixes=_PREFIXES)
         return data if isinstance(data, bytes) else b""
+
+
+def _check_covered(instance: Instance) -> None:
+    """Refuse joint limits in an encoding the knowledge base's queries do not write (a
+    planar :class:`Instance` has no 3D model: ``kb init`` refuses those)."""
+    encoding = None if instance.limits is None else instance.limits.encoding
+    if encoding is not None and encoding not in problem.COVERED_ENCODINGS:
+        raise InputError(f"joint-limit encoding {encoding!r} is not covered by the knowledge "
+                         f"base (covered: {', '.join(problem.COVERED_ENCODINGS)})")
 
 
 def _object_name(store: Store) -> str:

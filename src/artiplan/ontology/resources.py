@@ -19,6 +19,7 @@ STRUCTURE_RULES = (
     "rules/structure/01-connected.rq",
     "rules/structure/02-angle-before.rq",
     "rules/structure/03-affected.rq",
+    "rules/structure/04-allowed-bends.rq",
 )
 #: The update run on every accepted perception: the belief follows it.
 BELIEF_RULE = "rules/belief.ru"
