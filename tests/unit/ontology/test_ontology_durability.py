@@ -98,6 +98,7 @@ def test_a_torn_last_update_is_ignored_then_overwritten(tmp_path: Path) -> None:
         (lambda data: data.replace(b"scene#l3", b"scene#l4", 1), "checksum"),
         (lambda data: b"# something else\n" + data, "no header"),
         (lambda data: data.replace(b"# commit 0", b"# commit 7"), "update 7"),
+        (lambda data: data.replace(b"format 2", b"format 1", 1), "format 1"),
     ],
 )
 def test_a_corrupted_file_is_refused_with_one_line_and_left_alone(
@@ -133,3 +134,5 @@ def test_a_reopened_file_goes_on_numbering_expectations(tmp_path: Path) -> None:
     assert first != second
     assert [d.link for d in kb.deviations(second)] == ["l1"]
     assert len(kb.deviations(first)) == 5
+    # Each perception is its own named graph in the file (N-Quads), its derived facts too.
+    assert b"<http://artiplan.org/scene#perception-0> .\n" in path.read_bytes()
