@@ -5,12 +5,15 @@ facts, the bends a limit allows, bins, joint angles) the rules derive (``data/ru
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 from pyoxigraph import DefaultGraph, NamedNode, Quad
 
 from artiplan.formulations import Model, Variant
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.model.limits import BendLimits
 from artiplan.ontology.vocabulary import RDF_TYPE, ap, decimal, integer, scene, string
+from artiplan.plan import PlanStep
 
 OBJECT = scene("object")
 SCENE_NODE = scene("scene")
@@ -121,3 +124,29 @@ def state_quads(node_name: str, kind: str, configuration: Configuration,
             Quad(o, ap("valueDeg"), decimal(degrees), g),
         ]
     return quads
+
+
+def plan_quads(name: str, steps: Iterable[PlanStep]) -> tuple[NamedNode, list[Quad]]:
+    """A plan found for the problem ``name``, in its own graph: its steps in order, each the
+    manipulation it performs (the joint, the turned and the held link, the direction); the
+    plan's node and quads."""
+    plan = scene(f"plan-{name}")
+    quads = [Quad(plan, RDF_TYPE, ap("Plan"), plan),
+             Quad(plan, ap("pddlName"), string(name), plan)]
+    for k, step in enumerate(steps):
+        node, action = scene(f"plan-{name}-step{k}"), scene(f"plan-{name}-action{k}")
+        turned, held, joint = step.args[:3]
+        direction = "Increase" if step.action == "increase-angle" else "Decrease"
+        quads += [Quad(s, p, o, plan) for s, p, o in (
+            (plan, ap("hasStep"), node),
+            (node, RDF_TYPE, ap("PlanStep")),
+            (node, ap("stepIndex"), integer(k)),
+            (node, ap("performs"), action),
+            (action, RDF_TYPE, ap("Manipulation")),
+            (action, ap("pddlAction"), string(str(step))),
+            (action, ap("aboutJoint"), scene(joint)),
+            (action, ap("turnedLink"), scene(turned)),
+            (action, ap("heldLink"), scene(held)),
+            (action, ap("direction"), ap(direction)),
+        )]
+    return plan, quads

@@ -65,7 +65,6 @@ from artiplan.ontology.vocabulary import (
     SCENE,
     Source,
     ap,
-    integer,
     scene,
     string,
 )
@@ -328,27 +327,9 @@ class SceneKB:
         """Record a plan found for the problem ``name``: its steps in order, each the
         manipulation it performs (the joint, the turned and the held link, the
         direction); the plan's node."""
-        plan = scene(f"plan-{name}")
-        quads = [Quad(plan, RDF_TYPE, ap("Plan"), plan),
-                 Quad(plan, ap("pddlName"), string(name), plan)]
-        for k, step in enumerate(steps):
-            node, action = scene(f"plan-{name}-step{k}"), scene(f"plan-{name}-action{k}")
-            turned, held, joint = step.args[:3]
-            direction = "Increase" if step.action == "increase-angle" else "Decrease"
-            quads += [Quad(s, p, o, plan) for s, p, o in (
-                (plan, ap("hasStep"), node),
-                (node, RDF_TYPE, ap("PlanStep")),
-                (node, ap("stepIndex"), integer(k)),
-                (node, ap("performs"), action),
-                (action, RDF_TYPE, ap("Manipulation")),
-                (action, ap("pddlAction"), string(str(step))),
-                (action, ap("aboutJoint"), scene(joint)),
-                (action, ap("turnedLink"), scene(turned)),
-                (action, ap("heldLink"), scene(held)),
-                (action, ap("direction"), ap(direction)),
-            )]
-        self.store.extend(quads)
+        plan, quads = abox.plan_quads(name, steps)
         self._persist(quads)
+        self.store.extend(quads)
         return plan
 
     def deviations(self, expected: NamedNode) -> tuple[Deviation, ...]:
