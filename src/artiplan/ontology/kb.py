@@ -188,11 +188,12 @@ class SceneKB:
         quads = perception_quads(perception, self._sequence)
         present = self._fresh(
             self._present.quads_for_pattern(None, None, None, BELIEF_GRAPH), quads)
-        quads += run_rules(present, node, resources.STATE_RULES[:1], node)
+        if perception.joints:
+            quads += run_rules(present, node, (resources.JOINT_ANGLE_RULE,), node)
         found = shapes.violations(present, node, graphs=(DefaultGraph(), node))
         if found:
             return [], found, present
-        quads += run_rules(present, node, resources.STATE_RULES[1:], node)
+        quads += run_rules(present, node, resources.STATE_RULES, node)
         return quads, (), present
 
     def perceive(self, perception: PerceptionInput) -> PerceptionResult:

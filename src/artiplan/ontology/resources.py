@@ -6,10 +6,12 @@ from __future__ import annotations
 import functools
 from importlib import resources
 
+#: The rule run first on a state given as joint angles (a perception of ``joints``): the
+#: orientations, by forward kinematics. A state given as orientations has nothing for it.
+JOINT_ANGLE_RULE = "rules/state/00-orientations-from-joint-angles.rq"
 #: The rules run on every new state (a perception, the goal, an expected effect), in order:
 #: each may use what the ones before derived.
 STATE_RULES = (
-    "rules/state/00-orientations-from-joint-angles.rq",
     "rules/state/01-bins.rq",
     "rules/state/02-joint-angles.rq",
     "rules/state/03-first-joint-angle.rq",

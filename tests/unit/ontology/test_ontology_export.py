@@ -49,7 +49,7 @@ def test_pyshacl_agrees_with_the_knowledge_base() -> None:
         perception = PerceptionInput(Source.TAGS,
                                      tuple(LinkReading(n, d) for n, d in readings))
         kb.store.extend(perception_quads(perception, 1))
-        run_rules(kb.store, node, resources.STATE_RULES[:1], node)
+        run_rules(kb.store, node, (resources.JOINT_ANGLE_RULE,), node)
         found = shapes.violations(kb.store, node, (DefaultGraph(), node))
         ours = {(v.constraint, v.link) for v in found}
         data = rdflib.Graph().parse(data=kb.export(RdfFormat.TURTLE), format="turtle")
