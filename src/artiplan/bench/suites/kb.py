@@ -14,6 +14,7 @@ links with 1,000 stored (a 10 Hz perception stream).
 
 from __future__ import annotations
 
+import functools
 import random
 import statistics
 import tempfile
@@ -21,10 +22,14 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TextIO
+from typing import TYPE_CHECKING, TextIO
 
 from artiplan import values
 from artiplan.bench.options import int_list, option
+
+if TYPE_CHECKING:
+    from artiplan.instances import Instance
+    from artiplan.ontology import SceneKB
 
 TARGET_MS = 100.0
 
@@ -52,16 +57,23 @@ class Latency:
     cpu_median_ms: float
 
 
-def _latency(function: Callable[[], object], repeats: int) -> Latency:
-    walls, cpus = [], []
+def _latencies(functions: list[Callable[[], object]], repeats: int) -> list[Latency]:
+    """Each function's latency, timed in turn (one call of each per round): the cells of
+    one chain length are measured under the same load, so their ratio is the history's."""
+    walls: list[list[float]] = [[] for _ in functions]
+    cpus: list[list[float]] = [[] for _ in functions]
     for _ in range(max(1, repeats)):
-        wall, cpu = time.perf_counter(), time.process_time()
-        function()
-        cpus.append(1000 * (time.process_time() - cpu))
-        walls.append(1000 * (time.perf_counter() - wall))
-    ordered = sorted(walls)
-    p95 = ordered[min(len(ordered) - 1, round(0.95 * (len(ordered) - 1)))]
-    return Latency(statistics.median(walls), p95, statistics.median(cpus))
+        for k, function in enumerate(functions):
+            wall, cpu = time.perf_counter(), time.process_time()
+            function()
+            cpus[k].append(1000 * (time.process_time() - cpu))
+            walls[k].append(1000 * (time.perf_counter() - wall))
+    out = []
+    for wall_ms, cpu_ms in zip(walls, cpus, strict=True):
+        ordered = sorted(wall_ms)
+        p95 = ordered[min(len(ordered) - 1, round(0.95 * (len(ordered) - 1)))]
+        out.append(Latency(statistics.median(wall_ms), p95, statistics.median(cpu_ms)))
+    return out
 
 
 @dataclass(frozen=True, slots=True)
@@ -74,11 +86,21 @@ class Cell:
     first: Latency  # the first problem: the default graph's facts queried (then kept)
     problem: Latency
     formulation: Latency  # the peer: the same problem written from Python objects
+    growth: float  # accept CPU / that of the chain's first history, timed in turn
 
 
-def _cell(links: int, history: int, repeats: int, *, rng: random.Random, folder: Path,
-          log: TextIO) -> Cell:
-    from artiplan.formulations import Model, formulation
+@dataclass(frozen=True, slots=True)
+class _Subject:
+    """A filled knowledge base of one cell, and how to feed it a perception."""
+
+    kb: SceneKB
+    perceive: Callable[[], None]
+    current: Callable[[], Instance]
+
+
+def _subject(links: int, history: int, *, rng: random.Random, folder: Path, log: TextIO
+             ) -> _Subject:
+    from artiplan.formulations import Model
     from artiplan.instances import Instance
     from artiplan.model import ArticulatedObject, Configuration, Grid
     from artiplan.ontology import LinkReading, PerceptionInput, SceneKB, Source
@@ -90,8 +112,7 @@ def _cell(links: int, history: int, repeats: int, *, rng: random.Random, folder:
 
     task = Instance(f"bench-{links}", ArticulatedObject.uniform(links), grid,
                     configuration(), configuration(), Model.CONDITIONAL)
-    path = folder / f"kb-{links}-{history}.kb"
-    kb = SceneKB.create(task, path)
+    kb = SceneKB.create(task, folder / f"kb-{links}-{history}.kb")
 
     def perceive() -> None:
         readings = tuple(LinkReading(f"l{i}", round(rng.uniform(0, 359.9), 2), 0.9)
@@ -102,17 +123,29 @@ def _cell(links: int, history: int, repeats: int, *, rng: random.Random, folder:
     log.write(f"bench kb: {links} links, filling {history} perceptions\n")
     for _ in range(history):
         perceive()
-    accept = _latency(perceive, repeats)
-    first = _latency(kb.problem_text, 1)
-    problem = _latency(kb.problem_text, max(3, repeats // 3))
-    current = Instance(task.name, task.obj, grid, kb.belief(), task.goal, Model.CONDITIONAL)
-    if kb.problem_text() != formulation(Model.CONDITIONAL).problem_text(current):
-        raise RuntimeError("the problem by SPARQL differs from the formulation's")
-    peer = _latency(lambda: formulation(Model.CONDITIONAL).problem_text(current),
-                    max(3, repeats // 3))
-    kb.close()
-    path.unlink()
-    return Cell(links, history, accept, first, problem, peer)
+    return _Subject(kb, perceive, lambda: Instance(task.name, task.obj, grid, kb.belief(),
+                                                   task.goal, Model.CONDITIONAL))
+
+
+def _cells(links: int, histories: tuple[int, ...], repeats: int, *, rng: random.Random,
+           folder: Path, log: TextIO) -> list[Cell]:
+    from artiplan.formulations import Model, formulation
+
+    subjects = [_subject(links, h, rng=rng, folder=folder, log=log) for h in histories]
+    accept = _latencies([s.perceive for s in subjects], repeats)
+    first = _latencies([s.kb.problem_text for s in subjects], 1)
+    problem = _latencies([s.kb.problem_text for s in subjects], max(3, repeats // 3))
+    made = formulation(Model.CONDITIONAL)
+    currents = [s.current() for s in subjects]
+    for subject, current in zip(subjects, currents, strict=True):
+        if subject.kb.problem_text() != made.problem_text(current):
+            raise RuntimeError("the problem by SPARQL differs from the formulation's")
+        subject.kb.close()
+    peer = _latencies([functools.partial(made.problem_text, c) for c in currents],
+                      max(3, repeats // 3))
+    base = max(accept[0].cpu_median_ms, 1e-6)
+    return [Cell(links, h, a, f, p, q, a.cpu_median_ms / base)
+            for h, a, f, p, q in zip(histories, accept, first, problem, peer, strict=True)]
 
 
 def _row(c: Cell) -> str:
@@ -124,6 +157,7 @@ def _row(c: Cell) -> str:
         f"({c.problem.cpu_median_ms:5.1f})  {c.formulation.median_ms:8.2f} "
         f"({c.formulation.cpu_median_ms:6.2f})  "
         f"{c.problem.cpu_median_ms / max(c.formulation.cpu_median_ms, 1e-6):6.1f}x"
+        f"  {c.growth:6.2f}x"
     )
 
 
@@ -134,10 +168,12 @@ def report(cells: list[Cell]) -> str:
         "accept = validate (shapes) + reason (rules) + store (fsync) + belief update;",
         "problem = the PDDL problem by SPARQL (first: the first one, which also queries the",
         "default graph's facts, kept for the next); peer = Formulation.problem_text (Python).",
-        "Wall ms median / p95 (CPU ms median), in-process; ratio = problem / peer, CPU.",
+        "Wall ms median / p95 (CPU ms median), in-process; ratio = problem / peer, CPU;",
+        "growth = accept CPU / that of the same chain's first history (the cells of one",
+        "chain length are timed in turn, one call of each per round).",
         "",
         f"{'links':>5} {'history':>7}  {'accept':>22}  {'first':>16}  {'problem':>22}  "
-        f"{'peer':>18}  ratio",
+        f"{'peer':>18}  ratio  growth",
     ]
     lines += [_row(c) for c in cells]
     target = [c for c in cells if c.links == 50 and c.history == 1000]
@@ -160,10 +196,10 @@ def run(options: KbOptions, log: TextIO) -> str:
     cells: list[Cell] = []
     with tempfile.TemporaryDirectory(prefix="artiplan-bench-kb-") as tmp:
         for links in options.links:
-            for history in options.histories:
-                cells.append(_cell(links, history, options.repeats, rng=rng,
-                                   folder=Path(tmp), log=log))
-                log.write(f"bench kb: {_row(cells[-1])}\n")  # a long run's rows as they come
+            cells += _cells(links, options.histories, options.repeats, rng=rng,
+                            folder=Path(tmp), log=log)
+            for cell in cells[-len(options.histories):]:
+                log.write(f"bench kb: {_row(cell)}\n")  # a long run's rows as they come
     text = report(cells)
     if options.output is not None:
         write_output(options.output, text)
