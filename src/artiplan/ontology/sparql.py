@@ -6,6 +6,10 @@ constant it is bound to, so every pattern that names it is an index lookup — n
 (OPTIONAL, UNION, EXISTS, sub-queries) included. Bound to a join after the fact, a rule on
 one perception would scan every perception of the history. A ``$name`` in a SELECT's
 projection or a GROUP BY is dropped first (SHACL requires ``$this`` projected).
+
+Each query reads the graphs it is given as its default graph (:data:`Graphs`): the store's
+default graph alone unless told, a perception's own graph with it, or the union of all
+(the history).
 """
 
 from __future__ import annotations
