@@ -30,9 +30,11 @@ def scene_quads(
     name: str,
     seed: int | None,
     limits: BendLimits | None = None,
+    joint_kind: str | None = None,
 ) -> list[Quad]:
-    """The scene, its object (links, joints, lengths, base, joint kinds and ``limits``) and
-    its grid of angles."""
+    """The scene, its object (links, joints, lengths, base, ``limits``, and each joint's
+    kind, ``"stiff"`` or ``"loose"``, when the object's maker says; a task file does not)
+    and its grid of angles."""
     quads = [
         Quad(SCENE_NODE, RDF_TYPE, ap("Scene")),
         Quad(SCENE_NODE, ap("object"), OBJECT),
@@ -71,9 +73,9 @@ def scene_quads(
             Quad(node, ap("pddlName"), string(joint)),
             Quad(node, ap("upstreamLink"), scene(f"l{i - 1}")),
             Quad(node, ap("downstreamLink"), scene(f"l{i}")),
-            # The PDDL models' joints keep their angle while a neighbour turns.
-            Quad(node, ap("jointKind"), ap("Stiff")),
         ]
+        if joint_kind is not None:
+            quads.append(Quad(node, ap("jointKind"), ap(joint_kind.capitalize())))
     if limits is not None:
         quads += _limit_quads(limits)
     for k in range(grid.size):

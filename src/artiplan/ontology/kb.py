@@ -117,13 +117,18 @@ class SceneKB:
         *,
         source: Source = Source.TASK,
         force: bool = False,
+        joint_kind: str | None = None,
     ) -> SceneKB:
-        """A knowledge base for ``instance``: its object, grid and goal, and its initial
+        """A knowledge base for ``instance``: its object (its joints of ``joint_kind``,
+        ``"stiff"`` or ``"loose"``, when known), grid and goal, and its initial
         configuration as perception 0 (from ``source``); in memory, or written to ``path``."""
+        if joint_kind not in (None, "stiff", "loose"):
+            raise InputError(f"unknown joint kind {joint_kind!r} (stiff or loose)")
         _check_covered(instance)
         store = _new_store()
         quads = abox.scene_quads(instance.obj, instance.grid, instance.model, instance.variant,
-                                 name=instance.name, seed=instance.seed, limits=instance.limits)
+                                 name=instance.name, seed=instance.seed, limits=instance.limits,
+                                 joint_kind=joint_kind)
         quads += [Quad(abox.OBJECT, ap("goal"), abox.GOAL),
                   *abox.state_quads("goal", "Goal", instance.goal)]
         store.extend(quads)

@@ -41,7 +41,8 @@ from artiplan.plan import PlanStep
 
 class KnowledgeBase:
     """The belief and the goal of one object in one formulation, held in an ontology
-    (:attr:`scene`); ``belief`` is set by the loop after each perception."""
+    (:attr:`scene`); ``belief`` is set by the loop after each perception. ``joint_kind``
+    (``"stiff"`` or ``"loose"``, the preset's) is stated in the ontology when given."""
 
     def __init__(  # noqa: PLR0917 - the loop's and the ROS session's positional calls
         self,
@@ -53,6 +54,7 @@ class KnowledgeBase:
         variant: Variant = Variant.EXACT,
         *,
         source: Source = Source.LOOP,
+        joint_kind: str | None = None,
     ) -> None:
         self.obj, self.grid, self.model, self.variant = obj, grid, model, variant
         self.goal = goal
@@ -63,7 +65,7 @@ class KnowledgeBase:
         self._simulator: Any = None  # built once: the objects never change
         self._expected: Any = None  # the last expected state's node in the ontology
         first = Instance(f"robot-{model.value}-000", obj, grid, belief, goal, model, variant)
-        self.scene = SceneKB.create(first, source=source)
+        self.scene = SceneKB.create(first, source=source, joint_kind=joint_kind)
 
     @property
     def belief(self) -> Configuration:

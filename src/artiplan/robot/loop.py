@@ -341,7 +341,8 @@ class RobotLoop:
             self.frames.append(self.backend.snapshot("initial configuration"))
         self.percept = self._perceive(None)
         self._note(PerceiveEvent("initial", start, self.percept))
-        kb = KnowledgeBase(self.obj, self.grid, config.model, goal, self.percept.configuration)
+        kb = KnowledgeBase(self.obj, self.grid, config.model, goal, self.percept.configuration,
+                           joint_kind=config.preset.kind.value)
         planned = self._plan(kb)
         while not isinstance(planned, Ending):
             if kb.at_goal and self.tolerance.met(self.percept.orientations, goal):

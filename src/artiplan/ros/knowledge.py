@@ -133,11 +133,13 @@ class KnowledgeNode(make_base()):  # type: ignore[misc]
         from rclpy.lifecycle import TransitionCallbackReturn
 
         s = self.settings
-        obj, grid = preset(s.preset).object(), Grid(s.step)
+        chosen = preset(s.preset)
+        obj, grid = chosen.object(), Grid(s.step)
         # The task's goal, drawn as the world drew its task (the same seed).
         initial, goal = lying_task(obj, grid, random.Random(s.seed))
         self.scene = SceneKnowledge(KnowledgeBase(obj, grid, Model.parse(s.model), goal,
-                                                  initial, source=Source.TASK))
+                                                  initial, source=Source.TASK,
+                                                  joint_kind=chosen.kind.value))
         g = callback_group()
         self.create_subscription(ObjectState, topic("object_state"), self._on_state, 50,
                                  callback_group=g)

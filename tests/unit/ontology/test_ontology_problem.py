@@ -77,11 +77,14 @@ def test_joint_limits_are_in_the_abox() -> None:
     task = Instance("limited", ArticulatedObject((0.2, 0.2)), grid,
                     Configuration((0, 0), grid), Configuration((1, 2), grid), Model.BASIC,
                     limits=limits)
-    kb = SceneKB.create(task)
+    kb = SceneKB.create(task, joint_kind="loose")
     rows = kb.query("SELECT ?joint ?kind ?deg WHERE { ?j ap:pddlName ?joint ; "
                     "ap:jointKind/rdfs:label ?kind . OPTIONAL { ?j ap:limit/ap:maxBendDeg ?deg }"
                     " } ORDER BY ?joint").rows
-    assert rows == (("j1", "stiff", None), ("j2", "stiff", 90))
+    assert rows == (("j1", "loose", None), ("j2", "loose", 90))
+    # A task file does not say how its joints behave: the ontology states no kind then.
+    unknown = SceneKB.create(task).query("SELECT ?j WHERE { ?j ap:jointKind ?kind }").rows
+    assert unknown == ()
     allowed = kb.query("SELECT ?a WHERE { scene:j2 ap:allowsBend/ap:pddlName ?a } "
                        "ORDER BY ?a").rows
     assert allowed == (("d0",), ("d270",), ("d90",))
