@@ -31,6 +31,14 @@ def test_problems_come_from_the_ontology_and_match_the_formulation(model: Model)
         kb.texts(other)
 
 
+def test_the_loop_states_its_preset_s_joint_kind() -> None:
+    kb = KnowledgeBase(OBJ, GRID, Model.BASIC, Configuration((1, 1, 1), GRID),
+                       Configuration((0, 0, 0), GRID), joint_kind="loose")
+    rows = kb.scene.query("SELECT ?j ?kind WHERE { ?x ap:pddlName ?j ; "
+                          "ap:jointKind/rdfs:label ?kind } ORDER BY ?j").rows
+    assert rows == (("j1", "loose"), ("j2", "loose"), ("j3", "loose"))
+
+
 def test_excluded_steps_are_forbidden_in_the_problem() -> None:
     kb = KnowledgeBase(OBJ, GRID, Model.CONDITIONAL, Configuration((1, 1, 1), GRID),
                        Configuration((0, 0, 0), GRID))
