@@ -114,61 +114,80 @@ class RelaxedGraph:
         An action's cost is its own plus the sum (``additive``, h_add) or the maximum
         (h_max) of its precondition nodes' costs. It stops once every goal fact is settled:
         the supporters of everything a relaxed plan for the goal uses are final by then.
+        The queue holds one bucket per cost, popped last in, first out, as Fast Downward's
+        bucket queue: which of several equally cheap supporters a fact gets follows from
+        that order (the first to reach it wins), and so do h_FF's relaxed plan and its
+        helpful actions.
         """
         value = [INF] * self.nnodes
         support = [-1] * self.nnodes
         costs, effects = self.cost, self.eff
-        heap: list[tuple[int, int]] = []
-        for f in bits(state):
-            value[f] = 0
-            heap.append((0, f))
-        for bit, node in self.negated:
-            if not state & bit:
-                value[node] = 0
-                heap.append((0, node))
+        buckets: dict[int, list[int]] = {}
         for j in self.free:
             c = costs[j]
             for node in effects[j]:
                 if c < value[node]:
                     value[node] = c
                     support[node] = j
-                    heap.append((c, node))
-        heapq.heapify(heap)
+                    buckets.setdefault(c, []).append(node)
+        zero = buckets.setdefault(0, [])
+        for f in bits(state):
+            if value[f]:
+                value[f] = 0
+                support[f] = -1
+                zero.append(f)
+        for bit, node in self.negated:
+            if not state & bit and value[node]:
+                value[node] = 0
+                support[node] = -1
+                zero.append(node)
         if self.goal:
-            self._settle(heap, value, support, additive)
+            self._settle(buckets, value, support, additive)
         return value, support
 
-    def _settle(self, heap: list[tuple[int, int]], value: list[int], support: list[int],
+    def _settle(self, buckets: dict[int, list[int]], value: list[int], support: list[int],
                 additive: bool) -> None:
-        """The Dijkstra loop of :meth:`explore` (the hot path: everything local)."""
+        """The Dijkstra loop of :meth:`explore` (the hot path: everything local, one
+        counter update per precondition edge; an action's cost is summed once, when its
+        last precondition is settled, from the final costs of its preconditions)."""
         remaining = self.precount[:]
-        acc = [0] * len(self.pre)
-        costs, effects, trigger, is_goal = self.cost, self.eff, self.trigger, self.is_goal
-        done = bytearray(self.nnodes)
+        costs, effects, trigger, is_goal, pre = (
+            self.cost, self.eff, self.trigger, self.is_goal, self.pre)
         goal_left = len(self.goal_set)
-        pop, push = heapq.heappop, heapq.heappush
-        while heap:
-            v, node = pop(heap)
-            if done[node]:
-                continue
-            done[node] = 1
-            if is_goal[node]:
-                goal_left -= 1
-                if not goal_left:
-                    return
-            for j in trigger[node]:
-                # Settled in order, so v is the largest precondition cost so far: h_max's.
-                a = acc[j] + v if additive else v
-                acc[j] = a
-                left = remaining[j] - 1
-                remaining[j] = left
-                if not left:
-                    c = a + costs[j]
+        keys = sorted(buckets)
+        pop_key, push_key = heapq.heappop, heapq.heappush
+        get = value.__getitem__
+        while keys:
+            v = keys[0]
+            bucket = buckets[v]
+            while bucket:
+                node = bucket.pop()
+                if value[node] < v:
+                    continue  # reached more cheaply since: settled from that bucket
+                if is_goal[node]:
+                    goal_left -= 1
+                    if not goal_left:
+                        return
+                for j in trigger[node]:
+                    left = remaining[j] - 1
+                    remaining[j] = left
+                    if left:
+                        continue
+                    # Settled in order, so v is the largest precondition cost: h_max's.
+                    c = (sum(map(get, pre[j])) if additive else v) + costs[j]
                     for target in effects[j]:
                         if c < value[target]:
                             value[target] = c
                             support[target] = j
-                            push(heap, (c, target))
+                            if c == v:
+                                bucket.append(target)
+                            elif c in buckets:
+                                buckets[c].append(target)
+                            else:
+                                buckets[c] = [target]
+                                push_key(keys, c)
+            pop_key(keys)
+            del buckets[v]
 
 
 class HMax(NoPreferredOperators):
