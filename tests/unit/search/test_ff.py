@@ -55,3 +55,23 @@ def test_conditional_effects_reach_the_operator_that_owns_them() -> None:
     preferred = h.preferred(task.init)
     assert preferred
     assert all(task.operators[i].pre & task.init == task.operators[i].pre for i in preferred)
+
+
+EITHER = """
+(define (domain either) (:requirements :strips)
+  (:predicates (a) (b) (g))
+  (:action from-a :parameters () :precondition (a) :effect (g))
+  (:action from-b :parameters () :precondition (b) :effect (g))
+  (:action drop :parameters () :precondition (g) :effect (and (not (a)) (not (b)))))
+"""
+
+
+def test_equally_cheap_supporters_go_to_the_last_fact_queued() -> None:
+    # Fast Downward's bucket queue pops the last fact pushed first, and a fact keeps the
+    # first supporter that reaches it at its cost: here the true fact of the higher index.
+    task = text_task(EITHER, "(define (problem p) (:domain either) (:init (a) (b)) (:goal (g)))")
+    h = HFF(task)
+    assert h(task.init) == 1
+    (chosen,) = h.preferred(task.init)
+    last = max(range(len(task.facts)), key=lambda i: (task.init >> i & 1, i))
+    assert task.operators[chosen].pre == 1 << last
