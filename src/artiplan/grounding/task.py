@@ -193,12 +193,6 @@ class SuccessorGenerator:
         self._by_fact = {k: tuple(v) for k, v in by_fact.items()}
         self._mask = sum(1 << k for k in self._by_fact)
         self._always = tuple(always)
-        # The hot loop of :meth:`applicable` reads (pre, neg, operator) triples, not three
-        # attribute lookups per candidate; the key fact is dropped from the checked mask.
-        self._checks: list[tuple[tuple[int, int, Operator], ...]] = [()] * (
-            self._mask.bit_length())
-        for k, ops in self._by_fact.items():
-            self._checks[k] = tuple((op.pre & ~(1 << k), op.neg, op) for op in ops)
 
     def applicable_through(self, state: int, facts: int) -> Iterator[Operator]:
         """Applicable operators indexed by a true fact in ``facts``, lazily, lowest fact first."""
@@ -215,12 +209,11 @@ class SuccessorGenerator:
         """Every operator applicable in ``state``, in a fixed order."""
         result = [op for op in self._always if not state & op.neg]
         hits = state & self._mask
-        checks = self._checks
-        append = result.append
+        by_fact = self._by_fact
         while hits:
             bit = hits & -hits
             hits ^= bit
-            for pre, neg, op in checks[bit.bit_length() - 1]:
-                if state & pre == pre and not state & neg:
-                    append(op)
+            for op in by_fact[bit.bit_length() - 1]:
+                if state & op.pre == op.pre and not state & op.neg:
+                    result.append(op)
         return result

@@ -130,33 +130,36 @@ class RelaxedGraph:
                     value[node] = c
                     support[node] = j
                     buckets.setdefault(c, []).append(node)
+        # Then the true facts, popped first (Fast Downward queues them after the effects
+        # of the operators without preconditions); a true fact has no supporter.
         zero = buckets.setdefault(0, [])
         for f in bits(state):
             if value[f]:
-                value[f] = 0
-                support[f] = -1
                 zero.append(f)
+            value[f] = 0
+            support[f] = -1
         for bit, node in self.negated:
-            if not state & bit and value[node]:
+            if not state & bit:
+                if value[node]:
+                    zero.append(node)
                 value[node] = 0
                 support[node] = -1
-                zero.append(node)
         if self.goal:
             self._settle(buckets, value, support, additive)
         return value, support
 
     def _settle(self, buckets: dict[int, list[int]], value: list[int], support: list[int],
                 additive: bool) -> None:
-        """The Dijkstra loop of :meth:`explore` (the hot path: everything local, one
-        counter update per precondition edge; an action's cost is summed once, when its
-        last precondition is settled, from the final costs of its preconditions)."""
+        """The Dijkstra loop of :meth:`explore` (the hot path: everything local). The cost
+        of an action is accumulated edge by edge: summing its preconditions' costs once it
+        is enabled (``sum(map(...))``) costs more, since nearly every action is enabled
+        before the last goal fact settles."""
         remaining = self.precount[:]
-        costs, effects, trigger, is_goal, pre = (
-            self.cost, self.eff, self.trigger, self.is_goal, self.pre)
+        acc = [0] * len(self.pre)
+        costs, effects, trigger, is_goal = self.cost, self.eff, self.trigger, self.is_goal
         goal_left = len(self.goal_set)
         keys = sorted(buckets)
         pop_key, push_key = heapq.heappop, heapq.heappush
-        get = value.__getitem__
         while keys:
             v = keys[0]
             bucket = buckets[v]
@@ -169,12 +172,14 @@ class RelaxedGraph:
                     if not goal_left:
                         return
                 for j in trigger[node]:
+                    # Settled in order, so v is the largest precondition cost: h_max's.
+                    a = acc[j] + v if additive else v
+                    acc[j] = a
                     left = remaining[j] - 1
                     remaining[j] = left
                     if left:
                         continue
-                    # Settled in order, so v is the largest precondition cost: h_max's.
-                    c = (sum(map(get, pre[j])) if additive else v) + costs[j]
+                    c = a + costs[j]
                     for target in effects[j]:
                         if c < value[target]:
                             value[target] = c
