@@ -70,6 +70,9 @@ class RelaxedGraph:
         self.cost = cost
         self.owner = owner
         self.precount = [len(p) for p in pre]
+        # The low bits of an action's packed exploration counter (see _settle): as few as
+        # its precondition count needs, so that the counters stay one-digit integers.
+        self.count_bits = max(self.precount, default=0).bit_length() + 1
         self.trigger: list[list[int]] = [[] for _ in range(self.nnodes)]
         for j, p in enumerate(pre):
             for node in p:
@@ -150,12 +153,18 @@ class RelaxedGraph:
 
     def _settle(self, buckets: dict[int, list[int]], value: list[int], support: list[int],
                 additive: bool) -> None:
-        """The Dijkstra loop of :meth:`explore` (the hot path: everything local). The cost
-        of an action is accumulated edge by edge: summing its preconditions' costs once it
-        is enabled (``sum(map(...))``) costs more, since nearly every action is enabled
-        before the last goal fact settles."""
-        remaining = self.precount[:]
-        acc = [0] * len(self.pre)
+        """The Dijkstra loop of :meth:`explore` (the hot path: everything local).
+
+        Each action's count of unsettled preconditions and the sum of its settled ones'
+        costs share one integer, ``sum << count_bits | count``: settling a precondition of
+        cost v adds ``(v << count_bits) - 1`` (h_max adds -1 and takes v itself), one
+        addition per precondition edge instead of two read-modify-writes. Summing the
+        costs once an action is enabled (``sum(map(...))``) costs more: nearly every
+        action is enabled before the last goal fact settles.
+        """
+        packed = self.precount[:]
+        shift = self.count_bits
+        mask = (1 << shift) - 1
         costs, effects, trigger, is_goal = self.cost, self.eff, self.trigger, self.is_goal
         goal_left = len(self.goal_set)
         keys = sorted(buckets)
@@ -171,15 +180,14 @@ class RelaxedGraph:
                     goal_left -= 1
                     if not goal_left:
                         return
+                step = (v << shift) - 1 if additive else -1
                 for j in trigger[node]:
-                    # Settled in order, so v is the largest precondition cost: h_max's.
-                    a = acc[j] + v if additive else v
-                    acc[j] = a
-                    left = remaining[j] - 1
-                    remaining[j] = left
-                    if left:
+                    x = packed[j] + step
+                    packed[j] = x
+                    if x & mask:
                         continue
-                    c = a + costs[j]
+                    # Settled in order, so v is the largest precondition cost: h_max's.
+                    c = (x >> shift if additive else v) + costs[j]
                     for target in effects[j]:
                         if c < value[target]:
                             value[target] = c
