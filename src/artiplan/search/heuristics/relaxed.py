@@ -70,6 +70,9 @@ class RelaxedGraph:
         self.cost = cost
         self.owner = owner
         self.precount = [len(p) for p in pre]
+        # The low bits of an action's packed exploration counter (see _settle): as few as
+        # its precondition count needs, so that the counters stay one-digit integers.
+        self.count_bits = max(self.precount, default=0).bit_length() + 1
         self.trigger: list[list[int]] = [[] for _ in range(self.nnodes)]
         for j, p in enumerate(pre):
             for node in p:
@@ -114,61 +117,90 @@ class RelaxedGraph:
         An action's cost is its own plus the sum (``additive``, h_add) or the maximum
         (h_max) of its precondition nodes' costs. It stops once every goal fact is settled:
         the supporters of everything a relaxed plan for the goal uses are final by then.
+        The queue holds one bucket per cost, popped last in, first out, as Fast Downward's
+        bucket queue: which of several equally cheap supporters a fact gets follows from
+        that order (the first to reach it wins), and so do h_FF's relaxed plan and its
+        helpful actions.
         """
         value = [INF] * self.nnodes
         support = [-1] * self.nnodes
         costs, effects = self.cost, self.eff
-        heap: list[tuple[int, int]] = []
-        for f in bits(state):
-            value[f] = 0
-            heap.append((0, f))
-        for bit, node in self.negated:
-            if not state & bit:
-                value[node] = 0
-                heap.append((0, node))
+        buckets: dict[int, list[int]] = {}
         for j in self.free:
             c = costs[j]
             for node in effects[j]:
                 if c < value[node]:
                     value[node] = c
                     support[node] = j
-                    heap.append((c, node))
-        heapq.heapify(heap)
+                    buckets.setdefault(c, []).append(node)
+        # Then the true facts, popped first (Fast Downward queues them after the effects
+        # of the operators without preconditions); a true fact has no supporter.
+        zero = buckets.setdefault(0, [])
+        for f in bits(state):
+            if value[f]:
+                zero.append(f)
+            value[f] = 0
+            support[f] = -1
+        for bit, node in self.negated:
+            if not state & bit:
+                if value[node]:
+                    zero.append(node)
+                value[node] = 0
+                support[node] = -1
         if self.goal:
-            self._settle(heap, value, support, additive)
+            self._settle(buckets, value, support, additive)
         return value, support
 
-    def _settle(self, heap: list[tuple[int, int]], value: list[int], support: list[int],
+    def _settle(self, buckets: dict[int, list[int]], value: list[int], support: list[int],
                 additive: bool) -> None:
-        """The Dijkstra loop of :meth:`explore` (the hot path: everything local)."""
-        remaining = self.precount[:]
-        acc = [0] * len(self.pre)
+        """The Dijkstra loop of :meth:`explore` (the hot path: everything local).
+
+        Each action's count of unsettled preconditions and the sum of its settled ones'
+        costs share one integer, ``sum << count_bits | count``: settling a precondition of
+        cost v adds ``(v << count_bits) - 1`` (h_max adds -1 and takes v itself), one
+        addition per precondition edge instead of two read-modify-writes. Summing the
+        costs once an action is enabled (``sum(map(...))``) costs more: nearly every
+        action is enabled before the last goal fact settles.
+        """
+        packed = self.precount[:]
+        shift = self.count_bits
+        mask = (1 << shift) - 1
         costs, effects, trigger, is_goal = self.cost, self.eff, self.trigger, self.is_goal
-        done = bytearray(self.nnodes)
         goal_left = len(self.goal_set)
-        pop, push = heapq.heappop, heapq.heappush
-        while heap:
-            v, node = pop(heap)
-            if done[node]:
-                continue
-            done[node] = 1
-            if is_goal[node]:
-                goal_left -= 1
-                if not goal_left:
-                    return
-            for j in trigger[node]:
-                # Settled in order, so v is the largest precondition cost so far: h_max's.
-                a = acc[j] + v if additive else v
-                acc[j] = a
-                left = remaining[j] - 1
-                remaining[j] = left
-                if not left:
-                    c = a + costs[j]
+        keys = sorted(buckets)
+        pop_key, push_key = heapq.heappop, heapq.heappush
+        while keys:
+            v = keys[0]
+            bucket = buckets[v]
+            while bucket:
+                node = bucket.pop()
+                if value[node] < v:
+                    continue  # reached more cheaply since: settled from that bucket
+                if is_goal[node]:
+                    goal_left -= 1
+                    if not goal_left:
+                        return
+                step = (v << shift) - 1 if additive else -1
+                for j in trigger[node]:
+                    x = packed[j] + step
+                    packed[j] = x
+                    if x & mask:
+                        continue
+                    # Settled in order, so v is the largest precondition cost: h_max's.
+                    c = (x >> shift if additive else v) + costs[j]
                     for target in effects[j]:
                         if c < value[target]:
                             value[target] = c
                             support[target] = j
-                            push(heap, (c, target))
+                            if c == v:
+                                bucket.append(target)
+                            elif c in buckets:
+                                buckets[c].append(target)
+                            else:
+                                buckets[c] = [target]
+                                push_key(keys, c)
+            pop_key(keys)
+            del buckets[v]
 
 
 class HMax(NoPreferredOperators):
