@@ -344,8 +344,11 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.create_subscription(ObjectState, topic("object_state"),
                                  self._guarded(self.sensing.on_state, "object_state"), 50,
                                  callback_group=g)
+        from rclpy.qos import DurabilityPolicy, QoSProfile
+
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.create_subscription(ObjectState, topic("world/truth"),
-                                 self._guarded(self.sensing.on_truth, "world/truth"), 10,
+                                 self._guarded(self.sensing.on_truth, "world/truth"), latched,
                                  callback_group=g)
 
         def accept(goal: Any) -> Any:
@@ -356,7 +359,22 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.server = ActionServer(self, ExecuteTask, topic("execute_task"), self._execute,
                                    goal_callback=accept, callback_group=g,
                                    cancel_callback=lambda _: CancelResponse.ACCEPT)
+        self._warm_up()
         return TransitionCallbackReturn.SUCCESS
+
+    def _warm_up(self) -> None:
+        """Build the task's knowledge base and its problem once: what the loop's first
+        look loads (the ontology, its rules and queries) is then loaded while the nodes
+        come up, not while the first task waits."""
+        import random
+
+        from artiplan.robot.knowledge import KnowledgeBase
+        from artiplan.robot.tasks import lying_task
+
+        s = self.settings
+        grid = Grid(s.step)
+        initial, goal = lying_task(self.obj, grid, random.Random(s.seed))
+        KnowledgeBase(self.obj, grid, Model.parse(s.model), goal, initial).problem_text()
 
     def _guarded(self, handler: Callable[[Any], None], where: str) -> Callable[[Any], None]:
         def guarded(msg: Any) -> None:

@@ -53,9 +53,31 @@ class PlannerNode(make_base()):  # type: ignore[misc]
         self.problems = self.create_client(GetProblem, topic("knowledge/problem"),
                                            callback_group=g)
         self.create_service(Plan, topic("plan"), self._on_plan, callback_group=g)
-        # The node's own planner is made when configured, not on the first request.
+        # The node's own planner is made when configured, not on the first request, and
+        # plans a one-step task once: what a first plan loads (parser, grounding, search)
+        # is then loaded while the nodes come up, not while the first task waits.
         self.default = registry.create(self.settings.planner)
+        self._warm_up()
         return TransitionCallbackReturn.SUCCESS
+
+    def _warm_up(self) -> None:
+        from artiplan.instances.instance import Instance
+        from artiplan.model import Configuration, Grid
+
+        grid, model = Grid(self.settings.step), Model.parse(self.settings.model)
+        straight = [0] * self.obj.joints
+        turned = [1, *straight[1:]]
+        task = Instance("warm-up", self.obj, grid, Configuration.from_relative(straight, grid),
+                        Configuration.from_relative(turned, grid), model)
+        made = formulation(model)
+        with tempfile.TemporaryDirectory(prefix="artiplan-plan-") as tmp:
+            d, p = Path(tmp) / "domain.pddl", Path(tmp) / "problem.pddl"
+            d.write_text(made.domain_text(), encoding="utf-8")
+            p.write_text(made.problem_text(task), encoding="utf-8")
+            try:
+                self.default.solve(d, p, Limits(cpu_seconds=30.0))
+            except ArtiplanError as exc:  # a planner that cannot: its first task will say
+                self.get_logger().warning(f"warm-up plan: {exc}")
 
     def _on_plan(self, request: Any, response: Any) -> Any:
         response.status = STATUS_CODES[Status.ERROR]

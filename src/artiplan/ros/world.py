@@ -47,6 +47,8 @@ from artiplan.ros.settings import topic
 CAMERA = "overhead"
 OPTICAL_FRAME = f"{CAMERA}_optical_frame"
 ARMS = ("left", "right")
+#: ``/clock`` messages a second.
+CLOCK_RATE = 5.0
 #: The phases of a grasp, the rotation and the release, as the feedback reports them.
 _PHASES = {Kind.HOLD: (0, 1, 2), Kind.GRASP: (0, 1, 2), Kind.ROTATE: (3,), Kind.RELEASE: (4, 5)}
 #: MuJoCo's camera axes (x right, y up, looking along −z) to the optical frame's
@@ -136,6 +138,11 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.idle_rng = random.Random(config.seed + 1_000_003)
         return TransitionCallbackReturn.SUCCESS
 
+    def on_activate(self, state: Any) -> Any:
+        answer = super().on_activate(state)
+        self._publish_truth()  # latched: the first truth, for whoever comes
+        return answer
+
     def _simulated_seconds(self) -> float:
         return float(self.backend.world.data.time) if self.physics else 0.0  # type: ignore[attr-defined]
 
@@ -150,13 +157,16 @@ class WorldNode(make_base()):  # type: ignore[misc]
 
         self.ObjectState = ObjectState
         g = self.group
-        self.truth_pub = self.create_lifecycle_publisher(ObjectState, topic("world/truth"), 10)
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        # The truth changes only when the world moves: published then, latched for a node
+        # that comes up later (no periodic copy wakes its subscribers for nothing).
+        self.truth_pub = self.create_lifecycle_publisher(ObjectState, topic("world/truth"),
+                                                         latched)
         self.joints_pub = self.create_lifecycle_publisher(JointState, topic("joint_states"), 10)
         self.clock_pub = self.create_publisher(Clock, "/clock", 10)
         if self.physics:
             from geometry_msgs.msg import PoseStamped
 
-            latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
             self.color_pub = self.create_lifecycle_publisher(Image, topic(f"{CAMERA}/color"), 2)
             self.depth_pub = self.create_lifecycle_publisher(Image, topic(f"{CAMERA}/depth"), 2)
             self.info_pub = self.create_lifecycle_publisher(
@@ -171,7 +181,10 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.manipulate = ActionServer(
             self, Manipulate, topic("manipulate"), self._on_manipulate, callback_group=g,
             cancel_callback=lambda _: CancelResponse.ACCEPT)
-        self.create_timer(0.05, self._tick_clock, callback_group=g)
+        # Every node on simulated time wakes at each /clock message: a few a second keep
+        # their clocks current without taking the CPU from the work (the stamps that
+        # matter are the messages' own).
+        self.create_timer(1.0 / CLOCK_RATE, self._tick_clock, callback_group=g)
         self.create_timer(0.2, self._tick_joints, callback_group=g)
         if self.settings.camera_rate > 0:
             self.create_timer(1.0 / self.settings.camera_rate, self._tick_camera,
@@ -204,7 +217,6 @@ class WorldNode(make_base()):  # type: ignore[misc]
         positions += [math.radians(a) for a in angles]
         msg.name, msg.position = names, positions
         self.joints_pub.publish(msg)
-        self._publish_truth()  # a node that came up later hears it too
 
     def _publish_truth(self) -> None:
         msg = convert.state_of_pose(self.ObjectState, self.obj, self.backend.pose,
