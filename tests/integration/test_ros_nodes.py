@@ -144,7 +144,7 @@ def test_the_bag_opens_with_rosbags_and_holds_the_typed_messages(
 @pytest.mark.slow
 def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
     spec = {"up": ["--backend", "physics", "--preset", "seven-stiff", "--camera-rate", "0"],
-            "scenarios": [["camera"], ["task"]], "ready_seconds": 180}
+            "scenarios": [["camera"], ["stop-step"], ["task"]], "ready_seconds": 180}
     report = bring_up(spec, timeout=600)
     task = scenario(report, "task")
     assert task["success"] is True, (task, report["output"][-3000:])
@@ -158,4 +158,12 @@ def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
     # The overhead camera is 2.2 m above the table top: the depth at the centre is ~2.2 m
     # (less where an object or arm is in the way), never more.
     assert 1.0 < camera["depth_centre"] <= 2.21
+    # A Manipulate goal cancelled once accepted: the arms stop at the next phase boundary
+    # (before any rotation), the hands open and the arms retreat; each phase's feedback
+    # came live, before the result.
+    stop = scenario(report, "stop-step")
+    assert stop["reachable"] is True, stop
+    assert (stop["status"], stop["outcome"]) == (5, 7), stop  # CANCELED, OUTCOME_ABORTED
+    assert stop["phases"] and stop["phases"][0] == 0, stop  # approach first
+    assert 3 not in stop["phases"] and stop["phases"][-1] == 5, stop  # no rotate; retreat
     assert report["left"] == []

@@ -36,6 +36,8 @@ from artiplan.physics.motion import MotionPlan, continuous, plan_motion
 from artiplan.physics.world import ArmWorld, ContactEvent, ContactKind
 
 FrameHook = Callable[[ArmWorld], None]
+#: Told as each primitive ends; ``True`` asks the manipulation to stop there.
+PhaseHook = Callable[[Primitive], bool]
 
 _SECONDS_PER_90_DEG = 2.0
 _SETTLE_SECONDS = 0.3
@@ -53,9 +55,12 @@ class Executor:
         self._grasped: dict[str, int] = {}
         self._contacts: list[ContactEvent] = []
         self._records: list[PrimitiveRecord] = []
+        #: Told as each primitive ends (a ROS action's live feedback, a cancel's chance).
+        self.on_phase: PhaseHook | None = None
 
     def execute(self, manipulation: Manipulation, faults: Faults = NO_FAULTS) -> ManipulationResult:
-        """Execute ``manipulation`` through the six primitives."""
+        """Execute ``manipulation`` through the six primitives (``on_phase`` told as each
+        ends; a stop it asks for before the rotation opens the hands and retreats)."""
         self._contacts, self._records, self._grasped = [], [], {}
         start = self.world.time
         plan = plan_motion(self.world, manipulation)
@@ -66,18 +71,31 @@ class Executor:
         # Over the grasp point high up first: a joint-space path from home could dip.
         self._move({g.arm: plan.high[g.arm] for g in grasps}, 1.0, None)
         self._move({g.arm: plan.above[g.arm] for g in grasps}, 0.6, Primitive.APPROACH)
-        # From here the fingers touching their link are intended, not contacts to report.
-        self._grasped = {g.arm: g.link for g in grasps}
-        self._move({g.arm: plan.at[g.arm] for g in grasps}, 0.6, Primitive.DESCEND)
-        # Let the arms settle on the grasp pose: a UR10 under way still lags its set-point
-        # by a few millimetres, enough for a finger to land on the link's top edge.
-        self._tick(round(_SETTLE_SECONDS / self.world.config.timestep))
-        outcome = self._close(grasps, faults)
+        outcome = Outcome.STOPPED if self._phase(Primitive.APPROACH) else None
+        if outcome is None:
+            # From here the fingers touching their link are intended, not contacts to report.
+            self._grasped = {g.arm: g.link for g in grasps}
+            self._move({g.arm: plan.at[g.arm] for g in grasps}, 0.6, Primitive.DESCEND)
+            outcome = Outcome.STOPPED if self._phase(Primitive.DESCEND) else None
+        if outcome is None:
+            # Let the arms settle on the grasp pose: a UR10 under way still lags its
+            # set-point by a few millimetres, enough for a finger to land on the link's top.
+            self._tick(round(_SETTLE_SECONDS / self.world.config.timestep))
+            outcome = self._close(grasps, faults)
+            if self._phase(Primitive.CLOSE) and outcome is None:
+                outcome = Outcome.STOPPED
         if outcome is None:
             outcome = self._rotate(manipulation, plan, faults)
+            self._phase(Primitive.ROTATE)  # a stop asked for now is the release that follows
         self._open(arms)
+        self._phase(Primitive.OPEN)
         self._retreat(arms, plan)
+        self._phase(Primitive.RETREAT)
         return self._result(outcome, IkStatus.SOLVED, start)
+
+    def _phase(self, primitive: Primitive) -> bool:
+        """Tell ``on_phase`` that ``primitive`` ended; whether it asks to stop."""
+        return self.on_phase is not None and self.on_phase(primitive)
 
     def clear_view(self) -> bool:
         """Raise both arms from home out of the overhead camera's view (their ``clear``
@@ -102,6 +120,7 @@ class Executor:
             Outcome.MISSED_GRASP: "a gripper closed on air",
             Outcome.GRIPPER_FAILED: "a gripper failed to close",
             Outcome.JAMMED: "links touched during the rotation",
+            Outcome.STOPPED: "stopped on request before the rotation: hands opened, arms home",
         }
         return ManipulationResult(
             outcome,

@@ -39,6 +39,7 @@ class Outcome(enum.Enum):
     UNREACHABLE = "unreachable"  # a grasp pose is outside an arm's reach
     IK_FAILURE = "ik failure"  # a pose along the rotation arc has no IK solution
     COLLISION = "collision"  # the IK has solutions, but the motion would make the arms collide
+    STOPPED = "stopped"  # stopped on request at a phase boundary: hands opened, arms home
 
 
 @dataclass(frozen=True, slots=True)

@@ -36,6 +36,7 @@ class Outcome(enum.Enum):
     BLOCKED = "blocked"  # contact: the links jammed and the motion stopped
     UNREACHABLE = "unreachable"  # a grasp point is out of the assigned arm's reach
     IK_FAILED = "ik-failed"  # no joint trajectory was found for a primitive
+    STOPPED = "stopped"  # stopped on request before the rotation: hands opened, arms home
 
 
 class PerceptionMode(enum.Enum):

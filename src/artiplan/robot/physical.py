@@ -72,6 +72,7 @@ OUTCOMES = {
     PhysicsOutcome.UNREACHABLE: Outcome.UNREACHABLE,
     PhysicsOutcome.IK_FAILURE: Outcome.IK_FAILED,
     PhysicsOutcome.COLLISION: Outcome.IK_FAILED,  # no collision-free joint trajectory
+    PhysicsOutcome.STOPPED: Outcome.STOPPED,
 }
 
 

@@ -31,6 +31,7 @@ OUTCOME_CODES = {
     Outcome.BLOCKED: 4,
     Outcome.UNREACHABLE: 5,
     Outcome.IK_FAILED: 6,
+    Outcome.STOPPED: 7,  # the goal cancelled: stopped at a phase boundary before the rotation
 }
 OUTCOMES = {code: outcome for outcome, code in OUTCOME_CODES.items()}
 #: The ``Manipulate`` outcomes of a goal that moved nothing.

@@ -7,7 +7,9 @@ node, reach is the world's ``Reach``, each step is a ``Manipulate`` goal) and it
 :class:`ServicePlanner` (the planner node's ``Plan``, given the problem the loop's
 knowledge base generates from the belief, with the steps the robot found it cannot do
 forbidden). Replanning is the executive's own job. Cancelling the goal is the designer's
-abort: the step in flight ends (the arms release and go home) and the result says aborted.
+abort: it is passed on to the step in flight, which stops at its next phase boundary (the
+hands open and the arms go home; a rotation under way ends first), and the result says
+aborted.
 A node that does not answer within the timeout ends the task with ``node lost``.
 """
 
@@ -44,7 +46,6 @@ from artiplan.ros.node import (
     NodeLost,
     call,
     callback_group,
-    done_within,
     make_base,
     settings_of,
     spin,
@@ -227,15 +228,9 @@ class RemoteWorld:
         handle = wait_future(client.send_goal_async(goal), self.timeout, "manipulate")
         if not handle.accepted:
             raise NodeLost("manipulate: the world refused the goal")
-        # A step takes as long as its motion: the world is lost only when it stops being.
-        future = handle.get_result_async()
-        while not done_within(future, self.timeout):
-            if not self.node.world_alive():
-                raise NodeLost("manipulate: the world's action server is gone")
-        answer = future.result()
-        if answer is None:
-            raise NodeLost("manipulate: no result")
-        result = answer.result
+        result = self._result_of(handle)
+        if result.outcome == convert.MANIPULATE_ABORTED and self.cancelled():
+            raise Aborted(f"the task was cancelled: {result.message}")
         outcome = convert.OUTCOMES.get(result.outcome, Outcome.IK_FAILED)
         records = tuple(
             PrimitiveRecord(p, None, command_deg, result.turned_deg,
@@ -244,6 +239,30 @@ class RemoteWorld:
             for p in primitives)
         return Execution(self.pose, outcome, records, (), result.failed_arm or None,
                          {"message": result.message})
+
+    def _result_of(self, handle: Any) -> Any:
+        """The ``Manipulate`` goal's result; the task's cancel is passed on to it as it
+        comes (the world stops the step at its next phase boundary). A step takes as long
+        as its motion: the world is lost only when it stops being."""
+        future = handle.get_result_async()
+        woken = threading.Event()
+        future.add_done_callback(lambda _: woken.set())
+        self.node.on_cancel = woken.set
+        passed_on = False
+        try:
+            while not future.done():
+                if self.cancelled() and not passed_on:
+                    handle.cancel_goal_async()
+                    passed_on = True
+                if not woken.wait(self.timeout) and not self.node.world_alive():
+                    raise NodeLost("manipulate: the world's action server is gone")
+                woken.clear()
+        finally:
+            self.node.on_cancel = None
+        answer = future.result()
+        if answer is None:
+            raise NodeLost("manipulate: no result")
+        return answer.result
 
     def snapshot(self, caption: str) -> Frame:
         """The true pose (the world node has the pictures)."""
@@ -320,6 +339,7 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.obj = preset(self.settings.preset).object()
         self.sensing = Sensing(self.obj.joints)
         self.busy = threading.Lock()  # one task at a time: there is one robot
+        self.on_cancel: Callable[[], None] | None = None
         from artiplan.ros.node import rejection
 
         self._reject = rejection(self, "the executive's inputs")
@@ -356,9 +376,15 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
                 return GoalResponse.REJECT
             return GoalResponse.ACCEPT
 
+        def cancel(goal: Any) -> Any:
+            wake = self.on_cancel  # a step in flight hears of it now, not at its end
+            if wake is not None:
+                wake()
+            return CancelResponse.ACCEPT
+
         self.server = ActionServer(self, ExecuteTask, topic("execute_task"), self._execute,
                                    goal_callback=accept, callback_group=g,
-                                   cancel_callback=lambda _: CancelResponse.ACCEPT)
+                                   cancel_callback=cancel)
         self._warm_up()
         return TransitionCallbackReturn.SUCCESS
 

@@ -203,4 +203,4 @@ class KnowledgeNode(make_base()):  # type: ignore[misc]
 
 def main(args: list[str] | None = None) -> int:
     """Run the knowledge node in this process."""
-    return spin(KnowledgeNode, args)
+    return spin(KnowledgeNode, args, single=True)

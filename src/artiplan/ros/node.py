@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import threading
+import time
 from collections.abc import Callable
 from typing import Any
 
@@ -79,16 +80,16 @@ def call(client: Any, request: Any, seconds: float, what: str) -> Any:
     return wait_future(client.call_async(request), seconds, what)
 
 
-def rejection(node: Any, where: str) -> Callable[[str], None]:
-    """A logger of messages refused on ``where`` (a reason announced once a second at most
-    per kind, so a flood stays readable)."""
-    import time
-
+def rejection(node: Any, where: str,
+              clock: Callable[[], float] = time.monotonic) -> Callable[[str], None]:
+    """A logger of messages refused on ``where``: a reason announced once a second at most
+    per kind (the text before its first colon), the next announcement saying how many
+    like it were suppressed meanwhile, so a flood stays readable."""
     last: dict[str, float] = {}
     suppressed: dict[str, int] = {}
 
     def log(reason: str) -> None:
-        kind, now = reason.split(":", maxsplit=1)[0][:40], time.monotonic()
+        kind, now = reason.split(":", maxsplit=1)[0][:40], clock()
         if now - last.get(kind, -1e9) < 1.0:
             suppressed[kind] = suppressed.get(kind, 0) + 1
             return

@@ -171,4 +171,4 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
 
 def main(args: list[str] | None = None) -> int:
     """Run the perception node in this process."""
-    return spin(PerceptionNode, args)
+    return spin(PerceptionNode, args, single=True)

@@ -2,9 +2,11 @@
 world) behind ROS interfaces.
 
 * ``/artiplan/manipulate`` (action ``Manipulate``): one planned step run as the primitive
-  sequence by the backend (IK, motion check and contact dynamics in physics); feedback per
-  phase, the outcome as the result. A step runs to its end once started (the arms then
-  release and return home): that is how the arms stop safely.
+  sequence by the backend (IK, motion check and contact dynamics in physics); feedback as
+  each phase ends (physics: live, from the simulation; the kinematic step is instantaneous),
+  the outcome as the result. A cancel stops the step at the next phase boundary before the
+  rotation: the hands open and the arms retreat home (that is how the arms stop safely); a
+  rotation under way ends first.
 * ``/artiplan/world/reach`` (``Reach``): which arm pair reaches a step on an estimate.
 * ``/artiplan/world/capture`` (``Capture``): one camera frame now, published (on demand, as
   the paper's perception); frames are also published ``camera_rate`` times a second.
@@ -51,6 +53,8 @@ ARMS = ("left", "right")
 CLOCK_RATE = 5.0
 #: The phases of a grasp, the rotation and the release, as the feedback reports them.
 _PHASES = {Kind.HOLD: (0, 1, 2), Kind.GRASP: (0, 1, 2), Kind.ROTATE: (3,), Kind.RELEASE: (4, 5)}
+#: The physics primitives' names as the feedback's phases.
+PHASE_CODES = {"approach": 0, "descend": 1, "close": 2, "rotate": 3, "open": 4, "retreat": 5}
 #: MuJoCo's camera axes (x right, y up, looking along −z) to the optical frame's
 #: (x right, y down, z forward).
 MUJOCO_TO_OPTICAL = np.diag([1.0, -1.0, -1.0])
@@ -278,9 +282,12 @@ class WorldNode(make_base()):  # type: ignore[misc]
         raised = clear_view and backend.executor.clear_view()
         color = cameras.render(world.data, CAMERA)
         height, width = color.shape[:2]
-        if self._depth_renderer is None:
-            self._depth_renderer = mujoco.Renderer(world.model, height=height, width=width)
-        depth = render_depth(self._depth_renderer, world.data, CAMERA)
+        # Depth is rendered and sent only when someone listens (the tag path does not).
+        depth = None
+        if self.depth_pub.get_subscription_count() > 0:
+            if self._depth_renderer is None:
+                self._depth_renderer = mujoco.Renderer(world.model, height=height, width=width)
+            depth = render_depth(self._depth_renderer, world.data, CAMERA)
         if raised:
             backend.executor.go_home()
         stamp = _stamp(stamp_s)
@@ -288,9 +295,6 @@ class WorldNode(make_base()):  # type: ignore[misc]
         image = Image(height=height, width=width, encoding="rgb8", step=3 * width)
         image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
         image.data = color.tobytes()
-        dimage = Image(height=height, width=width, encoding="32FC1", step=4 * width)
-        dimage.header.stamp, dimage.header.frame_id = stamp, OPTICAL_FRAME
-        dimage.data = depth.astype("<f4").tobytes()
         focal, cx, cy = intrinsics(width, height, float(world.model.camera(CAMERA).fovy[0]))
         info = CameraInfo(height=height, width=width, distortion_model="plumb_bob")
         info.header.stamp, info.header.frame_id = header["stamp"], header["frame_id"]
@@ -309,7 +313,11 @@ class WorldNode(make_base()):  # type: ignore[misc]
         o.w, o.x, o.y, o.z = map(float, quat)
         self.pose_pub.publish(pose)
         self.info_pub.publish(info)
-        self.depth_pub.publish(dimage)
+        if depth is not None:
+            dimage = Image(height=height, width=width, encoding="32FC1", step=4 * width)
+            dimage.header.stamp, dimage.header.frame_id = stamp, OPTICAL_FRAME
+            dimage.data = depth.astype("<f4").tobytes()
+            self.depth_pub.publish(dimage)
         self.color_pub.publish(image)
 
     # -- services and the action --------------------------------------------------------
@@ -370,32 +378,58 @@ class WorldNode(make_base()):  # type: ignore[misc]
             return result
         arms = ArmChoice(goal.turn_arm, goal.hold_arm or None)
         sequence = primitives(m, arms, self.grid.step)
+        live = self._live_feedback(goal_handle, arms)
+
         def run() -> Any:
             self.clock.busy(True)
+            if live is not None:
+                self.backend.executor.on_phase = live  # type: ignore[attr-defined]
             try:
                 return self.backend.execute(m, sequence, estimate=estimate,
                                             command_deg=goal.command_deg,
                                             action_number=int(goal.action_number))
             finally:
                 self.clock.busy(False)
+                if live is not None:
+                    self.backend.executor.on_phase = None  # type: ignore[attr-defined]
 
         execution = self._on_world(run)
         self._publish_truth()
-        for p in sequence:
-            for phase in _PHASES[p.kind]:
-                goal_handle.publish_feedback(Manipulate.Feedback(phase=phase, arm=p.arm))
+        if live is None:  # the kinematic world's step is instantaneous: its phases now
+            for p in sequence:
+                for phase in _PHASES[p.kind]:
+                    goal_handle.publish_feedback(Manipulate.Feedback(phase=phase, arm=p.arm))
         result.outcome = convert.OUTCOME_CODES[execution.outcome]
         result.message = str(execution.details.get("message", "")) or execution.outcome.value
         result.failed_arm = execution.failed_arm or ""
         turned = [r.actual for r in execution.records
                   if isinstance(r, PrimitiveRecord) and r.actual is not None]
         result.turned_deg = float(turned[0]) if turned else 0.0
-        # The step ran to its end either way; a cancel that came meanwhile is answered now.
+        # A cancel stopped the step at a phase boundary (physics) or came after it.
         if goal_handle.is_cancel_requested:
             goal_handle.canceled()
         else:
             goal_handle.succeed()
         return result
+
+
+    def _live_feedback(self, goal_handle: Any, arms: ArmChoice) -> Callable[[Any], bool] | None:
+        """The physics executor's phase hook for one goal: each primitive's feedback as it
+        ends, and whether the goal is cancelled (the executor then opens the hands and
+        retreats before the rotation). ``None`` for a world without phases in time."""
+        if not self.physics:
+            return None
+        from artiplan_interfaces.action import Manipulate
+
+        both = [a for a in (arms.hold, arms.turn) if a]
+
+        def on_phase(primitive: Any) -> bool:
+            phase = PHASE_CODES[primitive.value]
+            for arm in [arms.turn] if phase == Manipulate.Feedback.PHASE_ROTATE else both:
+                goal_handle.publish_feedback(Manipulate.Feedback(phase=phase, arm=arm))
+            return bool(goal_handle.is_cancel_requested)
+
+        return on_phase
 
 
 def main(args: list[str] | None = None) -> int:

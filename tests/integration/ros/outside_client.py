@@ -5,8 +5,8 @@ tests' network namespace while ``artiplan ros up`` runs there, and prints one JS
 ``python outside_client.py SCENARIO`` with SCENARIO one of ``task`` (ExecuteTask to the
 end, reading joint states and object states meanwhile; with ``--kill-perception PID`` the
 perception process is killed after the first dispatch), ``cancel`` (cancel after the first
-dispatch), ``bad`` (a malformed or foreign message on every input), ``camera`` (one colour,
-depth and camera_info frame).
+dispatch), ``stop-step`` (a Manipulate goal cancelled once accepted), ``bad`` (a malformed
+or foreign message on every input), ``camera`` (one colour, depth and camera_info frame).
 """
 
 from __future__ import annotations
@@ -228,6 +228,44 @@ def scenario_camera(c: Client) -> dict[str, Any]:
             "depth_min": float(d.min())}
 
 
+def scenario_stop_step(c: Client) -> dict[str, Any]:
+    """A rotation of the last link sent to the world as a Manipulate goal and cancelled as
+    soon as it is accepted: the arms stop at the next phase boundary."""
+    name = f"{NS}/object_state"
+    c.listen(ObjectState, name)
+    time.sleep(1.0)  # discovery
+    c.call(Capture, f"{NS}/world/capture", Capture.Request())
+    end = time.monotonic() + 60
+    while name not in c.last and time.monotonic() < end:
+        time.sleep(0.05)
+    state = c.last[name]
+    j = len(state.links)
+    step = PlanStep(joint=j, rotation_deg=90.0, side=0, turned_link=j, held_link=j - 1)
+    reach = c.call(Reach, f"{NS}/world/reach",
+                   Reach.Request(step=step, estimate=state, available_arms=["left", "right"],
+                                 command_deg=90.0))
+    if reach is None or not reach.reachable:
+        return {"reachable": False}
+    phases: list[int] = []
+    manip = ActionClient(c.node, Manipulate, f"{NS}/manipulate")
+    assert manip.wait_for_server(timeout_sec=30.0)
+    sent = manip.send_goal_async(
+        Manipulate.Goal(step=step, estimate=state, turn_arm=reach.turn_arm,
+                        hold_arm=reach.hold_arm, command_deg=90.0, action_number=1),
+        feedback_callback=lambda m: phases.append(int(m.feedback.phase)))
+    while not sent.done():
+        time.sleep(0.02)
+    handle = sent.result()
+    handle.cancel_goal_async()
+    result = handle.get_result_async()
+    while not result.done():
+        time.sleep(0.02)
+    answer = result.result()
+    return {"reachable": True, "status": int(answer.status),
+            "outcome": int(answer.result.outcome), "message": answer.result.message,
+            "phases": phases}
+
+
 def main() -> int:
     scenario = sys.argv[1]
     c = Client()
@@ -237,6 +275,8 @@ def main() -> int:
         out = scenario_task(c, kill)
     elif scenario == "cancel":
         out = scenario_cancel(c)
+    elif scenario == "stop-step":
+        out = scenario_stop_step(c)
     elif scenario == "bad":
         out = scenario_bad(c, int(sys.argv[2]))
     else:
