@@ -100,3 +100,27 @@ def test_a_grasp_by_the_arm_s_own_base_is_found_on_another_ik_branch(
     assert not isinstance(plan, ManipulationResult), plan.message
     for q in (plan.high["left"], plan.above["left"], plan.at["left"], *plan.arc):
         assert not three_stiff.contacts_at({"left": q}, {"left": 1})
+
+
+def test_a_stop_asked_at_a_phase_boundary_releases_and_retreats_before_rotating(
+        three_stiff: PhysicsWorld) -> None:
+    before = _start(three_stiff)
+    manipulation = manipulation_for(
+        three_stiff.obj, before, (2, Side.DOWNSTREAM, 90.0), "right", "left"
+    )
+    told: list[Primitive] = []
+
+    def on_phase(primitive: Primitive) -> bool:
+        told.append(primitive)
+        return primitive is Primitive.CLOSE  # stop with both hands closed on the links
+
+    executor = Executor(three_stiff)
+    executor.on_phase = on_phase
+    result = executor.execute(manipulation)
+    assert result.outcome is Outcome.STOPPED, result.message
+    assert told == [Primitive.APPROACH, Primitive.DESCEND, Primitive.CLOSE, Primitive.OPEN,
+                    Primitive.RETREAT]
+    assert Primitive.ROTATE not in [r.primitive for r in result.primitives]
+    assert abs(_joint2(three_stiff.pose()) - _joint2(before)) <= 3.0  # nothing turned
+    assert three_stiff.welded() == []
+    assert three_stiff.finger_opening("right") > 0.03
