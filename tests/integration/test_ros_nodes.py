@@ -158,12 +158,14 @@ def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
     # The overhead camera is 2.2 m above the table top: the depth at the centre is ~2.2 m
     # (less where an object or arm is in the way), never more.
     assert 1.0 < camera["depth_centre"] <= 2.21
-    # A Manipulate goal cancelled once accepted: the arms stop at the next phase boundary
-    # (before any rotation), the hands open and the arms retreat; each phase's feedback
-    # came live, before the result.
+    # A Manipulate goal cancelled at its first feedback (the approach): the step stops at
+    # the next phase boundary before the rotation, the hands open and the arms retreat;
+    # each phase's feedback came live, before the result. (A cancel that reached the world
+    # only once the rotation had begun lets it end: the outcome is then the rotation's.)
     stop = scenario(report, "stop-step")
     assert stop["reachable"] is True, stop
-    assert (stop["status"], stop["outcome"]) == (5, 7), stop  # CANCELED, OUTCOME_ABORTED
-    assert stop["phases"] and stop["phases"][0] == 0, stop  # approach first
-    assert 3 not in stop["phases"] and stop["phases"][-1] == 5, stop  # no rotate; retreat
+    assert stop["status"] == 5, stop  # GoalStatus.STATUS_CANCELED
+    phases = stop["phases"]
+    assert phases[0] == 0 and phases[-1] == 5 and 4 in phases, stop  # approach … retreat
+    assert stop["outcome"] == (7 if 3 not in phases else 0), stop  # OUTCOME_ABORTED
     assert report["left"] == []

@@ -42,7 +42,7 @@ INTERFACES: tuple[Interface, ...] = (
     Interface("world/tags", Kind.TOPIC, f"{_A}/ObjectState", "world", ("perception",),
               "the kinematic world's simulated tag sensor"),
     Interface("world/truth", Kind.TOPIC, f"{_A}/ObjectState", "world", ("executive",),
-              "the true state, for judging and recording only"),
+              "the true state when it changes, latched; for judging and recording only"),
     Interface("joint_states", Kind.TOPIC, "sensor_msgs/JointState", "world", (),
               "both arms, both hands, the object's hinges"),
     Interface("/clock", Kind.TOPIC, "rosgraph_msgs/Clock", "world",

@@ -5,7 +5,7 @@ tests' network namespace while ``artiplan ros up`` runs there, and prints one JS
 ``python outside_client.py SCENARIO`` with SCENARIO one of ``task`` (ExecuteTask to the
 end, reading joint states and object states meanwhile; with ``--kill-perception PID`` the
 perception process is killed after the first dispatch), ``cancel`` (cancel after the first
-dispatch), ``stop-step`` (a Manipulate goal cancelled once accepted), ``bad`` (a malformed
+dispatch), ``stop-step`` (a Manipulate goal cancelled at its first phase), ``bad`` (a malformed
 or foreign message on every input), ``camera`` (one colour, depth and camera_info frame).
 """
 
@@ -229,8 +229,8 @@ def scenario_camera(c: Client) -> dict[str, Any]:
 
 
 def scenario_stop_step(c: Client) -> dict[str, Any]:
-    """A rotation of the last link sent to the world as a Manipulate goal and cancelled as
-    soon as it is accepted: the arms stop at the next phase boundary."""
+    """A rotation of the last link sent to the world as a Manipulate goal and cancelled at
+    its first feedback (the approach done): the arms stop at the next phase boundary."""
     name = f"{NS}/object_state"
     c.listen(ObjectState, name)
     time.sleep(1.0)  # discovery
@@ -247,23 +247,31 @@ def scenario_stop_step(c: Client) -> dict[str, Any]:
     if reach is None or not reach.reachable:
         return {"reachable": False}
     phases: list[int] = []
+    first = threading.Event()
+
+    def feedback(message: Any) -> None:
+        phases.append(int(message.feedback.phase))
+        first.set()
+
     manip = ActionClient(c.node, Manipulate, f"{NS}/manipulate")
     assert manip.wait_for_server(timeout_sec=30.0)
     sent = manip.send_goal_async(
         Manipulate.Goal(step=step, estimate=state, turn_arm=reach.turn_arm,
                         hold_arm=reach.hold_arm, command_deg=90.0, action_number=1),
-        feedback_callback=lambda m: phases.append(int(m.feedback.phase)))
+        feedback_callback=feedback)
     while not sent.done():
         time.sleep(0.02)
     handle = sent.result()
-    handle.cancel_goal_async()
     result = handle.get_result_async()
+    first.wait(300)  # the arms are over their grasp points: the step is under way
+    handle.cancel_goal_async()
     while not result.done():
         time.sleep(0.02)
+    seen = list(phases)  # the feedback heard before the result
     answer = result.result()
     return {"reachable": True, "status": int(answer.status),
             "outcome": int(answer.result.outcome), "message": answer.result.message,
-            "phases": phases}
+            "phases": seen}
 
 
 def main() -> int:
