@@ -147,7 +147,7 @@ def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
             "scenarios": [["camera"], ["stop-step"], ["task"]], "ready_seconds": 180}
     report = bring_up(spec, timeout=600)
     task = scenario(report, "task")
-    assert task["success"] is True, (task, report["output"][-3000:])
+    assert task["success"] is True, (task.get("reason"), task, report["output"][-3000:])
     camera = scenario(report, "camera")
     assert camera["frames"] is True
     assert (camera["color_encoding"], camera["depth_encoding"]) == ("rgb8", "32FC1")

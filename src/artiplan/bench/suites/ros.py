@@ -114,7 +114,7 @@ def _through_ros(node: Any, samples: int) -> tuple[bool, float, str, list[float]
     from artiplan_interfaces.srv import Capture
     from rclpy.action.client import ActionClient
 
-    from artiplan.ros.executive import nanoseconds
+    from artiplan.ros.remote import nanoseconds
     from artiplan.ros.settings import topic
 
     task: Any = ActionClient(node, ExecuteTask, topic("execute_task"))
