@@ -2,10 +2,11 @@
 
 It runs the robot loop of :mod:`artiplan.robot.loop` — the same monitor, dispatcher and
 replanning as ``artiplan run`` — against the other nodes: its world is
-:class:`~artiplan.ros.remote.RemoteWorld` (a look is a frame captured by the world and read by the perception
-node, reach is the world's ``Reach``, each step is a ``Manipulate`` goal) and its planner
-:class:`~artiplan.ros.remote.ServicePlanner` (the planner node's ``Plan``, given the problem the loop's
-knowledge base generates from the belief, with the steps the robot found it cannot do
+:class:`~artiplan.ros.remote.RemoteWorld` (a look is a frame captured by the world and
+read by the perception node, reach is the world's ``Reach``, each step is a
+``Manipulate`` goal) and its planner :class:`~artiplan.ros.remote.ServicePlanner` (the
+planner node's ``Plan``, given the problem the loop's knowledge base generates from the
+belief, with the steps the robot found it cannot do
 forbidden). Replanning is the executive's own job. Cancelling the goal is the designer's
 abort: it is passed on to the step in flight, which stops at its next phase boundary (the
 hands open and the arms go home; a rotation under way ends first), and the result says

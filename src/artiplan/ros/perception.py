@@ -59,7 +59,8 @@ def image_array(msg: Any) -> np.ndarray:
     if len(msg.data) != msg.step * msg.height:
         raise convert.Rejected(f"image data has {len(msg.data)} bytes, expected "
                                f"{msg.step * msg.height}")
-    return np.frombuffer(bytes(msg.data), dtype=np.uint8).reshape(msg.height, msg.width, 3)
+    # The field is an array.array: read in place, not copied.
+    return np.frombuffer(msg.data, dtype=np.uint8).reshape(msg.height, msg.width, 3)
 
 
 class PerceptionNode(make_base()):  # type: ignore[misc]
