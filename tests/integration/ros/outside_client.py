@@ -233,11 +233,14 @@ def scenario_stop_step(c: Client) -> dict[str, Any]:
     its first feedback (the approach done): the arms stop at the next phase boundary."""
     name = f"{NS}/object_state"
     c.listen(ObjectState, name)
-    time.sleep(1.0)  # discovery
-    c.call(Capture, f"{NS}/world/capture", Capture.Request())
-    end = time.monotonic() + 60
+    end = time.monotonic() + 120
+    # A frame asked until its state is heard: the subscription may not be matched yet
+    # when the first one goes out (the world publishes frames only when asked here).
     while name not in c.last and time.monotonic() < end:
-        time.sleep(0.05)
+        c.call(Capture, f"{NS}/world/capture", Capture.Request())
+        heard = time.monotonic() + 10
+        while name not in c.last and time.monotonic() < heard:
+            time.sleep(0.05)
     state = c.last[name]
     j = len(state.links)
     step = PlanStep(joint=j, rotation_deg=90.0, side=0, turned_link=j, held_link=j - 1)
