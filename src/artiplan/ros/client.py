@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from typing import IO, Any
 
 from artiplan.errors import InputError
-from artiplan.ros.node import NodeLost, wait_future
+from artiplan.ros.node import NodeLost, action_client, wait_future
 from artiplan.ros.settings import topic
 
 #: Seconds to wait for the result once the goal is cancelled (a physics step may be long).
@@ -81,7 +81,6 @@ def run_task(task: Task, out: IO[str], argv: Sequence[str] | None = None) -> int
     """Send one ``ExecuteTask`` goal and follow it to its result; the exit code."""
     import rclpy
     from artiplan_interfaces.action import ExecuteTask
-    from rclpy.action.client import ActionClient
     from rclpy.executors import SingleThreadedExecutor
     from rclpy.signals import SignalHandlerOptions
 
@@ -99,7 +98,7 @@ def run_task(task: Task, out: IO[str], argv: Sequence[str] | None = None) -> int
 
     previous = {s: signal.signal(s, on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
-        client: Any = ActionClient(node, ExecuteTask, topic("execute_task"))
+        client: Any = action_client(node, ExecuteTask, topic("execute_task"))
         if not client.wait_for_server(timeout_sec=task.wait_seconds):
             raise InputError(f"no executive serves {topic('execute_task')} (is `artiplan ros "
                              "up` running?)")

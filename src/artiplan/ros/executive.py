@@ -38,6 +38,7 @@ from artiplan.robot.scene import preset
 from artiplan.ros import convert
 from artiplan.ros.node import (
     NodeLost,
+    action_client,
     callback_group,
     make_base,
     settings_of,
@@ -97,7 +98,6 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         from artiplan_interfaces.msg import ObjectState
         from artiplan_interfaces.msg import PlanStep as PlanStepMsg
         from artiplan_interfaces.srv import Capture, Plan, Reach
-        from rclpy.action.client import ActionClient
         from rclpy.action.server import ActionServer, CancelResponse, GoalResponse
         from rclpy.lifecycle import TransitionCallbackReturn
 
@@ -108,7 +108,8 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.capture = self.create_client(Capture, topic("world/capture"), callback_group=g)
         self.reach = self.create_client(Reach, topic("world/reach"), callback_group=g)
         self.planning = self.create_client(Plan, topic("plan"), callback_group=g)
-        self.manipulate: Any = ActionClient(self, Manipulate, topic("manipulate"), callback_group=g)
+        self.manipulate: Any = action_client(self, Manipulate, topic("manipulate"),
+                                            callback_group=g)
         self.create_subscription(ObjectState, topic("object_state"),
                                  self._guarded(self.sensing.on_state, "object_state"), 50,
                                  callback_group=g)

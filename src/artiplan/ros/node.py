@@ -50,6 +50,29 @@ def callback_group() -> Any:
     return ReentrantCallbackGroup()
 
 
+def action_client(node: Any, action_type: Any, name: str, **options: Any) -> Any:
+    """An rclpy ``ActionClient`` safe to create while the node's executor spins.
+
+    rclpy adds the client to the node's wait set before it makes the lock that
+    ``take_data`` uses, so an executor thread woken in between fails with "no attribute
+    '_lock'" (ros2/rclpy#1589, in the published wheels); the lock made first closes that
+    window, and the constructor's own, made at its end, replaces it before any goal exists.
+    """
+    return _safe_action_client()(node, action_type, name, **options)
+
+
+@functools.cache
+def _safe_action_client() -> type:
+    from rclpy.action.client import ActionClient
+
+    class SafeActionClient(ActionClient):  # type: ignore[type-arg]
+        def __init__(self, *args: Any, **kwargs: Any) -> None:
+            self._lock = threading.Lock()
+            super().__init__(*args, **kwargs)
+
+    return SafeActionClient
+
+
 def settings_of(node: Any) -> Settings:
     """Declare the settings on ``node`` and read them (``use_sim_time`` is rclpy's own)."""
     return declare(node)

@@ -39,6 +39,16 @@ from std_msgs.msg import String
 NS = "/artiplan"
 
 
+class SafeActionClient(ActionClient):
+    """rclpy's ActionClient, made while this client's executor spins in its thread: rclpy
+    joins the wait set before making the lock ``take_data`` uses (ros2/rclpy#1589), so the
+    lock is made first, as any user's client spun in the background has to."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        self._lock = threading.Lock()
+        super().__init__(*args, **kwargs)
+
+
 class Client:
     def __init__(self) -> None:
         rclpy.init()
@@ -82,7 +92,7 @@ class Client:
         return total
 
     def task(self, goal: ExecuteTask.Goal, on_dispatch: Any = None) -> dict[str, Any]:
-        client = ActionClient(self.node, ExecuteTask, f"{NS}/execute_task")
+        client = SafeActionClient(self.node, ExecuteTask, f"{NS}/execute_task")
         assert client.wait_for_server(timeout_sec=60.0), "no executive"
         events: list[int] = []
         dispatched = threading.Event()
@@ -189,7 +199,7 @@ def scenario_bad(c: Client, joints: int) -> dict[str, Any]:
                    Reach.Request(step=bad_step, estimate=bad_state(joints),
                                  available_arms=["left", "right"]))
     out["reach_reachable"] = bool(reach.reachable) if reach else None
-    manip = ActionClient(c.node, Manipulate, f"{NS}/manipulate")
+    manip = SafeActionClient(c.node, Manipulate, f"{NS}/manipulate")
     assert manip.wait_for_server(timeout_sec=30.0)
     sent = manip.send_goal_async(Manipulate.Goal(step=bad_step, estimate=bad_state(joints),
                                                  turn_arm="left"))
@@ -256,7 +266,7 @@ def scenario_stop_step(c: Client) -> dict[str, Any]:
         phases.append(int(message.feedback.phase))
         first.set()
 
-    manip = ActionClient(c.node, Manipulate, f"{NS}/manipulate")
+    manip = SafeActionClient(c.node, Manipulate, f"{NS}/manipulate")
     assert manip.wait_for_server(timeout_sec=30.0)
     sent = manip.send_goal_async(
         Manipulate.Goal(step=step, estimate=state, turn_arm=reach.turn_arm,

@@ -112,12 +112,12 @@ def _through_ros(node: Any, samples: int) -> tuple[bool, float, str, list[float]
     from artiplan_interfaces.action import ExecuteTask, Manipulate
     from artiplan_interfaces.msg import ObjectState
     from artiplan_interfaces.srv import Capture
-    from rclpy.action.client import ActionClient
 
+    from artiplan.ros.node import action_client
     from artiplan.ros.remote import nanoseconds
     from artiplan.ros.settings import topic
 
-    task: Any = ActionClient(node, ExecuteTask, topic("execute_task"))
+    task: Any = action_client(node, ExecuteTask, topic("execute_task"))
     if not task.wait_for_server(timeout_sec=120):
         raise TimeoutError("no executive")
     start = time.perf_counter()
@@ -153,8 +153,8 @@ def _through_ros(node: Any, samples: int) -> tuple[bool, float, str, list[float]
 def _manipulate_round_trip(node: Any, state: Any, manipulate: Any) -> float | None:
     """One rotation of the last link about its joint (downstream, nothing held by an arm
     other than at the joint) sent to the world, timed to its result."""
-    from rclpy.action.client import ActionClient
 
+    from artiplan.ros.node import action_client
     from artiplan.ros.settings import topic
 
     if state is None:
@@ -172,7 +172,7 @@ def _manipulate_round_trip(node: Any, state: Any, manipulate: Any) -> float | No
                                                 command_deg=90.0)), 60)
     if not arms.reachable:
         return None
-    client: Any = ActionClient(node, manipulate, topic("manipulate"))
+    client: Any = action_client(node, manipulate, topic("manipulate"))
     client.wait_for_server(timeout_sec=30)
     goal = manipulate.Goal(step=step, estimate=state, turn_arm=arms.turn_arm,
                            hold_arm=arms.hold_arm, command_deg=90.0, action_number=999)
