@@ -155,9 +155,13 @@ def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
     # K from the field of view: fx = fy, the principal point at the image's centre.
     k = camera["k"]
     assert k[0] == pytest.approx(k[4]) and k[2] == pytest.approx(camera["width"] / 2 - 0.5)
-    # The overhead camera is 2.2 m above the table top: the depth at the centre is ~2.2 m
-    # (less where an object or arm is in the way), never more.
-    assert 1.0 < camera["depth_centre"] <= 2.21
+    # The depth camera: its own frame and pinhole, the sensor's 848 × 480, 1.5 m over the
+    # table top (less where an object or arm is in the way, the noise a few millimetres).
+    assert camera["depth_frame_id"] == "depth_optical_frame"
+    assert camera["depth_size"] == [848, 480]
+    dk = camera["depth_k"]
+    assert dk[0] == pytest.approx(dk[4]) and dk[2] == pytest.approx(848 / 2 - 0.5)
+    assert 1.0 < camera["depth_centre"] <= 1.52 and camera["depth_min"] > 0.28
     # A Manipulate goal cancelled at its first feedback (the approach): the step stops at
     # the next phase boundary before the rotation, the hands open and the arms retreat;
     # each phase's feedback came live, before the result. (A cancel that reached the world

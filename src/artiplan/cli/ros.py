@@ -32,6 +32,11 @@ def add_parser(subparsers: Any) -> None:
     up.add_argument("--noise", default="2", metavar="DEG",
                     help="kinematic tag noise σ (default 2)")
     up.add_argument("--slip", default="0", metavar="P", help="slip probability per grasp")
+    up.add_argument("--perception", default="preset", metavar="tags|depth",
+                    help="physics: perceive by the tags or by the depth camera (default: the "
+                    "preset's, depth for the untagged three-loose)")
+    up.add_argument("--depth-noise", default="1", metavar="SCALE",
+                    help="the depth sensor's noise model scaled (default 1; 0: off)")
     up.add_argument("--camera-rate", default="0.5", metavar="HZ",
                     help="frames a second without being asked (default 0.5; 0: on demand only)")
     up.add_argument("--timeout", default="120", metavar="S",
@@ -75,6 +80,11 @@ def _settings(args: argparse.Namespace) -> Any:
     noise = number(args.noise, "--noise")
     if not noise >= 0:
         raise InputError(f"--noise must be ≥ 0, got {args.noise}")
+    depth_noise = number(args.depth_noise, "--depth-noise")
+    if not 0 <= depth_noise <= 100:
+        raise InputError(f"--depth-noise must be in [0, 100], got {args.depth_noise}")
+    if args.perception not in ("preset", "tags", "depth"):
+        raise InputError(f"--perception must be tags or depth, got {args.perception!r}")
     rate = number(args.camera_rate, "--camera-rate")
     if not 0 <= rate <= 30:
         raise InputError(f"--camera-rate must be in [0, 30], got {args.camera_rate}")
@@ -92,6 +102,7 @@ def _settings(args: argparse.Namespace) -> Any:
         registry.create(args.planner)  # the usual one-line unknown-planner error
     return Settings(preset=args.preset, backend=args.backend, model=args.model, step=step,
                     planner=args.planner, seed=seed, noise_deg=noise, slip=slip,
+                    perception=args.perception, depth_noise=depth_noise,
                     camera_rate=rate, timeout=timeout)
 
 

@@ -117,6 +117,11 @@ class PhysicalWorld:
         return self._obj
 
     @property
+    def depth_camera(self) -> DepthCamera | None:
+        """The depth camera the object is perceived by (``None``: it is seen by tags)."""
+        return self._depth
+
+    @property
     def table(self) -> Point:
         """The table top's half-sizes: nothing may push the object over its edges."""
         return self.world.config.table_half_size

@@ -33,12 +33,18 @@ _A = "artiplan_interfaces"
 INTERFACES: tuple[Interface, ...] = (
     Interface("overhead/color", Kind.TOPIC, "sensor_msgs/Image", "world", ("perception",),
               "rgb8 frames of the overhead camera (physics)"),
-    Interface("overhead/depth", Kind.TOPIC, "sensor_msgs/Image", "world", (),
-              "32FC1 depth, metres along the optical axis (physics)"),
     Interface("overhead/camera_info", Kind.TOPIC, "sensor_msgs/CameraInfo", "world",
               ("perception",), "K and P from the field of view (physics)"),
     Interface("overhead/pose", Kind.TOPIC, "geometry_msgs/PoseStamped", "world",
               ("perception",), "the optical frame's pose on the table, latched (physics)"),
+    Interface("depth/depth", Kind.TOPIC, "sensor_msgs/Image", "world", ("perception",),
+              "32FC1 frames of the depth camera with its noise model, metres along the "
+              "optical axis, NaN: no return (physics)"),
+    Interface("depth/camera_info", Kind.TOPIC, "sensor_msgs/CameraInfo", "world",
+              ("perception",), "the depth sensor's pinhole, 848 × 480 (physics)"),
+    Interface("depth/pose", Kind.TOPIC, "geometry_msgs/PoseStamped", "world",
+              ("perception",), "the depth optical frame's pose on the table, latched "
+              "(physics)"),
     Interface("world/tags", Kind.TOPIC, f"{_A}/ObjectState", "world", ("perception",),
               "the kinematic world's simulated tag sensor"),
     Interface("world/truth", Kind.TOPIC, f"{_A}/ObjectState", "world", ("executive",),

@@ -1,34 +1,34 @@
 """The ``perception`` node: camera frames → ``ObjectState`` on ``/artiplan/object_state``.
 
-Physics: each ``/artiplan/overhead/color`` frame's ArUco tags are found
+Physics, by tags: each ``/artiplan/overhead/color`` frame's ArUco tags are found
 (:func:`artiplan.physics.tags.detect_tags`) and back-projected onto the plane of the tags
 through the pinhole of ``/artiplan/overhead/camera_info`` placed at
-``/artiplan/overhead/pose`` (the optical frame on the table). Kinematic: that world's
-simulated tag sensor already gives link readings (``/artiplan/world/tags``); they are
-checked and passed on. The depth path of the perception issue plugs in here, as another
-``source``. A state keeps its frame's stamp, so the executive knows which frame it shows.
+``/artiplan/overhead/pose`` (the optical frame on the table). Physics, by depth (the
+untagged object's default): each ``/artiplan/depth/depth`` frame, with its camera model and
+pose, is fitted with the chain of the object's known links
+(:func:`artiplan.perception.chain.perceive_chain`, docs/depth-perception.md); the last
+estimate (before the first, the task's stated configuration) tells which end is ``l1``.
+Kinematic: that world's simulated tag sensor already gives link readings
+(``/artiplan/world/tags``); they are checked and passed on. A state keeps its frame's
+stamp, so the executive knows which frame it shows.
 """
 
 from __future__ import annotations
 
 import math
+import random
 from typing import Any
 
 import numpy as np
 
+from artiplan.model import Grid
+from artiplan.robot.backend import PerceptionMode
 from artiplan.robot.scene import preset
+from artiplan.robot.tasks import lying_task
 from artiplan.ros import convert
+from artiplan.ros.depth import quaternion_matrix
 from artiplan.ros.node import callback_group, make_base, rejection, settings_of, spin
-from artiplan.ros.settings import topic
-
-
-def quaternion_matrix(w: float, x: float, y: float, z: float) -> np.ndarray:
-    """The rotation matrix of a unit quaternion."""
-    return np.array([
-        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-    ])
+from artiplan.ros.settings import Settings, topic
 
 
 class Pinhole:
@@ -50,6 +50,9 @@ class Pinhole:
         return to_table
 
 
+DEPTH = PerceptionMode.DEPTH
+
+
 def image_array(msg: Any) -> np.ndarray:
     """An ``rgb8`` ``Image`` as height × width × 3 uint8, or :class:`convert.Rejected`."""
     if msg.encoding != "rgb8":
@@ -61,6 +64,74 @@ def image_array(msg: Any) -> np.ndarray:
                                f"{msg.step * msg.height}")
     # The field is an array.array: read in place, not copied.
     return np.frombuffer(msg.data, dtype=np.uint8).reshape(msg.height, msg.width, 3)
+
+
+class DepthPerception:
+    """The depth path: the latest camera model and pose, and the chain fitted to each frame
+    with the object's structure and the last estimate as its prior."""
+
+    def __init__(self, settings: Settings) -> None:
+        from artiplan.perception.chain import ChainStructure
+        from artiplan.physics.scene import DEFAULT_CONFIG
+
+        chosen = preset(settings.preset)
+        self.obj = chosen.object()
+        self.structure = ChainStructure(self.obj.lengths, DEFAULT_CONFIG.link_width,
+                                        DEFAULT_CONFIG.link_thickness)
+        # As a person states it (the task's initial configuration, drawn as the world drew
+        # it): which end is l1 of a chain that looks the same from both.
+        initial, _ = lying_task(self.obj, Grid(settings.step), random.Random(settings.seed))
+        self.stated = tuple(float(d) for d in initial.degrees())
+        self.orientations: list[float | None] = [None] * self.obj.joints
+        self.base: tuple[float, float] | None = None
+        self.info: Any = None
+        self.pose: Any = None
+
+    def subscribe(self, node: Any, group: Any, on_image: Any) -> None:
+        """Listen to the depth camera's three topics on ``node``."""
+        from geometry_msgs.msg import PoseStamped
+        from rclpy.qos import DurabilityPolicy, QoSProfile
+        from sensor_msgs.msg import CameraInfo, Image
+
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        node.create_subscription(CameraInfo, topic("depth/camera_info"),
+                                 lambda m: setattr(self, "info", m), 2, callback_group=group)
+        node.create_subscription(PoseStamped, topic("depth/pose"),
+                                 lambda m: setattr(self, "pose", m), latched,
+                                 callback_group=group)
+        node.create_subscription(Image, topic("depth/depth"), on_image, 2, callback_group=group)
+
+    def frame(self, image: Any) -> Any:
+        """The depth frame of ``image`` with the latest camera model and pose."""
+        from artiplan.ros.depth import frame_of
+
+        if self.info is None or self.pose is None:
+            raise convert.Rejected("no camera_info or camera pose yet")
+        return frame_of(image, self.info, self.pose)
+
+    def state(self, msg_type: Any, frame: Any) -> Any:
+        """The ``ObjectState`` of the chain fitted to ``frame`` (an unresolved link unseen,
+        each link's confidence the fit's)."""
+        from artiplan.perception.chain import ChainPrior, perceive_chain
+        from artiplan.robot.perception import unwrapped
+
+        if all(theta is None for theta in self.orientations):
+            prior = ChainPrior(None, self.stated)
+        else:
+            prior = ChainPrior(self.base, tuple(self.orientations))
+        fit = perceive_chain(frame.depth, frame.intrinsics, frame.pose, self.structure, prior)
+        thetas = [None if t is None else unwrapped(t, self.orientations[i])
+                  for i, t in enumerate(fit.orientations)]
+        for i, theta in enumerate(thetas):
+            if theta is not None:
+                self.orientations[i] = theta
+        if thetas[0] is not None:
+            self.base = fit.base
+        msg = convert.object_state(msg_type, self.obj, fit.base, thetas,
+                                   [None] * self.obj.joints, source=msg_type.SOURCE_DEPTH)
+        for link, estimate in zip(msg.links, fit.links, strict=True):
+            link.confidence = float(estimate.confidence)
+        return msg
 
 
 class PerceptionNode(make_base()):  # type: ignore[misc]
@@ -85,7 +156,10 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
         self.ObjectState = ObjectState
         g = callback_group()
         self.state_pub = self.create_lifecycle_publisher(ObjectState, topic("object_state"), 10)
-        if self.settings.backend == "physics":
+        if self.settings.backend == "physics" and self.settings.perceive_by is DEPTH:
+            self.by_depth = DepthPerception(self.settings)
+            self.by_depth.subscribe(self, g, self._on_depth_frame)
+        elif self.settings.backend == "physics":
             from artiplan.physics.scene import DEFAULT_CONFIG
 
             self.tag_height = DEFAULT_CONFIG.link_thickness + 0.001
@@ -116,6 +190,18 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
         except convert.Rejected as exc:
             self._reject(f"world/tags: {exc}")
             return
+        self._publish(msg)
+
+    def _on_depth_frame(self, image: Any) -> None:
+        if not self.active:
+            return
+        try:
+            frame = self.by_depth.frame(image)
+        except convert.Rejected as exc:
+            self._reject(f"depth/depth: {exc}")
+            return
+        msg = self.by_depth.state(self.ObjectState, frame)
+        msg.header.stamp, msg.header.frame_id = image.header.stamp, "table"
         self._publish(msg)
 
     def _on_info(self, msg: Any) -> None:

@@ -6,12 +6,13 @@ below; ``artiplan ros up`` passes the same values to all of them (``--ros-args -
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, fields
 from typing import Any
 
 from artiplan.errors import InputError
 from artiplan.formulations import Model
-from artiplan.robot.backend import Faults
+from artiplan.robot.backend import Faults, PerceptionMode
 from artiplan.robot.loop import RunConfig
 from artiplan.robot.registry import BACKENDS
 from artiplan.robot.scene import PRESETS, preset
@@ -29,7 +30,8 @@ def topic(name: str) -> str:
 
 @dataclass(frozen=True, slots=True)
 class Settings:
-    """The bring-up's task: preset, world backend, model, step δ, planner, seed, faults."""
+    """The bring-up's task: preset, world backend, model, step δ, planner, seed, faults,
+    and how the object is perceived (tags or depth, the depth sensor's noise scale)."""
 
     preset: str = "seven-stiff"
     backend: str = "kinematic"
@@ -41,6 +43,8 @@ class Settings:
     slip: float = 0.0
     forced_slips: tuple[int, ...] = ()
     max_replans: int = 5
+    perception: str = "preset"  # tags, depth, or the preset's own (depth if untagged)
+    depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off)
     camera_rate: float = 0.5  # frames a second published without being asked
     timeout: float = 120.0  # seconds a node waits for another before it gives up
 
@@ -50,8 +54,22 @@ class Settings:
             raise InputError(f"unknown robot backend {self.backend!r} (known: "
                              f"{', '.join(BACKENDS)})")
         Model.parse(self.model)
+        if self.perception != "preset":
+            PerceptionMode.parse(self.perception)
+        if self.perception == "depth" and self.backend != "physics":
+            raise InputError("depth perception needs the physics backend's depth camera")
+        if not (math.isfinite(self.depth_noise) and self.depth_noise >= 0):
+            raise InputError(f"depth noise scale must be finite and ≥ 0, got {self.depth_noise}")
         if self.camera_rate < 0 or self.timeout <= 0:
             raise InputError("camera_rate must be ≥ 0 and timeout > 0")
+
+    @property
+    def perceive_by(self) -> PerceptionMode:
+        """The camera perception asked for, or the preset's: an untagged object is seen by
+        depth (the kinematic world's simulated tag sensor ignores it)."""
+        if self.perception != "preset":
+            return PerceptionMode.parse(self.perception)
+        return PerceptionMode.TAGS if preset(self.preset).tagged else PerceptionMode.DEPTH
 
     def run_config(self) -> RunConfig:
         """The robot loop's configuration of this task (as ``artiplan run`` makes it)."""
@@ -59,7 +77,8 @@ class Settings:
         return RunConfig(preset(self.preset), step=self.step, model=Model.parse(self.model),
                          noise_deg=self.noise_deg, faults=faults, seed=self.seed,
                          max_replans=self.max_replans, record_frames=False,
-                         backend=self.backend)
+                         backend=self.backend, depth_noise=self.depth_noise,
+                         perception=None if self.perception == "preset" else self.perceive_by)
 
     def arguments(self) -> list[str]:
         """These settings as ``--ros-args -p name:=value`` arguments."""

@@ -10,10 +10,12 @@ world) behind ROS interfaces.
 * ``/artiplan/world/reach`` (``Reach``): which arm pair reaches a step on an estimate.
 * ``/artiplan/world/capture`` (``Capture``): one camera frame now, published (on demand, as
   the paper's perception); frames are also published ``camera_rate`` times a second.
-* physics: ``/artiplan/overhead/color`` (``rgb8``), ``/artiplan/overhead/depth`` (``32FC1``,
-  metres along the optical axis, REP 118), ``/artiplan/overhead/camera_info`` (K and P from
-  the field of view) in ``overhead_optical_frame`` (REP 103), and the camera's pose on the
-  table as ``/artiplan/overhead/pose``; kinematic: the simulated tag sensor's looks as
+* physics: ``/artiplan/overhead/color`` (``rgb8``), ``/artiplan/overhead/camera_info`` (K
+  and P from the field of view) in ``overhead_optical_frame`` (REP 103), and the camera's
+  pose on the table as ``/artiplan/overhead/pose``; the depth camera's frames, with the
+  sensor's noise model (:mod:`artiplan.physics.depth`), as ``/artiplan/depth/depth``,
+  ``/artiplan/depth/camera_info`` and ``/artiplan/depth/pose`` (:mod:`artiplan.ros.depth`).
+  Each camera renders only while it is listened to; kinematic: the simulated tag sensor's looks as
   ``ObjectState`` on ``/artiplan/world/tags`` (that world has no camera).
 * ``/artiplan/joint_states`` (arms, hands and the object's hinges), ``/artiplan/world/truth``
   (the true ``ObjectState``, for judging and recording only) and ``/clock``.
@@ -37,12 +39,12 @@ import numpy as np
 
 from artiplan.formulations import AngleFrame
 from artiplan.model import Grid
-from artiplan.robot.backend import PrimitiveRecord, RobotBackend
+from artiplan.robot.backend import PerceptionMode, PrimitiveRecord, RobotBackend
 from artiplan.robot.dispatch import ArmChoice, Kind, primitives
 from artiplan.robot.loop import backend_setup
 from artiplan.robot.registry import make_backend
 from artiplan.robot.tasks import lying_task
-from artiplan.ros import convert
+from artiplan.ros import convert, depth
 from artiplan.ros.node import callback_group, make_base, rejection, settings_of, spin
 from artiplan.ros.settings import topic
 
@@ -83,16 +85,6 @@ class SimClock:
         """Seconds since the world started."""
         idle = (self._since or time.monotonic()) - self._start - self._busy
         return self._simulated() + idle
-
-
-def render_depth(renderer: Any, data: Any, camera: str) -> np.ndarray:
-    """The depth image of ``camera``: metres along the optical axis (MuJoCo's linearised
-    depth buffer), float32. The noisy depth camera replaces this one function."""
-    renderer.enable_depth_rendering()
-    renderer.update_scene(data, camera=camera)
-    depth = np.asarray(renderer.render(), dtype=np.float32)
-    renderer.disable_depth_rendering()
-    return depth
 
 
 def intrinsics(width: int, height: int, fovy_deg: float) -> tuple[float, float, float]:
@@ -172,11 +164,16 @@ class WorldNode(make_base()):  # type: ignore[misc]
             from geometry_msgs.msg import PoseStamped
 
             self.color_pub = self.create_lifecycle_publisher(Image, topic(f"{CAMERA}/color"), 2)
-            self.depth_pub = self.create_lifecycle_publisher(Image, topic(f"{CAMERA}/depth"), 2)
             self.info_pub = self.create_lifecycle_publisher(
                 CameraInfo, topic(f"{CAMERA}/camera_info"), 2)
             self.pose_pub = self.create_publisher(PoseStamped, topic(f"{CAMERA}/pose"), latched)
-            self._depth_renderer: Any = None
+            self.depth_pub = self.create_lifecycle_publisher(Image, topic("depth/depth"), 2)
+            self.depth_info_pub = self.create_lifecycle_publisher(
+                CameraInfo, topic("depth/camera_info"), 2)
+            self.depth_pose_pub = self.create_publisher(PoseStamped, topic("depth/pose"),
+                                                        latched)
+            self._depth_camera: Any = None
+            self._idle_pixels = np.random.default_rng(self.settings.seed + 1_000_003)
         else:
             self.tags_pub = self.create_lifecycle_publisher(ObjectState, topic("world/tags"), 10)
         self.create_service(Capture, topic("world/capture"), self._on_capture,
@@ -249,7 +246,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.sequence += 1
         stamp = self.clock.now()
         if self.physics:
-            self._camera_frame(stamp, clear_view)
+            self._camera_frame(stamp, clear_view, unasked)
         else:
             self._tag_frame(stamp, unasked)
         self._publish_truth()
@@ -272,53 +269,71 @@ class WorldNode(make_base()):  # type: ignore[misc]
         msg.sequence = self.sequence
         self.tags_pub.publish(msg)
 
-    def _camera_frame(self, stamp_s: float, clear_view: bool) -> None:
-        import mujoco
+    def _camera_frame(self, stamp_s: float, clear_view: bool, unasked: bool) -> None:
+        backend: Any = self.backend
+        by_depth = self.settings.perceive_by is PerceptionMode.DEPTH
+        color = not by_depth or self.color_pub.get_subscription_count() > 0
+        shot = by_depth or self.depth_pub.get_subscription_count() > 0
+        raised = clear_view and backend.executor.clear_view()
+        stamp = _stamp(stamp_s)
+        image = self._color_frame(stamp) if color else None
+        frame = self._depth_frame(unasked) if shot else None
+        if raised:
+            backend.executor.go_home()
+        if frame is not None:
+            dimage, dinfo, dpose = depth.frame_messages(frame, stamp)
+            self.depth_pose_pub.publish(dpose)
+            self.depth_info_pub.publish(dinfo)
+            self.depth_pub.publish(dimage)
+        if image is not None:
+            self.color_pub.publish(image)
+
+    def _color_frame(self, stamp: Any) -> Any:
+        """Render the overhead colour frame; publish its camera model and pose; the image."""
         from geometry_msgs.msg import PoseStamped
         from sensor_msgs.msg import CameraInfo, Image
 
         backend: Any = self.backend
         world, cameras = backend.world, backend.cameras
-        raised = clear_view and backend.executor.clear_view()
         color = cameras.render(world.data, CAMERA)
         height, width = color.shape[:2]
-        # Depth is rendered and sent only when someone listens (the tag path does not).
-        depth = None
-        if self.depth_pub.get_subscription_count() > 0:
-            if self._depth_renderer is None:
-                self._depth_renderer = mujoco.Renderer(world.model, height=height, width=width)
-            depth = render_depth(self._depth_renderer, world.data, CAMERA)
-        if raised:
-            backend.executor.go_home()
-        stamp = _stamp(stamp_s)
-        header = {"stamp": stamp, "frame_id": OPTICAL_FRAME}
         image = Image(height=height, width=width, encoding="rgb8", step=3 * width)
         image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
         image.data = color.tobytes()
         focal, cx, cy = intrinsics(width, height, float(world.model.camera(CAMERA).fovy[0]))
         info = CameraInfo(height=height, width=width, distortion_model="plumb_bob")
-        info.header.stamp, info.header.frame_id = header["stamp"], header["frame_id"]
+        info.header.stamp, info.header.frame_id = stamp, OPTICAL_FRAME
         info.d = [0.0] * 5
         info.k = [focal, 0.0, cx, 0.0, focal, cy, 0.0, 0.0, 1.0]
         info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
         info.p = [focal, 0.0, cx, 0.0, 0.0, focal, cy, 0.0, 0.0, 0.0, 1.0, 0.0]
         cam = world.data.camera(CAMERA)
         rotation = np.asarray(cam.xmat, dtype=float).reshape(3, 3) @ MUJOCO_TO_OPTICAL
-        quat = np.zeros(4)
-        mujoco.mju_mat2Quat(quat, rotation.ravel())
         pose = PoseStamped()
         pose.header.stamp, pose.header.frame_id = stamp, "table"
         pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = map(float, cam.xpos)
         o = pose.pose.orientation
-        o.w, o.x, o.y, o.z = map(float, quat)
+        o.w, o.x, o.y, o.z = depth.rotation_quaternion(rotation)
         self.pose_pub.publish(pose)
         self.info_pub.publish(info)
-        if depth is not None:
-            dimage = Image(height=height, width=width, encoding="32FC1", step=4 * width)
-            dimage.header.stamp, dimage.header.frame_id = stamp, OPTICAL_FRAME
-            dimage.data = depth.astype("<f4").tobytes()
-            self.depth_pub.publish(dimage)
-        self.color_pub.publish(image)
+        return image
+
+    def _depth_frame(self, unasked: bool) -> Any:
+        """One frame of the depth camera. A frame asked for draws its noise as the
+        in-process loop's look would (the backend's camera); one unasked, from its own
+        generator, so that it does not change a run."""
+        from artiplan.physics.depth import DepthCamera, DepthFrame, DepthNoise, camera_pose
+
+        backend: Any = self.backend
+        data = backend.world.data
+        if self._depth_camera is None:
+            self._depth_camera = backend.depth_camera or DepthCamera(
+                backend.world.model, DepthNoise(self.settings.depth_noise), self._idle_pixels)
+        camera = self._depth_camera
+        if not unasked:
+            return camera.frame(data)
+        noisy = camera.noise.apply(camera.clean(data), camera.sensor, self._idle_pixels)
+        return DepthFrame(noisy, camera.sensor.intrinsics, camera_pose(data))
 
     # -- services and the action --------------------------------------------------------
     def _on_capture(self, request: Any, response: Any) -> Any:

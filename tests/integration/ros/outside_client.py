@@ -6,7 +6,8 @@ tests' network namespace while ``artiplan ros up`` runs there, and prints one JS
 end, reading joint states and object states meanwhile; with ``--kill-perception PID`` the
 perception process is killed after the first dispatch), ``cancel`` (cancel after the first
 dispatch), ``stop-step`` (a Manipulate goal cancelled at its first phase), ``bad`` (a malformed
-or foreign message on every input), ``camera`` (one colour, depth and camera_info frame).
+or foreign message on every input), ``camera`` (one colour frame, one depth frame, their
+camera_info).
 """
 
 from __future__ import annotations
@@ -218,24 +219,27 @@ def scenario_bad(c: Client, joints: int) -> dict[str, Any]:
 
 
 def scenario_camera(c: Client) -> dict[str, Any]:
-    for name, kind in (("color", Image), ("depth", Image), ("camera_info", CameraInfo)):
-        c.listen(kind, f"{NS}/overhead/{name}")
+    names = [f"{NS}/overhead/color", f"{NS}/overhead/camera_info", f"{NS}/depth/depth",
+             f"{NS}/depth/camera_info"]
+    for name, kind in zip(names, (Image, CameraInfo, Image, CameraInfo), strict=True):
+        c.listen(kind, name)
     time.sleep(1.0)  # discovery
     taken = c.call(Capture, f"{NS}/world/capture", Capture.Request())
     end = time.monotonic() + 60
-    names = [f"{NS}/overhead/{n}" for n in ("color", "depth", "camera_info")]
     while time.monotonic() < end and not all(n in c.last for n in names):
         time.sleep(0.1)
-    color, depth, info = (c.last.get(n) for n in names)
-    if color is None or depth is None or info is None:
+    color, info, depth, depth_info = (c.last.get(n) for n in names)
+    if color is None or depth is None or info is None or depth_info is None:
         return {"frames": False, "captured": bool(taken and taken.success)}
     import numpy as np
 
     d = np.frombuffer(bytes(depth.data), dtype="<f4").reshape(depth.height, depth.width)
     return {"frames": True, "color_encoding": color.encoding, "depth_encoding": depth.encoding,
             "frame_id": color.header.frame_id, "k": list(info.k), "width": color.width,
-            "height": color.height, "depth_centre": float(d[d.shape[0] // 2, d.shape[1] // 2]),
-            "depth_min": float(d.min())}
+            "height": color.height, "depth_frame_id": depth.header.frame_id,
+            "depth_k": list(depth_info.k), "depth_size": [depth.width, depth.height],
+            "depth_centre": float(d[d.shape[0] // 2, d.shape[1] // 2]),
+            "depth_min": float(np.nanmin(d))}
 
 
 def scenario_stop_step(c: Client) -> dict[str, Any]:
