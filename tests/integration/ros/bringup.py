@@ -44,8 +44,10 @@ def main() -> int:
         for scenario in spec["scenarios"]:
             args = [str(a) for a in scenario]
             if "--kill-perception" in args:
+                # The node's name follows ``ros node`` (every node's parameters also
+                # say ``perception:=…``).
                 perception = [p for p in descendants
-                              if "perception" in " ".join(p.cmdline())]
+                              if "node perception " in " ".join(p.cmdline())]
                 args.append(str(perception[0].pid))
             started = time.monotonic()
             done = subprocess.run([sys.executable, str(CLIENT), *args], capture_output=True,
