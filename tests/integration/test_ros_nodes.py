@@ -144,10 +144,10 @@ def test_the_bag_opens_with_rosbags_and_holds_the_typed_messages(
 @pytest.mark.slow
 def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
     spec = {"up": ["--backend", "physics", "--preset", "seven-stiff", "--camera-rate", "0"],
-            "scenarios": [["camera"], ["task"]], "ready_seconds": 180}
+            "scenarios": [["camera"], ["stop-step"], ["task"]], "ready_seconds": 180}
     report = bring_up(spec, timeout=600)
     task = scenario(report, "task")
-    assert task["success"] is True, (task, report["output"][-3000:])
+    assert task["success"] is True, (task.get("reason"), task, report["output"][-3000:])
     camera = scenario(report, "camera")
     assert camera["frames"] is True
     assert (camera["color_encoding"], camera["depth_encoding"]) == ("rgb8", "32FC1")
@@ -155,7 +155,21 @@ def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
     # K from the field of view: fx = fy, the principal point at the image's centre.
     k = camera["k"]
     assert k[0] == pytest.approx(k[4]) and k[2] == pytest.approx(camera["width"] / 2 - 0.5)
-    # The overhead camera is 2.2 m above the table top: the depth at the centre is ~2.2 m
-    # (less where an object or arm is in the way), never more.
-    assert 1.0 < camera["depth_centre"] <= 2.21
+    # The depth camera: its own frame and pinhole, the sensor's 848 × 480, 1.5 m over the
+    # table top (less where an object or arm is in the way, the noise a few millimetres).
+    assert camera["depth_frame_id"] == "depth_optical_frame"
+    assert camera["depth_size"] == [848, 480]
+    dk = camera["depth_k"]
+    assert dk[0] == pytest.approx(dk[4]) and dk[2] == pytest.approx(848 / 2 - 0.5)
+    assert 1.0 < camera["depth_centre"] <= 1.52 and camera["depth_min"] > 0.28
+    # A Manipulate goal cancelled at its first feedback (the approach): the step stops at
+    # the next phase boundary before the rotation, the hands open and the arms retreat;
+    # each phase's feedback came live, before the result. (A cancel that reached the world
+    # only once the rotation had begun lets it end: the outcome is then the rotation's.)
+    stop = scenario(report, "stop-step")
+    assert stop["reachable"] is True, stop
+    assert stop["status"] == 5, stop  # GoalStatus.STATUS_CANCELED
+    phases = stop["phases"]
+    assert phases[0] == 0 and phases[-1] == 5 and 4 in phases, stop  # approach … retreat
+    assert stop["outcome"] == (7 if 3 not in phases else 0), stop  # OUTCOME_ABORTED
     assert report["left"] == []

@@ -72,6 +72,7 @@ OUTCOMES = {
     PhysicsOutcome.UNREACHABLE: Outcome.UNREACHABLE,
     PhysicsOutcome.IK_FAILURE: Outcome.IK_FAILED,
     PhysicsOutcome.COLLISION: Outcome.IK_FAILED,  # no collision-free joint trajectory
+    PhysicsOutcome.STOPPED: Outcome.STOPPED,
 }
 
 
@@ -114,6 +115,11 @@ class PhysicalWorld:
     def obj(self) -> ArticulatedObject:
         """The object manipulated."""
         return self._obj
+
+    @property
+    def depth_camera(self) -> DepthCamera | None:
+        """The depth camera the object is perceived by (``None``: it is seen by tags)."""
+        return self._depth
 
     @property
     def table(self) -> Point:

@@ -2,16 +2,20 @@
 world) behind ROS interfaces.
 
 * ``/artiplan/manipulate`` (action ``Manipulate``): one planned step run as the primitive
-  sequence by the backend (IK, motion check and contact dynamics in physics); feedback per
-  phase, the outcome as the result. A step runs to its end once started (the arms then
-  release and return home): that is how the arms stop safely.
+  sequence by the backend (IK, motion check and contact dynamics in physics); feedback as
+  each phase ends (physics: live, from the simulation; the kinematic step is instantaneous),
+  the outcome as the result. A cancel stops the step at the next phase boundary before the
+  rotation: the hands open and the arms retreat home (that is how the arms stop safely); a
+  rotation under way ends first.
 * ``/artiplan/world/reach`` (``Reach``): which arm pair reaches a step on an estimate.
 * ``/artiplan/world/capture`` (``Capture``): one camera frame now, published (on demand, as
   the paper's perception); frames are also published ``camera_rate`` times a second.
-* physics: ``/artiplan/overhead/color`` (``rgb8``), ``/artiplan/overhead/depth`` (``32FC1``,
-  metres along the optical axis, REP 118), ``/artiplan/overhead/camera_info`` (K and P from
-  the field of view) in ``overhead_optical_frame`` (REP 103), and the camera's pose on the
-  table as ``/artiplan/overhead/pose``; kinematic: the simulated tag sensor's looks as
+* physics: ``/artiplan/overhead/color`` (``rgb8``), ``/artiplan/overhead/camera_info`` (K
+  and P from the field of view) in ``overhead_optical_frame`` (REP 103), and the camera's
+  pose on the table as ``/artiplan/overhead/pose``; the depth camera's frames, with the
+  sensor's noise model (:mod:`artiplan.physics.depth`), as ``/artiplan/depth/depth``,
+  ``/artiplan/depth/camera_info`` and ``/artiplan/depth/pose`` (:mod:`artiplan.ros.depth`).
+  Each camera renders only while it is listened to; kinematic: the simulated tag sensor's looks as
   ``ObjectState`` on ``/artiplan/world/tags`` (that world has no camera).
 * ``/artiplan/joint_states`` (arms, hands and the object's hinges), ``/artiplan/world/truth``
   (the true ``ObjectState``, for judging and recording only) and ``/clock``.
@@ -35,20 +39,24 @@ import numpy as np
 
 from artiplan.formulations import AngleFrame
 from artiplan.model import Grid
-from artiplan.robot.backend import PrimitiveRecord, RobotBackend
+from artiplan.robot.backend import PerceptionMode, PrimitiveRecord, RobotBackend
 from artiplan.robot.dispatch import ArmChoice, Kind, primitives
 from artiplan.robot.loop import backend_setup
 from artiplan.robot.registry import make_backend
 from artiplan.robot.tasks import lying_task
-from artiplan.ros import convert
+from artiplan.ros import convert, depth
 from artiplan.ros.node import callback_group, make_base, rejection, settings_of, spin
 from artiplan.ros.settings import topic
 
 CAMERA = "overhead"
 OPTICAL_FRAME = f"{CAMERA}_optical_frame"
 ARMS = ("left", "right")
+#: ``/clock`` messages a second.
+CLOCK_RATE = 5.0
 #: The phases of a grasp, the rotation and the release, as the feedback reports them.
 _PHASES = {Kind.HOLD: (0, 1, 2), Kind.GRASP: (0, 1, 2), Kind.ROTATE: (3,), Kind.RELEASE: (4, 5)}
+#: The physics primitives' names as the feedback's phases.
+PHASE_CODES = {"approach": 0, "descend": 1, "close": 2, "rotate": 3, "open": 4, "retreat": 5}
 #: MuJoCo's camera axes (x right, y up, looking along −z) to the optical frame's
 #: (x right, y down, z forward).
 MUJOCO_TO_OPTICAL = np.diag([1.0, -1.0, -1.0])
@@ -77,16 +85,6 @@ class SimClock:
         """Seconds since the world started."""
         idle = (self._since or time.monotonic()) - self._start - self._busy
         return self._simulated() + idle
-
-
-def render_depth(renderer: Any, data: Any, camera: str) -> np.ndarray:
-    """The depth image of ``camera``: metres along the optical axis (MuJoCo's linearised
-    depth buffer), float32. The noisy depth camera replaces this one function."""
-    renderer.enable_depth_rendering()
-    renderer.update_scene(data, camera=camera)
-    depth = np.asarray(renderer.render(), dtype=np.float32)
-    renderer.disable_depth_rendering()
-    return depth
 
 
 def intrinsics(width: int, height: int, fovy_deg: float) -> tuple[float, float, float]:
@@ -136,6 +134,11 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.idle_rng = random.Random(config.seed + 1_000_003)
         return TransitionCallbackReturn.SUCCESS
 
+    def on_activate(self, state: Any) -> Any:
+        answer = super().on_activate(state)
+        self._publish_truth()  # latched: the first truth, for whoever comes
+        return answer
+
     def _simulated_seconds(self) -> float:
         return float(self.backend.world.data.time) if self.physics else 0.0  # type: ignore[attr-defined]
 
@@ -150,19 +153,27 @@ class WorldNode(make_base()):  # type: ignore[misc]
 
         self.ObjectState = ObjectState
         g = self.group
-        self.truth_pub = self.create_lifecycle_publisher(ObjectState, topic("world/truth"), 10)
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
+        # The truth changes only when the world moves: published then, latched for a node
+        # that comes up later (no periodic copy wakes its subscribers for nothing).
+        self.truth_pub = self.create_lifecycle_publisher(ObjectState, topic("world/truth"),
+                                                         latched)
         self.joints_pub = self.create_lifecycle_publisher(JointState, topic("joint_states"), 10)
         self.clock_pub = self.create_publisher(Clock, "/clock", 10)
         if self.physics:
             from geometry_msgs.msg import PoseStamped
 
-            latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
             self.color_pub = self.create_lifecycle_publisher(Image, topic(f"{CAMERA}/color"), 2)
-            self.depth_pub = self.create_lifecycle_publisher(Image, topic(f"{CAMERA}/depth"), 2)
             self.info_pub = self.create_lifecycle_publisher(
                 CameraInfo, topic(f"{CAMERA}/camera_info"), 2)
             self.pose_pub = self.create_publisher(PoseStamped, topic(f"{CAMERA}/pose"), latched)
-            self._depth_renderer: Any = None
+            self.depth_pub = self.create_lifecycle_publisher(Image, topic("depth/depth"), 2)
+            self.depth_info_pub = self.create_lifecycle_publisher(
+                CameraInfo, topic("depth/camera_info"), 2)
+            self.depth_pose_pub = self.create_publisher(PoseStamped, topic("depth/pose"),
+                                                        latched)
+            self._depth_camera: Any = None
+            self._idle_pixels = np.random.default_rng(self.settings.seed + 1_000_003)
         else:
             self.tags_pub = self.create_lifecycle_publisher(ObjectState, topic("world/tags"), 10)
         self.create_service(Capture, topic("world/capture"), self._on_capture,
@@ -171,7 +182,10 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.manipulate = ActionServer(
             self, Manipulate, topic("manipulate"), self._on_manipulate, callback_group=g,
             cancel_callback=lambda _: CancelResponse.ACCEPT)
-        self.create_timer(0.05, self._tick_clock, callback_group=g)
+        # Every node on simulated time wakes at each /clock message: a few a second keep
+        # their clocks current without taking the CPU from the work (the stamps that
+        # matter are the messages' own).
+        self.create_timer(1.0 / CLOCK_RATE, self._tick_clock, callback_group=g)
         self.create_timer(0.2, self._tick_joints, callback_group=g)
         if self.settings.camera_rate > 0:
             self.create_timer(1.0 / self.settings.camera_rate, self._tick_camera,
@@ -204,7 +218,6 @@ class WorldNode(make_base()):  # type: ignore[misc]
         positions += [math.radians(a) for a in angles]
         msg.name, msg.position = names, positions
         self.joints_pub.publish(msg)
-        self._publish_truth()  # a node that came up later hears it too
 
     def _publish_truth(self) -> None:
         msg = convert.state_of_pose(self.ObjectState, self.obj, self.backend.pose,
@@ -233,7 +246,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.sequence += 1
         stamp = self.clock.now()
         if self.physics:
-            self._camera_frame(stamp, clear_view)
+            self._camera_frame(stamp, clear_view, unasked)
         else:
             self._tag_frame(stamp, unasked)
         self._publish_truth()
@@ -256,49 +269,71 @@ class WorldNode(make_base()):  # type: ignore[misc]
         msg.sequence = self.sequence
         self.tags_pub.publish(msg)
 
-    def _camera_frame(self, stamp_s: float, clear_view: bool) -> None:
-        import mujoco
+    def _camera_frame(self, stamp_s: float, clear_view: bool, unasked: bool) -> None:
+        backend: Any = self.backend
+        by_depth = self.settings.perceive_by is PerceptionMode.DEPTH
+        color = not by_depth or self.color_pub.get_subscription_count() > 0
+        shot = by_depth or self.depth_pub.get_subscription_count() > 0
+        raised = clear_view and backend.executor.clear_view()
+        stamp = _stamp(stamp_s)
+        image = self._color_frame(stamp) if color else None
+        frame = self._depth_frame(unasked) if shot else None
+        if raised:
+            backend.executor.go_home()
+        if frame is not None:
+            dimage, dinfo, dpose = depth.frame_messages(frame, stamp)
+            self.depth_pose_pub.publish(dpose)
+            self.depth_info_pub.publish(dinfo)
+            self.depth_pub.publish(dimage)
+        if image is not None:
+            self.color_pub.publish(image)
+
+    def _color_frame(self, stamp: Any) -> Any:
+        """Render the overhead colour frame; publish its camera model and pose; the image."""
         from geometry_msgs.msg import PoseStamped
         from sensor_msgs.msg import CameraInfo, Image
 
         backend: Any = self.backend
         world, cameras = backend.world, backend.cameras
-        raised = clear_view and backend.executor.clear_view()
         color = cameras.render(world.data, CAMERA)
         height, width = color.shape[:2]
-        if self._depth_renderer is None:
-            self._depth_renderer = mujoco.Renderer(world.model, height=height, width=width)
-        depth = render_depth(self._depth_renderer, world.data, CAMERA)
-        if raised:
-            backend.executor.go_home()
-        stamp = _stamp(stamp_s)
-        header = {"stamp": stamp, "frame_id": OPTICAL_FRAME}
         image = Image(height=height, width=width, encoding="rgb8", step=3 * width)
         image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
         image.data = color.tobytes()
-        dimage = Image(height=height, width=width, encoding="32FC1", step=4 * width)
-        dimage.header.stamp, dimage.header.frame_id = stamp, OPTICAL_FRAME
-        dimage.data = depth.astype("<f4").tobytes()
         focal, cx, cy = intrinsics(width, height, float(world.model.camera(CAMERA).fovy[0]))
         info = CameraInfo(height=height, width=width, distortion_model="plumb_bob")
-        info.header.stamp, info.header.frame_id = header["stamp"], header["frame_id"]
+        info.header.stamp, info.header.frame_id = stamp, OPTICAL_FRAME
         info.d = [0.0] * 5
         info.k = [focal, 0.0, cx, 0.0, focal, cy, 0.0, 0.0, 1.0]
         info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
         info.p = [focal, 0.0, cx, 0.0, 0.0, focal, cy, 0.0, 0.0, 0.0, 1.0, 0.0]
         cam = world.data.camera(CAMERA)
         rotation = np.asarray(cam.xmat, dtype=float).reshape(3, 3) @ MUJOCO_TO_OPTICAL
-        quat = np.zeros(4)
-        mujoco.mju_mat2Quat(quat, rotation.ravel())
         pose = PoseStamped()
         pose.header.stamp, pose.header.frame_id = stamp, "table"
         pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = map(float, cam.xpos)
         o = pose.pose.orientation
-        o.w, o.x, o.y, o.z = map(float, quat)
+        o.w, o.x, o.y, o.z = depth.rotation_quaternion(rotation)
         self.pose_pub.publish(pose)
         self.info_pub.publish(info)
-        self.depth_pub.publish(dimage)
-        self.color_pub.publish(image)
+        return image
+
+    def _depth_frame(self, unasked: bool) -> Any:
+        """One frame of the depth camera. A frame asked for draws its noise as the
+        in-process loop's look would (the backend's camera); one unasked, from its own
+        generator, so that it does not change a run."""
+        from artiplan.physics.depth import DepthCamera, DepthFrame, DepthNoise, camera_pose
+
+        backend: Any = self.backend
+        data = backend.world.data
+        if self._depth_camera is None:
+            self._depth_camera = backend.depth_camera or DepthCamera(
+                backend.world.model, DepthNoise(self.settings.depth_noise), self._idle_pixels)
+        camera = self._depth_camera
+        if not unasked:
+            return camera.frame(data)
+        noisy = camera.noise.apply(camera.clean(data), camera.sensor, self._idle_pixels)
+        return DepthFrame(noisy, camera.sensor.intrinsics, camera_pose(data))
 
     # -- services and the action --------------------------------------------------------
     def _on_capture(self, request: Any, response: Any) -> Any:
@@ -358,32 +393,58 @@ class WorldNode(make_base()):  # type: ignore[misc]
             return result
         arms = ArmChoice(goal.turn_arm, goal.hold_arm or None)
         sequence = primitives(m, arms, self.grid.step)
+        live = self._live_feedback(goal_handle, arms)
+
         def run() -> Any:
             self.clock.busy(True)
+            if live is not None:
+                self.backend.executor.on_phase = live  # type: ignore[attr-defined]
             try:
                 return self.backend.execute(m, sequence, estimate=estimate,
                                             command_deg=goal.command_deg,
                                             action_number=int(goal.action_number))
             finally:
                 self.clock.busy(False)
+                if live is not None:
+                    self.backend.executor.on_phase = None  # type: ignore[attr-defined]
 
         execution = self._on_world(run)
         self._publish_truth()
-        for p in sequence:
-            for phase in _PHASES[p.kind]:
-                goal_handle.publish_feedback(Manipulate.Feedback(phase=phase, arm=p.arm))
+        if live is None:  # the kinematic world's step is instantaneous: its phases now
+            for p in sequence:
+                for phase in _PHASES[p.kind]:
+                    goal_handle.publish_feedback(Manipulate.Feedback(phase=phase, arm=p.arm))
         result.outcome = convert.OUTCOME_CODES[execution.outcome]
         result.message = str(execution.details.get("message", "")) or execution.outcome.value
         result.failed_arm = execution.failed_arm or ""
         turned = [r.actual for r in execution.records
                   if isinstance(r, PrimitiveRecord) and r.actual is not None]
         result.turned_deg = float(turned[0]) if turned else 0.0
-        # The step ran to its end either way; a cancel that came meanwhile is answered now.
+        # A cancel stopped the step at a phase boundary (physics) or came after it.
         if goal_handle.is_cancel_requested:
             goal_handle.canceled()
         else:
             goal_handle.succeed()
         return result
+
+
+    def _live_feedback(self, goal_handle: Any, arms: ArmChoice) -> Callable[[Any], bool] | None:
+        """The physics executor's phase hook for one goal: each primitive's feedback as it
+        ends, and whether the goal is cancelled (the executor then opens the hands and
+        retreats before the rotation). ``None`` for a world without phases in time."""
+        if not self.physics:
+            return None
+        from artiplan_interfaces.action import Manipulate
+
+        both = [a for a in (arms.hold, arms.turn) if a]
+
+        def on_phase(primitive: Any) -> bool:
+            phase = PHASE_CODES[primitive.value]
+            for arm in [arms.turn] if phase == Manipulate.Feedback.PHASE_ROTATE else both:
+                goal_handle.publish_feedback(Manipulate.Feedback(phase=phase, arm=arm))
+            return bool(goal_handle.is_cancel_requested)
+
+        return on_phase
 
 
 def main(args: list[str] | None = None) -> int:

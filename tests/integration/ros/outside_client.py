@@ -5,8 +5,9 @@ tests' network namespace while ``artiplan ros up`` runs there, and prints one JS
 ``python outside_client.py SCENARIO`` with SCENARIO one of ``task`` (ExecuteTask to the
 end, reading joint states and object states meanwhile; with ``--kill-perception PID`` the
 perception process is killed after the first dispatch), ``cancel`` (cancel after the first
-dispatch), ``bad`` (a malformed or foreign message on every input), ``camera`` (one colour,
-depth and camera_info frame).
+dispatch), ``stop-step`` (a Manipulate goal cancelled at its first phase), ``bad`` (a malformed
+or foreign message on every input), ``camera`` (one colour frame, one depth frame, their
+camera_info).
 """
 
 from __future__ import annotations
@@ -37,6 +38,16 @@ from sensor_msgs.msg import CameraInfo, Image, JointState
 from std_msgs.msg import String
 
 NS = "/artiplan"
+
+
+class SafeActionClient(ActionClient):
+    """rclpy's ActionClient, made while this client's executor spins in its thread: rclpy
+    joins the wait set before making the lock ``take_data`` uses (ros2/rclpy#1589), so the
+    lock is made first, as any user's client spun in the background has to."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        self._lock = threading.Lock()
+        super().__init__(*args, **kwargs)
 
 
 class Client:
@@ -82,7 +93,7 @@ class Client:
         return total
 
     def task(self, goal: ExecuteTask.Goal, on_dispatch: Any = None) -> dict[str, Any]:
-        client = ActionClient(self.node, ExecuteTask, f"{NS}/execute_task")
+        client = SafeActionClient(self.node, ExecuteTask, f"{NS}/execute_task")
         assert client.wait_for_server(timeout_sec=60.0), "no executive"
         events: list[int] = []
         dispatched = threading.Event()
@@ -189,7 +200,7 @@ def scenario_bad(c: Client, joints: int) -> dict[str, Any]:
                    Reach.Request(step=bad_step, estimate=bad_state(joints),
                                  available_arms=["left", "right"]))
     out["reach_reachable"] = bool(reach.reachable) if reach else None
-    manip = ActionClient(c.node, Manipulate, f"{NS}/manipulate")
+    manip = SafeActionClient(c.node, Manipulate, f"{NS}/manipulate")
     assert manip.wait_for_server(timeout_sec=30.0)
     sent = manip.send_goal_async(Manipulate.Goal(step=bad_step, estimate=bad_state(joints),
                                                  turn_arm="left"))
@@ -208,24 +219,76 @@ def scenario_bad(c: Client, joints: int) -> dict[str, Any]:
 
 
 def scenario_camera(c: Client) -> dict[str, Any]:
-    for name, kind in (("color", Image), ("depth", Image), ("camera_info", CameraInfo)):
-        c.listen(kind, f"{NS}/overhead/{name}")
+    names = [f"{NS}/overhead/color", f"{NS}/overhead/camera_info", f"{NS}/depth/depth",
+             f"{NS}/depth/camera_info"]
+    for name, kind in zip(names, (Image, CameraInfo, Image, CameraInfo), strict=True):
+        c.listen(kind, name)
     time.sleep(1.0)  # discovery
     taken = c.call(Capture, f"{NS}/world/capture", Capture.Request())
     end = time.monotonic() + 60
-    names = [f"{NS}/overhead/{n}" for n in ("color", "depth", "camera_info")]
     while time.monotonic() < end and not all(n in c.last for n in names):
         time.sleep(0.1)
-    color, depth, info = (c.last.get(n) for n in names)
-    if color is None or depth is None or info is None:
+    color, info, depth, depth_info = (c.last.get(n) for n in names)
+    if color is None or depth is None or info is None or depth_info is None:
         return {"frames": False, "captured": bool(taken and taken.success)}
     import numpy as np
 
     d = np.frombuffer(bytes(depth.data), dtype="<f4").reshape(depth.height, depth.width)
     return {"frames": True, "color_encoding": color.encoding, "depth_encoding": depth.encoding,
             "frame_id": color.header.frame_id, "k": list(info.k), "width": color.width,
-            "height": color.height, "depth_centre": float(d[d.shape[0] // 2, d.shape[1] // 2]),
-            "depth_min": float(d.min())}
+            "height": color.height, "depth_frame_id": depth.header.frame_id,
+            "depth_k": list(depth_info.k), "depth_size": [depth.width, depth.height],
+            "depth_centre": float(d[d.shape[0] // 2, d.shape[1] // 2]),
+            "depth_min": float(np.nanmin(d))}
+
+
+def scenario_stop_step(c: Client) -> dict[str, Any]:
+    """A rotation of the last link sent to the world as a Manipulate goal and cancelled at
+    its first feedback (the approach done): the arms stop at the next phase boundary."""
+    name = f"{NS}/object_state"
+    c.listen(ObjectState, name)
+    end = time.monotonic() + 120
+    # A frame asked until its state is heard: the subscription may not be matched yet
+    # when the first one goes out (the world publishes frames only when asked here).
+    while name not in c.last and time.monotonic() < end:
+        c.call(Capture, f"{NS}/world/capture", Capture.Request())
+        heard = time.monotonic() + 10
+        while name not in c.last and time.monotonic() < heard:
+            time.sleep(0.05)
+    state = c.last[name]
+    j = len(state.links)
+    step = PlanStep(joint=j, rotation_deg=90.0, side=0, turned_link=j, held_link=j - 1)
+    reach = c.call(Reach, f"{NS}/world/reach",
+                   Reach.Request(step=step, estimate=state, available_arms=["left", "right"],
+                                 command_deg=90.0))
+    if reach is None or not reach.reachable:
+        return {"reachable": False}
+    phases: list[int] = []
+    first = threading.Event()
+
+    def feedback(message: Any) -> None:
+        phases.append(int(message.feedback.phase))
+        first.set()
+
+    manip = SafeActionClient(c.node, Manipulate, f"{NS}/manipulate")
+    assert manip.wait_for_server(timeout_sec=30.0)
+    sent = manip.send_goal_async(
+        Manipulate.Goal(step=step, estimate=state, turn_arm=reach.turn_arm,
+                        hold_arm=reach.hold_arm, command_deg=90.0, action_number=1),
+        feedback_callback=feedback)
+    while not sent.done():
+        time.sleep(0.02)
+    handle = sent.result()
+    result = handle.get_result_async()
+    first.wait(300)  # the arms are over their grasp points: the step is under way
+    handle.cancel_goal_async()
+    while not result.done():
+        time.sleep(0.02)
+    seen = list(phases)  # the feedback heard before the result
+    answer = result.result()
+    return {"reachable": True, "status": int(answer.status),
+            "outcome": int(answer.result.outcome), "message": answer.result.message,
+            "phases": seen}
 
 
 def main() -> int:
@@ -237,6 +300,8 @@ def main() -> int:
         out = scenario_task(c, kill)
     elif scenario == "cancel":
         out = scenario_cancel(c)
+    elif scenario == "stop-step":
+        out = scenario_stop_step(c)
     elif scenario == "bad":
         out = scenario_bad(c, int(sys.argv[2]))
     else:
