@@ -9,7 +9,8 @@ is not.
 
 The waypoints are then checked against collisions on a scratch copy of the world: the arms
 touching each other or the table, or an arm touching the object anywhere but the grasping
-fingers on their link, along the joint-space path (sampled) and the arc. Such a plan is refused as
+fingers on their link, along the joint-space path (sampled) and the arc; along the arc the
+links the hand drags turn with it, swept against both arms. Such a plan is refused as
 ``COLLISION``: the IK has solutions, but no collision-free joint trajectory was found.
 """
 
@@ -18,6 +19,8 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass, field
+
+import numpy as np
 
 from artiplan.physics.ik import GripperTarget, IkStatus
 from artiplan.physics.manipulation import Grasp, Manipulation, ManipulationResult, Outcome
@@ -155,15 +158,20 @@ def _collision(world: ArmWorld, m: Manipulation, plan: MotionPlan) -> str | None
                     for arm in start
                 }
             )
+    states: list[np.ndarray | None] = [None] * len(configurations)
     for index, q in enumerate(plan.arc):
         arms = {**plan.at, m.turn.arm: q}
         if m.hold is not None and plan.hold_arc:
             arms[m.hold.arm] = plan.hold_arc[index]
         configurations.append(arms)
-    for arms in configurations:
+        # The links the turning hand drags sweep with it: against both arms (the holding
+        # one, the other at home) as well as the hands.
+        fraction = (index + 1) / len(plan.arc)
+        states.append(world.dragged(m.turn.link, m.pivot, m.degrees * fraction))
+    for arms, state in zip(configurations, states, strict=True):
         events = [
             e
-            for e in world.contacts_at(arms, grasped)
+            for e in world.contacts_at(arms, grasped, state)
             if e.kind is not ContactKind.SELF  # the object's own links: the loop's check
         ]
         if events:

@@ -217,18 +217,29 @@ class ArmWorld:
         ]
 
     def contacts_at(
-        self, arms: dict[str, tuple[float, ...]], grasped: dict[str, int]
+        self,
+        arms: dict[str, tuple[float, ...]],
+        grasped: dict[str, int],
+        qpos: np.ndarray | None = None,
     ) -> list[ContactEvent]:
         """The contacts :meth:`contacts` would report with the arms at joint angles
-        ``arms`` and everything else as it is now, computed on a scratch copy of the state
-        (for checking a motion before making it)."""
+        ``arms`` and everything else as it is now (or as in ``qpos``: the object moved,
+        :meth:`dragged`), computed on a scratch copy of the state (for checking a motion
+        before making it)."""
         scratch = self._scratch
-        scratch.qpos[:] = self.data.qpos
+        scratch.qpos[:] = self.data.qpos if qpos is None else qpos
         for arm, q in arms.items():
             for adr, value in zip(self._arm_qpos[arm], q, strict=True):
                 scratch.qpos[adr] = value
         mujoco.mj_fwdPosition(self.model, scratch)
         return self._events(scratch, grasped)
+
+    def dragged(self, link: int, pivot: Point, degrees: float) -> np.ndarray | None:
+        """The state (``qpos``) with the side of the object that turning body ``link``
+        about ``pivot`` drags turned by ``degrees``; ``None`` when this world cannot tell
+        (its bodies are not a chain of hinges): the motion check then sees them still."""
+        del link, pivot, degrees
+        return None
 
     def contacts(self, grasped: dict[str, int]) -> list[ContactEvent]:
         """Contacts other than the intended ones (fingers on their grasped link, the
@@ -309,20 +320,50 @@ class PhysicsWorld(ArmWorld):
     def place(self, pose: ChainPose) -> None:
         """Put the object at ``pose`` (at rest) and both arms at home, fingers open."""
         mujoco.mj_resetData(self.model, self.data)
+        self._write_chain(self.data.qpos, pose)
+        for mount in self.mounts:
+            self.set_arm(mount.name, self.kinematics[mount.name].home, qpos=True)
+            self.set_fingers(mount.name, self.arm.finger_open, qpos=True)
+        mujoco.mj_forward(self.model, self.data)
+
+    def _write_chain(self, qpos: np.ndarray, pose: ChainPose) -> None:
+        """Write ``pose`` into ``qpos``: ``j1``'s free joint on the table and the hinges."""
         yaw = math.radians(pose.orientations[0])
         adr = self._free_qpos
-        self.data.qpos[adr : adr + 3] = [pose.base[0], pose.base[1], self.config.link_thickness / 2]
-        self.data.qpos[adr + 3 : adr + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
+        qpos[adr : adr + 3] = [pose.base[0], pose.base[1], self.config.link_thickness / 2]
+        qpos[adr + 3 : adr + 7] = [math.cos(yaw / 2), 0.0, 0.0, math.sin(yaw / 2)]
         for adr, (a, b) in zip(
             self._hinge_qpos,
             zip(pose.orientations, pose.orientations[1:], strict=False),
             strict=True,
         ):
-            self.data.qpos[adr] = math.radians(b - a)
-        for mount in self.mounts:
-            self.set_arm(mount.name, self.kinematics[mount.name].home, qpos=True)
-            self.set_fingers(mount.name, self.arm.finger_open, qpos=True)
-        mujoco.mj_forward(self.model, self.data)
+            qpos[adr] = math.radians(b - a)
+
+    def dragged(self, link: int, pivot: Point, degrees: float) -> np.ndarray | None:
+        """The state with the side of the chain that turning ``l_link`` about the joint
+        nearest ``pivot`` drags (``l_link`` and everything beyond that joint) turned by
+        ``degrees`` about that joint, as it truly lies; the arms as they are."""
+        now = self.pose()
+        points = now.points(self.obj)
+        start, end = points[link - 1], points[link]
+        downstream = math.dist(pivot, start) <= math.dist(pivot, end)
+        orientations = list(now.orientations)
+        base = now.base
+        if downstream:  # l_link … l_n turn about j_link; j1 stays unless l1 turns about it
+            for i in range(link - 1, len(orientations)):
+                orientations[i] += degrees
+        else:  # l1 … l_link turn about j_{link+1}, which carries j1 round it
+            for i in range(link):
+                orientations[i] += degrees
+            a = math.radians(degrees)
+            dx, dy = base[0] - end[0], base[1] - end[1]
+            base = (
+                end[0] + math.cos(a) * dx - math.sin(a) * dy,
+                end[1] + math.sin(a) * dx + math.cos(a) * dy,
+            )
+        qpos: np.ndarray = np.array(self.data.qpos)
+        self._write_chain(qpos, ChainPose(base, tuple(orientations)))
+        return qpos
 
     def pose(self) -> ChainPose:
         """The object's true pose, orientations continuous from ``l1``'s yaw and the hinges."""

@@ -2,11 +2,17 @@
 
 from __future__ import annotations
 
+import math
+
+import mujoco
+import pytest
+
 from artiplan.model import Side
 from artiplan.physics.control import Executor
 from artiplan.physics.ik import GripperTarget, IkStatus
 from artiplan.physics.manipulation import (
     Faults,
+    GraspSpots,
     ManipulationResult,
     Outcome,
     Primitive,
@@ -100,3 +106,46 @@ def test_a_grasp_by_the_arm_s_own_base_is_found_on_another_ik_branch(
     assert not isinstance(plan, ManipulationResult), plan.message
     for q in (plan.high["left"], plan.above["left"], plan.at["left"], *plan.arc):
         assert not three_stiff.contacts_at({"left": q}, {"left": 1})
+
+
+def test_the_dragged_side_turns_about_its_joint(three_stiff: PhysicsWorld) -> None:
+    before = _start(three_stiff)
+    points = before.points(three_stiff.obj)
+    saved = three_stiff.data.qpos.copy()
+    try:
+        # Downstream of j2: l2 and l3 turn, j1 stays; upstream of j3: l1 and l2 turn
+        # about j3, which carries j1 round it.
+        for pivot, expected in ((points[1], (0.0, 30.0, 30.0)), (points[2], (30.0, 30.0, 0.0))):
+            three_stiff.data.qpos[:] = three_stiff.dragged(2, pivot, 30.0)
+            mujoco.mj_forward(three_stiff.model, three_stiff.data)
+            turned = three_stiff.pose()
+            three_stiff.data.qpos[:] = saved
+            mujoco.mj_forward(three_stiff.model, three_stiff.data)
+            assert turned.orientations == pytest.approx(expected, abs=0.5)
+            moved = turned.points(three_stiff.obj)
+            assert math.dist(moved[1 if pivot is points[1] else 2], pivot) < 0.003
+    finally:
+        three_stiff.data.qpos[:] = saved
+        mujoco.mj_forward(three_stiff.model, three_stiff.data)
+
+
+def test_the_arc_sweeps_the_dragged_link_against_the_holding_hand(
+    three_stiff: PhysicsWorld,
+) -> None:
+    before = _start(three_stiff)
+    # The holding hand near j2: folding l2 back by 120° sweeps it through those fingers,
+    # though every hand pose along the arc is free and the hands never meet.
+    manipulation = manipulation_for(
+        three_stiff.obj, before, (2, Side.DOWNSTREAM, 120.0), "right", "left",
+        spots=GraspSpots(0.75, 0.3),
+    )
+    refused = plan_motion(three_stiff, manipulation)
+    assert isinstance(refused, ManipulationResult)
+    assert refused.outcome is Outcome.COLLISION
+    assert "l2 touches left" in refused.message
+    # Turned a quarter of the way, nothing touches: the check is the sweep's.
+    small = manipulation_for(
+        three_stiff.obj, before, (2, Side.DOWNSTREAM, 30.0), "right", "left",
+        spots=GraspSpots(0.75, 0.3),
+    )
+    assert not isinstance(plan_motion(three_stiff, small), ManipulationResult)
