@@ -13,7 +13,7 @@ chain into contact with itself (README, "Robot loop").
 from __future__ import annotations
 
 import enum
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 
 from artiplan.formulations import Formulation, Rotation, TaskSpec, physical_rotation
@@ -245,18 +245,33 @@ class Dispatcher:
         target = self.formulation.frame.degrees(belief)[k] + m.direction * self.grid.step
         return (target - readings[k] + 180.0) % 360.0 - 180.0
 
-    def select(
+    def select(  # noqa: PLR0917 - the loop's positional call
         self,
         queue: Sequence[Rotation],
         belief: Configuration,
         readings: Sequence[float],
         estimate: Pose,
         available: Sequence[str],
+        excluded: Collection[tuple[PlanStep, Configuration]] = (),
     ) -> Selection:
-        """The first rotation of ``queue`` that can go, from the belief and its readings."""
+        """The first rotation of ``queue`` that can go, from the belief and its readings.
+
+        ``excluded`` are the ground steps refused before, each with the belief it was
+        refused in (:attr:`~artiplan.robot.knowledge.KnowledgeBase.excluded`): the plan
+        avoids them in its own order, and a reorder must too. A step excluded in the belief
+        is never sent, nor, out of the plan's order, a step that leads into a belief where
+        something was refused (the plan went round that pose: walking back into it would
+        meet the refusal again)."""
         refusals: list[Refusal] = []
+        refused_in = {where for _, where in excluded}
         for index, rotation in enumerate(queue):
             step = self.formulation.encode_step(self.obj, belief, rotation)
+            if (step, belief) in excluded:
+                continue
+            if index > 0 and refused_in and (
+                self.formulation.successor(self.obj, belief, step) in refused_in
+            ):
+                continue
             m = Manipulation.of(self.formulation.physical_rotation(self.obj, step))
             command = self.command(m, belief, readings)
             motion = _motion(self.obj, estimate, m, command)

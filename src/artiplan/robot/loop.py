@@ -285,7 +285,7 @@ class RobotLoop:
         """Send one rotation (or replan when none can go); what remains to do, or the end."""
         percept = self.percept
         selection = self.dispatcher.select(
-            planned, kb.belief, percept.readings, percept.estimate, self.arms
+            planned, kb.belief, percept.readings, percept.estimate, self.arms, kb.excluded
         )
         if selection.chosen is None:
             # With an arm out of service a refusal says nothing about where the object

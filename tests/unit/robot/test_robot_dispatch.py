@@ -2,11 +2,19 @@
 
 from __future__ import annotations
 
-from artiplan.formulations import Encoding, Model, Variant
-from artiplan.model import ArticulatedObject, Grid, Side
+from artiplan.formulations import Encoding, Model, Variant, formulation
+from artiplan.model import ArticulatedObject, Configuration, Grid, Side
 from artiplan.plan import PlanStep
-from artiplan.robot.dispatch import Kind, choose_arms, manipulation_of, primitives
-from artiplan.robot.scene import Workspace
+from artiplan.robot.dispatch import (
+    Dispatcher,
+    Kind,
+    WorkspaceReach,
+    choose_arms,
+    manipulation_of,
+    primitives,
+)
+from artiplan.robot.perception import belief_readings
+from artiplan.robot.scene import Pose, Workspace
 
 OBJ = ArticulatedObject.uniform(4, 0.2)
 GRID = Grid(90)
@@ -71,3 +79,28 @@ def test_arm_choice_follows_reach() -> None:
     assert choose_arms(m, [(0, 0), (0, 0), (0.5, 0), (0.7, 0)], workspace) is None
     # a failed left gripper leaves no pair at all.
     assert choose_arms(m, [(0, 0), (0, 0), (0.0, 0), (0.1, 0)], workspace, ["right"]) is None
+
+
+def test_a_reorder_neither_sends_a_step_refused_here_nor_walks_back_into_a_refused_pose() -> None:
+    made = formulation(Model.CONDITIONAL)
+    belief = Configuration.from_degrees((0, 0, 90, 90), GRID)
+    dispatcher = Dispatcher(made, OBJ, GRID, WorkspaceReach(OBJ, Workspace(half_width=2.0)))
+    plan = [
+        PlanStep("increase-angle", ("l2", "l1", "j2", "d0", "d90")),
+        PlanStep("decrease-angle", ("l4", "l3", "j4", "d90", "d0")),
+    ]
+    queue = [made.physical_rotation(OBJ, step) for step in plan]
+    estimate = Pose.of(OBJ, belief)
+    readings = belief_readings(made.frame, belief)
+
+    def chosen(excluded: dict[tuple[PlanStep, Configuration], None]) -> PlanStep | None:
+        pick = dispatcher.select(queue, belief, readings, estimate, ["left", "right"], excluded)
+        return None if pick.chosen is None else pick.chosen.step
+
+    assert chosen({}) == plan[0]
+    # The first step was refused in this very belief: the second goes instead.
+    here = {(plan[0], belief): None}
+    assert chosen(here) == plan[1]
+    # ... unless the second leads into a pose where something was refused: nothing goes.
+    elsewhere = made.successor(OBJ, belief, plan[1])
+    assert chosen({**here, (plan[0], elsewhere): None}) is None
