@@ -3,9 +3,10 @@
 In physics a manipulation (:mod:`artiplan.physics.manipulation`) is: **approach** (both
 hands above their grasp points), **descend**, **close** (fingers around the link; the grasp
 counts only if both fingers touch it), **rotate** (the turning hand follows the arc about
-the joint axis, its yaw turning with it), **open**, **retreat** (up, then home). Every IK
-target is solved first (:mod:`artiplan.physics.motion`), so an unreachable grasp or an IK
-failure is an outcome with the world untouched, never an exception.
+the joint axis, its yaw turning with it; in a slide both hands move along one line),
+**open**, **retreat** (up, then home). Every IK target is solved first
+(:mod:`artiplan.physics.motion`), so an unreachable grasp or an IK failure is an outcome
+with the world untouched, never an exception.
 
 While closed, the hand is welded to the link (a MuJoCo weld equality switched on after
 both fingers are seen touching it, and off when the fingers open). Why: the fingers alone
@@ -18,6 +19,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from dataclasses import replace
 
 import numpy as np
 
@@ -38,6 +40,7 @@ from artiplan.physics.world import ArmWorld, ContactEvent, ContactKind
 FrameHook = Callable[[ArmWorld], None]
 
 _SECONDS_PER_90_DEG = 2.0
+_SECONDS_PER_METRE = 10.0  # a slide: 10 cm/s, slow enough for the dragged links to follow
 _SETTLE_SECONDS = 0.3
 _FRAME_EVERY = 0.4  # simulated seconds between video frames (rendering is the cost)
 
@@ -77,7 +80,10 @@ class Executor:
             outcome = self._rotate(manipulation, plan, faults)
         self._open(arms)
         self._retreat(arms, plan)
-        return self._result(outcome, IkStatus.SOLVED, start)
+        result = self._result(outcome, IkStatus.SOLVED, start)
+        if manipulation.slides and outcome is Outcome.DONE:
+            result = replace(result, message="slide done")
+        return result
 
     def clear_view(self) -> bool:
         """Raise both arms from home out of the overhead camera's view (their ``clear``
@@ -182,6 +188,8 @@ class Executor:
     def _rotate(self, m: Manipulation, plan: MotionPlan, faults: Faults) -> Outcome:
         arm = m.turn.arm
         seconds = _SECONDS_PER_90_DEG * abs(m.degrees) / 90.0 / max(1, len(plan.arc))
+        if m.slides:
+            seconds = _SECONDS_PER_METRE * math.hypot(*m.shift) / max(1, len(plan.arc))
         slip_index = None
         if faults.slip_at is not None:
             slip_index = min(len(plan.arc) - 1, int(faults.slip_at * len(plan.arc)))

@@ -57,13 +57,22 @@ class Manipulation:
     """Turn the link grasped by ``turn`` by ``degrees`` about ``pivot`` (the believed
     joint position) while ``hold`` keeps the other side still (``None``: the table does).
     With ``hold_turns`` the holding hand turns in place with the sweep: a cable's pin,
-    so that the bend is made at the joint point and not past the pin."""
+    so that the bend is made at the joint point and not past the pin.
+
+    A *slide* (``shift`` not zero, ``degrees`` 0) moves both hands by ``shift`` (metres on
+    the table) together, the object between them: the repositioning primitive."""
 
     turn: Grasp
     hold: Grasp | None
     pivot: Point
     degrees: float
     hold_turns: bool = False
+    shift: Point = (0.0, 0.0)
+
+    @property
+    def slides(self) -> bool:
+        """Whether this is a slide of the whole object (both hands move by ``shift``)."""
+        return self.shift != (0.0, 0.0)
 
 
 @dataclass(frozen=True, slots=True)
@@ -155,3 +164,20 @@ def manipulation_for(
             hold_arm, held, believed.along(obj, held, held_at), believed.orientations[held - 1]
         )
     return Manipulation(turn, hold, pivot, degrees)
+
+
+def slide_for(
+    obj: ArticulatedObject,
+    believed: ChainPose,
+    links: tuple[int, int],
+    arms: tuple[str, str],
+    shift: Point,
+) -> Manipulation:
+    """The slide moving the object by ``shift``: ``arms[0]`` takes ``l_links[0]`` and
+    ``arms[1]`` takes ``l_links[1]``, each at its middle on the ``believed`` pose."""
+    (first, second), (first_arm, second_arm) = links, arms
+    hold = Grasp(first_arm, first, believed.along(obj, first, 0.5),
+                 believed.orientations[first - 1])
+    turn = Grasp(second_arm, second, believed.along(obj, second, 0.5),
+                 believed.orientations[second - 1])
+    return Manipulation(turn, hold, hold.point, 0.0, shift=shift)

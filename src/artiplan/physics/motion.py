@@ -28,6 +28,7 @@ from artiplan.physics.world import ArmWorld, ContactKind
 
 APPROACH_HEIGHT = 0.12  # metres above the grasp point
 ARC_STEP_DEG = 5.0
+SLIDE_STEP = 0.01  # metres between two waypoints of a slide
 #: The most any joint may turn between two poses of the arc (radians). A 5° step of the
 #: hand needs about 0.1 rad; a solution farther away is another IK branch — typically the
 #: last wrist joint wrapped by 2π at its limit — which the arm cannot reach without letting
@@ -123,7 +124,7 @@ def _candidate(
         and continuous(high.q, above.q, math.pi)
     ):
         return None
-    turns = grasp is m.turn or m.hold_turns
+    turns = grasp is m.turn or m.hold_turns or m.slides
     arc = _arc(world, m, grasp, yaw, at.q) if turns else []
     return None if arc is None else (high.q, above.q, at.q, arc)
 
@@ -166,8 +167,9 @@ def _collision(world: ArmWorld, m: Manipulation, plan: MotionPlan) -> str | None
         configurations.append(arms)
         # The links the turning hand drags sweep with it: against both arms (the holding
         # one, the other at home) as well as the hands.
-        fraction = (index + 1) / len(plan.arc)
-        states.append(world.dragged(m.turn.link, m.pivot, m.degrees * fraction))
+        f = (index + 1) / len(plan.arc)
+        shift = (f * m.shift[0], f * m.shift[1])
+        states.append(world.dragged(m.turn.link, m.pivot, m.degrees * f, shift))
     for arms, state in zip(configurations, states, strict=True):
         events = [
             e
@@ -199,11 +201,13 @@ def _unreachable(world: ArmWorld, grasp: Grasp, m: Manipulation) -> Manipulation
 def _arc(
     world: ArmWorld, m: Manipulation, grasp: Grasp, yaw: float, q0: Joints
 ) -> list[Joints] | None:
-    """IK along the arc of ``grasp``'s hand about the pivot, every ``ARC_STEP_DEG``;
-    ``None`` if any pose along it has no solution, or none within ``MAX_ARC_JOINT_STEP``
-    of the one before."""
+    """IK along the arc of ``grasp``'s hand about the pivot, every ``ARC_STEP_DEG`` (a
+    slide: along its line, every ``SLIDE_STEP``); ``None`` if any pose along it has no
+    solution, or none within ``MAX_ARC_JOINT_STEP`` of the one before."""
     kin = world.kinematics[grasp.arm]
     steps = max(1, math.ceil(abs(m.degrees) / ARC_STEP_DEG))
+    if m.slides:
+        steps = max(1, math.ceil(math.hypot(*m.shift) / SLIDE_STEP))
     px, py = m.pivot
     dx, dy = grasp.point[0] - px, grasp.point[1] - py
     z = grasp_height(world)
@@ -211,7 +215,9 @@ def _arc(
     for k in range(1, steps + 1):
         a = math.radians(m.degrees * k / steps)
         c, s = math.cos(a), math.sin(a)
-        target = GripperTarget(px + c * dx - s * dy, py + s * dx + c * dy, z, yaw + math.degrees(a))
+        x = px + c * dx - s * dy + m.shift[0] * k / steps
+        y = py + s * dx + c * dy + m.shift[1] * k / steps
+        target = GripperTarget(x, y, z, yaw + math.degrees(a))
         solution = kin.solve(target, q)
         if solution.status is not IkStatus.SOLVED:
             return None

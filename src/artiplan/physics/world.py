@@ -234,11 +234,14 @@ class ArmWorld:
         mujoco.mj_fwdPosition(self.model, scratch)
         return self._events(scratch, grasped)
 
-    def dragged(self, link: int, pivot: Point, degrees: float) -> np.ndarray | None:
+    def dragged(
+        self, link: int, pivot: Point, degrees: float, shift: Point = (0.0, 0.0)
+    ) -> np.ndarray | None:
         """The state (``qpos``) with the side of the object that turning body ``link``
-        about ``pivot`` drags turned by ``degrees``; ``None`` when this world cannot tell
-        (its bodies are not a chain of hinges): the motion check then sees them still."""
-        del link, pivot, degrees
+        about ``pivot`` drags turned by ``degrees``, then all of it moved by ``shift`` (a
+        slide); ``None`` when this world cannot tell (its bodies are not a chain of
+        hinges): the motion check then sees them still."""
+        del link, pivot, degrees, shift
         return None
 
     def contacts(self, grasped: dict[str, int]) -> list[ContactEvent]:
@@ -339,10 +342,13 @@ class PhysicsWorld(ArmWorld):
         ):
             qpos[adr] = math.radians(b - a)
 
-    def dragged(self, link: int, pivot: Point, degrees: float) -> np.ndarray | None:
+    def dragged(
+        self, link: int, pivot: Point, degrees: float, shift: Point = (0.0, 0.0)
+    ) -> np.ndarray | None:
         """The state with the side of the chain that turning ``l_link`` about the joint
         nearest ``pivot`` drags (``l_link`` and everything beyond that joint) turned by
-        ``degrees`` about that joint, as it truly lies; the arms as they are."""
+        ``degrees`` about that joint, as it truly lies, then the whole chain moved by
+        ``shift``; the arms as they are."""
         now = self.pose()
         points = now.points(self.obj)
         start, end = points[link - 1], points[link]
@@ -362,6 +368,7 @@ class PhysicsWorld(ArmWorld):
                 end[1] + math.sin(a) * dx + math.cos(a) * dy,
             )
         qpos: np.ndarray = np.array(self.data.qpos)
+        base = (base[0] + shift[0], base[1] + shift[1])
         self._write_chain(qpos, ChainPose(base, tuple(orientations)))
         return qpos
 

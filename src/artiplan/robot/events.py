@@ -12,6 +12,7 @@ from artiplan.plan import PlanStep
 from artiplan.robot.backend import Execution
 from artiplan.robot.dispatch import Dispatch, Refusal
 from artiplan.robot.perception import Percept
+from artiplan.robot.reposition import Slide
 from artiplan.robot.scene import Pose
 
 
@@ -146,7 +147,37 @@ class ActionEvent:
         }
 
 
-Event = PerceiveEvent | PlanEvent | ReplanEvent | BlockedEvent | ActionEvent
+@dataclass(frozen=True, slots=True)
+class SlideEvent:
+    """The repositioning primitive executed (:mod:`artiplan.robot.reposition`): the whole
+    object slid, then perceived; ``before`` is the belief it was slid in."""
+
+    number: int
+    slide: Slide
+    execution: Execution
+    before: Configuration
+    percept: Percept
+
+    def to_dict(self) -> dict[str, object]:
+        """JSON-ready form."""
+        return {
+            "event": "slide",
+            "number": self.number,
+            "step": str(self.slide.step),
+            "arms": {f"l{link}": arm for link, arm in zip(self.slide.links, self.slide.arms,
+                                                          strict=True)},
+            "shift_m": [round(v, 3) for v in self.slide.shift],
+            "outcome": self.execution.outcome.value,
+            "before_deg": list(self.before.degrees()),
+            "observed_deg": list(self.percept.configuration.degrees()),
+            "true_deg": degrees(self.execution.pose),
+            "true_base": [round(v, 4) for v in self.execution.pose.base],
+            "perception": self.percept.to_dict(),
+            **({"execution": dict(self.execution.details)} if self.execution.details else {}),
+        }
+
+
+Event = PerceiveEvent | PlanEvent | ReplanEvent | BlockedEvent | ActionEvent | SlideEvent
 
 
 def trace_document(

@@ -30,7 +30,7 @@ from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.plan import Plan
 from artiplan.robot.backend import BackendSetup, Faults, Frame, PerceptionMode, RobotBackend
 from artiplan.robot.correction import Tolerance, correction
-from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal
+from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal, RefusalKind
 from artiplan.robot.events import (
     ActionEvent,
     BlockedEvent,
@@ -38,12 +38,14 @@ from artiplan.robot.events import (
     PerceiveEvent,
     PlanEvent,
     ReplanEvent,
+    SlideEvent,
     degrees,
     trace_document,
 )
 from artiplan.robot.knowledge import KnowledgeBase
 from artiplan.robot.perception import Percept, Perception, belief_readings
 from artiplan.robot.registry import make_backend
+from artiplan.robot.reposition import Repositioning
 from artiplan.robot.scene import Point, Pose, Preset, Workspace, final_error
 from artiplan.robot.tasks import lying_task
 
@@ -78,6 +80,7 @@ class RunConfig:
     goal_line: tuple[Point, ...] = ()  # a rope's goal centreline (BackendSetup.goal_line)
     tolerance_deg: float = 10.0  # success: every link this close to its goal orientation
     max_corrections: int = 6  # correction primitives at the goal's bin before giving up
+    max_slides: int = 3  # repositioning slides toward the arms (robot.reposition) per run
 
 
 class Stop(enum.Enum):
@@ -183,6 +186,8 @@ class RobotLoop:
         self.blocked_why = BLOCKED  # and why
         self.tolerance = Tolerance(config.tolerance_deg)
         self.corrections = 0
+        self.slides = 0
+        self.slid_at = -1  # the action count when the object was last slid
         self.percept: Percept
         self._fallback: Planner | None = None
 
@@ -288,6 +293,10 @@ class RobotLoop:
             planned, kb.belief, percept.readings, percept.estimate, self.arms, kb.excluded
         )
         if selection.chosen is None:
+            if self._may_slide(selection.refusals):
+                slid = self._slide(kb, planned)
+                if slid is not None:
+                    return slid
             # With an arm out of service a refusal says nothing about where the object
             # lies (one arm cannot hold and turn anywhere): nothing is planned around.
             around = self.config.plan_around and len(self.arms) > 1
@@ -311,6 +320,43 @@ class RobotLoop:
         if kb.deviations():  # the monitor, as a query over the ontology
             return self._replan(kb, event.mismatch())
         planned.pop(selection.chosen.index)
+        return planned
+
+    def _may_slide(self, refusals: tuple[Refusal, ...]) -> bool:
+        """Whether to try the repositioning primitive: a step was out of reach or would
+        leave the table, both arms work, a slide is left, and something was done since the
+        last one (sliding again from where a slide left the object gains nothing)."""
+        reasons = {RefusalKind.NO_ARM_PAIR, RefusalKind.OFF_TABLE}
+        return (
+            self.config.max_slides > self.slides
+            and len(self.arms) > 1
+            and self.slid_at != self.actions
+            and any(r.kind in reasons for r in refusals)
+        )
+
+    def _slide(self, kb: KnowledgeBase, planned: list[Rotation]) -> list[Rotation] | Ending | None:
+        """Slide the object toward the arms and re-perceive; the same plan goes on unless
+        the slide bent a joint out of its bin (then a replan). ``None``: no slide."""
+        backend = self.backend
+        if not isinstance(backend, Repositioning):
+            return None
+        done = backend.slide(self.percept.estimate, self.arms, self.actions + 1)
+        if done is None:
+            return None
+        slide, execution = done
+        self.actions += 1
+        self.slides += 1
+        self.slid_at = self.actions
+        if self.config.record_frames:
+            self.frames.extend(execution.frames)
+        if execution.failed_arm in self.arms:
+            self.arms.remove(execution.failed_arm)
+        before = kb.belief
+        self.percept = self._perceive(before)
+        self._note(SlideEvent(self.actions, slide, execution, before, self.percept))
+        kb.belief = self.percept.configuration
+        if kb.belief != before:
+            return self._replan(kb, f"the slide moved the object out of {list(before.degrees())}")
         return planned
 
     def _correct(self, kb: KnowledgeBase) -> list[Rotation] | Ending:
@@ -428,6 +474,7 @@ class RobotLoop:
             "max_replans": c.max_replans,
             "plan_around": c.plan_around,
             "tolerance_deg": c.tolerance_deg,
+            "max_slides": c.max_slides,
         }
 
 

@@ -36,6 +36,7 @@ from artiplan.physics.manipulation import (
     GraspSpots,
     ManipulationResult,
     manipulation_for,
+    slide_for,
 )
 from artiplan.physics.manipulation import Faults as PhysicsFaults
 from artiplan.physics.manipulation import Manipulation as PhysicsManipulation
@@ -57,7 +58,11 @@ from artiplan.robot.backend import (
 from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, Primitive, primitive_arms
 from artiplan.robot.laying import chain_pose, laid_for_task
 from artiplan.robot.perception import in_frame, unwrapped
+from artiplan.robot.reposition import Slide, slide_grips, slide_shift
 from artiplan.robot.scene import JointKind, Point, Pose
+
+#: Grips a slide tries before giving up (each is a motion plan).
+SLIDE_TRIES = 12
 
 #: The robot's joint kinds as the physics scene's joint characters.
 CHARACTERS = {JointKind.STIFF: JointCharacter.STIFF, JointKind.LOOSE: JointCharacter.LOOSE}
@@ -288,6 +293,41 @@ class PhysicalWorld:
             "wall_seconds": round(wall, 3),
         }
         return Execution(after, outcome, records, frames, failed, details)
+
+    def slide(
+        self, estimate: Pose, available: Sequence[str], action_number: int
+    ) -> tuple[Slide, Execution] | None:
+        """The repositioning primitive (:mod:`artiplan.robot.reposition`): two arms slide
+        the object toward the arms' work centre, the first grip whose motion is free."""
+        centre = self.world.arm.work_centre
+        shift = slide_shift(self._obj, estimate, centre, self.table)
+        if shift is None:
+            return None
+        believed = chain_pose(estimate)
+        for links, arms in slide_grips(self._obj, estimate, available)[:SLIDE_TRIES]:
+            m = slide_for(self._obj, believed, links, arms, shift)
+            if not isinstance(plan_motion(self.world, m), ManipulationResult):
+                break
+        else:
+            return None
+        faults = self._faults(action_number)
+        wall = time.perf_counter()
+        chosen = Slide(links, arms, shift)
+        self._caption = f"action {action_number}: slide l{links[0]}, l{links[1]} toward the arms"
+        result = self.executor.execute(m, faults)
+        wall = time.perf_counter() - wall
+        outcome = OUTCOMES[result.outcome]
+        failed = None
+        if outcome is Outcome.GRIPPER_FAILED:
+            failed = next(iter(faults.failed_grippers), None)
+        details: dict[str, object] = {
+            "message": result.message,
+            "shift_m": [round(v, 3) for v in shift],
+            "simulated_seconds": round(result.seconds, 3),
+            "wall_seconds": round(wall, 3),
+        }
+        frames = self._captioned_frames(self.pose, result)
+        return chosen, Execution(self.pose, outcome, (), frames, failed, details)
 
     def judge(self) -> dict[str, object]:
         """Nothing beyond the configuration is measured."""

@@ -9,6 +9,7 @@ import artiplan.physics  # noqa: F401  (selects EGL before mujoco is first impor
 pytest.importorskip("mujoco", reason="the physics extra is not installed")
 pytest.importorskip("mink", reason="the physics extra is not installed")
 
+import math
 import random
 
 from artiplan.engines import registry
@@ -69,3 +70,26 @@ def test_image_noise_degrades_the_frames_the_loop_reads() -> None:
         world.close()
     assert found[0] == 3  # a clean frame shows every tag
     assert found[1] < 3  # a blur of 6 px loses some
+
+
+def test_a_slide_moves_the_whole_object_toward_the_arms_keeping_its_angles() -> None:
+    grid = Grid(90)
+    initial = Configuration.from_degrees((0, 90, 90), grid)
+    setup = BackendSetup(THREE, record_frames=False, lay_at=(0.45, 0.3))
+    world = PhysicalWorld(setup, random.Random(1))
+    try:
+        world.reset(initial, initial)
+        before = world.pose
+        done = world.slide(before, ["left", "right"], 1)
+        assert done is not None
+        slide, execution = done
+        assert execution.outcome is Outcome.DONE, execution.details
+        after = world.pose
+        moved = (after.base[0] - before.base[0], after.base[1] - before.base[1])
+        assert math.dist(moved, slide.shift) < 0.02
+        assert math.hypot(*slide.shift) > 0.1  # toward the arms' work centre
+        assert math.dist((0.0, 0.0), after.base) < math.dist((0.0, 0.0), before.base)
+        for theta, was in zip(after.orientations, before.orientations, strict=True):
+            assert abs(theta - was) < 3.0
+    finally:
+        world.close()
