@@ -150,7 +150,8 @@ def test_planning_around_forbids_both_bindings_of_a_basic_step(planner: Planner)
     grid = Grid(90)
     # As above, but the basic model can change j6 only by turning l6..l7 about it: both
     # bindings of that turn are refused, in the state it was refused in only, so the
-    # replan changes the pose first (turning j1) and tries the turn of j6 from there.
+    # replan changes the pose first (turning j1) and tries the turn of j6 from there. The
+    # dispatcher's reorders never walk back into the refused pose, so the run gets there.
     initial = Configuration.from_degrees((0, 0, 0, 0, 0, 0, 90), grid)
     goal = Configuration.from_degrees((0, 90, 180, 180, 180, 90, 180), grid)
     config = RunConfig(SEVEN, model=Model.BASIC, noise_deg=0, seed=1, initial=initial, goal=goal)
@@ -162,7 +163,17 @@ def test_planning_around_forbids_both_bindings_of_a_basic_step(planner: Planner)
     }
     replanned = [e for e in events if e["event"] == "plan"][1]["steps"]
     assert replanned[0].endswith("j1 d0 d90)") and "(decrease-angle l6 l5 j6 d0 d270)" in replanned
-    assert not result.success and result.reason.startswith("blocked")
+    # Each action with the belief it was sent from: no refused step from the refused pose.
+    belief, blocked_in, sent_from = list(initial.degrees()), None, []
+    for e in events:
+        if e is blocked:
+            blocked_in = belief
+        if e["event"] == "action":
+            sent_from.append((e["step"], belief))
+            belief = e["observed_deg"]
+    assert blocked_in is not None
+    assert not [s for s, b in sent_from if s in blocked["excluded"] and b == blocked_in]
+    assert result.success, result.reason
 
 
 def test_the_problem_is_the_formulation_s_own_until_a_step_is_excluded() -> None:
