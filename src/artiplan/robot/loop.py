@@ -80,7 +80,7 @@ class RunConfig:
     goal_line: tuple[Point, ...] = ()  # a rope's goal centreline (BackendSetup.goal_line)
     tolerance_deg: float = 10.0  # success: every link this close to its goal orientation
     max_corrections: int = 6  # correction primitives at the goal's bin before giving up
-    max_slides: int = 3  # repositioning slides toward the arms (robot.reposition) per run
+    max_slides: int = 5  # repositioning slides toward the arms (robot.reposition) per run
 
 
 class Stop(enum.Enum):
@@ -322,16 +322,17 @@ class RobotLoop:
         planned.pop(selection.chosen.index)
         return planned
 
-    def _may_slide(self, refusals: tuple[Refusal, ...]) -> bool:
+    def _may_slide(self, refusals: tuple[Refusal, ...] | None) -> bool:
         """Whether to try the repositioning primitive: a step was out of reach or would
-        leave the table, both arms work, a slide is left, and something was done since the
-        last one (sliding again from where a slide left the object gains nothing)."""
+        leave the table (``None``: a correction could not be made), both arms work, a slide
+        is left, and something was done since the last one (sliding again from where a
+        slide left the object gains nothing)."""
         reasons = {RefusalKind.NO_ARM_PAIR, RefusalKind.OFF_TABLE}
         return (
             self.config.max_slides > self.slides
             and len(self.arms) > 1
             and self.slid_at != self.actions
-            and any(r.kind in reasons for r in refusals)
+            and (refusals is None or any(r.kind in reasons for r in refusals))
         )
 
     def _slide(self, kb: KnowledgeBase, planned: list[Rotation]) -> list[Rotation] | Ending | None:
@@ -370,6 +371,10 @@ class RobotLoop:
             self.dispatcher, self.percept.estimate, kb.goal, self.tolerance, self.arms
         )
         if chosen is None:
+            # Out of reach, most often: slide the object in and try again from there.
+            slid = self._slide(kb, []) if self._may_slide(None) else None
+            if slid is not None:
+                return slid
             return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal, "
                           "and no correction can be made")
         self.corrections += 1
