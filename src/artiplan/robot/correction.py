@@ -3,11 +3,12 @@
 The planner sees the grid: a link a few degrees short of its goal, inside the goal's bin,
 is at the goal for it. The loop judges the goal by the measured orientations instead:
 every link within ``tolerance_deg`` of its goal orientation. When the belief is at the
-goal but a link is not within the tolerance, a *correction* turns the first such link's
-joint by the measured residual (the downstream side, the upstream link held): the
-lower-level control the paper leaves to roboticians. It is dispatched like a plan step
-(reach, self-contact and table checks on the estimate) but has no PDDL effect: the belief
-stays the goal's bin.
+goal but a link is not within the tolerance, a *correction* turns that link by its
+measured residual, about its upstream joint (the links after it turning too, the one
+before held) or its downstream joint (the links before it turning, the one after held),
+whichever leaves the smaller residuals and can be made: the lower-level control the paper
+leaves to roboticians. It is dispatched like a plan step (reach, self-contact and table
+checks on the estimate) but has no PDDL effect: the belief stays the goal's bin.
 """
 
 from __future__ import annotations
@@ -46,6 +47,10 @@ class Tolerance:
         )
 
 
+#: Corrections tried before giving up (each is a reach check: in physics, motion plans).
+CORRECTION_TRIES = 4
+
+
 def correction(
     dispatcher: Dispatcher,
     estimate: Pose,
@@ -53,18 +58,55 @@ def correction(
     tolerance: Tolerance,
     available: Sequence[str],
 ) -> Dispatch | None:
-    """The correction of the first link outside the tolerance, or ``None`` when every
-    link is within it or no arm pair can make it (or it would touch or leave the table)."""
-    obj = dispatcher.obj
+    """A correction of a link outside the tolerance, or ``None`` when every link is within
+    it or none of the candidates can be made (no arm pair, or it would touch or leave the
+    table). A link's residual is turned away either downstream (the link and those after
+    it turn about its upstream joint, the link before held) or upstream (the link and
+    those before it turn about its downstream joint, the link after held): the candidates
+    in the order of the largest residual they leave, the smallest first."""
     residuals = tolerance.residuals(estimate.orientations, goal)
-    link = next((i for i, r in enumerate(residuals, start=1) if abs(r) > tolerance.degrees), None)
-    if link is None:
-        return None
-    command = -residuals[link - 1]
-    m = Manipulation(link, Side.DOWNSTREAM, 1 if command > 0 else -1, link, link - 1 or None)
+    for m, command in _candidates(residuals, tolerance)[:CORRECTION_TRIES]:
+        chosen = _checked(dispatcher, estimate, m, command, available)
+        if chosen is not None:
+            return chosen
+    return None
+
+
+def _candidates(
+    residuals: Sequence[float], tolerance: Tolerance
+) -> list[tuple[Manipulation, float]]:
+    """Every correction of a link outside the tolerance, with its command (degrees), best
+    first (the largest residual it leaves, then the link's place in the chain)."""
+    n = len(residuals)
+    ranked: list[tuple[float, int, Manipulation, float]] = []
+    for link, r in enumerate(residuals, start=1):
+        if abs(r) <= tolerance.degrees:
+            continue
+        command, sign = -r, 1 if r < 0 else -1
+        down = Manipulation(link, Side.DOWNSTREAM, sign, link, link - 1 or None)
+        left = [abs(x - r) if i >= link else abs(x) for i, x in enumerate(residuals, start=1)]
+        ranked.append((max(left), link, down, command))
+        if link < n:
+            up = Manipulation(link + 1, Side.UPSTREAM, sign, link, link + 1)
+            left = [abs(x - r) if i <= link else abs(x) for i, x in enumerate(residuals, 1)]
+            ranked.append((max(left), link, up, command))
+    ranked.sort(key=lambda c: (c[0], c[1]))
+    return [(m, command) for _, _, m, command in ranked]
+
+
+def _checked(
+    dispatcher: Dispatcher,
+    estimate: Pose,
+    m: Manipulation,
+    command: float,
+    available: Sequence[str],
+) -> Dispatch | None:
+    """The correction ``m`` by ``command`` as a dispatch, or ``None`` if its sweep touches
+    the chain or leaves the table, or no arm pair can make it."""
+    obj = dispatcher.obj
 
     def motion(fraction: float) -> Pose:
-        return estimate.turned(obj, link, Side.DOWNSTREAM, command * fraction)
+        return estimate.turned(obj, m.joint, m.side, command * fraction)
 
     if sweep_contact(obj, motion, command) is not None:
         return None
@@ -78,5 +120,5 @@ def correction(
         Primitive(p.kind, p.arm, p.link, p.joint, round(command, 2)) if p.joint else p
         for p in primitives(m, arms, 0)
     ]
-    step = PlanStep(CORRECT, (f"l{link}", f"j{link}", f"{command:+.1f}"))
+    step = PlanStep(CORRECT, (f"l{m.turned}", f"j{m.joint}", f"{command:+.1f}"))
     return Dispatch(-1, step, m, arms, command, tuple(sequence))

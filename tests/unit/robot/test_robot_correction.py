@@ -46,6 +46,26 @@ def test_the_correction_turns_the_first_link_outside_the_tolerance_by_its_residu
     assert correction(dispatcher, fine, goal, Tolerance(10.0), ("left", "right")) is None
 
 
+def test_the_correction_turns_the_side_that_leaves_the_smaller_residuals() -> None:
+    three = preset("three-loose")
+    obj = three.object()
+    goal = Configuration.from_degrees((0, 90, 90), GRID)
+    dispatcher = Dispatcher(
+        formulation(Model.BASIC), obj, GRID, WorkspaceReach(obj, Workspace())
+    )
+    # l2 15° over, l1 8° over: turning l1 and l2 back about j3 leaves 7° on l1; turning
+    # l2 and l3 about j2 would leave l3 15° off.
+    estimate = Pose((-0.5, -0.2), (8.0, 105.0, 90.0))
+    chosen = correction(dispatcher, estimate, goal, Tolerance(10.0), ("left", "right"))
+    assert chosen is not None
+    m = chosen.manipulation
+    assert (m.joint, m.side, m.turned, m.held) == (3, Side.UPSTREAM, 2, 3)
+    assert chosen.command_deg == pytest.approx(-15.0)
+    assert str(chosen.step) == "(correct-angle l2 j3 -15.0)"
+    # With no arm for it, neither side can be turned.
+    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ("left",)) is None
+
+
 @pytest.mark.slow
 def test_the_loop_corrects_until_every_link_is_within_the_tolerance() -> None:
     # Large actuation errors leave links inside their goal's bin but far from the goal.
