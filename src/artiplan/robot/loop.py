@@ -17,18 +17,17 @@ themselves. The world — true state, sensing, reach and execution — is a
 
 from __future__ import annotations
 
-import enum
 import random
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
-from artiplan.engines.protocol import Limits, Planner, Status
+from artiplan.engines.protocol import Planner, Status
 from artiplan.errors import InternalError
-from artiplan.formulations import Model, Rotation, formulation
+from artiplan.formulations import Rotation, formulation
 from artiplan.instances import Instance
-from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.model import Configuration, Grid
 from artiplan.plan import Plan
-from artiplan.robot.backend import BackendSetup, Faults, Frame, PerceptionMode, RobotBackend
+from artiplan.robot.backend import Frame, RobotBackend
 from artiplan.robot.correction import Tolerance, correction
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal, RefusalKind
 from artiplan.robot.events import (
@@ -46,108 +45,13 @@ from artiplan.robot.knowledge import KnowledgeBase
 from artiplan.robot.perception import Percept, Perception, belief_readings
 from artiplan.robot.registry import make_backend
 from artiplan.robot.reposition import Repositioning
-from artiplan.robot.scene import Point, Pose, Preset, Workspace, final_error
+from artiplan.robot.run import GOAL, Ending, RunConfig, RunResult, Stop, backend_setup
+from artiplan.robot.scene import Pose, final_error
 from artiplan.robot.tasks import lying_task
 
+__all__ = ["RobotLoop", "RunConfig", "RunResult", "Stop", "backend_setup", "run_loop"]
+
 BLOCKED = "blocked: no remaining rotation can be executed"
-
-
-@dataclass(frozen=True, slots=True)
-class RunConfig:
-    """Everything one run depends on; the run is deterministic given ``seed``."""
-
-    preset: Preset
-    step: int = 90
-    model: Model = Model.CONDITIONAL
-    noise_deg: float = 2.0
-    dropout: float = 0.0
-    faults: Faults = field(default_factory=Faults)
-    seed: int = 1
-    max_replans: int = 5
-    max_actions: int = 60
-    record_frames: bool = True
-    validate_plans: bool = False
-    workspace: Workspace = field(default_factory=Workspace)
-    limits: Limits = field(default_factory=lambda: Limits(cpu_seconds=60.0))
-    initial: Configuration | None = None
-    goal: Configuration | None = None
-    backend: str = "kinematic"
-    lay_at: Point | None = None
-    plan_around: bool = True  # exclude the steps refused when blocked, and replan around them
-    image_noise: tuple[float, float] = (0.0, 0.0)  # a camera's pixel σ and blur σ (px)
-    perception: PerceptionMode | None = None  # a camera's tags or depth; None: the preset's
-    depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off)
-    goal_line: tuple[Point, ...] = ()  # a rope's goal centreline (BackendSetup.goal_line)
-    tolerance_deg: float = 10.0  # success: every link this close to its goal orientation
-    max_corrections: int = 6  # correction primitives at the goal's bin before giving up
-    max_slides: int = 5  # repositioning slides toward the arms (robot.reposition) per run
-
-
-class Stop(enum.Enum):
-    """Why a run ended."""
-
-    GOAL_REACHED = "goal reached"
-    PLANNER_FAILED = "planner failed"
-    REPLAN_LIMIT = "replan limit"
-    ACTION_LIMIT = "action limit"
-    BLOCKED = "blocked"
-    WRONG_BELIEF = "wrong belief"  # believed at the goal, but the object is not
-    TOLERANCE = "tolerance"  # at the goal's bin, not within the tolerance, not correctable
-
-
-@dataclass(frozen=True, slots=True)
-class Ending:
-    """How a run ends: the kind and the reason in words."""
-
-    stop: Stop
-    reason: str
-
-
-GOAL = Ending(Stop.GOAL_REACHED, "")
-
-
-@dataclass(slots=True)
-class RunResult:
-    """How a run ended, with its events, trace (JSON-ready) and animation frames.
-
-    ``reason`` is empty when the goal was reached.
-    """
-
-    success: bool
-    believed_goal: bool
-    actions: int
-    replans: int
-    final_error_deg: float
-    stop: Stop
-    reason: str
-    obj: ArticulatedObject
-    initial: Configuration
-    goal: Configuration
-    start: Pose
-    final: Pose
-    events: tuple[Event, ...]
-    trace: dict[str, object]
-    frames: list[Frame]
-
-
-def backend_setup(config: RunConfig) -> BackendSetup:
-    """What the run's world is made for (the same for a backend in this process and for the
-    world node of :mod:`artiplan.ros`)."""
-    return BackendSetup(
-        config.preset,
-        config.faults,
-        config.noise_deg,
-        config.dropout,
-        config.workspace,
-        model=config.model,
-        step=config.step,
-        record_frames=config.record_frames,
-        lay_at=config.lay_at,
-        image_noise=config.image_noise,
-        perception=config.perception,
-        depth_noise=config.depth_noise,
-        goal_line=config.goal_line,
-    )
 
 
 class RobotLoop:
