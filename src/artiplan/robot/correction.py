@@ -60,36 +60,43 @@ def correction(
 ) -> Dispatch | None:
     """A correction of a link outside the tolerance, or ``None`` when every link is within
     it or none of the candidates can be made (no arm pair, or it would touch or leave the
-    table). A link's residual is turned away either downstream (the link and those after
-    it turn about its upstream joint, the link before held) or upstream (the link and
-    those before it turn about its downstream joint, the link after held): the candidates
-    in the order of the largest residual they leave, the smallest first."""
+    table). A link's residual is turned away about one of its own joints first: downstream
+    (the link and those after it turn about its upstream joint, the link before held) or
+    upstream (the link and those before it turn about its downstream joint, the link after
+    held); when neither can be made, about a joint farther out that moves it too (the
+    whole chain about ``j1``, say, which no hand holds). Each time the candidates go in
+    the order of the largest residual they leave, the smallest first."""
     residuals = tolerance.residuals(estimate.orientations, goal)
-    for m, command in _candidates(residuals, tolerance)[:CORRECTION_TRIES]:
-        chosen = _checked(dispatcher, estimate, m, command, available)
-        if chosen is not None:
-            return chosen
+    for near in (True, False):
+        for m, command in _candidates(residuals, tolerance, near)[:CORRECTION_TRIES]:
+            chosen = _checked(dispatcher, estimate, m, command, available)
+            if chosen is not None:
+                return chosen
     return None
 
 
 def _candidates(
-    residuals: Sequence[float], tolerance: Tolerance
+    residuals: Sequence[float], tolerance: Tolerance, near: bool = True
 ) -> list[tuple[Manipulation, float]]:
-    """Every correction of a link outside the tolerance, with its command (degrees), best
-    first (the largest residual it leaves, then the link's place in the chain)."""
+    """The corrections of each link outside the tolerance about its own joints (``near``)
+    or about the joints beyond them, with their commands (degrees), best first (the
+    largest residual left, then the link's place in the chain)."""
     n = len(residuals)
     ranked: list[tuple[float, int, Manipulation, float]] = []
     for link, r in enumerate(residuals, start=1):
         if abs(r) <= tolerance.degrees:
             continue
         command, sign = -r, 1 if r < 0 else -1
-        down = Manipulation(link, Side.DOWNSTREAM, sign, link, link - 1 or None)
-        left = [abs(x - r) if i >= link else abs(x) for i, x in enumerate(residuals, start=1)]
-        ranked.append((max(left), link, down, command))
-        if link < n:
-            up = Manipulation(link + 1, Side.UPSTREAM, sign, link, link + 1)
-            left = [abs(x - r) if i <= link else abs(x) for i, x in enumerate(residuals, 1)]
-            ranked.append((max(left), link, up, command))
+        downs = [link] if near else list(range(1, link))
+        ups = ([link + 1] if link < n else []) if near else list(range(link + 2, n + 1))
+        for joint in downs:  # l_joint … l_n turn, l_{joint-1} held (j1: the table holds)
+            m = Manipulation(joint, Side.DOWNSTREAM, sign, joint, joint - 1 or None)
+            left = [abs(x - r) if i >= joint else abs(x) for i, x in enumerate(residuals, 1)]
+            ranked.append((max(left), link, m, command))
+        for joint in ups:  # l_1 … l_{joint-1} turn, l_joint held
+            m = Manipulation(joint, Side.UPSTREAM, sign, joint - 1, joint)
+            left = [abs(x - r) if i < joint else abs(x) for i, x in enumerate(residuals, 1)]
+            ranked.append((max(left), link, m, command))
     ranked.sort(key=lambda c: (c[0], c[1]))
     return [(m, command) for _, _, m, command in ranked]
 

@@ -62,8 +62,14 @@ def test_the_correction_turns_the_side_that_leaves_the_smaller_residuals() -> No
     assert (m.joint, m.side, m.turned, m.held) == (3, Side.UPSTREAM, 2, 3)
     assert chosen.command_deg == pytest.approx(-15.0)
     assert str(chosen.step) == "(correct-angle l2 j3 -15.0)"
-    # With no arm for it, neither side can be turned.
-    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ("left",)) is None
+    # One arm cannot hold and turn: then the whole chain turns about j1, the table
+    # holding it, which leaves l3 15° off (a later correction's) but l2 at its goal.
+    alone = correction(dispatcher, estimate, goal, Tolerance(10.0), ("left",))
+    assert alone is not None
+    m = alone.manipulation
+    assert (m.joint, m.side, m.turned, m.held) == (1, Side.DOWNSTREAM, 1, None)
+    assert str(alone.step) == "(correct-angle l1 j1 -15.0)"
+    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ()) is None
 
 
 @pytest.mark.slow
