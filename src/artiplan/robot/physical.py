@@ -272,6 +272,13 @@ class PhysicalWorld:
         wall = time.perf_counter() - wall
         after = self.pose
         outcome = OUTCOMES[result.outcome]
+        if self._depth is not None:
+            # The next look's prior is where the step should have put the chain: a turn of
+            # the upstream side swings j1 far, and the pose before it would tell a
+            # symmetric chain's ends apart the wrong way round.
+            expected = estimate.turned(self._obj, manipulation.joint, manipulation.side,
+                                       command_deg)
+            self._base, self._orientations = expected.base, list(expected.orientations)
         frames = self._captioned_frames(after, result)
         actual = _turned_by(before, after, manipulation)
         records = tuple(_record(p, m, command_deg, actual, outcome) for p in primitives)
@@ -326,6 +333,9 @@ class PhysicalWorld:
             "simulated_seconds": round(result.seconds, 3),
             "wall_seconds": round(wall, 3),
         }
+        if self._depth is not None:  # the next look's prior: the chain slid (see execute)
+            self._base = (estimate.base[0] + shift[0], estimate.base[1] + shift[1])
+            self._orientations = list(estimate.orientations)
         frames = self._captioned_frames(self.pose, result)
         return chosen, Execution(self.pose, outcome, (), frames, failed, details)
 
