@@ -26,13 +26,15 @@ def test_the_tolerance_is_judged_on_every_link_s_measured_orientation() -> None:
     assert tolerance.residuals((359.0, 95.0, 52.0), goal) == pytest.approx((-1.0, 5.0, -38.0))
 
 
-def test_the_correction_turns_the_first_link_outside_the_tolerance_by_its_residual() -> None:
-    three = preset("three-loose")
-    obj = three.object()
+def _three_loose(model: Model) -> tuple[Configuration, Dispatcher]:
+    """The goal (0°, 90°, 90°) of the three-link preset, and a dispatcher by workspace reach."""
+    obj = preset("three-loose").object()
     goal = Configuration.from_degrees((0, 90, 90), GRID)
-    dispatcher = Dispatcher(
-        formulation(Model.CONDITIONAL), obj, GRID, WorkspaceReach(obj, Workspace())
-    )
+    return goal, Dispatcher(formulation(model), obj, GRID, WorkspaceReach(obj, Workspace()))
+
+
+def test_the_correction_turns_the_first_link_outside_the_tolerance_by_its_residual() -> None:
+    goal, dispatcher = _three_loose(Model.CONDITIONAL)
     estimate = Pose((-0.5, -0.2), (2.0, 72.0, 80.0))  # l2 18° short, l3 10° short
     chosen = correction(dispatcher, estimate, goal, Tolerance(10.0), ("left", "right"))
     assert chosen is not None and chosen.step.action == CORRECT
@@ -47,12 +49,7 @@ def test_the_correction_turns_the_first_link_outside_the_tolerance_by_its_residu
 
 
 def test_the_correction_turns_the_side_that_leaves_the_smaller_residuals() -> None:
-    three = preset("three-loose")
-    obj = three.object()
-    goal = Configuration.from_degrees((0, 90, 90), GRID)
-    dispatcher = Dispatcher(
-        formulation(Model.BASIC), obj, GRID, WorkspaceReach(obj, Workspace())
-    )
+    goal, dispatcher = _three_loose(Model.BASIC)
     # l2 15° over, l1 8° over: turning l1 and l2 back about j3 leaves 7° on l1; turning
     # l2 and l3 about j2 would leave l3 15° off.
     estimate = Pose((-0.5, -0.2), (8.0, 105.0, 90.0))
