@@ -17,20 +17,19 @@ themselves. The world — true state, sensing, reach and execution — is a
 
 from __future__ import annotations
 
-import enum
 import random
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
-from artiplan.engines.protocol import Limits, Planner, Status
+from artiplan.engines.protocol import Planner, Status
 from artiplan.errors import InternalError
-from artiplan.formulations import Model, Rotation, formulation
+from artiplan.formulations import Rotation, formulation
 from artiplan.instances import Instance
-from artiplan.model import ArticulatedObject, Configuration, Grid
+from artiplan.model import Configuration, Grid
 from artiplan.plan import Plan
-from artiplan.robot.backend import BackendSetup, Faults, Frame, PerceptionMode, RobotBackend
+from artiplan.robot.backend import Frame, RobotBackend
 from artiplan.robot.correction import Tolerance, correction
-from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal
+from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal, RefusalKind
 from artiplan.robot.events import (
     ActionEvent,
     BlockedEvent,
@@ -38,113 +37,21 @@ from artiplan.robot.events import (
     PerceiveEvent,
     PlanEvent,
     ReplanEvent,
+    SlideEvent,
     degrees,
     trace_document,
 )
 from artiplan.robot.knowledge import KnowledgeBase
 from artiplan.robot.perception import Percept, Perception, belief_readings
 from artiplan.robot.registry import make_backend
-from artiplan.robot.scene import Point, Pose, Preset, Workspace, final_error
+from artiplan.robot.reposition import Repositioning
+from artiplan.robot.run import GOAL, Ending, RunConfig, RunResult, Stop, backend_setup
+from artiplan.robot.scene import Pose, final_error
 from artiplan.robot.tasks import lying_task
 
+__all__ = ["RobotLoop", "RunConfig", "RunResult", "Stop", "backend_setup", "run_loop"]
+
 BLOCKED = "blocked: no remaining rotation can be executed"
-
-
-@dataclass(frozen=True, slots=True)
-class RunConfig:
-    """Everything one run depends on; the run is deterministic given ``seed``."""
-
-    preset: Preset
-    step: int = 90
-    model: Model = Model.CONDITIONAL
-    noise_deg: float = 2.0
-    dropout: float = 0.0
-    faults: Faults = field(default_factory=Faults)
-    seed: int = 1
-    max_replans: int = 5
-    max_actions: int = 60
-    record_frames: bool = True
-    validate_plans: bool = False
-    workspace: Workspace = field(default_factory=Workspace)
-    limits: Limits = field(default_factory=lambda: Limits(cpu_seconds=60.0))
-    initial: Configuration | None = None
-    goal: Configuration | None = None
-    backend: str = "kinematic"
-    lay_at: Point | None = None
-    plan_around: bool = True  # exclude the steps refused when blocked, and replan around them
-    image_noise: tuple[float, float] = (0.0, 0.0)  # a camera's pixel σ and blur σ (px)
-    perception: PerceptionMode | None = None  # a camera's tags or depth; None: the preset's
-    depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off)
-    goal_line: tuple[Point, ...] = ()  # a rope's goal centreline (BackendSetup.goal_line)
-    tolerance_deg: float = 10.0  # success: every link this close to its goal orientation
-    max_corrections: int = 6  # correction primitives at the goal's bin before giving up
-
-
-class Stop(enum.Enum):
-    """Why a run ended."""
-
-    GOAL_REACHED = "goal reached"
-    PLANNER_FAILED = "planner failed"
-    REPLAN_LIMIT = "replan limit"
-    ACTION_LIMIT = "action limit"
-    BLOCKED = "blocked"
-    WRONG_BELIEF = "wrong belief"  # believed at the goal, but the object is not
-    TOLERANCE = "tolerance"  # at the goal's bin, not within the tolerance, not correctable
-
-
-@dataclass(frozen=True, slots=True)
-class Ending:
-    """How a run ends: the kind and the reason in words."""
-
-    stop: Stop
-    reason: str
-
-
-GOAL = Ending(Stop.GOAL_REACHED, "")
-
-
-@dataclass(slots=True)
-class RunResult:
-    """How a run ended, with its events, trace (JSON-ready) and animation frames.
-
-    ``reason`` is empty when the goal was reached.
-    """
-
-    success: bool
-    believed_goal: bool
-    actions: int
-    replans: int
-    final_error_deg: float
-    stop: Stop
-    reason: str
-    obj: ArticulatedObject
-    initial: Configuration
-    goal: Configuration
-    start: Pose
-    final: Pose
-    events: tuple[Event, ...]
-    trace: dict[str, object]
-    frames: list[Frame]
-
-
-def backend_setup(config: RunConfig) -> BackendSetup:
-    """What the run's world is made for (the same for a backend in this process and for the
-    world node of :mod:`artiplan.ros`)."""
-    return BackendSetup(
-        config.preset,
-        config.faults,
-        config.noise_deg,
-        config.dropout,
-        config.workspace,
-        model=config.model,
-        step=config.step,
-        record_frames=config.record_frames,
-        lay_at=config.lay_at,
-        image_noise=config.image_noise,
-        perception=config.perception,
-        depth_noise=config.depth_noise,
-        goal_line=config.goal_line,
-    )
 
 
 class RobotLoop:
@@ -183,6 +90,8 @@ class RobotLoop:
         self.blocked_why = BLOCKED  # and why
         self.tolerance = Tolerance(config.tolerance_deg)
         self.corrections = 0
+        self.slides = 0
+        self.slid_at = -1  # the action count when the object was last slid
         self.percept: Percept
         self._fallback: Planner | None = None
 
@@ -285,9 +194,13 @@ class RobotLoop:
         """Send one rotation (or replan when none can go); what remains to do, or the end."""
         percept = self.percept
         selection = self.dispatcher.select(
-            planned, kb.belief, percept.readings, percept.estimate, self.arms
+            planned, kb.belief, percept.readings, percept.estimate, self.arms, kb.excluded
         )
         if selection.chosen is None:
+            if self._may_slide(selection.refusals):
+                slid = self._slide(kb, planned)
+                if slid is not None:
+                    return slid
             # With an arm out of service a refusal says nothing about where the object
             # lies (one arm cannot hold and turn anywhere): nothing is planned around.
             around = self.config.plan_around and len(self.arms) > 1
@@ -313,6 +226,44 @@ class RobotLoop:
         planned.pop(selection.chosen.index)
         return planned
 
+    def _may_slide(self, refusals: tuple[Refusal, ...] | None) -> bool:
+        """Whether to try the repositioning primitive: a step was out of reach or would
+        leave the table (``None``: a correction could not be made), both arms work, a slide
+        is left, and something was done since the last one (sliding again from where a
+        slide left the object gains nothing)."""
+        reasons = {RefusalKind.NO_ARM_PAIR, RefusalKind.OFF_TABLE}
+        return (
+            self.config.max_slides > self.slides
+            and len(self.arms) > 1
+            and self.slid_at != self.actions
+            and (refusals is None or any(r.kind in reasons for r in refusals))
+        )
+
+    def _slide(self, kb: KnowledgeBase, planned: list[Rotation]) -> list[Rotation] | Ending | None:
+        """Slide the object toward the arms and re-perceive; the same plan goes on unless
+        the slide bent a joint out of its bin (then a replan). ``None``: no slide."""
+        backend = self.backend
+        if not isinstance(backend, Repositioning):
+            return None
+        done = backend.slide(self.percept.estimate, self.arms, self.actions + 1)
+        if done is None:
+            return None
+        slide, execution = done
+        self.actions += 1
+        self.slides += 1
+        self.slid_at = self.actions
+        if self.config.record_frames:
+            self.frames.extend(execution.frames)
+        if execution.failed_arm in self.arms:
+            self.arms.remove(execution.failed_arm)
+        before = kb.belief
+        self.percept = self._perceive(before)
+        self._note(SlideEvent(self.actions, slide, execution, before, self.percept))
+        kb.belief = self.percept.configuration
+        if kb.belief != before:
+            return self._replan(kb, f"the slide moved the object out of {list(before.degrees())}")
+        return planned
+
     def _correct(self, kb: KnowledgeBase) -> list[Rotation] | Ending:
         """At the goal's bin but not within the tolerance: turn the first link outside it
         by the measured residual; replan if that leaves the bin."""
@@ -324,6 +275,10 @@ class RobotLoop:
             self.dispatcher, self.percept.estimate, kb.goal, self.tolerance, self.arms
         )
         if chosen is None:
+            # Out of reach, most often: slide the object in and try again from there.
+            slid = self._slide(kb, []) if self._may_slide(None) else None
+            if slid is not None:
+                return slid
             return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal, "
                           "and no correction can be made")
         self.corrections += 1
@@ -429,6 +384,7 @@ class RobotLoop:
             "max_replans": c.max_replans,
             "plan_around": c.plan_around,
             "tolerance_deg": c.tolerance_deg,
+            "max_slides": c.max_slides,
         }
 
 
