@@ -182,15 +182,20 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         dropout=dropout,
         faults=faults,
         seed=int(number(args.seed, "--seed", whole=True)),
-        max_replans=int(
-            number(args.max_replans or ("40" if rope else "5"), "--max-replans", whole=True)
-        ),
+        **_replans(args.max_replans, rope),
         backend=args.backend,
         lay_at=_point(args.lay_at, "--lay-at") if args.lay_at is not None else None,
         image_noise=_image_noise(args.image_noise),
         perception=None if args.perception is None else PerceptionMode.parse(args.perception),
         depth_noise=noise_levels(args.depth_noise, "--depth-noise")[0],
     )
+
+
+def _replans(text: str | None, rope: bool) -> dict[str, Any]:
+    """``--max-replans`` as a RunConfig field; a rope run's default is its task's."""
+    if rope and text is None:
+        return {}
+    return {"max_replans": int(number(text or "5", "--max-replans", whole=True))}
 
 
 def _rope_task(args: argparse.Namespace, chosen: Any, step: int) -> dict[str, Any]:
@@ -201,7 +206,7 @@ def _rope_task(args: argparse.Namespace, chosen: Any, step: int) -> dict[str, An
     from artiplan.instances.rope_goals import GoalShape, goal_centreline, read_goal
     from artiplan.model import Grid
     from artiplan.robot.backend import BackendSetup
-    from artiplan.robot.tasks import rope_task
+    from artiplan.robot.tasks import rope_limits, rope_task
 
     if args.backend != "physics":
         raise InputError("the rope preset runs in the physics backend (--backend physics)")
@@ -215,9 +220,10 @@ def _rope_task(args: argparse.Namespace, chosen: Any, step: int) -> dict[str, An
         line = goal_centreline(GoalShape.parse(args.goal_shape or "s"), length, seed)
     initial, goal = rope_task(line, chosen.joints, Grid(step))
     BackendSetup(chosen, goal_line=tuple(line))  # checked like every other option
-    # A rotation of the abstraction drags the rest of the cable: the loop replans often,
-    # and each replan's first actions redo what the drag undid.
-    return {"initial": initial, "goal": goal, "goal_line": tuple(line), "max_actions": 150}
+    limits = rope_limits()
+    if args.max_replans is not None:
+        limits.pop("max_replans")
+    return {"initial": initial, "goal": goal, "goal_line": tuple(line), **limits}
 
 
 def _image_noise(text: str | None) -> tuple[float, float]:

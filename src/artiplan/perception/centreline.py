@@ -84,6 +84,23 @@ def polyline_length(points: Sequence[Point]) -> float:
     return sum(math.dist(a, b) for a, b in itertools.pairwise(points))
 
 
+def point_along(points: Sequence[Point], s: float, window: float = 0.03) -> tuple[Point, float]:
+    """The point ``s`` metres along the polyline (clamped to its ends) and its heading
+    (degrees): that of the chord from ``window`` before it to ``window`` after it, a
+    seen line's short pieces being too noisy to give one."""
+    xy = np.asarray(points, dtype=float)
+    steps = np.diff(xy, axis=0)
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(steps[:, 0], steps[:, 1]))])
+
+    def at(t: float) -> np.ndarray:
+        t = min(max(t, 0.0), float(arc[-1]))
+        return np.array([np.interp(t, arc, xy[:, 0]), np.interp(t, arc, xy[:, 1])])
+
+    here, ahead, behind = at(s), at(s + window), at(s - window)
+    heading = math.degrees(math.atan2(ahead[1] - behind[1], ahead[0] - behind[0]))
+    return (float(here[0]), float(here[1])), heading
+
+
 def resample(points: Sequence[Point], count: int) -> list[Point]:
     """``count`` + 1 points equally spaced by arc length along ``points`` (ends kept)."""
     if count < 1:
@@ -262,15 +279,47 @@ class Abstraction:
 
 
 def abstraction(points: Sequence[Point], links: int) -> Abstraction:
-    """``links`` links of equal arc length along the centreline ``points``."""
+    """``links`` links of equal arc length along the centreline ``points``: the joints are
+    the points at arc lengths 0, L/k, …, L; each link's orientation is that of the line
+    fitted (least squares) to the centreline over its arc, not the chord between its two
+    ends. Why: a seen rope's ends are its noisiest points (found to a centimetre or two),
+    and a chord through one turned an end link by ±10°; the fit weighs the whole link,
+    and on a straight or circular link it is the chord's direction."""
     joints = resample(points, links)
+    dense = np.asarray(resample(points, links * _FIT_POINTS))
+    # The rope's last cell at either end is the least sure of its points (a half-filled
+    # cell's centre): the end links are fitted without it.
+    arc = np.linspace(0.0, polyline_length(points), len(dense))
+    inner = (arc >= _END_TRIM) & (arc <= arc[-1] - _END_TRIM)
     headings: list[float] = []
-    for (x0, y0), (x1, y1) in itertools.pairwise(joints):
-        theta = math.degrees(math.atan2(y1 - y0, x1 - x0))
+    for i, ((x0, y0), (x1, y1)) in enumerate(itertools.pairwise(joints)):
+        chord = np.array([x1 - x0, y1 - y0])
+        span = slice(i * _FIT_POINTS, (i + 1) * _FIT_POINTS + 1)
+        axis = _principal_axis(dense[span][inner[span]], chord)
+        theta = math.degrees(math.atan2(axis[1], axis[0]))
         if headings:
             theta = headings[-1] + (theta - headings[-1] + 180.0) % 360.0 - 180.0
         headings.append(theta)
     return Abstraction(joints[0], tuple(headings))
+
+
+#: Points per link the orientation is fitted to (equally spaced by arc length).
+_FIT_POINTS = 8
+#: How much of the rope at either end the end links' fits leave out (metres): one cell.
+_END_TRIM = CentrelineSettings().cell
+
+
+def _principal_axis(points: np.ndarray, chord: np.ndarray) -> np.ndarray:
+    """The direction of the line fitted to ``points``, pointing the way ``chord`` does
+    (the chord itself when the points hardly spread)."""
+    if len(points) < 2:
+        return chord
+    centred = points - points.mean(axis=0)
+    _, values, vectors = np.linalg.svd(centred, full_matrices=False)
+    if values[0] <= 1e-12:
+        return chord
+    axis = vectors[0]
+    return np.asarray(-axis if float(axis @ chord) < 0 else axis)
 
 
 def chain_points(base: Point, orientations: Sequence[float], link: float) -> list[Point]:

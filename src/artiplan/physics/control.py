@@ -176,7 +176,9 @@ class Executor:
             if not self.world.fingers_on(grasp.arm, grasp.link):
                 return Outcome.MISSED_GRASP
         for grasp in grasps:
-            self.world.weld(grasp.arm, grasp.link, True)
+            body = self.world.held_body(grasp.arm, grasp.link)
+            self._grasped[grasp.arm] = body
+            self.world.weld(grasp.arm, body, True)
         return None
 
     def _rotate(self, m: Manipulation, plan: MotionPlan, faults: Faults) -> Outcome:
@@ -193,7 +195,7 @@ class Executor:
         for index, q in enumerate(plan.arc):
             if index == slip_index:
                 # The grip gives: the link stays where it is and the hand comes away.
-                self.world.weld(arm, m.turn.link, False)
+                self.world.weld(arm, self._grasped.get(arm, m.turn.link), False)
                 self._grasped.pop(arm, None)
                 self._fingers((arm,), self.world.arm.finger_open, 0.2)
                 self._move({arm: plan.above[arm]}, 0.5, None)

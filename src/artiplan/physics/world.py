@@ -194,6 +194,20 @@ class ArmWorld:
                 touching.add(b1)
         return touching == fingers
 
+    def held_body(self, arm: str, link: int) -> int:
+        """The object body (1-based) the arm's closed fingers hold when told to take
+        ``link``: ``link`` itself, or on a cable (:attr:`grasp_span`) the body within the
+        span whose origin is nearest the middle between the fingertips, so the weld
+        locks the body that is really in the pinch rather than one a few centimetres off."""
+        if self.grasp_span == 0:
+            return link
+        tips = [self.data.xpos[self.model.body(self.arm_body(arm, f)).id]
+                for f in self.arm.finger_bodies]
+        centre = np.mean(tips, axis=0)[:2]
+        lo, hi = max(1, link - self.grasp_span), min(len(self.bodies), link + self.grasp_span)
+        return min(range(lo, hi + 1), key=lambda i: float(
+            np.linalg.norm(self.data.xpos[self._body_ids[i - 1]][:2] - centre)))
+
     def arm_body(self, arm: str, body: str) -> str:
         """The scene name of body ``body`` of the arm."""
         return f"{arm}/{body}"

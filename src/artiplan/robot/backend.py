@@ -16,7 +16,7 @@ import math
 import random
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Protocol, runtime_checkable
 
 from artiplan.errors import InputError
 from artiplan.formulations import AngleFrame, Model
@@ -284,6 +284,26 @@ class RobotBackend(Protocol):
     def judge(self) -> Mapping[str, object]:
         """What the backend measures of the final state beyond the configuration, for
         the trace's summary (a rope: the shape error); empty when nothing."""
+        ...
+
+
+@runtime_checkable
+class ShapeGoal(Protocol):
+    """A backend whose goal is a shape rather than a configuration (a rope's goal
+    centreline, :mod:`artiplan.robot.rope`): the loop stops when the shape is seen
+    reached, whatever the abstraction's bins say, and its corrections aim at the shape's
+    own orientations, not at the goal configuration's bins."""
+
+    def shape_seen_reached(self) -> bool:
+        """Whether the last look saw the object within the shape goal's threshold."""
+        ...
+
+    def shape_truly_reached(self) -> bool:
+        """Whether the true object is within it (for judging only)."""
+        ...
+
+    def target_degrees(self) -> tuple[float, ...]:
+        """Each link's goal orientation (absolute degrees, continuous)."""
         ...
 
 

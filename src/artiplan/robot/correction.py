@@ -45,6 +45,14 @@ class Tolerance:
             for theta, target in zip(orientations, goal.degrees(), strict=True)
         )
 
+    def residuals_to(self, orientations: Sequence[float], target: Sequence[float]
+                     ) -> tuple[float, ...]:
+        """Signed residual of every link against ``target`` orientations (degrees)."""
+        return tuple(
+            (theta - goal + 180.0) % 360.0 - 180.0
+            for theta, goal in zip(orientations, target, strict=True)
+        )
+
 
 def correction(
     dispatcher: Dispatcher,
@@ -52,11 +60,18 @@ def correction(
     goal: Configuration,
     tolerance: Tolerance,
     available: Sequence[str],
+    *,
+    target: Sequence[float] | None = None,
 ) -> Dispatch | None:
     """The correction of the first link outside the tolerance, or ``None`` when every
-    link is within it or no arm pair can make it (or it would touch or leave the table)."""
+    link is within it or no arm pair can make it (or it would touch or leave the table).
+    The residuals are against ``goal``'s orientations, or ``target``'s when given (a
+    shape goal's own, :class:`~artiplan.robot.backend.ShapeGoal`)."""
     obj = dispatcher.obj
-    residuals = tolerance.residuals(estimate.orientations, goal)
+    residuals = (
+        tolerance.residuals(estimate.orientations, goal) if target is None
+        else tolerance.residuals_to(estimate.orientations, target)
+    )
     link = next((i for i, r in enumerate(residuals, start=1) if abs(r) > tolerance.degrees), None)
     if link is None:
         return None

@@ -28,7 +28,14 @@ from artiplan.formulations import Model, Rotation, formulation
 from artiplan.instances import Instance
 from artiplan.model import ArticulatedObject, Configuration, Grid
 from artiplan.plan import Plan
-from artiplan.robot.backend import BackendSetup, Faults, Frame, PerceptionMode, RobotBackend
+from artiplan.robot.backend import (
+    BackendSetup,
+    Faults,
+    Frame,
+    PerceptionMode,
+    RobotBackend,
+    ShapeGoal,
+)
 from artiplan.robot.correction import Tolerance, correction
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal
 from artiplan.robot.events import (
@@ -167,6 +174,7 @@ class RobotLoop:
         if backend is None:
             backend = make_backend(config.backend, backend_setup(config), self.rng)
         self.backend = backend
+        self.shape = backend if isinstance(backend, ShapeGoal) else None
         self.on_event = on_event
         self.obj = self.backend.obj
         self.perception = Perception(self.formulation.frame, self.grid)
@@ -320,8 +328,10 @@ class RobotLoop:
             limit = self.config.max_corrections
             return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal "
                           f"after {limit} corrections")
+        target = None if self.shape is None else self.shape.target_degrees()
         chosen = correction(
-            self.dispatcher, self.percept.estimate, kb.goal, self.tolerance, self.arms
+            self.dispatcher, self.percept.estimate, kb.goal, self.tolerance, self.arms,
+            target=target,
         )
         if chosen is None:
             return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal, "
@@ -344,16 +354,24 @@ class RobotLoop:
         kb = KnowledgeBase(self.obj, self.grid, config.model, goal, self.percept.configuration)
         planned = self._plan(kb)
         while not isinstance(planned, Ending):
-            if kb.at_goal and self.tolerance.met(self.percept.orientations, goal):
+            if self._reached(kb, goal):
                 break
             if self.actions >= config.max_actions:
                 planned = Ending(Stop.ACTION_LIMIT, f"action limit ({config.max_actions}) reached")
                 break
             planned = self._correct(kb) if kb.at_goal else self._step(kb, planned)
         # At the goal, a replan that could not happen any more does not matter.
-        done = kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
+        done = self._reached(kb, goal)
         ending = planned if isinstance(planned, Ending) and not done else GOAL
         return self._result(kb, initial, goal, start, ending)
+
+    def _reached(self, kb: KnowledgeBase, goal: Configuration) -> bool:
+        """The goal as perceived: the shape seen within its threshold for a shape goal
+        (the abstraction's bins then only guide the plan), else the belief at the goal
+        with every measured orientation within the tolerance."""
+        if self.shape is not None:
+            return self.shape.shape_seen_reached()
+        return kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
 
     def _result(
         self,
@@ -365,8 +383,11 @@ class RobotLoop:
     ) -> RunResult:
         pose = self.backend.pose
         # Judged by angles, not bins: believed within the tolerance, and truly so.
-        believed = kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
-        success = believed and self.tolerance.met(pose.orientations, goal)
+        believed = self._reached(kb, goal)
+        success = believed and (
+            self.shape.shape_truly_reached() if self.shape is not None
+            else self.tolerance.met(pose.orientations, goal)
+        )
         if believed and not success:
             tolerance = self.tolerance.degrees
             reason = f"believed within {tolerance:g}° of the goal, but the object is not"

@@ -19,14 +19,14 @@ import itertools
 import math
 import random
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 
 import cv2
 import numpy as np
 
 from artiplan.formulations import AngleFrame
-from artiplan.instances.rope_goals import ShapeError, placed, shape_error
+from artiplan.instances.rope_goals import SUCCESS_M, ShapeError, placed, shape_error
 from artiplan.model import ArticulatedObject, Configuration, Side
 from artiplan.perception.centreline import (
     Centreline,
@@ -34,6 +34,8 @@ from artiplan.perception.centreline import (
     abstraction,
     chain_points,
     extract,
+    point_along,
+    polyline_length,
     rope_cells,
 )
 from artiplan.perception.cloud import Plane, back_project, fit_plane
@@ -66,6 +68,13 @@ END_INSET = 0.04
 TURN_REACH = 0.12
 #: The shortest held side the pin turns with (metres; see :meth:`RopeBackend._physical`).
 PIN_TURNS = 0.25
+#: Grasps tried again after a miss, each from a new look (a light cable pushed aside
+#: by the first finger down lies elsewhere the second time).
+REGRASPS = 2
+#: The seen shape error at which the loop stops (metres): the success threshold less
+#: what the depth camera's centreline is off the true one (~0.5 cm a feature point,
+#: measured against the true cable), so that a rope seen there is truly there.
+SEEN_SUCCESS_M = SUCCESS_M - 0.01
 #: Depth frames averaged per look (the loop's perception averages up to three looks of
 #: the orientations themselves when a reading is near a bin boundary).
 FRAMES_PER_LOOK = 1
@@ -114,6 +123,27 @@ class RopeBackend:
     def error(self) -> ShapeError:
         """The shape error of the true cable against the goal centreline."""
         return shape_error(self.world.centreline(), self.goal_line)
+
+    def seen_error(self) -> ShapeError | None:
+        """The shape error of the last centreline seen against the goal (``None`` when
+        the last look found none)."""
+        line = self.last_centreline
+        if line is None or line.status is not CentrelineStatus.FOUND:
+            return None
+        return shape_error(line.points, self.goal_line)
+
+    def shape_seen_reached(self) -> bool:
+        """The last look saw the cable within :data:`SEEN_SUCCESS_M` of the goal."""
+        seen = self.seen_error()
+        return seen is not None and seen.norm_m < SEEN_SUCCESS_M
+
+    def shape_truly_reached(self) -> bool:
+        """The true cable is within the success threshold (Yu et al.)."""
+        return self.error().success
+
+    def target_degrees(self) -> tuple[float, ...]:
+        """The goal centreline's own link orientations (not their bins)."""
+        return abstraction(self.goal_line, self._obj.joints).orientations
 
     def judge(self) -> Mapping[str, object]:
         """The shape error at the end of a run, for the trace's summary."""
@@ -181,17 +211,17 @@ class RopeBackend:
         (:data:`LEVER_SHARES`)."""
         turn, hold = arms
         link = self._obj.lengths[0]
-        points = chain_points(estimate.base, estimate.orientations, link)
-        pivot = points[m.joint - 1]
+        at_arc = self._spotter(estimate)
         along = (m.joint - 1) * link  # the pin's arc length from the first end
+        pivot = at_arc(along)[0]
         side = self.cable.length - along if m.side is Side.DOWNSTREAM else along
         reach = max(TURN_REACH, link, side * share)
         if m.side is Side.DOWNSTREAM:
             at = min(along + reach, self.cable.length - END_INSET)
         else:
             at = max(along - reach, END_INSET)
-        turn_point, turn_deg = _point_at(points, estimate.orientations, link, at)
-        pin_point, pin_deg = _point_at(points, estimate.orientations, link, max(along, 0.02))
+        turn_point, turn_deg = at_arc(at)
+        pin_point, pin_deg = at_arc(max(along, 0.02))
         world = self.world
         pin = Grasp(hold, world.nearest_body(pin_point), pin_point, pin_deg)
         grip = Grasp(turn, world.nearest_body(turn_point), turn_point, turn_deg)
@@ -200,6 +230,20 @@ class RopeBackend:
         # that side still; a short end would only swing with it.
         held_side = along if m.side is Side.DOWNSTREAM else self.cable.length - along
         return PhysicsManipulation(grip, pin, pivot, degrees, hold_turns=held_side >= PIN_TURNS)
+
+    def _spotter(self, estimate: Pose) -> Callable[[float], tuple[Point, float]]:
+        """The point ``s`` metres along the rope and its heading (degrees), on the last
+        centreline seen when there is one: the chain of the estimate's links cuts the
+        corners of a bend (8 mm off the cable for k = 10 on a 16 cm radius) and carries
+        every link's reading error to the far end, where the hand then closes on air."""
+        line = self.last_centreline
+        if line is not None and line.status is CentrelineStatus.FOUND:
+            seen = line.points
+            scale = polyline_length(seen) / self.cable.length
+            return lambda s: point_along(seen, s * scale)
+        link = self._obj.lengths[0]
+        points = chain_points(estimate.base, estimate.orientations, link)
+        return lambda s: _point_at(points, estimate.orientations, link, s)
 
     def reach(
         self,
@@ -242,6 +286,14 @@ class RopeBackend:
         slip_at = 0.5 if action_number in self._setup.faults.forced_slips else None
         wall, before = time.perf_counter(), self.world.state()
         result = self.executor.execute(m, PhysicsFaults(slip_at))
+        regrasps = 0
+        while result.outcome is PhysicsOutcome.MISSED_GRASP and regrasps < REGRASPS:
+            # The hands are home again with nothing moved: look again, take it where the
+            # cable is now seen.
+            regrasps += 1
+            self.last_centreline = self.centreline()
+            m = self._physical(manipulation, estimate, command_deg, (turn, hold))
+            result = self.executor.execute(m, PhysicsFaults(slip_at))
         self.world.step(250)  # the cable settles
         wall = time.perf_counter() - wall
         outcome = OUTCOMES[result.outcome]
@@ -272,6 +324,7 @@ class RopeBackend:
             "message": result.message,
             "pin": {"body": m.hold.link if m.hold else None, "point": _rounded(m.pivot)},
             "sweep": {"body": m.turn.link, "point": _rounded(m.turn.point)},
+            "regrasps": regrasps,
             "shape_error": error.to_dict(),
             "unstable": unstable,
             "simulated_seconds": round(result.seconds, 3),

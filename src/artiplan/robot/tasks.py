@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import random
 from collections.abc import Sequence
+from typing import Any
 
 from artiplan.errors import InputError
 from artiplan.model import ArticulatedObject, Configuration, Grid
@@ -51,6 +52,16 @@ def centred_pose(obj: ArticulatedObject, config: Configuration) -> Pose:
     ys = [y for _, y in pose.points(obj)]
     shift_x, shift_y = -(min(xs) + max(xs)) / 2, -(min(ys) + max(ys)) / 2
     return Pose((pose.base[0] + shift_x, pose.base[1] + shift_y), pose.orientations)
+
+
+def rope_limits() -> dict[str, Any]:
+    """A rope run's limits, :class:`~artiplan.robot.loop.RunConfig` fields (``artiplan
+    run --preset rope``, ``bench physics --parts rope``): a rotation drags the rest of the
+    cable, so the loop replans often; the goal is the shape
+    (:class:`~artiplan.robot.backend.ShapeGoal`), and at the goal's bins the corrections
+    turn each link still more than 5° off the goal centreline's own orientation (the bins
+    alone leave up to δ/2 a link: ~5 cm of shape error at k = 10)."""
+    return {"max_replans": 40, "max_actions": 60, "tolerance_deg": 5.0, "max_corrections": 12}
 
 
 def rope_task(

@@ -16,6 +16,7 @@ from artiplan.perception.centreline import (
     abstraction,
     chain_points,
     extract,
+    point_along,
     resample,
     rope_cells,
 )
@@ -102,3 +103,21 @@ def test_abstraction_orientations_are_continuous_past_180_degrees() -> None:
 def test_resampling_nothing_is_an_input_error() -> None:
     with pytest.raises(InputError, match="zero length"):
         resample([(0.0, 0.0), (0.0, 0.0)], 4)
+
+
+def test_a_misplaced_end_turns_its_link_less_than_its_chord_would() -> None:
+    # A straight rope seen with its first end 1.5 cm to the side (a depth camera finds
+    # an end to a centimetre or two): the chord of the first 10 cm link turns by 8.5°.
+    seen = [(0.0, 0.015), *resample([(0.01, 0.0), (1.0, 0.0)], 99)[1:]]
+    chord = math.degrees(math.atan2(-0.015, 0.1))
+    first = abstraction(seen, 10).orientations[0]
+    assert abs(first) < abs(chord) / 2
+    assert abstraction(seen, 10).orientations[1:] == pytest.approx([0.0] * 9, abs=0.5)
+
+
+def test_a_point_along_a_bend_lies_on_it_with_its_tangent() -> None:
+    circle = resample([(math.cos(t), math.sin(t)) for t in np.linspace(0, math.pi, 300)], 100)
+    point, heading = point_along(circle, math.pi / 2)
+    assert point == pytest.approx((0.0, 1.0), abs=1e-3)
+    assert abs((heading - 180.0 + 180.0) % 360.0 - 180.0) < 0.5
+    assert point_along(circle, 10.0)[0] == pytest.approx((-1.0, 0.0), abs=1e-6)  # clamped

@@ -38,7 +38,7 @@ def run_one(links: int, model: str, shape: str, seed: int) -> dict[str, Any]:
     from artiplan.robot.backend import Faults
     from artiplan.robot.loop import RunConfig, run_loop
     from artiplan.robot.scene import preset
-    from artiplan.robot.tasks import rope_task
+    from artiplan.robot.tasks import rope_limits, rope_task
 
     chosen = preset("rope").with_joints(links)
     step = STEPS.get(links, 15)
@@ -46,8 +46,7 @@ def run_one(links: int, model: str, shape: str, seed: int) -> dict[str, Any]:
     initial, goal = rope_task(line, links, Grid(step))
     config = RunConfig(
         chosen, step=step, model=Model.parse(model), noise_deg=0.0, seed=seed,
-        faults=Faults(slip=0.0), backend="physics", record_frames=False, max_replans=40,
-        max_actions=150,
+        faults=Faults(slip=0.0), backend="physics", record_frames=False, **rope_limits(),
         initial=initial, goal=goal, goal_line=tuple(line),
     )
     wall = time.perf_counter()
