@@ -194,7 +194,28 @@ def extract(
     if found < s.min_share * length:
         detail = f"{100 * found:.0f} cm of the rope's {100 * length:.0f} cm seen"
         return Centreline(CentrelineStatus.TOO_SHORT, line, detail)
-    return Centreline(CentrelineStatus.FOUND, line)
+    return Centreline(CentrelineStatus.FOUND, to_length(line, length))
+
+
+def to_length(points: Sequence[Point], length: float) -> tuple[Point, ...]:
+    """The polyline ``points`` made ``length`` long by trimming (or extending along
+    their tangents) both ends by half the difference. Why: a seen rope's two ends are found
+    with the same bias, beyond the true end by up to half a cell (a cell partly covered is
+    still the rope's), which stretched the seen 1 m rope to 1.01-1.04 m and moved every
+    feature point of the shape error along it by up to 2 cm."""
+    half = (polyline_length(points) - length) / 2
+    xy = np.asarray(resample(points, max(8, 4 * len(points))))
+    if half < 0:
+        def beyond(end: np.ndarray, inward: np.ndarray) -> np.ndarray:
+            away = end - inward
+            return np.asarray(end + away / np.linalg.norm(away) * -half)
+
+        xy = np.vstack([beyond(xy[0], xy[3]), xy, beyond(xy[-1], xy[-4])])
+        return tuple((float(x), float(y)) for x, y in xy)
+    arc = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(xy, axis=0).T))])
+    cut = np.linspace(half, float(arc[-1]) - half, len(xy))
+    xs, ys = np.interp(cut, arc, xy[:, 0]), np.interp(cut, arc, xy[:, 1])
+    return tuple((float(x), float(y)) for x, y in zip(xs, ys, strict=True))
 
 
 def _parts(centres: np.ndarray, gap: float) -> np.ndarray:

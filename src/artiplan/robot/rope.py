@@ -71,13 +71,15 @@ PIN_TURNS = 0.25
 #: Grasps tried again after a miss, each from a new look (a light cable pushed aside
 #: by the first finger down lies elsewhere the second time).
 REGRASPS = 2
-#: The seen shape error at which the loop stops (metres): the success threshold less
-#: what the depth camera's centreline is off the true one (~0.5 cm a feature point,
-#: measured against the true cable), so that a rope seen there is truly there.
-SEEN_SUCCESS_M = SUCCESS_M - 0.01
-#: Depth frames averaged per look (the loop's perception averages up to three looks of
-#: the orientations themselves when a reading is near a bin boundary).
-FRAMES_PER_LOOK = 1
+#: The seen shape error at which the loop stops (metres): the success threshold itself.
+#: The seen centreline is the true one plus the depth camera's own error (~1 cm a
+#: feature point, mostly along the rope), which adds to the true error rather than
+#: cancelling it: a straight cable truly 3.2 cm off its goal was seen 3.0-5.0 cm off.
+SEEN_SUCCESS_M = SUCCESS_M
+#: Depth frames averaged per look: two halve the sensor noise's share of the seen
+#: shape error for half a second more a look (the loop's perception also averages up
+#: to three looks of the orientations when a reading is near a bin boundary).
+FRAMES_PER_LOOK = 2
 
 class RopeBackend:
     """The rope backend (the :class:`~artiplan.robot.backend.RobotBackend` protocol)."""
