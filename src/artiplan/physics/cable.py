@@ -133,11 +133,12 @@ class RopeWorld(ArmWorld):
         self._ball_qpos = [
             int(self.model.jnt_qposadr[self.model.body(b).jntadr[0]]) for b in bodies[1:]
         ]
-        # Softer grasps than a wooden link's: the cable cannot stretch, so two hands
-        # welded to it whose paths disagree by millimetres (the pin and the sweep planned
-        # on a perceived pose) would otherwise fight through it until the solver blows
-        # up; 20 ms lets the pinch give as a real one does.
-        self.model.eq_solref[:] = [0.02, 1.0]
+        # The grasp welds are as stiff as a wooden link's (a 4 ms time constant): at 20 ms
+        # (the first session's, against the solver diverging when two hands' paths
+        # disagree by millimetres) a +15° turn of j2, its end swept, let the pinned body
+        # turn and the 10 cm beyond it swing by -11°; at 4 ms it stayed within 2°
+        # (a diverging simulation is still rolled back, robot/rope.py).
+        self.model.eq_solref[:] = [0.004, 1.0]
         self.model.eq_solimp[:] = [0.9, 0.95, 0.001, 0.5, 2.0]
 
     def state(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:

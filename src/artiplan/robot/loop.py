@@ -177,7 +177,9 @@ class RobotLoop:
         self.shape = backend if isinstance(backend, ShapeGoal) else None
         self.on_event = on_event
         self.obj = self.backend.obj
-        self.perception = Perception(self.formulation.frame, self.grid)
+        self.perception = Perception(
+            self.formulation.frame, self.grid, bin_absolute=self.shape is not None
+        )
         self.dispatcher = Dispatcher(
             self.formulation, self.obj, self.grid, self.backend.reach, self.backend.table
         )

@@ -103,6 +103,9 @@ class Perception:
     grid: Grid
     margin_deg: float = 5.0
     looks: int = 3
+    # Bin the links' orientations rather than the frame's readings (a rope): a bend spread
+    # along a cable is a few degrees at every joint, which joint-angle bins all read as 0.
+    bin_absolute: bool = False
 
     def _ambiguous(self, degrees: float) -> bool:
         step = self.grid.step
@@ -134,12 +137,12 @@ class Perception:
                 for i in range(n)
             ]
             stale = [seen[i] == 0 for i in range(n)]
-            ambiguous = [self._ambiguous(r) for r in readings]
+            binned = self.frame.orientations(readings) if self.bin_absolute else readings
+            ambiguous = [self._ambiguous(r) for r in binned]
             if looks >= limit or not any(a or s for a, s in zip(ambiguous, stale, strict=True)):
                 break
-        configuration = self.frame.configuration(
-            [self.grid.nearest(r) for r in readings], self.grid
-        )
+        frame = AngleFrame.ABSOLUTE if self.bin_absolute else self.frame
+        configuration = frame.configuration([self.grid.nearest(r) for r in binned], self.grid)
         return Percept(
             self.frame,
             tuple(readings),

@@ -296,7 +296,7 @@ class RopeBackend:
             self.last_centreline = self.centreline()
             m = self._physical(manipulation, estimate, command_deg, (turn, hold))
             result = self.executor.execute(m, PhysicsFaults(slip_at))
-        self.world.step(250)  # the cable settles
+        # No settling wait: the retreat (2.4 s after the hands open) is the settling.
         wall = time.perf_counter() - wall
         outcome = OUTCOMES[result.outcome]
         unstable = self.world.unstable()

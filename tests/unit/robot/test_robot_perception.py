@@ -97,3 +97,16 @@ def test_missing_tag_keeps_the_previous_estimate_and_is_marked_stale() -> None:
 def test_negative_noise_is_an_input_error() -> None:
     with pytest.raises(InputError, match="noise"):
         BackendSetup(preset("seven-stiff"), noise_deg=-1.0)
+
+
+def test_a_bend_spread_along_a_rope_is_binned_by_orientation() -> None:
+    # A cable turned 16° over ten links, 1.6° a joint: every joint-angle bin reads 0, the
+    # orientations' bins see the links past the middle turned by δ.
+    grid = Grid(15)
+    pose = Pose((0.0, 0.0), tuple(1.6 * (i + 1) for i in range(10)))
+    look = _tags(pose, 3)
+    by_joint = Perception(AngleFrame.RELATIVE, grid).observe(look, (0.0,) * 10)
+    by_link = Perception(AngleFrame.RELATIVE, grid, bin_absolute=True).observe(look, (0.0,) * 10)
+    assert by_joint.configuration.degrees() == (0,) * 10
+    assert by_link.configuration.degrees() == (0,) * 4 + (15,) * 6
+    assert by_link.orientations == pytest.approx(pose.orientations)
