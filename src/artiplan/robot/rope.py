@@ -231,7 +231,11 @@ class RopeBackend:
         # point, when the side it holds is long enough for the table's friction to keep
         # that side still; a short end would only swing with it.
         held_side = along if m.side is Side.DOWNSTREAM else self.cable.length - along
-        return PhysicsManipulation(grip, pin, pivot, degrees, hold_turns=held_side >= PIN_TURNS)
+        # At the rope's end there is nothing to hold: the pin turns with the sweep, or it
+        # would keep the first link as it is (measured: a still pin at the first end let
+        # turns of j1 bend the cable past it while l1 turned the other way).
+        turns = held_side >= PIN_TURNS or held_side < END_INSET
+        return PhysicsManipulation(grip, pin, pivot, degrees, hold_turns=turns)
 
     def _spotter(self, estimate: Pose) -> Callable[[float], tuple[Point, float]]:
         """The point ``s`` metres along the rope and its heading (degrees), on the last
