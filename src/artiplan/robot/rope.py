@@ -66,6 +66,11 @@ LEVER_SHARES = (1.0, 0.5)
 END_INSET = 0.04
 #: The shortest lever (metres): two Franka Hands side by side need 12 cm between them.
 TURN_REACH = 0.12
+#: The longest upstream side swept (metres): turning the first link or two upstream
+#: moves the first end by a few centimetres, where the only other way to turn l1, a turn
+#: of j1, sweeps the whole cable about its end (measured on a cable bent 4° a link: a
+#: -10° turn of j1 turned l1 by -7° and kinked the middle by -17°).
+UPSTREAM_LONGEST = 0.2
 #: The shortest held side the pin turns with (metres; see :meth:`RopeBackend._physical`).
 PIN_TURNS = 0.25
 #: Grasps tried again after a miss, each from a new look (a light cable pushed aside
@@ -260,10 +265,11 @@ class RopeBackend:
     ) -> ArmChoice | None:
         """The first lever (:data:`LEVER_SHARES`) and arm pair whose pin and sweep have IK
         solutions and no collision."""
-        if manipulation.side is Side.UPSTREAM:
-            # The rope's first end is where the goal is laid from: the abstraction's
-            # goal has no place, so a sweep of the upstream side would move the shape
-            # off its goal. Refused, the loop plans around it.
+        upstream = (manipulation.joint - 1) * self._obj.lengths[0]
+        if manipulation.side is Side.UPSTREAM and upstream > UPSTREAM_LONGEST + 1e-9:
+            # The rope's first end is where the goal is laid from: a sweep of a long
+            # upstream side moves the shape off its place. Refused, the loop plans
+            # around it.
             return None
         pairs = itertools.permutations(available, 2)
         for share, (turn, hold) in itertools.product(LEVER_SHARES, list(pairs)):
