@@ -230,7 +230,14 @@ class RobotLoop:
             return Ending(Stop.PLANNER_FAILED, reason.strip())
         valid = self._validate(instance, result.plan) if self.config.validate_plans else None
         self._note(replace(event, steps=result.plan.steps, valid=valid))
-        return [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
+        rotations = [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
+        if self.shape is not None:
+            # A shape is laid from the first end: a turn sweeps the cable past its joint,
+            # which keeps its shape only roughly (friction bows it), so the links still
+            # straight are the ones to sweep. The rotations commute (each adds ±δ to the
+            # links it turns), and the dispatcher checks each on the belief of its turn.
+            rotations.sort(key=lambda r: r.joint)
+        return rotations
 
     def _validate(self, instance: Instance, plan: Plan) -> bool:
         from artiplan.pddl.parser import parse_domain, parse_problem
