@@ -46,6 +46,14 @@ class Tolerance:
             for theta, target in zip(orientations, goal.degrees(), strict=True)
         )
 
+    def residuals_to(self, orientations: Sequence[float], target: Sequence[float]
+                     ) -> tuple[float, ...]:
+        """Signed residual of every link against ``target`` orientations (degrees)."""
+        return tuple(
+            (theta - goal + 180.0) % 360.0 - 180.0
+            for theta, goal in zip(orientations, target, strict=True)
+        )
+
 
 #: Corrections tried before giving up (each is a reach check: in physics, motion plans).
 CORRECTION_TRIES = 4
@@ -57,6 +65,8 @@ def correction(
     goal: Configuration,
     tolerance: Tolerance,
     available: Sequence[str],
+    *,
+    target: Sequence[float] | None = None,
 ) -> Dispatch | None:
     """A correction of a link outside the tolerance, or ``None`` when every link is within
     it or none of the candidates can be made (no arm pair, or it would touch or leave the
@@ -65,8 +75,13 @@ def correction(
     upstream (the link and those before it turn about its downstream joint, the link after
     held); when neither can be made, about a joint farther out that moves it too (the
     whole chain about ``j1``, say, which no hand holds). Each time the candidates go in
-    the order of the largest residual they leave, the smallest first."""
-    residuals = tolerance.residuals(estimate.orientations, goal)
+    the order of the largest residual they leave, the smallest first. The residuals are
+    against ``goal``'s orientations, or ``target``'s when given (a shape goal's own,
+    :class:`~artiplan.robot.backend.ShapeGoal`)."""
+    residuals = (
+        tolerance.residuals(estimate.orientations, goal) if target is None
+        else tolerance.residuals_to(estimate.orientations, target)
+    )
     for near in (True, False):
         for m, command in _candidates(residuals, tolerance, near)[:CORRECTION_TRIES]:
             chosen = _checked(dispatcher, estimate, m, command, available)

@@ -27,7 +27,7 @@ from artiplan.formulations import Rotation, formulation
 from artiplan.instances import Instance
 from artiplan.model import Configuration, Grid
 from artiplan.plan import Plan
-from artiplan.robot.backend import Frame, RobotBackend
+from artiplan.robot.backend import Frame, RobotBackend, ShapeGoal
 from artiplan.robot.correction import Tolerance, correction
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal, RefusalKind
 from artiplan.robot.events import (
@@ -74,9 +74,12 @@ class RobotLoop:
         if backend is None:
             backend = make_backend(config.backend, backend_setup(config), self.rng)
         self.backend = backend
+        self.shape = backend if isinstance(backend, ShapeGoal) else None
         self.on_event = on_event
         self.obj = self.backend.obj
-        self.perception = Perception(self.formulation.frame, self.grid)
+        self.perception = Perception(
+            self.formulation.frame, self.grid, bin_absolute=self.shape is not None
+        )
         self.dispatcher = Dispatcher(
             self.formulation, self.obj, self.grid, self.backend.reach, self.backend.table
         )
@@ -129,7 +132,14 @@ class RobotLoop:
             return Ending(Stop.PLANNER_FAILED, reason.strip())
         valid = self._validate(instance, result.plan) if self.config.validate_plans else None
         self._note(replace(event, steps=result.plan.steps, valid=valid))
-        return [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
+        rotations = [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
+        if self.shape is not None:
+            # A shape is laid from the first end: a turn sweeps the cable past its joint,
+            # which keeps its shape only roughly (friction bows it), so the links still
+            # straight are the ones to sweep. The rotations commute (each adds ±δ to the
+            # links it turns), and the dispatcher checks each on the belief of its turn.
+            rotations.sort(key=lambda r: r.joint)
+        return rotations
 
     def _validate(self, instance: Instance, plan: Plan) -> bool:
         from artiplan.pddl.parser import parse_domain, parse_problem
@@ -271,8 +281,10 @@ class RobotLoop:
             limit = self.config.max_corrections
             return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal "
                           f"after {limit} corrections")
+        target = None if self.shape is None else self.shape.target_degrees()
         chosen = correction(
-            self.dispatcher, self.percept.estimate, kb.goal, self.tolerance, self.arms
+            self.dispatcher, self.percept.estimate, kb.goal, self.tolerance, self.arms,
+            target=target,
         )
         if chosen is None:
             # Out of reach, most often: slide the object in and try again from there.
@@ -300,16 +312,24 @@ class RobotLoop:
                            joint_kind=config.preset.kind.value)
         planned = self._plan(kb)
         while not isinstance(planned, Ending):
-            if kb.at_goal and self.tolerance.met(self.percept.orientations, goal):
+            if self._reached(kb, goal):
                 break
             if self.actions >= config.max_actions:
                 planned = Ending(Stop.ACTION_LIMIT, f"action limit ({config.max_actions}) reached")
                 break
             planned = self._correct(kb) if kb.at_goal else self._step(kb, planned)
         # At the goal, a replan that could not happen any more does not matter.
-        done = kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
+        done = self._reached(kb, goal)
         ending = planned if isinstance(planned, Ending) and not done else GOAL
         return self._result(kb, initial, goal, start, ending)
+
+    def _reached(self, kb: KnowledgeBase, goal: Configuration) -> bool:
+        """The goal as perceived: the shape seen within its threshold for a shape goal
+        (the abstraction's bins then only guide the plan), else the belief at the goal
+        with every measured orientation within the tolerance."""
+        if self.shape is not None:
+            return self.shape.shape_seen_reached()
+        return kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
 
     def _result(
         self,
@@ -321,8 +341,11 @@ class RobotLoop:
     ) -> RunResult:
         pose = self.backend.pose
         # Judged by angles, not bins: believed within the tolerance, and truly so.
-        believed = kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
-        success = believed and self.tolerance.met(pose.orientations, goal)
+        believed = self._reached(kb, goal)
+        success = believed and (
+            self.shape.shape_truly_reached() if self.shape is not None
+            else self.tolerance.met(pose.orientations, goal)
+        )
         if believed and not success:
             tolerance = self.tolerance.degrees
             reason = f"believed within {tolerance:g}° of the goal, but the object is not"

@@ -7,10 +7,14 @@ abstraction's orientations (:mod:`artiplan.perception.centreline`); a centreline
 not found (a crossing, too little seen) is a look with every reading missing, which the
 loop's perception treats as stale tags. A rotation of joint ``j_i`` is: one hand pins the
 cable at the joint point (turning in place with the sweep when the side it holds is long
-enough to stay), the other takes the turning side at its free end (half-way along when
-that arc is out of reach, :data:`LEVER_SHARES`) and sweeps it through the arc; both
-release and the cable settles. Every action's
-execution details carry the shape error (Yu et al.) of the true cable against the goal.
+enough to stay, or at the first end), the other takes the turning side at its free end
+(half-way along when that arc is out of reach, :data:`LEVER_SHARES`) and sweeps it
+through the arc; both release and the cable settles. The turning side is the downstream
+one, or an upstream one of at most :data:`UPSTREAM_LONGEST`. Both hands' points are read
+off the last centreline seen; a missed grasp is tried again from a new look. The backend
+is a :class:`~artiplan.robot.backend.ShapeGoal`: the loop stops when the seen shape error
+is below the success threshold. Every action's execution details carry the shape error
+(Yu et al.) of the true cable against the goal.
 """
 
 from __future__ import annotations
@@ -19,14 +23,14 @@ import itertools
 import math
 import random
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import replace
 
 import cv2
 import numpy as np
 
 from artiplan.formulations import AngleFrame
-from artiplan.instances.rope_goals import ShapeError, placed, shape_error
+from artiplan.instances.rope_goals import SUCCESS_M, ShapeError, placed, shape_error
 from artiplan.model import ArticulatedObject, Configuration, Side
 from artiplan.perception.centreline import (
     Centreline,
@@ -34,6 +38,8 @@ from artiplan.perception.centreline import (
     abstraction,
     chain_points,
     extract,
+    point_along,
+    polyline_length,
     rope_cells,
 )
 from artiplan.perception.cloud import Plane, back_project, fit_plane
@@ -64,11 +70,25 @@ LEVER_SHARES = (1.0, 0.5)
 END_INSET = 0.04
 #: The shortest lever (metres): two Franka Hands side by side need 12 cm between them.
 TURN_REACH = 0.12
+#: The longest upstream side swept (metres): turning the first link or two upstream
+#: moves the first end by a few centimetres, where the only other way to turn l1, a turn
+#: of j1, sweeps the whole cable about its end (measured on a cable bent 4° a link: a
+#: -10° turn of j1 turned l1 by -7° and kinked the middle by -17°).
+UPSTREAM_LONGEST = 0.2
 #: The shortest held side the pin turns with (metres; see :meth:`RopeBackend._physical`).
 PIN_TURNS = 0.25
-#: Depth frames averaged per look (the loop's perception averages up to three looks of
-#: the orientations themselves when a reading is near a bin boundary).
-FRAMES_PER_LOOK = 1
+#: Grasps tried again after a miss, each from a new look (a light cable pushed aside
+#: by the first finger down lies elsewhere the second time).
+REGRASPS = 2
+#: The seen shape error at which the loop stops (metres): the success threshold itself.
+#: The seen centreline is the true one plus the depth camera's own error (~1 cm a
+#: feature point, mostly along the rope), which adds to the true error rather than
+#: cancelling it: a straight cable truly 3.2 cm off its goal was seen 3.0-5.0 cm off.
+SEEN_SUCCESS_M = SUCCESS_M
+#: Depth frames averaged per look: two halve the sensor noise's share of the seen
+#: shape error for half a second more a look (the loop's perception also averages up
+#: to three looks of the orientations when a reading is near a bin boundary).
+FRAMES_PER_LOOK = 2
 
 class RopeBackend:
     """The rope backend (the :class:`~artiplan.robot.backend.RobotBackend` protocol)."""
@@ -114,6 +134,27 @@ class RopeBackend:
     def error(self) -> ShapeError:
         """The shape error of the true cable against the goal centreline."""
         return shape_error(self.world.centreline(), self.goal_line)
+
+    def seen_error(self) -> ShapeError | None:
+        """The shape error of the last centreline seen against the goal (``None`` when
+        the last look found none)."""
+        line = self.last_centreline
+        if line is None or line.status is not CentrelineStatus.FOUND:
+            return None
+        return shape_error(line.points, self.goal_line)
+
+    def shape_seen_reached(self) -> bool:
+        """The last look saw the cable within :data:`SEEN_SUCCESS_M` of the goal."""
+        seen = self.seen_error()
+        return seen is not None and seen.norm_m < SEEN_SUCCESS_M
+
+    def shape_truly_reached(self) -> bool:
+        """The true cable is within the success threshold (Yu et al.)."""
+        return self.error().success
+
+    def target_degrees(self) -> tuple[float, ...]:
+        """The goal centreline's own link orientations (not their bins)."""
+        return abstraction(self.goal_line, self._obj.joints).orientations
 
     def judge(self) -> Mapping[str, object]:
         """The shape error at the end of a run, for the trace's summary."""
@@ -181,17 +222,17 @@ class RopeBackend:
         (:data:`LEVER_SHARES`)."""
         turn, hold = arms
         link = self._obj.lengths[0]
-        points = chain_points(estimate.base, estimate.orientations, link)
-        pivot = points[m.joint - 1]
+        at_arc = self._spotter(estimate)
         along = (m.joint - 1) * link  # the pin's arc length from the first end
+        pivot = at_arc(along)[0]
         side = self.cable.length - along if m.side is Side.DOWNSTREAM else along
         reach = max(TURN_REACH, link, side * share)
         if m.side is Side.DOWNSTREAM:
             at = min(along + reach, self.cable.length - END_INSET)
         else:
             at = max(along - reach, END_INSET)
-        turn_point, turn_deg = _point_at(points, estimate.orientations, link, at)
-        pin_point, pin_deg = _point_at(points, estimate.orientations, link, max(along, 0.02))
+        turn_point, turn_deg = at_arc(at)
+        pin_point, pin_deg = at_arc(max(along, 0.02))
         world = self.world
         pin = Grasp(hold, world.nearest_body(pin_point), pin_point, pin_deg)
         grip = Grasp(turn, world.nearest_body(turn_point), turn_point, turn_deg)
@@ -199,7 +240,25 @@ class RopeBackend:
         # point, when the side it holds is long enough for the table's friction to keep
         # that side still; a short end would only swing with it.
         held_side = along if m.side is Side.DOWNSTREAM else self.cable.length - along
-        return PhysicsManipulation(grip, pin, pivot, degrees, hold_turns=held_side >= PIN_TURNS)
+        # At the rope's end there is nothing to hold: the pin turns with the sweep, or it
+        # would keep the first link as it is (measured: a still pin at the first end let
+        # turns of j1 bend the cable past it while l1 turned the other way).
+        turns = held_side >= PIN_TURNS or held_side < END_INSET
+        return PhysicsManipulation(grip, pin, pivot, degrees, hold_turns=turns)
+
+    def _spotter(self, estimate: Pose) -> Callable[[float], tuple[Point, float]]:
+        """The point ``s`` metres along the rope and its heading (degrees), on the last
+        centreline seen when there is one: the chain of the estimate's links cuts the
+        corners of a bend (8 mm off the cable for k = 10 on a 16 cm radius) and carries
+        every link's reading error to the far end, where the hand then closes on air."""
+        line = self.last_centreline
+        if line is not None and line.status is CentrelineStatus.FOUND:
+            seen = line.points
+            scale = polyline_length(seen) / self.cable.length
+            return lambda s: point_along(seen, s * scale)
+        link = self._obj.lengths[0]
+        points = chain_points(estimate.base, estimate.orientations, link)
+        return lambda s: _point_at(points, estimate.orientations, link, s)
 
     def reach(
         self,
@@ -210,10 +269,11 @@ class RopeBackend:
     ) -> ArmChoice | None:
         """The first lever (:data:`LEVER_SHARES`) and arm pair whose pin and sweep have IK
         solutions and no collision."""
-        if manipulation.side is Side.UPSTREAM:
-            # The rope's first end is where the goal is laid from: the abstraction's
-            # goal has no place, so a sweep of the upstream side would move the shape
-            # off its goal. Refused, the loop plans around it.
+        upstream = (manipulation.joint - 1) * self._obj.lengths[0]
+        if manipulation.side is Side.UPSTREAM and upstream > UPSTREAM_LONGEST + 1e-9:
+            # The rope's first end is where the goal is laid from: a sweep of a long
+            # upstream side moves the shape off its place. Refused, the loop plans
+            # around it.
             return None
         pairs = itertools.permutations(available, 2)
         for share, (turn, hold) in itertools.product(LEVER_SHARES, list(pairs)):
@@ -242,7 +302,15 @@ class RopeBackend:
         slip_at = 0.5 if action_number in self._setup.faults.forced_slips else None
         wall, before = time.perf_counter(), self.world.state()
         result = self.executor.execute(m, PhysicsFaults(slip_at))
-        self.world.step(250)  # the cable settles
+        regrasps = 0
+        while result.outcome is PhysicsOutcome.MISSED_GRASP and regrasps < REGRASPS:
+            # The hands are home again with nothing moved: look again, take it where the
+            # cable is now seen.
+            regrasps += 1
+            self.last_centreline = self.centreline()
+            m = self._physical(manipulation, estimate, command_deg, (turn, hold))
+            result = self.executor.execute(m, PhysicsFaults(slip_at))
+        # No settling wait: the retreat (2.4 s after the hands open) is the settling.
         wall = time.perf_counter() - wall
         outcome = OUTCOMES[result.outcome]
         unstable = self.world.unstable()
@@ -272,6 +340,7 @@ class RopeBackend:
             "message": result.message,
             "pin": {"body": m.hold.link if m.hold else None, "point": _rounded(m.pivot)},
             "sweep": {"body": m.turn.link, "point": _rounded(m.turn.point)},
+            "regrasps": regrasps,
             "shape_error": error.to_dict(),
             "unstable": unstable,
             "simulated_seconds": round(result.seconds, 3),
