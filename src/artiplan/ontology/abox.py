@@ -33,8 +33,8 @@ def scene_quads(
     joint_kind: str | None = None,
 ) -> list[Quad]:
     """The scene, its object (links, joints, lengths, base, ``limits``, and each joint's
-    kind, ``"stiff"`` or ``"loose"``, when the object's maker says; a task file does not)
-    and its grid of angles."""
+    kind, ``"stiff"``, ``"loose"`` or ``"flexible"``, when the object's maker says; a task
+    file does not) and its grid of angles."""
     quads = [
         Quad(SCENE_NODE, RDF_TYPE, ap("Scene")),
         Quad(SCENE_NODE, ap("object"), OBJECT),

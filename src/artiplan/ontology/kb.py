@@ -120,10 +120,10 @@ class SceneKB:
         joint_kind: str | None = None,
     ) -> SceneKB:
         """A knowledge base for ``instance``: its object (its joints of ``joint_kind``,
-        ``"stiff"`` or ``"loose"``, when known), grid and goal, and its initial
+        ``"stiff"``, ``"loose"`` or ``"flexible"``, when known), grid and goal, and its initial
         configuration as perception 0 (from ``source``); in memory, or written to ``path``."""
-        if joint_kind not in (None, "stiff", "loose"):
-            raise InputError(f"unknown joint kind {joint_kind!r} (stiff or loose)")
+        if joint_kind not in (None, "stiff", "loose", "flexible"):
+            raise InputError(f"unknown joint kind {joint_kind!r} (stiff, loose or flexible)")
         _check_covered(instance)
         store = _new_store()
         quads = abox.scene_quads(instance.obj, instance.grid, instance.model, instance.variant,

@@ -42,7 +42,8 @@ from artiplan.plan import PlanStep
 class KnowledgeBase:
     """The belief and the goal of one object in one formulation, held in an ontology
     (:attr:`scene`); ``belief`` is set by the loop after each perception. ``joint_kind``
-    (``"stiff"`` or ``"loose"``, the preset's) is stated in the ontology when given."""
+    (``"stiff"``, ``"loose"`` or ``"flexible"``, the preset's) is stated in the ontology
+    when given."""
 
     def __init__(  # noqa: PLR0917 - the loop's and the ROS session's positional calls
         self,
