@@ -145,3 +145,15 @@ def manipulation_of_step(msg: Any, obj: ArticulatedObject) -> Manipulation:
         raise Rejected(f"links l{msg.turned_link}/l{msg.held_link} do not match joint "
                        f"j{msg.joint} turned {side.value}")
     return m
+
+
+def check_image(msg: Any, encoding: str, pixel_bytes: int, what: str = "image") -> None:
+    """That a ``sensor_msgs/Image`` has ``encoding``, a size, rows of ``pixel_bytes`` a
+    pixel and all its data; else :class:`Rejected` with the reason."""
+    if msg.encoding != encoding:
+        raise Rejected(f"expected {encoding} for the {what}, got encoding {msg.encoding!r}")
+    if msg.width == 0 or msg.height == 0 or msg.step != pixel_bytes * msg.width:
+        raise Rejected(f"{what} {msg.width}×{msg.height} with step {msg.step}")
+    if len(msg.data) != msg.step * msg.height:
+        raise Rejected(f"{what} data has {len(msg.data)} bytes, expected "
+                       f"{msg.step * msg.height}")

@@ -72,13 +72,7 @@ def frame_messages(frame: DepthFrame, stamp: Any) -> tuple[Any, Any, Any]:
 
 def depth_array(msg: Any) -> np.ndarray:
     """A ``32FC1`` ``Image`` as height × width float32 metres, or :class:`convert.Rejected`."""
-    if msg.encoding != "32FC1":
-        raise convert.Rejected(f"expected a 32FC1 depth image, got encoding {msg.encoding!r}")
-    if msg.width == 0 or msg.height == 0 or msg.step != 4 * msg.width:
-        raise convert.Rejected(f"depth image {msg.width}×{msg.height} with step {msg.step}")
-    if len(msg.data) != msg.step * msg.height:
-        raise convert.Rejected(f"depth image data has {len(msg.data)} bytes, expected "
-                               f"{msg.step * msg.height}")
+    convert.check_image(msg, "32FC1", 4, "depth image")
     dtype = ">f4" if msg.is_bigendian else "<f4"
     return np.frombuffer(msg.data, dtype=dtype).reshape(msg.height, msg.width)
 

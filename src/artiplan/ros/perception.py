@@ -55,13 +55,7 @@ DEPTH = PerceptionMode.DEPTH
 
 def image_array(msg: Any) -> np.ndarray:
     """An ``rgb8`` ``Image`` as height × width × 3 uint8, or :class:`convert.Rejected`."""
-    if msg.encoding != "rgb8":
-        raise convert.Rejected(f"expected an rgb8 image, got encoding {msg.encoding!r}")
-    if msg.width == 0 or msg.height == 0 or msg.step != 3 * msg.width:
-        raise convert.Rejected(f"image {msg.width}×{msg.height} with step {msg.step}")
-    if len(msg.data) != msg.step * msg.height:
-        raise convert.Rejected(f"image data has {len(msg.data)} bytes, expected "
-                               f"{msg.step * msg.height}")
+    convert.check_image(msg, "rgb8", 3)
     # The field is an array.array: read in place, not copied.
     return np.frombuffer(msg.data, dtype=np.uint8).reshape(msg.height, msg.width, 3)
 

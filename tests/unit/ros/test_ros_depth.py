@@ -62,7 +62,7 @@ def test_a_bad_depth_message_is_rejected_with_its_reason() -> None:
         perception.frame(good)
     colour = Image(height=2, width=3, encoding="rgb8", step=9)
     colour.data = bytes(18)
-    with pytest.raises(convert.Rejected, match="expected a 32FC1"):
+    with pytest.raises(convert.Rejected, match="expected 32FC1 for the depth image"):
         depth_array(colour)
     short = Image(height=2, width=3, encoding="32FC1", step=12)
     short.data = bytes(20)
