@@ -10,6 +10,9 @@ VENV=$(cd "$1" && pwd)
 HERE=$(cd "$(dirname "$0")" && pwd)
 PY="$VENV/bin/python"
 BUILD="$VENV/build/artiplan_interfaces"
+# From scratch each time (it runs only when the interface files change): a build directory
+# left by a copy of the repository elsewhere would name another source and stop CMake.
+rm -rf "$BUILD"
 mkdir -p "$VENV/build"
 
 PY_INCLUDE=$("$PY" -c 'import sysconfig; print(sysconfig.get_paths()["include"])')

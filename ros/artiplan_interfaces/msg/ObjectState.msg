@@ -2,6 +2,7 @@
 uint8 SOURCE_TAGS = 0       # tags read off the camera image (ArUco) or the simulated tag sensor
 uint8 SOURCE_DEPTH = 1      # the depth camera's point cloud
 uint8 SOURCE_TRUTH = 2      # the simulator's true state (never used for decisions)
+uint8 SOURCE_EXPECTED = 3   # where a step in flight should leave the object (the executive's)
 
 std_msgs/Header header      # stamp: when the frame was taken; frame_id: table
 string object_id

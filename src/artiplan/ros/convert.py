@@ -81,9 +81,13 @@ def state_of_pose(msg_type: Any, obj: ArticulatedObject, pose: Pose, source: int
                         source=source)
 
 
-def check_object_state(msg: Any, joints: int) -> None:
+#: ``ObjectState.SOURCE_EXPECTED``: a state predicted, never perceived.
+SOURCE_EXPECTED = 3
+
+
+def check_object_state(msg: Any, joints: int, *, expected: bool = False) -> None:
     """Raise :class:`Rejected` unless ``msg`` is an ``ObjectState`` of ``joints`` links with
-    finite values."""
+    finite values, perceived (or true), or, with ``expected``, the executive's expectation."""
     if type(msg).__name__ != "ObjectState":
         raise Rejected(f"expected an ObjectState, got {type(msg).__name__}")
     if len(msg.links) != joints:
@@ -95,7 +99,10 @@ def check_object_state(msg: Any, joints: int) -> None:
             raise Rejected(f"link {number} has a value that is not finite")
         if link.name and link.name != f"l{number}":
             raise Rejected(f"link {number} is called {link.name!r}, expected 'l{number}'")
-    if msg.source > 2:
+    if expected != (msg.source == SOURCE_EXPECTED) and msg.source <= SOURCE_EXPECTED:
+        raise Rejected(f"source {msg.source} where {'an expected' if expected else 'a perceived'}"
+                       " state was wanted")
+    if msg.source > SOURCE_EXPECTED:
         raise Rejected(f"unknown source {msg.source}")
 
 

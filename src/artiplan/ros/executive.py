@@ -119,6 +119,8 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.create_subscription(ObjectState, topic("world/truth"),
                                  self._guarded(self.sensing.on_truth, "world/truth"), latched,
                                  callback_group=g)
+        # Latched: a perception node that restarts mid-task hears the last one.
+        self.expected_pub = self.create_publisher(ObjectState, topic("expected_state"), latched)
 
         def accept(goal: Any) -> Any:
             if not self.active or self.busy.locked():

@@ -45,6 +45,9 @@ INTERFACES: tuple[Interface, ...] = (
     Interface("depth/pose", Kind.TOPIC, "geometry_msgs/PoseStamped", "world",
               ("perception",), "the depth optical frame's pose on the table, latched "
               "(physics)"),
+    Interface("expected_state", Kind.TOPIC, f"{_A}/ObjectState", "executive",
+              ("perception",), "where the step just made should have left the object, "
+              "latched: the depth perception's next prior (SOURCE_EXPECTED)"),
     Interface("world/tags", Kind.TOPIC, f"{_A}/ObjectState", "world", ("perception",),
               "the kinematic world's simulated tag sensor"),
     Interface("world/truth", Kind.TOPIC, f"{_A}/ObjectState", "world", ("executive",),

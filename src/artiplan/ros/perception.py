@@ -81,8 +81,10 @@ class DepthPerception:
         self.info: Any = None
         self.pose: Any = None
 
-    def subscribe(self, node: Any, group: Any, on_image: Any) -> None:
-        """Listen to the depth camera's three topics on ``node``."""
+    def subscribe(self, node: Any, group: Any, on_image: Any, on_expected: Any) -> None:
+        """Listen to the depth camera's three topics, and to the executive's expectation,
+        on ``node``."""
+        from artiplan_interfaces.msg import ObjectState
         from geometry_msgs.msg import PoseStamped
         from rclpy.qos import DurabilityPolicy, QoSProfile
         from sensor_msgs.msg import CameraInfo, Image
@@ -94,6 +96,15 @@ class DepthPerception:
                                  lambda m: setattr(self, "pose", m), latched,
                                  callback_group=group)
         node.create_subscription(Image, topic("depth/depth"), on_image, 2, callback_group=group)
+        node.create_subscription(ObjectState, topic("expected_state"), on_expected,
+                                 latched, callback_group=group)
+
+    def expect(self, msg: Any) -> None:
+        """The executive's expectation of a step just made becomes the next look's prior
+        (a bad one is :class:`convert.Rejected`, and the prior stays)."""
+        convert.check_object_state(msg, self.obj.joints, expected=True)
+        self.orientations = list(convert.orientations(msg))
+        self.base = (float(msg.base_x), float(msg.base_y))
 
     def frame(self, image: Any) -> Any:
         """The depth frame of ``image`` with the latest camera model and pose."""
@@ -152,7 +163,7 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
         self.state_pub = self.create_lifecycle_publisher(ObjectState, topic("object_state"), 10)
         if self.settings.backend == "physics" and self.settings.perceive_by is DEPTH:
             self.by_depth = DepthPerception(self.settings)
-            self.by_depth.subscribe(self, g, self._on_depth_frame)
+            self.by_depth.subscribe(self, g, self._on_depth_frame, self._on_expected)
         elif self.settings.backend == "physics":
             from artiplan.physics.scene import DEFAULT_CONFIG
 
@@ -197,6 +208,12 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
         msg = self.by_depth.state(self.ObjectState, frame)
         msg.header.stamp, msg.header.frame_id = image.header.stamp, "table"
         self._publish(msg)
+
+    def _on_expected(self, msg: Any) -> None:
+        try:
+            self.by_depth.expect(msg)
+        except convert.Rejected as exc:
+            self._reject(f"expected_state: {exc}")
 
     def _on_info(self, msg: Any) -> None:
         k = list(msg.k)

@@ -194,6 +194,8 @@ class RemoteWorld:
         if not handle.accepted:
             raise NodeLost("manipulate: the world refused the goal")
         result = self._result_of(handle)
+        self._expect(estimate.turned(self._obj, manipulation.joint, manipulation.side,
+                                     command_deg))
         if result.outcome == convert.MANIPULATE_ABORTED and self.cancelled():
             raise Aborted(f"the task was cancelled: {result.message}")
         outcome = convert.OUTCOMES.get(result.outcome, Outcome.IK_FAILED)
@@ -204,6 +206,15 @@ class RemoteWorld:
             for p in primitives)
         return Execution(self.pose, outcome, records, (), result.failed_arm or None,
                          {"message": result.message})
+
+    def _expect(self, pose: Pose) -> None:
+        """Tell perception where the step should have left the object: the next look's
+        prior, as the in-process loop's (a turn of the upstream side swings ``j1`` far,
+        and the pose before it would tell a symmetric chain's ends apart the wrong way)."""
+        msg = convert.state_of_pose(self.node.ObjectState, self._obj, pose,
+                                    convert.SOURCE_EXPECTED)
+        msg.header.stamp, msg.header.frame_id = self.node.get_clock().now().to_msg(), "table"
+        self.node.expected_pub.publish(msg)
 
     def _result_of(self, handle: Any) -> Any:
         """The ``Manipulate`` goal's result; the task's cancel is passed on to it as it

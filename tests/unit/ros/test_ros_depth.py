@@ -16,6 +16,7 @@ from sensor_msgs.msg import Image
 from artiplan.physics.depth import DepthCamera, DepthNoise
 from artiplan.physics.scene import JointCharacter
 from artiplan.physics.world import ChainPose, PhysicsWorld
+from artiplan.robot.scene import Pose
 from artiplan.ros import convert
 from artiplan.ros.depth import depth_array, frame_messages, frame_of
 from artiplan.ros.perception import DepthPerception
@@ -52,6 +53,24 @@ def test_a_depth_frame_survives_its_messages_and_the_chain_is_fitted_to_it() -> 
     assert found == pytest.approx(list(POSE.orientations), abs=1.5)
     assert perception.orientations == pytest.approx(found)  # the next look's prior
     convert.check_object_state(state, perception.obj.joints)
+
+
+def test_the_executive_s_expectation_is_the_next_prior_and_never_a_perception() -> None:
+    perception = DepthPerception(Settings(preset="three-loose", backend="physics"))
+    obj = perception.obj
+    expected = convert.state_of_pose(ObjectState, obj, Pose((0.3, -0.2), (10.0, 100.0, 20.0)),
+                                     ObjectState.SOURCE_EXPECTED)
+    perception.expect(expected)
+    assert perception.orientations == pytest.approx([10.0, 100.0, 20.0])
+    assert perception.base == pytest.approx((0.3, -0.2))
+    # An expectation is no perception, and a perception no expectation.
+    with pytest.raises(convert.Rejected, match="a perceived state was wanted"):
+        convert.check_object_state(expected, obj.joints)
+    seen = convert.state_of_pose(ObjectState, obj, Pose((0.0, 0.0), (0.0, 0.0, 0.0)),
+                                 ObjectState.SOURCE_DEPTH)
+    with pytest.raises(convert.Rejected, match="an expected state was wanted"):
+        perception.expect(seen)
+    assert perception.orientations == pytest.approx([10.0, 100.0, 20.0])  # the prior stays
 
 
 def test_a_bad_depth_message_is_rejected_with_its_reason() -> None:
