@@ -122,14 +122,19 @@ def draw(path: Path) -> None:
                 pairs.setdefault((i.by, user), []).append(i)
     for (a, b), names in pairs.items():
         (x0, y0), (x1, y1) = _PLACES[a], _PLACES[b]
+        # Two nodes that talk both ways: each direction bows to its own side (arc3 bends
+        # to the right of travel), its label at the bow's middle.
+        base = 0.5 if (b, a) in pairs else 0.0
         for k, i in enumerate(names):
-            bend = 0.12 * (k - (len(names) - 1) / 2)
+            bend = base + 0.12 * (k - (len(names) - 1) / 2)
             ax.annotate("", xy=(x1, y1), xytext=(x0, y0),
                         arrowprops={"arrowstyle": "-|>", "color": _COLOURS[i.kind],
                                     "shrinkA": 38, "shrinkB": 38, "lw": 1.4,
                                     "connectionstyle": f"arc3,rad={bend}"})
         label = "\n".join(i.name for i in names)
-        ax.text((x0 + x1) / 2, (y0 + y1) / 2, label, fontsize=7, ha="center", va="center",
+        mx = (x0 + x1) / 2 + base / 2 * (y1 - y0)
+        my = (y0 + y1) / 2 - base / 2 * (x1 - x0)
+        ax.text(mx, my, label, fontsize=7, ha="center", va="center",
                 bbox={"boxstyle": "round", "fc": "white", "ec": "0.8", "alpha": 0.9})
     for name, (x, y) in _PLACES.items():
         ax.text(x, y, name, fontsize=12, ha="center", va="center", weight="bold",
