@@ -4,7 +4,7 @@ a run ends, and its result (:mod:`artiplan.robot.loop` runs it)."""
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 
 from artiplan.engines.protocol import Limits
 from artiplan.formulations import Model
@@ -94,19 +94,6 @@ class RunResult:
 
 def backend_setup(config: RunConfig) -> BackendSetup:
     """What the run's world is made for (the same for a backend in this process and for the
-    world node of :mod:`artiplan.ros`)."""
-    return BackendSetup(
-        config.preset,
-        config.faults,
-        config.noise_deg,
-        config.dropout,
-        config.workspace,
-        model=config.model,
-        step=config.step,
-        record_frames=config.record_frames,
-        lay_at=config.lay_at,
-        image_noise=config.image_noise,
-        perception=config.perception,
-        depth_noise=config.depth_noise,
-        goal_line=config.goal_line,
-    )
+    world node of :mod:`artiplan.ros`): each of the set-up's fields, as the run's config
+    has it (a field the set-up gains is one the config must name too)."""
+    return BackendSetup(**{f.name: getattr(config, f.name) for f in fields(BackendSetup)})
