@@ -45,28 +45,37 @@ def quaternion_matrix(w: float, x: float, y: float, z: float) -> np.ndarray:
     ])
 
 
-def frame_messages(frame: DepthFrame, stamp: Any) -> tuple[Any, Any, Any]:
-    """``frame`` as its ``Image`` (32FC1), ``CameraInfo`` and ``PoseStamped`` (table)."""
+def camera_messages(k: Intrinsics, pose: CameraPose, stamp: Any,
+                    frame_id: str) -> tuple[Any, Any]:
+    """A camera's ``CameraInfo`` (K and P of its pinhole, in ``frame_id``) and its optical
+    frame's pose on the table (``PoseStamped``)."""
     from geometry_msgs.msg import PoseStamped
-    from sensor_msgs.msg import CameraInfo, Image
+    from sensor_msgs.msg import CameraInfo
 
-    k = frame.intrinsics
-    height, width = frame.depth.shape
-    image = Image(height=height, width=width, encoding="32FC1", step=4 * width)
-    image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
-    image.data = np.ascontiguousarray(frame.depth, dtype="<f4").tobytes()
-    info = CameraInfo(height=height, width=width, distortion_model="plumb_bob")
-    info.header.stamp, info.header.frame_id = stamp, OPTICAL_FRAME
+    info = CameraInfo(height=k.height, width=k.width, distortion_model="plumb_bob")
+    info.header.stamp, info.header.frame_id = stamp, frame_id
     info.d = [0.0] * 5
     info.k = [k.fx, 0.0, k.cx, 0.0, k.fy, k.cy, 0.0, 0.0, 1.0]
     info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
     info.p = [k.fx, 0.0, k.cx, 0.0, 0.0, k.fy, k.cy, 0.0, 0.0, 0.0, 1.0, 0.0]
-    pose = PoseStamped()
-    pose.header.stamp, pose.header.frame_id = stamp, "table"
-    p = pose.pose.position
-    p.x, p.y, p.z = (float(v) for v in frame.pose.position)
-    o = pose.pose.orientation
-    o.w, o.x, o.y, o.z = rotation_quaternion(np.array(frame.pose.rotation))
+    stamped = PoseStamped()
+    stamped.header.stamp, stamped.header.frame_id = stamp, "table"
+    p = stamped.pose.position
+    p.x, p.y, p.z = (float(v) for v in pose.position)
+    o = stamped.pose.orientation
+    o.w, o.x, o.y, o.z = rotation_quaternion(np.array(pose.rotation))
+    return info, stamped
+
+
+def frame_messages(frame: DepthFrame, stamp: Any) -> tuple[Any, Any, Any]:
+    """``frame`` as its ``Image`` (32FC1), ``CameraInfo`` and ``PoseStamped`` (table)."""
+    from sensor_msgs.msg import Image
+
+    height, width = frame.depth.shape
+    image = Image(height=height, width=width, encoding="32FC1", step=4 * width)
+    image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
+    image.data = np.ascontiguousarray(frame.depth, dtype="<f4").tobytes()
+    info, pose = camera_messages(frame.intrinsics, frame.pose, stamp, OPTICAL_FRAME)
     return image, info, pose
 
 

@@ -26,7 +26,7 @@ from artiplan.robot.backend import PerceptionMode
 from artiplan.robot.scene import preset
 from artiplan.robot.tasks import lying_task
 from artiplan.ros import convert
-from artiplan.ros.depth import quaternion_matrix
+from artiplan.ros.depth import intrinsics_of, pose_of
 from artiplan.ros.node import callback_group, make_base, rejection, settings_of, spin
 from artiplan.ros.settings import Settings, topic
 
@@ -216,20 +216,20 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
             self._reject(f"expected_state: {exc}")
 
     def _on_info(self, msg: Any) -> None:
-        k = list(msg.k)
-        if len(k) != 9 or not all(math.isfinite(v) for v in k) or k[0] <= 0 or k[4] <= 0:
-            self._reject(f"camera_info: K {k} is not a pinhole's")
+        try:
+            intrinsics_of(msg)
+        except convert.Rejected as exc:
+            self._reject(str(exc))
             return
         self.info = msg
 
     def _on_pose(self, msg: Any) -> None:
-        p, o = msg.pose.position, msg.pose.orientation
-        values = (p.x, p.y, p.z, o.w, o.x, o.y, o.z)
-        norm = math.sqrt(o.w ** 2 + o.x ** 2 + o.y ** 2 + o.z ** 2)
-        if not all(math.isfinite(v) for v in values) or abs(norm - 1) > 1e-3:
-            self._reject(f"overhead/pose: not a finite pose with a unit quaternion: {values}")
+        try:
+            pose = pose_of(msg)
+        except convert.Rejected as exc:
+            self._reject(f"overhead/pose: {exc}")
             return
-        self.camera_pose = (np.array([p.x, p.y, p.z]), quaternion_matrix(o.w, o.x, o.y, o.z))
+        self.camera_pose = (np.array(pose.position), np.array(pose.rotation))
 
     def _on_image(self, msg: Any) -> None:
         if not self.active:

@@ -57,9 +57,6 @@ CLOCK_RATE = 5.0
 _PHASES = {Kind.HOLD: (0, 1, 2), Kind.GRASP: (0, 1, 2), Kind.ROTATE: (3,), Kind.RELEASE: (4, 5)}
 #: The physics primitives' names as the feedback's phases.
 PHASE_CODES = {"approach": 0, "descend": 1, "close": 2, "rotate": 3, "open": 4, "retreat": 5}
-#: MuJoCo's camera axes (x right, y up, looking along −z) to the optical frame's
-#: (x right, y down, z forward).
-MUJOCO_TO_OPTICAL = np.diag([1.0, -1.0, -1.0])
 
 
 class SimClock:
@@ -85,13 +82,6 @@ class SimClock:
         """Seconds since the world started."""
         idle = (self._since or time.monotonic()) - self._start - self._busy
         return self._simulated() + idle
-
-
-def intrinsics(width: int, height: int, fovy_deg: float) -> tuple[float, float, float]:
-    """Focal length and principal point (pixels) of a pinhole with MuJoCo's vertical field
-    of view, pixel centres at integer coordinates: ``(f, cx, cy)``."""
-    focal = (height / 2) / math.tan(math.radians(fovy_deg) / 2)
-    return focal, width / 2 - 0.5, height / 2 - 0.5
 
 
 def _stamp(seconds: float) -> Any:
@@ -290,8 +280,10 @@ class WorldNode(make_base()):  # type: ignore[misc]
 
     def _color_frame(self, stamp: Any) -> Any:
         """Render the overhead colour frame; publish its camera model and pose; the image."""
-        from geometry_msgs.msg import PoseStamped
-        from sensor_msgs.msg import CameraInfo, Image
+        from sensor_msgs.msg import Image
+
+        from artiplan.perception.cloud import Intrinsics
+        from artiplan.physics.depth import camera_pose
 
         backend: Any = self.backend
         world, cameras = backend.world, backend.cameras
@@ -300,20 +292,9 @@ class WorldNode(make_base()):  # type: ignore[misc]
         image = Image(height=height, width=width, encoding="rgb8", step=3 * width)
         image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
         image.data = color.tobytes()
-        focal, cx, cy = intrinsics(width, height, float(world.model.camera(CAMERA).fovy[0]))
-        info = CameraInfo(height=height, width=width, distortion_model="plumb_bob")
-        info.header.stamp, info.header.frame_id = stamp, OPTICAL_FRAME
-        info.d = [0.0] * 5
-        info.k = [focal, 0.0, cx, 0.0, focal, cy, 0.0, 0.0, 1.0]
-        info.r = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0]
-        info.p = [focal, 0.0, cx, 0.0, 0.0, focal, cy, 0.0, 0.0, 0.0, 1.0, 0.0]
-        cam = world.data.camera(CAMERA)
-        rotation = np.asarray(cam.xmat, dtype=float).reshape(3, 3) @ MUJOCO_TO_OPTICAL
-        pose = PoseStamped()
-        pose.header.stamp, pose.header.frame_id = stamp, "table"
-        pose.pose.position.x, pose.pose.position.y, pose.pose.position.z = map(float, cam.xpos)
-        o = pose.pose.orientation
-        o.w, o.x, o.y, o.z = depth.rotation_quaternion(rotation)
+        k = Intrinsics.from_fovy(width, height, float(world.model.camera(CAMERA).fovy[0]))
+        info, pose = depth.camera_messages(k, camera_pose(world.data, CAMERA), stamp,
+                                           OPTICAL_FRAME)
         self.pose_pub.publish(pose)
         self.info_pub.publish(info)
         return image

@@ -97,14 +97,17 @@ def test_unwrapping_keeps_successive_readings_continuous() -> None:
 
 
 def test_the_pinhole_of_camera_info_sees_what_the_physics_camera_sees() -> None:
-    from artiplan.ros.perception import Pinhole, quaternion_matrix
-    from artiplan.ros.world import MUJOCO_TO_OPTICAL, intrinsics
+    from artiplan.perception.cloud import Intrinsics
+    from artiplan.ros.depth import quaternion_matrix
+    from artiplan.ros.perception import Pinhole
 
     width, height, fovy, above, tag = 240, 160, 40.0, 2.2, 0.021
-    focal, cx, cy = intrinsics(width, height, fovy)
-    k = [focal, 0.0, cx, 0.0, focal, cy, 0.0, 0.0, 1.0]
-    # The overhead camera looks straight down: MuJoCo's identity, the optical frame flipped.
-    rotation = np.eye(3) @ MUJOCO_TO_OPTICAL
+    pinhole = Intrinsics.from_fovy(width, height, fovy)
+    focal = pinhole.fx
+    k = [focal, 0.0, pinhole.cx, 0.0, pinhole.fy, pinhole.cy, 0.0, 0.0, 1.0]
+    # The overhead camera looks straight down: MuJoCo's identity, the optical frame (x
+    # right, y down, z forward) flipped from MuJoCo's camera axes (y up, looking along −z).
+    rotation = np.eye(3) @ np.diag([1.0, -1.0, -1.0])
     to_table = Pinhole(k, np.array([0.0, 0.0, above]), rotation).to_plane(tag)
     for u, v in ((0.0, 0.0), (239.0, 159.0), (120.5, 40.25)):
         # The formula of artiplan.physics.camera.Cameras.observe.
