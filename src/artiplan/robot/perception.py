@@ -20,11 +20,13 @@ reading falls back to the knowledge base's belief and is marked stale. A reading
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from artiplan.formulations import AngleFrame
 from artiplan.model import Configuration, Grid
+from artiplan.perception.chain import ChainPrior
 from artiplan.robot.backend import TagLook, TagSighting
 from artiplan.robot.scene import Point, Pose
 
@@ -75,6 +77,47 @@ def unwrapped(theta: float, previous: float | None) -> float:
     if previous is None:
         return theta
     return previous + (theta - previous + 180.0) % 360.0 - 180.0
+
+
+def base_from_first(centre: Point, orientation_deg: float, length: float) -> Point:
+    """Where ``j1`` is, from the centre and orientation of ``l1`` (``length`` long)."""
+    rad = math.radians(orientation_deg)
+    return (centre[0] - length / 2 * math.cos(rad), centre[1] - length / 2 * math.sin(rad))
+
+
+@dataclass(slots=True)
+class ChainTrack:
+    """What a camera perception carries from one look to the next: each link's last
+    orientation seen (unwrapped, so continuous across ±180°), where ``j1`` was, and the
+    task's stated orientations, which tell a symmetric chain's ends apart before the
+    first look."""
+
+    orientations: list[float | None]
+    base: Point
+    stated: tuple[float, ...] | None = None
+
+    def seen(self, thetas: Sequence[float | None]) -> list[float | None]:
+        """``thetas`` (``None``: not seen) unwrapped against the last orientations, which
+        they replace where seen."""
+        out = [None if t is None else unwrapped(t, self.orientations[i])
+               for i, t in enumerate(thetas)]
+        for i, theta in enumerate(out):
+            if theta is not None:
+                self.orientations[i] = theta
+        return out
+
+    def expect(self, pose: Pose) -> None:
+        """Where a step (or a slide) should have left the chain: the next look's prior (a
+        turn of the upstream side swings ``j1`` far, and the pose before it would tell a
+        symmetric chain's ends apart the wrong way round)."""
+        self.base, self.orientations = pose.base, list(pose.orientations)
+
+    def prior(self) -> ChainPrior:
+        """The depth chain fit's prior: the stated orientations before any link was seen,
+        then the last orientations and base."""
+        if all(theta is None for theta in self.orientations) and self.stated is not None:
+            return ChainPrior(None, self.stated)
+        return ChainPrior(self.base, tuple(self.orientations))
 
 
 def in_frame(frame: AngleFrame, orientations: Sequence[float | None]) -> tuple[float | None, ...]:

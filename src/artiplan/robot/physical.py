@@ -14,7 +14,6 @@ its perception and may differ.
 from __future__ import annotations
 
 import itertools
-import math
 import random
 import time
 from collections.abc import Sequence
@@ -23,7 +22,7 @@ import numpy as np
 
 from artiplan.formulations import AngleFrame
 from artiplan.model import ArticulatedObject, Configuration
-from artiplan.perception.chain import ChainEstimate, ChainPrior, ChainStructure, perceive_chain
+from artiplan.perception.chain import ChainEstimate, ChainStructure, perceive_chain
 from artiplan.physics.arm_model import Mount
 from artiplan.physics.arms import DEFAULT_ARM
 from artiplan.physics.camera import Cameras, ImageNoise, TagObservation
@@ -57,7 +56,7 @@ from artiplan.robot.backend import (
 )
 from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, Primitive, primitive_arms
 from artiplan.robot.laying import chain_pose, laid_for_task
-from artiplan.robot.perception import in_frame, unwrapped
+from artiplan.robot.perception import ChainTrack, base_from_first, in_frame
 from artiplan.robot.reposition import Slide, slide_grips, slide_shift
 from artiplan.robot.scene import JointKind, Point, Pose
 
@@ -102,8 +101,7 @@ class PhysicalWorld:
         self._looking: list[Frame] = []  # frames of the arms raised to look, before an action
         hook = self._capture if setup.record_frames else None
         self.executor = Executor(self.world, on_frame=hook)
-        self._orientations: list[float | None] = [None] * self._obj.joints
-        self._base: Point = self._obj.base
+        self._track = ChainTrack([None] * self._obj.joints, self._obj.base)
         self._spots: dict[tuple[Manipulation, str, str | None], GraspSpots] = {}
         self._noise = ImageNoise(*setup.image_noise)
         # Drawn only when there is noise, so that a run without it keeps its fault draws.
@@ -114,7 +112,6 @@ class PhysicalWorld:
             # Its own generator, drawn once: the run's fault draws stay as they were.
             noise = np.random.default_rng(rng.getrandbits(64))
             self._depth = DepthCamera(self.world.model, DepthNoise(setup.depth_noise), noise)
-        self._stated: tuple[float, ...] | None = None  # the task's initial orientations
 
     @property
     def obj(self) -> ArticulatedObject:
@@ -155,8 +152,8 @@ class PhysicalWorld:
         self.world.step(100)
         # As a person states it: which end is l1 of an object that looks the same from
         # both (depth perception of a symmetric chain needs it before the first look).
-        self._stated = tuple(float(d) for d in configuration.degrees())
-        self._orientations = [None] * self._obj.joints
+        stated = tuple(float(d) for d in configuration.degrees())
+        self._track = ChainTrack([None] * self._obj.joints, self._track.base, stated)
 
     # -- sensing ----------------------------------------------------------------------
     def look(self, frame: AngleFrame) -> TagLook:
@@ -174,25 +171,16 @@ class PhysicalWorld:
             self._back_home(
                 "a tag hidden: the arms rise out of the camera's view and it looks again"
             )
-        orientations: list[float | None] = []
-        for link in range(1, self._obj.joints + 1):
-            observation = seen.get(link)
-            if observation is None:
-                orientations.append(None)
-                continue
-            theta = unwrapped(observation.orientation_deg, self._orientations[link - 1])
-            self._orientations[link - 1] = theta
-            orientations.append(theta)
+        orientations = self._track.seen([
+            o.orientation_deg if (o := seen.get(link)) is not None else None
+            for link in range(1, self._obj.joints + 1)
+        ])
         first = seen.get(1)
         if first is not None and orientations[0] is not None:
-            half = self._obj.lengths[0] / 2
-            rad = math.radians(orientations[0])
-            self._base = (
-                first.centre[0] - half * math.cos(rad),
-                first.centre[1] - half * math.sin(rad),
-            )
+            self._track.base = base_from_first(first.centre, orientations[0],
+                                               self._obj.lengths[0])
         sightings = tuple(TagSighting(o.link, o.orientation_deg, o.centre) for o in seen.values())
-        return TagLook(self._base, in_frame(frame, orientations), sightings)
+        return TagLook(self._track.base, in_frame(frame, orientations), sightings)
 
     def _back_home(self, caption: str) -> None:
         """Bring the raised arms home; the frames of looking, captioned."""
@@ -208,29 +196,19 @@ class PhysicalWorld:
         if None in fit.orientations and self.executor.clear_view():
             fit = self._chain(camera)
             self._back_home("a link hidden: the arms rise out of the depth camera's view")
-        orientations = [
-            None if theta is None else unwrapped(theta, self._orientations[i])
-            for i, theta in enumerate(fit.orientations)
-        ]
-        for i, theta in enumerate(orientations):
-            if theta is not None:
-                self._orientations[i] = theta
+        orientations = self._track.seen(fit.orientations)
         if fit.orientations[0] is not None:
-            self._base = fit.base
-        return TagLook(self._base, in_frame(frame, orientations))
+            self._track.base = fit.base
+        return TagLook(self._track.base, in_frame(frame, orientations))
 
     def _chain(self, camera: DepthCamera) -> ChainEstimate:
         """The chain in one depth frame; the belief (or, before the first look, the
         stated configuration) tells which end is ``l1``."""
         shot = camera.frame(self.world.data)
-        believed = tuple(self._orientations)
-        if all(theta is None for theta in believed) and self._stated is not None:
-            prior = ChainPrior(None, self._stated)
-        else:
-            prior = ChainPrior(self._base, believed)
         config = self.world.config
         structure = ChainStructure(self._obj.lengths, config.link_width, config.link_thickness)
-        return perceive_chain(shot.depth, shot.intrinsics, shot.pose, structure, prior)
+        return perceive_chain(shot.depth, shot.intrinsics, shot.pose, structure,
+                              self._track.prior())
 
     def _tags(self) -> dict[int, TagObservation]:
         """The object's tags found in one overhead frame (with the setup's image noise)."""
@@ -279,12 +257,8 @@ class PhysicalWorld:
         after = self.pose
         outcome = OUTCOMES[result.outcome]
         if self._depth is not None:
-            # The next look's prior is where the step should have put the chain: a turn of
-            # the upstream side swings j1 far, and the pose before it would tell a
-            # symmetric chain's ends apart the wrong way round.
-            expected = estimate.turned(self._obj, manipulation.joint, manipulation.side,
-                                       command_deg)
-            self._base, self._orientations = expected.base, list(expected.orientations)
+            self._track.expect(estimate.turned(self._obj, manipulation.joint,
+                                               manipulation.side, command_deg))
         frames = self._captioned_frames(after, result)
         actual = _turned_by(before, after, manipulation)
         records = tuple(_record(p, m, command_deg, actual, outcome) for p in primitives)
@@ -339,9 +313,9 @@ class PhysicalWorld:
             "simulated_seconds": round(result.seconds, 3),
             "wall_seconds": round(wall, 3),
         }
-        if self._depth is not None:  # the next look's prior: the chain slid (see execute)
-            self._base = (estimate.base[0] + shift[0], estimate.base[1] + shift[1])
-            self._orientations = list(estimate.orientations)
+        if self._depth is not None:  # the next look's prior: the chain slid
+            slid = (estimate.base[0] + shift[0], estimate.base[1] + shift[1])
+            self._track.expect(Pose(slid, estimate.orientations))
         frames = self._captioned_frames(self.pose, result)
         return chosen, Execution(self.pose, outcome, (), frames, failed, details)
 

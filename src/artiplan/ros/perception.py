@@ -15,7 +15,6 @@ stamp, so the executive knows which frame it shows.
 
 from __future__ import annotations
 
-import math
 import random
 from typing import Any
 
@@ -23,6 +22,7 @@ import numpy as np
 
 from artiplan.model import Grid
 from artiplan.robot.backend import PerceptionMode
+from artiplan.robot.perception import ChainTrack, base_from_first
 from artiplan.robot.scene import preset
 from artiplan.robot.tasks import lying_task
 from artiplan.ros import convert
@@ -75,9 +75,8 @@ class DepthPerception:
         # As a person states it (the task's initial configuration, drawn as the world drew
         # it): which end is l1 of a chain that looks the same from both.
         initial, _ = lying_task(self.obj, Grid(settings.step), random.Random(settings.seed))
-        self.stated = tuple(float(d) for d in initial.degrees())
-        self.orientations: list[float | None] = [None] * self.obj.joints
-        self.base: tuple[float, float] | None = None
+        stated = tuple(float(d) for d in initial.degrees())
+        self.track = ChainTrack([None] * self.obj.joints, self.obj.base, stated)
         self.info: Any = None
         self.pose: Any = None
 
@@ -103,8 +102,7 @@ class DepthPerception:
         """The executive's expectation of a step just made becomes the next look's prior
         (a bad one is :class:`convert.Rejected`, and the prior stays)."""
         convert.check_object_state(msg, self.obj.joints, expected=True)
-        self.orientations = list(convert.orientations(msg))
-        self.base = (float(msg.base_x), float(msg.base_y))
+        self.track.expect(convert.pose_of_state(msg))
 
     def frame(self, image: Any) -> Any:
         """The depth frame of ``image`` with the latest camera model and pose."""
@@ -117,21 +115,13 @@ class DepthPerception:
     def state(self, msg_type: Any, frame: Any) -> Any:
         """The ``ObjectState`` of the chain fitted to ``frame`` (an unresolved link unseen,
         each link's confidence the fit's)."""
-        from artiplan.perception.chain import ChainPrior, perceive_chain
-        from artiplan.robot.perception import unwrapped
+        from artiplan.perception.chain import perceive_chain
 
-        if all(theta is None for theta in self.orientations):
-            prior = ChainPrior(None, self.stated)
-        else:
-            prior = ChainPrior(self.base, tuple(self.orientations))
-        fit = perceive_chain(frame.depth, frame.intrinsics, frame.pose, self.structure, prior)
-        thetas = [None if t is None else unwrapped(t, self.orientations[i])
-                  for i, t in enumerate(fit.orientations)]
-        for i, theta in enumerate(thetas):
-            if theta is not None:
-                self.orientations[i] = theta
+        fit = perceive_chain(frame.depth, frame.intrinsics, frame.pose, self.structure,
+                             self.track.prior())
+        thetas = self.track.seen(fit.orientations)
         if thetas[0] is not None:
-            self.base = fit.base
+            self.track.base = fit.base
         msg = convert.object_state(msg_type, self.obj, fit.base, thetas,
                                    [None] * self.obj.joints, source=msg_type.SOURCE_DEPTH)
         for link, estimate in zip(msg.links, fit.links, strict=True):
@@ -258,9 +248,7 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
         centres = [seen[i].centre if i in seen else None for i in range(1, self.obj.joints + 1)]
         base = (0.0, 0.0)
         if 1 in seen:
-            half, rad = self.obj.lengths[0] / 2, math.radians(seen[1].orientation_deg)
-            base = (seen[1].centre[0] - half * math.cos(rad),
-                    seen[1].centre[1] - half * math.sin(rad))
+            base = base_from_first(seen[1].centre, seen[1].orientation_deg, self.obj.lengths[0])
         msg = convert.object_state(self.ObjectState, self.obj, base, thetas, centres,
                                    source=self.ObjectState.SOURCE_TAGS)
         msg.header.stamp, msg.header.frame_id = header.stamp, "table"

@@ -45,13 +45,13 @@ def test_a_depth_frame_survives_its_messages_and_the_chain_is_fitted_to_it() -> 
     assert np.allclose(back.pose.rotation, frame.pose.rotation, atol=1e-9)
     assert np.allclose(back.pose.position, frame.pose.position)
     # The last estimate, a bin away from the truth, tells which end is l1.
-    perception.orientations = [0.0, 90.0, 0.0]
+    perception.track.orientations = [0.0, 90.0, 0.0]
     state = perception.state(ObjectState, back)
     assert state.source == ObjectState.SOURCE_DEPTH
     found = [link.orientation_deg for link in state.links]
     assert all(link.seen and 0.6 <= link.confidence <= 1.0 for link in state.links)
     assert found == pytest.approx(list(POSE.orientations), abs=1.5)
-    assert perception.orientations == pytest.approx(found)  # the next look's prior
+    assert perception.track.orientations == pytest.approx(found)  # the next look's prior
     convert.check_object_state(state, perception.obj.joints)
 
 
@@ -61,8 +61,8 @@ def test_the_executive_s_expectation_is_the_next_prior_and_never_a_perception() 
     expected = convert.state_of_pose(ObjectState, obj, Pose((0.3, -0.2), (10.0, 100.0, 20.0)),
                                      ObjectState.SOURCE_EXPECTED)
     perception.expect(expected)
-    assert perception.orientations == pytest.approx([10.0, 100.0, 20.0])
-    assert perception.base == pytest.approx((0.3, -0.2))
+    assert perception.track.orientations == pytest.approx([10.0, 100.0, 20.0])
+    assert perception.track.base == pytest.approx((0.3, -0.2))
     # An expectation is no perception, and a perception no expectation.
     with pytest.raises(convert.Rejected, match="a perceived state was wanted"):
         convert.check_object_state(expected, obj.joints)
@@ -70,7 +70,7 @@ def test_the_executive_s_expectation_is_the_next_prior_and_never_a_perception() 
                                  ObjectState.SOURCE_DEPTH)
     with pytest.raises(convert.Rejected, match="an expected state was wanted"):
         perception.expect(seen)
-    assert perception.orientations == pytest.approx([10.0, 100.0, 20.0])  # the prior stays
+    assert perception.track.orientations == pytest.approx([10.0, 100.0, 20.0])  # prior stays
 
 
 def test_a_bad_depth_message_is_rejected_with_its_reason() -> None:
