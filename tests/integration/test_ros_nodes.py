@@ -144,7 +144,8 @@ def test_the_bag_opens_with_rosbags_and_holds_the_typed_messages(
 @pytest.mark.slow
 def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
     spec = {"up": ["--backend", "physics", "--preset", "seven-stiff", "--camera-rate", "0"],
-            "scenarios": [["camera"], ["stop-step"], ["task"]], "ready_seconds": 180}
+            "scenarios": [["camera"], ["stop-step"], ["task"]], "ready_seconds": 180,
+            "stop": "ctrl-c"}
     report = bring_up(spec, timeout=600)
     task = scenario(report, "task")
     assert task["success"] is True, (task.get("reason"), task, report["output"][-3000:])
@@ -172,4 +173,7 @@ def test_physics_reaches_the_goal_and_publishes_the_camera() -> None:
     phases = stop["phases"]
     assert phases[0] == 0 and phases[-1] == 5 and 4 in phases, stop  # approach … retreat
     assert stop["outcome"] == (7 if 3 not in phases else 0), stop  # OUTCOME_ABORTED
+    # Ctrl-C (SIGINT to the whole group, nodes included) ends it as cleanly as SIGTERM.
+    assert report["up_exit"] == 0, report["output"][-3000:]
+    assert "Traceback" not in report["output"], report["output"][-3000:]
     assert report["left"] == []

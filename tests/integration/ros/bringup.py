@@ -1,6 +1,7 @@
 """Runs inside the tests' private network namespace: ``artiplan ros up`` with the given
-options, the outside client's scenarios against it, then SIGTERM; prints one JSON line
-(the scenarios' reports, what ``ros up`` said, and whether any process is left).
+options, the outside client's scenarios against it, then SIGTERM (``"stop": "ctrl-c"``: SIGINT
+to its whole process group, as a terminal's Ctrl-C); prints one JSON line (the scenarios'
+reports, what ``ros up`` said, and whether any process is left).
 
 ``python bringup.py '{"up": [...], "scenarios": [["task", "--kill-perception"], ...]}'``
 """
@@ -8,6 +9,7 @@ options, the outside client's scenarios against it, then SIGTERM; prints one JSO
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -22,8 +24,12 @@ CLIENT = Path(__file__).with_name("outside_client.py")
 
 def main() -> int:
     spec = json.loads(sys.argv[1])
+    ctrl_c = spec.get("stop") == "ctrl-c"
+    # Its own process group for Ctrl-C, which a terminal sends to every process of the group:
+    # the nodes get SIGINT at the same moment as ``ros up``.
     up = subprocess.Popen([sys.executable, "-m", "artiplan.cli.main", "ros", "up", *spec["up"]],
-                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                          start_new_session=ctrl_c)
     lines: list[str] = []
     ready = threading.Event()
 
@@ -58,7 +64,10 @@ def main() -> int:
                             "report": json.loads(out[-1]) if out else None,
                             "stderr": done.stderr[-3000:]})
     alive_before = [p.pid for p in psutil.Process(up.pid).children(recursive=True)]
-    up.send_signal(signal.SIGTERM)
+    if ctrl_c:
+        os.killpg(up.pid, signal.SIGINT)
+    else:
+        up.send_signal(signal.SIGTERM)
     try:
         code = up.wait(60)
     except subprocess.TimeoutExpired:
