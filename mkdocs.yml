@@ -59,8 +59,6 @@ nav:
       - First plan in one minute: tutorials/first-plan.md
       - The robot loop: tutorials/robot-loop.md
       - The robot loop in physics: tutorials/physics.md
-      # --- nav slots for the pages of issues 18-22 (the lead uncomments each as it merges;
-      # --- commented out because `mkdocs build --strict` fails on a missing file) ---
       - Driving it from ROS 2: ros.md
   - How-to guides:
       - Generate instances and suites: how-to/generate.md
