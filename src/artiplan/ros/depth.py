@@ -12,6 +12,7 @@ from TF). The perception node turns them back into the frame and fits the chain 
 from __future__ import annotations
 
 import math
+from array import array
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -67,6 +68,15 @@ def camera_messages(k: Intrinsics, pose: CameraPose, stamp: Any,
     return info, stamped
 
 
+def image_data(pixels: np.ndarray) -> array[int]:
+    """An image's pixels as an ``Image``'s ``data``: one copy into the ``array('B')``
+    rclpy keeps (given bytes or a list, it copies again, or element by element: tenths of
+    a second for the 11.5 MB overhead frame)."""
+    data = array("B")
+    data.frombytes(np.ascontiguousarray(pixels).data.cast("B"))
+    return data
+
+
 def frame_messages(frame: DepthFrame, stamp: Any) -> tuple[Any, Any, Any]:
     """``frame`` as its ``Image`` (32FC1), ``CameraInfo`` and ``PoseStamped`` (table)."""
     from sensor_msgs.msg import Image
@@ -74,7 +84,7 @@ def frame_messages(frame: DepthFrame, stamp: Any) -> tuple[Any, Any, Any]:
     height, width = frame.depth.shape
     image = Image(height=height, width=width, encoding="32FC1", step=4 * width)
     image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
-    image.data = np.ascontiguousarray(frame.depth, dtype="<f4").tobytes()
+    image.data = image_data(np.ascontiguousarray(frame.depth, dtype="<f4"))
     info, pose = camera_messages(frame.intrinsics, frame.pose, stamp, OPTICAL_FRAME)
     return image, info, pose
 

@@ -140,18 +140,25 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         return TransitionCallbackReturn.SUCCESS
 
     def _warm_up(self) -> None:
-        """Build the task's knowledge base and its problem once: what the loop's first
-        look loads (the ontology, its rules and queries) is then loaded while the nodes
-        come up, not while the first task waits."""
+        """Build the task's knowledge base and its problem once, and the simulator of the
+        expected effects: what the loop's first look and first step load (the ontology,
+        its rules and queries, the PDDL parser and semantics) is then loaded while the
+        nodes come up, not while the first task waits."""
         import random
 
+        from artiplan.pddl.parser import parse_domain, parse_problem
         from artiplan.robot.knowledge import KnowledgeBase
         from artiplan.robot.tasks import lying_task
+        from artiplan.validate.semantics import Simulator
 
         s = self.settings
         grid = Grid(s.step)
         initial, goal = lying_task(self.obj, grid, random.Random(s.seed))
-        KnowledgeBase(self.obj, grid, Model.parse(s.model), goal, initial).problem_text()
+        kb = KnowledgeBase(self.obj, grid, Model.parse(s.model), goal, initial)
+        kb.problem_text()
+        made = kb.formulation
+        Simulator(parse_domain(made.domain_text(), "<warm-up>"),
+                  parse_problem(made.problem_text(kb.instance()), "<warm-up>"))
 
     def _guarded(self, handler: Callable[[Any], None], where: str) -> Callable[[Any], None]:
         def guarded(msg: Any) -> None:

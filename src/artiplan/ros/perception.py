@@ -165,6 +165,12 @@ class PerceptionNode(make_base()):  # type: ignore[misc]
                                      latched, callback_group=g)
             self.create_subscription(Image, topic("overhead/color"), self._on_image, 2,
                                      callback_group=g)
+            # The tag detector's first frame loads OpenCV's ArUco tables: done while the nodes
+            # come up, not while the first look waits.
+            from artiplan.physics.tags import detect_tags
+
+            width, height = DEFAULT_CONFIG.camera_pixels
+            detect_tags(np.zeros((height, width, 3), dtype=np.uint8))
         else:
             self.create_subscription(ObjectState, topic("world/tags"), self._on_tags, 10,
                                      callback_group=g)

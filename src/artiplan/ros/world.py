@@ -122,7 +122,16 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self._make_interfaces()
         # The unasked frames draw their noise from their own numbers (module docstring).
         self.idle_rng = random.Random(config.seed + 1_000_003)
+        if self.physics:
+            self._on_world(self._warm_up)
         return TransitionCallbackReturn.SUCCESS
+
+    def _warm_up(self) -> None:
+        """Render the overhead camera once (on the world's thread, whose GL context it
+        makes): the first frame's renderer and shaders are then made while the nodes come
+        up, not while the first look waits. No noise is drawn: the run's numbers stay."""
+        backend: Any = self.backend
+        backend.cameras.render(backend.world.data, CAMERA)
 
     def on_activate(self, state: Any) -> Any:
         answer = super().on_activate(state)
@@ -291,7 +300,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
         height, width = color.shape[:2]
         image = Image(height=height, width=width, encoding="rgb8", step=3 * width)
         image.header.stamp, image.header.frame_id = stamp, OPTICAL_FRAME
-        image.data = color.tobytes()
+        image.data = depth.image_data(color)
         k = Intrinsics.from_fovy(width, height, float(world.model.camera(CAMERA).fovy[0]))
         info, pose = depth.camera_messages(k, camera_pose(world.data, CAMERA), stamp,
                                            OPTICAL_FRAME)

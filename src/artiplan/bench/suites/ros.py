@@ -10,6 +10,13 @@ latencies measured on the same bring-up after the task: a frame asked of the wor
 its ``object_state`` arrives (capture → perception → subscriber), and a ``Manipulate``
 round trip (goal sent → result) of one rotation of the last link. The nodes use a DDS
 domain of their own, discovery on localhost only.
+
+Both paths are timed warm: the nodes load their code (planner, ontology, renderer, tag
+detector) while they come up, so the in-process loop first runs one untimed trial in the
+bench's process. Besides wall time, each path's CPU seconds over the task are reported
+(the in-process loop's process; every node process of ``ros up``, the launcher included,
+the bench's client not): on a machine shared with other work the wall time of each path
+follows the share of the cores it gets, the CPU time does not.
 """
 
 from __future__ import annotations
@@ -48,14 +55,17 @@ class Trial:
     seed: int
     loop_success: bool
     loop_wall: float
+    loop_cpu: float
     ros_success: bool
     ros_wall: float
+    ros_cpu: float
     ros_reason: str
     state_latency: tuple[float, ...]
     manipulate_latency: float | None
 
 
-def _in_process(options: RosOptions, seed: int) -> tuple[bool, float]:
+def _in_process(options: RosOptions, seed: int) -> tuple[bool, float, float]:
+    """One in-process run of the seed's task: success, wall and CPU seconds."""
     from artiplan.engines.registry import create
     from artiplan.robot.loop import RobotLoop
     from artiplan.ros.settings import Settings
@@ -63,13 +73,40 @@ def _in_process(options: RosOptions, seed: int) -> tuple[bool, float]:
     settings = Settings(preset=options.preset, backend=options.backend,
                         planner=options.planner, seed=seed)
     loop = RobotLoop(settings.run_config(), create(options.planner))
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     result = loop.run()
-    wall = time.perf_counter() - start
+    wall, cpu = time.perf_counter() - start, time.process_time() - cpu
     close = getattr(loop.backend, "close", None)
     if close is not None:
         close()
-    return result.success, wall
+    return result.success, wall, cpu
+
+
+def _tree(pid: int) -> list[int]:
+    """``pid`` and its descendants (Linux ``/proc``; just ``pid`` elsewhere)."""
+    found, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        found.append(p)
+        try:
+            children = Path(f"/proc/{p}/task/{p}/children").read_text(encoding="ascii")
+        except OSError:
+            continue
+        todo += [int(c) for c in children.split()]
+    return found
+
+
+def _cpu_seconds(pids: list[int]) -> float:
+    """The CPU seconds (user and system) used so far by the processes ``pids``."""
+    total, tick = 0, os.sysconf("SC_CLK_TCK") if hasattr(os, "sysconf") else 100
+    for p in pids:
+        try:
+            stat = Path(f"/proc/{p}/stat").read_text(encoding="ascii")
+        except OSError:
+            continue
+        fields = stat.rsplit(")", maxsplit=1)[1].split()
+        total += int(fields[11]) + int(fields[12])  # utime, stime (fields 14 and 15)
+    return total / tick
 
 
 class _Up:
@@ -100,54 +137,85 @@ class _Up:
 
 
 def _wait(future: Any, seconds: float) -> Any:
-    end = time.monotonic() + seconds
-    while not future.done():
-        if time.monotonic() > end:
-            raise TimeoutError("no answer")
-        time.sleep(0.001)
+    """The result of ``future`` (spun by the bench's executor thread): woken by it, not
+    polled, so that the waiting takes no CPU from the nodes."""
+    done = threading.Event()
+    future.add_done_callback(lambda _: done.set())
+    if not done.wait(seconds):
+        raise TimeoutError("no answer")
     return future.result()
 
 
-def _through_ros(node: Any, samples: int) -> tuple[bool, float, str, list[float], float | None]:
-    from artiplan_interfaces.action import ExecuteTask, Manipulate
-    from artiplan_interfaces.msg import ObjectState
-    from artiplan_interfaces.srv import Capture
+@dataclass(frozen=True, slots=True)
+class _Measured:
+    """One bring-up's figures: the task's success, wall and CPU seconds and reason, the
+    frames' latencies and the ``Manipulate`` round trip."""
+
+    success: bool
+    wall: float
+    cpu: float
+    reason: str
+    latencies: tuple[float, ...]
+    manipulate: float | None
+
+
+def _task(node: Any, pids: list[int]) -> tuple[Any, float, float]:
+    """``ExecuteTask`` with the task's own goal, to its result; wall and CPU seconds."""
+    from artiplan_interfaces.action import ExecuteTask
 
     from artiplan.ros.node import action_client
-    from artiplan.ros.remote import nanoseconds
     from artiplan.ros.settings import topic
 
     task: Any = action_client(node, ExecuteTask, topic("execute_task"))
     if not task.wait_for_server(timeout_sec=120):
         raise TimeoutError("no executive")
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), _cpu_seconds(pids)
     handle = _wait(task.send_goal_async(ExecuteTask.Goal()), 60)
     answer = _wait(handle.get_result_async(), 1800)
-    wall = time.perf_counter() - start
-    result = answer.result
-    # Latency of a frame asked for, until its object state is heard.
+    return answer.result, time.perf_counter() - start, _cpu_seconds(pids) - cpu
+
+
+def _state_latencies(node: Any, samples: int) -> tuple[list[float], Any]:
+    """Frames asked of the world, each timed until its object state is heard; the last
+    state heard."""
+    from artiplan_interfaces.msg import ObjectState
+    from artiplan_interfaces.srv import Capture
+
+    from artiplan.ros.remote import nanoseconds
+    from artiplan.ros.settings import topic
+
     arrived: dict[int, float] = {}
     last: list[Any] = []
+    heard = threading.Condition()
 
-    def heard(msg: Any) -> None:
-        arrived.setdefault(nanoseconds(msg.header.stamp), time.perf_counter())
-        last[:] = [msg]
+    def on_state(msg: Any) -> None:
+        with heard:
+            arrived.setdefault(nanoseconds(msg.header.stamp), time.perf_counter())
+            last[:] = [msg]
+            heard.notify_all()
 
-    node.create_subscription(ObjectState, topic("object_state"), heard, 10)
+    node.create_subscription(ObjectState, topic("object_state"), on_state, 10)
     capture = node.create_client(Capture, topic("world/capture"))
     capture.wait_for_service(timeout_sec=30)
-    time.sleep(0.5)
+    time.sleep(0.5)  # the subscription matched before the first frame is asked
     latencies: list[float] = []
     for _ in range(samples):
         asked = time.perf_counter()
         stamp = nanoseconds(_wait(capture.call_async(Capture.Request()), 30).stamp)
-        end = time.monotonic() + 30
-        while stamp not in arrived and time.monotonic() < end:
-            time.sleep(0.0005)
-        if stamp in arrived:
-            latencies.append(arrived[stamp] - asked)
-    manipulate = _manipulate_round_trip(node, last[0] if last else None, Manipulate)
-    return bool(result.success), wall, result.reason, latencies, manipulate
+        with heard:
+            if heard.wait_for(lambda s=stamp: s in arrived, 30):  # type: ignore[misc]
+                latencies.append(arrived[stamp] - asked)
+    return latencies, last[0] if last else None
+
+
+def _through_ros(node: Any, samples: int, pids: list[int]) -> _Measured:
+    from artiplan_interfaces.action import Manipulate
+
+    result, wall, cpu = _task(node, pids)
+    latencies, state = _state_latencies(node, samples)
+    manipulate = _manipulate_round_trip(node, state, Manipulate)
+    return _Measured(bool(result.success), wall, cpu, result.reason, tuple(latencies),
+                     manipulate)
 
 
 def _manipulate_round_trip(node: Any, state: Any, manipulate: Any) -> float | None:
@@ -185,7 +253,7 @@ def _manipulate_round_trip(node: Any, state: Any, manipulate: Any) -> float | No
 def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO) -> Trial:
     import rclpy
 
-    loop_success, loop_wall = _in_process(options, seed)
+    loop_success, loop_wall, loop_cpu = _in_process(options, seed)
     up = _Up(options, seed, env)
     try:
         if not up.ready.wait(300):
@@ -199,8 +267,7 @@ def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO) -> 
         spinner = threading.Thread(target=executor.spin, daemon=True)
         spinner.start()
         try:
-            success, wall, reason, latencies, manipulate = _through_ros(
-                node, options.latency_samples)
+            got = _through_ros(node, options.latency_samples, _tree(up.process.pid))
         finally:
             executor.shutdown(timeout_sec=1.0)
             spinner.join(2.0)  # destroyed under a spinning thread, the node's handles fail
@@ -208,15 +275,14 @@ def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO) -> 
             rclpy.try_shutdown()
     finally:
         up.stop()
-    print(f"seed {seed}: loop {loop_success} {loop_wall:.3f} s, ros {success} {wall:.3f} s",
-          file=log, flush=True)
-    return Trial(seed, loop_success, loop_wall, success, wall, reason, tuple(latencies),
-                 manipulate)
+    print(f"seed {seed}: loop {loop_success} {loop_wall:.3f} s ({loop_cpu:.3f} s CPU), "
+          f"ros {got.success} {got.wall:.3f} s ({got.cpu:.3f} s CPU)", file=log, flush=True)
+    return Trial(seed, loop_success, loop_wall, loop_cpu, got.success, got.wall, got.cpu,
+                 got.reason, got.latencies, got.manipulate)
 
 
 def run(options: RosOptions, log: TextIO) -> str:
     """Run the trials both ways; returns the report (also written to ``--output``)."""
-    from artiplan.bench.stats import median
     from artiplan.fileio import atomic_write_text
     from artiplan.ros.up import check_environment
 
@@ -225,9 +291,27 @@ def run(options: RosOptions, log: TextIO) -> str:
     env = {**os.environ, "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
            "ROS_DOMAIN_ID": os.environ.get("ROS_DOMAIN_ID", str(1 + os.getpid() % 100))}
     os.environ.update(env)
+    # Untimed: what the nodes load while they come up, loaded in this process too.
+    _in_process(options, 1)
     trials = [_trial(options, seed, env, log) for seed in range(1, options.seeds + 1)]
-    loop_wall = median([t.loop_wall for t in trials]) or 0.0
-    ros_wall = median([t.ros_wall for t in trials]) or 0.0
+    report = _report(options, trials)
+    if options.output is not None:
+        atomic_write_text(options.output, report)
+    return report
+
+
+def _ratio(ros: float | None, loop: float | None) -> float:
+    return ros / loop if ros is not None and loop else float("nan")
+
+
+def _report(options: RosOptions, trials: list[Trial]) -> str:
+    """The trials side by side, the medians and the ratios, the latencies."""
+    from artiplan.bench.stats import median
+
+    loop_wall = median([t.loop_wall for t in trials])
+    ros_wall = median([t.ros_wall for t in trials])
+    loop_cpu = median([t.loop_cpu for t in trials])
+    ros_cpu = median([t.ros_cpu for t in trials])
     states = [x for t in trials for x in t.state_latency]
     manipulations = [t.manipulate_latency for t in trials if t.manipulate_latency is not None]
     agree = sum(t.loop_success == t.ros_success for t in trials)
@@ -236,27 +320,25 @@ def run(options: RosOptions, log: TextIO) -> str:
         f"# ros: {options.backend}, {options.preset}, planner {options.planner}, seeds "
         f"1..{options.seeds}; the same trials in process and through the ROS 2 nodes",
         "",
-        "| seed | in-process | wall s | ROS nodes | wall s | ratio |",
-        "| --- | --- | --- | --- | --- | --- |",
+        "| seed | in-process | wall s | CPU s | ROS nodes | wall s | CPU s | wall ratio |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for t in trials:
-        ratio = t.ros_wall / t.loop_wall if t.loop_wall else float("nan")
         lines.append(f"| {t.seed} | {'success' if t.loop_success else 'failure'} | "
-                     f"{t.loop_wall:.3f} | {'success' if t.ros_success else 'failure'} | "
-                     f"{t.ros_wall:.3f} | {ratio:.2f}x |")
-    ratio = ros_wall / loop_wall if loop_wall else float("nan")
+                     f"{t.loop_wall:.3f} | {t.loop_cpu:.2f} | "
+                     f"{'success' if t.ros_success else 'failure'} | {t.ros_wall:.3f} | "
+                     f"{t.ros_cpu:.2f} | {_ratio(t.ros_wall, t.loop_wall):.2f}x |")
     lines += [
         "",
         f"- success: in-process {sum(t.loop_success for t in trials)}/{n}, ROS nodes "
         f"{sum(t.ros_success for t in trials)}/{n}; the two agree on {agree}/{n} trials",
-        f"- median wall time: in-process {loop_wall:.3f} s, ROS nodes {ros_wall:.3f} s: "
-        f"ratio {ratio:.2f}x (goal ≤ 1.3x)",
+        f"- median wall time: in-process {loop_wall or 0:.3f} s, ROS nodes {ros_wall or 0:.3f} s: "
+        f"ratio {_ratio(ros_wall, loop_wall):.2f}x (goal ≤ 1.3x)",
+        f"- median CPU time: in-process {loop_cpu or 0:.2f} s, ROS nodes (all processes) "
+        f"{ros_cpu or 0:.2f} s: ratio {_ratio(ros_cpu, loop_cpu):.2f}x",
         f"- object_state latency (frame asked → state heard): median "
         f"{1000 * (median(states) or 0):.1f} ms over {len(states)} frames",
         f"- Manipulate round trip (goal → result, one rotation): median "
         f"{1000 * (median(manipulations) or 0):.1f} ms over {len(manipulations)}",
     ]
-    report = "\n".join(lines) + "\n"
-    if options.output is not None:
-        atomic_write_text(options.output, report)
-    return report
+    return "\n".join(lines) + "\n"
