@@ -22,6 +22,7 @@ rosidl_generate_interfaces(${PROJECT_NAME}
   "srv/GetHistory.srv"
   "action/Manipulate.action"
   "action/ExecuteTask.action"
+  "action/Slide.action"
   DEPENDENCIES builtin_interfaces std_msgs
 )
 

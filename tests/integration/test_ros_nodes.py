@@ -104,6 +104,12 @@ def test_bad_messages_are_rejected_with_a_reason_and_every_node_stays_up(
     assert bad["reach_reachable"] is False
     assert bad["manipulate_outcome"] == 8  # OUTCOME_REJECTED
     assert "joint 99" in bad["manipulate_message"]
+    # A slide on a malformed estimate or with an unknown arm is refused; a good one is
+    # answered (the kinematic world, as in process, cannot slide: nothing moves).
+    short, elbow, good = bad["slide"]
+    assert short["outcome"] == 8 and "expected 7 links" in short["message"], short
+    assert elbow["outcome"] == 8 and "unknown arm" in elbow["message"], elbow
+    assert good["slid"] is False and "cannot slide" in good["message"], good
     assert bad["task_outcome"] == 8 and "expected 7 goal angles" in bad["task_reason"]
     # Each node's rejection is logged ("rejected on …"), but under load a node's log line
     # does not always reach ros up's output before the end: the replies above are checked.

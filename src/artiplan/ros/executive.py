@@ -4,7 +4,8 @@ It runs the robot loop of :mod:`artiplan.robot.loop` — the same monitor, dispa
 replanning as ``artiplan run`` — against the other nodes: its world is
 :class:`~artiplan.ros.remote.RemoteWorld` (a look is a frame captured by the world and
 read by the perception node, reach is the world's ``Reach``, each step is a
-``Manipulate`` goal) and its planner :class:`~artiplan.ros.remote.ServicePlanner` (the
+``Manipulate`` goal, a slide toward the arms a ``Slide`` goal) and its planner
+:class:`~artiplan.ros.remote.ServicePlanner` (the
 planner node's ``Plan``, given the problem the loop's knowledge base generates from the
 belief, with the steps the robot found it cannot do
 forbidden). Replanning is the executive's own job. Cancelling the goal is the designer's
@@ -94,7 +95,7 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self._reject = rejection(self, "the executive's inputs")
 
     def on_configure(self, state: Any) -> Any:
-        from artiplan_interfaces.action import ExecuteTask, Manipulate
+        from artiplan_interfaces.action import ExecuteTask, Manipulate, Slide
         from artiplan_interfaces.msg import ObjectState
         from artiplan_interfaces.msg import PlanStep as PlanStepMsg
         from artiplan_interfaces.srv import Capture, Plan, Reach
@@ -110,6 +111,7 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.planning = self.create_client(Plan, topic("plan"), callback_group=g)
         self.manipulate: Any = action_client(self, Manipulate, topic("manipulate"),
                                             callback_group=g)
+        self.sliding: Any = action_client(self, Slide, topic("slide"), callback_group=g)
         self.create_subscription(ObjectState, topic("object_state"),
                                  self._guarded(self.sensing.on_state, "object_state"), 50,
                                  callback_group=g)

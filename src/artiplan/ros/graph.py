@@ -64,6 +64,8 @@ INTERFACES: tuple[Interface, ...] = (
               "which arm pair reaches a step (IK, motion check)"),
     Interface("manipulate", Kind.ACTION, f"{_A}/Manipulate", "world", ("executive",),
               "one step as the primitive sequence"),
+    Interface("slide", Kind.ACTION, f"{_A}/Slide", "world", ("executive",),
+              "slide the object back toward the arms (repositioning)"),
     Interface("knowledge/update", Kind.SERVICE, f"{_A}/KnowledgeUpdate", "knowledge", (),
               "give the knowledge base a perception"),
     Interface("knowledge/query", Kind.SERVICE, f"{_A}/KnowledgeQuery", "knowledge", (),

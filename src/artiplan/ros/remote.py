@@ -3,7 +3,8 @@ ROS calls (:mod:`artiplan.ros.executive` runs the loop on them).
 
 :class:`RemoteWorld` is the loop's backend: a look is a frame captured by the world and read
 by the perception node (:class:`Sensing` hears the states), reach is the world's ``Reach``,
-each step is a ``Manipulate`` goal, to which a cancel of the task is passed on as it comes.
+each step is a ``Manipulate`` goal, to which a cancel of the task is passed on as it comes;
+a slide of the object toward the arms is a ``Slide`` goal (:mod:`artiplan.ros.sliding`).
 :class:`ServicePlanner` is the planner node's ``Plan`` service. A node that does not answer
 within the timeout is :class:`~artiplan.ros.node.NodeLost`.
 """
@@ -24,6 +25,7 @@ from artiplan.plan import Plan, PlanStep
 from artiplan.robot.backend import Execution, Frame, Outcome, PrimitiveRecord, TagLook
 from artiplan.robot.dispatch import ArmChoice, Kind, Manipulation, Primitive
 from artiplan.robot.perception import in_frame, unwrapped
+from artiplan.robot.reposition import Slide
 from artiplan.robot.scene import Point, Pose
 from artiplan.ros import convert
 from artiplan.ros.node import NodeLost, call, wait_future
@@ -155,7 +157,8 @@ class RemoteWorld:
             self._base = (state.base_x, state.base_y)
         return TagLook(self._base, in_frame(frame, seen))
 
-    def _estimate(self, estimate: Pose) -> Any:
+    def estimate_message(self, estimate: Pose) -> Any:
+        """A pose the robot believes, as the ``ObjectState`` a goal carries."""
         return convert.state_of_pose(self.node.ObjectState, self._obj, estimate, 0)
 
     def _step(self, m: Manipulation, dispatch_id: int = 0) -> Any:
@@ -168,7 +171,7 @@ class RemoteWorld:
         """The world's answer to which arms reach."""
         self._check()
         request = self.node.Reach.Request(step=self._step(manipulation),
-                                          estimate=self._estimate(estimate),
+                                          estimate=self.estimate_message(estimate),
                                           available_arms=list(available),
                                           command_deg=float(command_deg))
         answer = call(self.node.reach, request, self.timeout, "world/reach")
@@ -183,7 +186,7 @@ class RemoteWorld:
         turn = next(p.arm for p in primitives if p.kind is Kind.GRASP)
         hold = next((p.arm for p in primitives if p.kind is Kind.HOLD), "")
         step = self._step(manipulation, action_number)
-        goal = Manipulate.Goal(step=step, estimate=self._estimate(estimate), turn_arm=turn,
+        goal = Manipulate.Goal(step=step, estimate=self.estimate_message(estimate), turn_arm=turn,
                                hold_arm=hold, command_deg=float(command_deg),
                                action_number=action_number)
         self.on_dispatch(action_number, step)
@@ -193,8 +196,8 @@ class RemoteWorld:
         handle = wait_future(client.send_goal_async(goal), self.timeout, "manipulate")
         if not handle.accepted:
             raise NodeLost("manipulate: the world refused the goal")
-        result = self._result_of(handle)
-        self._expect(estimate.turned(self._obj, manipulation.joint, manipulation.side,
+        result = self.result_of(handle)
+        self.expect(estimate.turned(self._obj, manipulation.joint, manipulation.side,
                                      command_deg))
         if result.outcome == convert.MANIPULATE_ABORTED and self.cancelled():
             raise Aborted(f"the task was cancelled: {result.message}")
@@ -207,7 +210,21 @@ class RemoteWorld:
         return Execution(self.pose, outcome, records, (), result.failed_arm or None,
                          {"message": result.message})
 
-    def _expect(self, pose: Pose) -> None:
+    def slide(self, estimate: Pose, available: Sequence[str],
+              action_number: int) -> tuple[Slide, Execution] | None:
+        """The world's slide toward the arms (``None``: none helps, or this world cannot
+        slide — the kinematic world, as in process)."""
+        self._check()
+        if not self.physics:
+            return None
+        from artiplan.ros.sliding import remote_slide
+
+        done = remote_slide(self, estimate, available, action_number)
+        if self.cancelled():
+            raise Aborted("the task was cancelled")
+        return done
+
+    def expect(self, pose: Pose) -> None:
         """Tell perception where the step should have left the object: the next look's
         prior, as the in-process loop's (a turn of the upstream side swings ``j1`` far,
         and the pose before it would tell a symmetric chain's ends apart the wrong way)."""
@@ -216,7 +233,7 @@ class RemoteWorld:
         msg.header.stamp, msg.header.frame_id = self.node.get_clock().now().to_msg(), "table"
         self.node.expected_pub.publish(msg)
 
-    def _result_of(self, handle: Any) -> Any:
+    def result_of(self, handle: Any) -> Any:
         """The ``Manipulate`` goal's result; the task's cancel is passed on to it as it
         comes (the world stops the step at its next phase boundary). A step takes as long
         as its motion: the world is lost only when it stops being."""

@@ -7,6 +7,9 @@ world) behind ROS interfaces.
   the outcome as the result. A cancel stops the step at the next phase boundary before the
   rotation: the hands open and the arms retreat home (that is how the arms stop safely); a
   rotation under way ends first.
+* ``/artiplan/slide`` (action ``Slide``): the repositioning primitive — two arms slide the
+  object back toward them (physics; the kinematic world cannot, as in process), run to its
+  end once begun (:mod:`artiplan.ros.sliding`).
 * ``/artiplan/world/reach`` (``Reach``): which arm pair reaches a step on an estimate.
 * ``/artiplan/world/capture`` (``Capture``): one camera frame now, published (on demand, as
   the paper's perception); frames are also published ``camera_rate`` times a second.
@@ -104,7 +107,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.busy = threading.Event()
         self.sequence = 0
         self.backend: RobotBackend
-        self._reject = rejection(self, "the world's inputs")
+        self.reject = rejection(self, "the world's inputs")
 
     # -- lifecycle ----------------------------------------------------------------------
     def on_configure(self, state: Any) -> Any:
@@ -123,7 +126,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
         # The unasked frames draw their noise from their own numbers (module docstring).
         self.idle_rng = random.Random(config.seed + 1_000_003)
         if self.physics:
-            self._on_world(self._warm_up)
+            self.on_world(self._warm_up)
         return TransitionCallbackReturn.SUCCESS
 
     def _warm_up(self) -> None:
@@ -135,7 +138,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
 
     def on_activate(self, state: Any) -> Any:
         answer = super().on_activate(state)
-        self._publish_truth()  # latched: the first truth, for whoever comes
+        self.publish_truth()  # latched: the first truth, for whoever comes
         return answer
 
     def _simulated_seconds(self) -> float:
@@ -181,6 +184,12 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.manipulate = ActionServer(
             self, Manipulate, topic("manipulate"), self._on_manipulate, callback_group=g,
             cancel_callback=lambda _: CancelResponse.ACCEPT)
+        from artiplan_interfaces.action import Slide
+
+        # A slide runs to its end once begun (a cancel is then the task's to act on).
+        self.sliding = ActionServer(
+            self, Slide, topic("slide"), self._on_slide, callback_group=g,
+            cancel_callback=lambda _: CancelResponse.ACCEPT)
         # Every node on simulated time wakes at each /clock message: a few a second keep
         # their clocks current without taking the CPU from the work (the stamps that
         # matter are the messages' own).
@@ -197,7 +206,9 @@ class WorldNode(make_base()):  # type: ignore[misc]
         self.clock_pub.publish(Clock(clock=_stamp(self.clock.now())))
 
     def _tick_joints(self) -> None:
-        if not self.active:
+        # Sent while listened to, as the camera frames: computed for nobody, the message
+        # would take the world's thread from the simulation five times a second.
+        if not self.active or self.joints_pub.get_subscription_count() == 0:
             return
         from sensor_msgs.msg import JointState
 
@@ -218,13 +229,14 @@ class WorldNode(make_base()):  # type: ignore[misc]
         msg.name, msg.position = names, positions
         self.joints_pub.publish(msg)
 
-    def _publish_truth(self) -> None:
+    def publish_truth(self) -> None:
+        """Send the world's true state (latched)."""
         msg = convert.state_of_pose(self.ObjectState, self.obj, self.backend.pose,
                                     self.ObjectState.SOURCE_TRUTH)
         msg.header.stamp, msg.header.frame_id = _stamp(self.clock.now()), "table"
         self.truth_pub.publish(msg)
 
-    def _on_world(self, work: Callable[[], Any]) -> Any:
+    def on_world(self, work: Callable[[], Any]) -> Any:
         """Run ``work`` on the world's thread and wait for its result."""
         def marked() -> Any:
             self.busy.set()
@@ -238,7 +250,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
     def _tick_camera(self) -> None:
         # A frame unasked waits for nothing: skipped while the world is busy.
         if self.active and not self.busy.is_set():
-            self._on_world(lambda: self._frame(unasked=True))
+            self.on_world(lambda: self._frame(unasked=True))
 
     def _frame(self, *, unasked: bool, clear_view: bool = False) -> tuple[int, float]:
         """Take and publish one frame (on the world's thread): its number and stamp."""
@@ -248,7 +260,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
             self._camera_frame(stamp, clear_view, unasked)
         else:
             self._tag_frame(stamp, unasked)
-        self._publish_truth()
+        self.publish_truth()
         return self.sequence, stamp
 
     def _tag_frame(self, stamp: float, unasked: bool) -> None:
@@ -330,17 +342,21 @@ class WorldNode(make_base()):  # type: ignore[misc]
         if not self.active:
             response.success, response.message = False, "the world is not active"
             return response
-        number, stamp = self._on_world(
+        number, stamp = self.on_world(
             lambda: self._frame(unasked=False, clear_view=bool(request.clear_view)))
         response.success, response.sequence, response.stamp = True, number, _stamp(stamp)
         return response
 
     def _checked(self, step: Any, estimate: Any, arms: list[str]) -> tuple[Any, Any]:
+        pose = self.checked_estimate(estimate, arms)
+        return convert.manipulation_of_step(step, self.obj), pose
+
+    def checked_estimate(self, estimate: Any, arms: list[str]) -> Any:
+        """A goal's estimate as a pose, its arms known; :class:`convert.Rejected` if not."""
         convert.check_object_state(estimate, self.obj.joints)
-        m = convert.manipulation_of_step(step, self.obj)
         if any(a not in ARMS for a in arms):
             raise convert.Rejected(f"unknown arm among {arms} (known: {', '.join(ARMS)})")
-        return m, convert.pose_of_state(estimate)
+        return convert.pose_of_state(estimate)
 
     def _on_reach(self, request: Any, response: Any) -> Any:
         response.reachable = False
@@ -352,9 +368,9 @@ class WorldNode(make_base()):  # type: ignore[misc]
             if not math.isfinite(request.command_deg):
                 raise convert.Rejected("command_deg is not finite")
         except convert.Rejected as exc:
-            self._reject(f"reach: {exc}")
+            self.reject(f"reach: {exc}")
             return response
-        choice = self._on_world(lambda: self.backend.reach(
+        choice = self.on_world(lambda: self.backend.reach(
             m, estimate, list(request.available_arms), request.command_deg))
         if choice is not None:
             response.reachable, response.turn_arm = True, choice.turn
@@ -373,7 +389,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
             if not goal.turn_arm or not math.isfinite(goal.command_deg):
                 raise convert.Rejected("no turning arm, or a command that is not finite")
         except convert.Rejected as exc:
-            self._reject(f"manipulate: {exc}")
+            self.reject(f"manipulate: {exc}")
             result.outcome, result.message = convert.MANIPULATE_REJECTED, str(exc)
             goal_handle.abort()
             return result
@@ -398,8 +414,8 @@ class WorldNode(make_base()):  # type: ignore[misc]
                 if live is not None:
                     self.backend.executor.on_phase = None  # type: ignore[attr-defined]
 
-        execution = self._on_world(run)
-        self._publish_truth()
+        execution = self.on_world(run)
+        self.publish_truth()
         if live is None:  # the kinematic world's step is instantaneous: its phases now
             for p in sequence:
                 for phase in _PHASES[p.kind]:
@@ -417,6 +433,11 @@ class WorldNode(make_base()):  # type: ignore[misc]
             goal_handle.succeed()
         return result
 
+
+    def _on_slide(self, goal_handle: Any) -> Any:
+        from artiplan.ros.sliding import serve
+
+        return serve(self, goal_handle)
 
     def _live_feedback(self, goal_handle: Any, arms: ArmChoice) -> Callable[[Any], bool] | None:
         """The physics executor's phase hook for one goal: each primitive's feedback as it

@@ -22,7 +22,7 @@ import time
 from typing import Any
 
 import rclpy
-from artiplan_interfaces.action import ExecuteTask, Manipulate
+from artiplan_interfaces.action import ExecuteTask, Manipulate, Slide
 from artiplan_interfaces.msg import LinkState, ObjectState, PlanStep
 from artiplan_interfaces.srv import (
     Capture,
@@ -211,11 +211,30 @@ def scenario_bad(c: Client, joints: int) -> dict[str, Any]:
         time.sleep(0.02)
     out["manipulate_outcome"] = int(result.result().result.outcome)
     out["manipulate_message"] = result.result().result.message
+    out["slide"] = [_slide(c, bad_state(joints - 1), ["left", "right"]),
+                    _slide(c, bad_state(joints), ["left", "elbow"]),
+                    _slide(c, bad_state(joints), ["left", "right"])]
     task = c.task(ExecuteTask.Goal(goal_angles_deg=[90.0, 45.0]))
     out["task_outcome"] = task.get("outcome")
     out["task_reason"] = task.get("reason")
     out["history_total"] = c.history_total()
     return out
+
+
+def _slide(c: Client, estimate: ObjectState, arms: list[str]) -> dict[str, Any]:
+    """A Slide goal to its result: slid, outcome and message."""
+    client = SafeActionClient(c.node, Slide, f"{NS}/slide")
+    assert client.wait_for_server(timeout_sec=30.0)
+    sent = client.send_goal_async(Slide.Goal(estimate=estimate, available_arms=arms,
+                                             action_number=1))
+    while not sent.done():
+        time.sleep(0.02)
+    result = sent.result().get_result_async()
+    while not result.done():
+        time.sleep(0.02)
+    answer = result.result().result
+    return {"slid": bool(answer.slid), "outcome": int(answer.outcome),
+            "message": answer.message}
 
 
 def scenario_camera(c: Client) -> dict[str, Any]:

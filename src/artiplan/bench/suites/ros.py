@@ -50,22 +50,26 @@ class RosOptions:
 
 @dataclass(frozen=True, slots=True)
 class Trial:
-    """One seed's two runs: success and wall seconds, and the latencies (seconds)."""
+    """One seed's two runs: success, course (actions, replans), wall and CPU seconds, and
+    the latencies (seconds)."""
 
     seed: int
     loop_success: bool
+    loop_course: tuple[int, int]  # actions, replans
     loop_wall: float
     loop_cpu: float
     ros_success: bool
     ros_wall: float
     ros_cpu: float
+    ros_course: tuple[int, int]
     ros_reason: str
     state_latency: tuple[float, ...]
     manipulate_latency: float | None
 
 
-def _in_process(options: RosOptions, seed: int) -> tuple[bool, float, float]:
-    """One in-process run of the seed's task: success, wall and CPU seconds."""
+def _in_process(options: RosOptions, seed: int) -> tuple[bool, float, float, tuple[int, int]]:
+    """One in-process run of the seed's task: success, wall and CPU seconds, actions and
+    replans."""
     from artiplan.engines.registry import create
     from artiplan.robot.loop import RobotLoop
     from artiplan.ros.settings import Settings
@@ -79,7 +83,7 @@ def _in_process(options: RosOptions, seed: int) -> tuple[bool, float, float]:
     close = getattr(loop.backend, "close", None)
     if close is not None:
         close()
-    return result.success, wall, cpu
+    return result.success, wall, cpu, (result.actions, result.replans)
 
 
 def _tree(pid: int) -> list[int]:
@@ -154,6 +158,7 @@ class _Measured:
     success: bool
     wall: float
     cpu: float
+    course: tuple[int, int]
     reason: str
     latencies: tuple[float, ...]
     manipulate: float | None
@@ -214,8 +219,9 @@ def _through_ros(node: Any, samples: int, pids: list[int]) -> _Measured:
     result, wall, cpu = _task(node, pids)
     latencies, state = _state_latencies(node, samples)
     manipulate = _manipulate_round_trip(node, state, Manipulate)
-    return _Measured(bool(result.success), wall, cpu, result.reason, tuple(latencies),
-                     manipulate)
+    return _Measured(bool(result.success), wall, cpu,
+                     (int(result.actions), int(result.replans)), result.reason,
+                     tuple(latencies), manipulate)
 
 
 def _manipulate_round_trip(node: Any, state: Any, manipulate: Any) -> float | None:
@@ -253,7 +259,7 @@ def _manipulate_round_trip(node: Any, state: Any, manipulate: Any) -> float | No
 def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO) -> Trial:
     import rclpy
 
-    loop_success, loop_wall, loop_cpu = _in_process(options, seed)
+    loop_success, loop_wall, loop_cpu, loop_course = _in_process(options, seed)
     up = _Up(options, seed, env)
     try:
         if not up.ready.wait(300):
@@ -277,8 +283,8 @@ def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO) -> 
         up.stop()
     print(f"seed {seed}: loop {loop_success} {loop_wall:.3f} s ({loop_cpu:.3f} s CPU), "
           f"ros {got.success} {got.wall:.3f} s ({got.cpu:.3f} s CPU)", file=log, flush=True)
-    return Trial(seed, loop_success, loop_wall, loop_cpu, got.success, got.wall, got.cpu,
-                 got.reason, got.latencies, got.manipulate)
+    return Trial(seed, loop_success, loop_course, loop_wall, loop_cpu, got.success, got.wall,
+                 got.cpu, got.course, got.reason, got.latencies, got.manipulate)
 
 
 def run(options: RosOptions, log: TextIO) -> str:
@@ -320,18 +326,22 @@ def _report(options: RosOptions, trials: list[Trial]) -> str:
         f"# ros: {options.backend}, {options.preset}, planner {options.planner}, seeds "
         f"1..{options.seeds}; the same trials in process and through the ROS 2 nodes",
         "",
-        "| seed | in-process | wall s | CPU s | ROS nodes | wall s | CPU s | wall ratio |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- |",
+        "| seed | in-process | actions, replans | wall s | CPU s | ROS nodes | actions, replans "
+        "| wall s | CPU s | wall ratio |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     for t in trials:
         lines.append(f"| {t.seed} | {'success' if t.loop_success else 'failure'} | "
-                     f"{t.loop_wall:.3f} | {t.loop_cpu:.2f} | "
-                     f"{'success' if t.ros_success else 'failure'} | {t.ros_wall:.3f} | "
+                     f"{t.loop_course[0]}, {t.loop_course[1]} | {t.loop_wall:.3f} | "
+                     f"{t.loop_cpu:.2f} | {'success' if t.ros_success else 'failure'} | "
+                     f"{t.ros_course[0]}, {t.ros_course[1]} | {t.ros_wall:.3f} | "
                      f"{t.ros_cpu:.2f} | {_ratio(t.ros_wall, t.loop_wall):.2f}x |")
     lines += [
         "",
         f"- success: in-process {sum(t.loop_success for t in trials)}/{n}, ROS nodes "
-        f"{sum(t.ros_success for t in trials)}/{n}; the two agree on {agree}/{n} trials",
+        f"{sum(t.ros_success for t in trials)}/{n}; the two agree on {agree}/{n} trials, "
+        f"and take the same number of actions and replans on "
+        f"{sum(t.loop_course == t.ros_course for t in trials)}/{n}",
         f"- median wall time: in-process {loop_wall or 0:.3f} s, ROS nodes {ros_wall or 0:.3f} s: "
         f"ratio {_ratio(ros_wall, loop_wall):.2f}x (goal ≤ 1.3x)",
         f"- median CPU time: in-process {loop_cpu or 0:.2f} s, ROS nodes (all processes) "
