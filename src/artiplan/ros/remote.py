@@ -190,13 +190,7 @@ class RemoteWorld:
                                hold_arm=hold, command_deg=float(command_deg),
                                action_number=action_number)
         self.on_dispatch(action_number, step)
-        client = self.node.manipulate
-        if not client.wait_for_server(timeout_sec=self.timeout):
-            raise NodeLost("manipulate: the world's action server is not available")
-        handle = wait_future(client.send_goal_async(goal), self.timeout, "manipulate")
-        if not handle.accepted:
-            raise NodeLost("manipulate: the world refused the goal")
-        result = self.result_of(handle)
+        result = self.run_goal(self.node.manipulate, goal, "manipulate")
         self.expect(estimate.turned(self._obj, manipulation.joint, manipulation.side,
                                      command_deg))
         if result.outcome == convert.MANIPULATE_ABORTED and self.cancelled():
@@ -232,6 +226,16 @@ class RemoteWorld:
                                     convert.SOURCE_EXPECTED)
         msg.header.stamp, msg.header.frame_id = self.node.get_clock().now().to_msg(), "table"
         self.node.expected_pub.publish(msg)
+
+    def run_goal(self, client: Any, goal: Any, what: str) -> Any:
+        """Send ``goal`` to the world's action ``what`` and wait for its result (the task's
+        cancel passed on); :class:`NodeLost` when the world is not there or refuses it."""
+        if not client.wait_for_server(timeout_sec=self.timeout):
+            raise NodeLost(f"{what}: the world's action server is not available")
+        handle = wait_future(client.send_goal_async(goal), self.timeout, what)
+        if not handle.accepted:
+            raise NodeLost(f"{what}: the world refused the goal")
+        return self.result_of(handle)
 
     def result_of(self, handle: Any) -> Any:
         """The ``Manipulate`` goal's result; the task's cancel is passed on to it as it

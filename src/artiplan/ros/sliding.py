@@ -19,7 +19,7 @@ from artiplan.robot.backend import Execution, Outcome
 from artiplan.robot.reposition import Repositioning, Slide
 from artiplan.robot.scene import Pose
 from artiplan.ros import convert
-from artiplan.ros.node import NodeLost, wait_future
+from artiplan.ros.node import NodeLost
 
 
 def serve(world: Any, goal_handle: Any) -> Any:
@@ -88,16 +88,9 @@ def remote_slide(remote: Any, estimate: Pose, available: Sequence[str],
     :class:`~artiplan.robot.reposition.Repositioning` protocol of ``RemoteWorld``)."""
     from artiplan_interfaces.action import Slide as SlideAction
 
-    node = remote.node
     goal = SlideAction.Goal(estimate=remote.estimate_message(estimate),
                             available_arms=list(available), action_number=action_number)
-    client = node.sliding
-    if not client.wait_for_server(timeout_sec=remote.timeout):
-        raise NodeLost("slide: the world's action server is not available")
-    handle = wait_future(client.send_goal_async(goal), remote.timeout, "slide")
-    if not handle.accepted:
-        raise NodeLost("slide: the world refused the goal")
-    result = remote.result_of(handle)
+    result = remote.run_goal(remote.node.sliding, goal, "slide")
     try:
         slide = check_result(result, remote.obj.joints)
     except convert.Rejected as exc:

@@ -49,22 +49,30 @@ class RosOptions:
 
 
 @dataclass(frozen=True, slots=True)
+class _Measured:
+    """One bring-up's figures: the task's success, wall and CPU seconds and reason, the
+    frames' latencies and the ``Manipulate`` round trip."""
+
+    success: bool
+    wall: float
+    cpu: float
+    course: tuple[int, int]
+    reason: str
+    latencies: tuple[float, ...]
+    manipulate: float | None
+
+
+@dataclass(frozen=True, slots=True)
 class Trial:
-    """One seed's two runs: success, course (actions, replans), wall and CPU seconds, and
-    the latencies (seconds)."""
+    """One seed's two runs: success, course (actions, replans), wall and CPU seconds in
+    process, and the bring-up's figures."""
 
     seed: int
     loop_success: bool
     loop_course: tuple[int, int]  # actions, replans
     loop_wall: float
     loop_cpu: float
-    ros_success: bool
-    ros_wall: float
-    ros_cpu: float
-    ros_course: tuple[int, int]
-    ros_reason: str
-    state_latency: tuple[float, ...]
-    manipulate_latency: float | None
+    ros: _Measured
 
 
 def _in_process(options: RosOptions, seed: int) -> tuple[bool, float, float, tuple[int, int]]:
@@ -148,20 +156,6 @@ def _wait(future: Any, seconds: float) -> Any:
     if not done.wait(seconds):
         raise TimeoutError("no answer")
     return future.result()
-
-
-@dataclass(frozen=True, slots=True)
-class _Measured:
-    """One bring-up's figures: the task's success, wall and CPU seconds and reason, the
-    frames' latencies and the ``Manipulate`` round trip."""
-
-    success: bool
-    wall: float
-    cpu: float
-    course: tuple[int, int]
-    reason: str
-    latencies: tuple[float, ...]
-    manipulate: float | None
 
 
 def _task(node: Any, pids: list[int]) -> tuple[Any, float, float]:
@@ -283,8 +277,7 @@ def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO) -> 
         up.stop()
     print(f"seed {seed}: loop {loop_success} {loop_wall:.3f} s ({loop_cpu:.3f} s CPU), "
           f"ros {got.success} {got.wall:.3f} s ({got.cpu:.3f} s CPU)", file=log, flush=True)
-    return Trial(seed, loop_success, loop_course, loop_wall, loop_cpu, got.success, got.wall,
-                 got.cpu, got.course, got.reason, got.latencies, got.manipulate)
+    return Trial(seed, loop_success, loop_course, loop_wall, loop_cpu, got)
 
 
 def run(options: RosOptions, log: TextIO) -> str:
@@ -315,12 +308,12 @@ def _report(options: RosOptions, trials: list[Trial]) -> str:
     from artiplan.bench.stats import median
 
     loop_wall = median([t.loop_wall for t in trials])
-    ros_wall = median([t.ros_wall for t in trials])
+    ros_wall = median([t.ros.wall for t in trials])
     loop_cpu = median([t.loop_cpu for t in trials])
-    ros_cpu = median([t.ros_cpu for t in trials])
-    states = [x for t in trials for x in t.state_latency]
-    manipulations = [t.manipulate_latency for t in trials if t.manipulate_latency is not None]
-    agree = sum(t.loop_success == t.ros_success for t in trials)
+    ros_cpu = median([t.ros.cpu for t in trials])
+    states = [x for t in trials for x in t.ros.latencies]
+    manipulations = [t.ros.manipulate for t in trials if t.ros.manipulate is not None]
+    agree = sum(t.loop_success == t.ros.success for t in trials)
     n = len(trials)
     lines = [
         f"# ros: {options.backend}, {options.preset}, planner {options.planner}, seeds "
@@ -333,15 +326,15 @@ def _report(options: RosOptions, trials: list[Trial]) -> str:
     for t in trials:
         lines.append(f"| {t.seed} | {'success' if t.loop_success else 'failure'} | "
                      f"{t.loop_course[0]}, {t.loop_course[1]} | {t.loop_wall:.3f} | "
-                     f"{t.loop_cpu:.2f} | {'success' if t.ros_success else 'failure'} | "
-                     f"{t.ros_course[0]}, {t.ros_course[1]} | {t.ros_wall:.3f} | "
-                     f"{t.ros_cpu:.2f} | {_ratio(t.ros_wall, t.loop_wall):.2f}x |")
+                     f"{t.loop_cpu:.2f} | {'success' if t.ros.success else 'failure'} | "
+                     f"{t.ros.course[0]}, {t.ros.course[1]} | {t.ros.wall:.3f} | "
+                     f"{t.ros.cpu:.2f} | {_ratio(t.ros.wall, t.loop_wall):.2f}x |")
     lines += [
         "",
         f"- success: in-process {sum(t.loop_success for t in trials)}/{n}, ROS nodes "
-        f"{sum(t.ros_success for t in trials)}/{n}; the two agree on {agree}/{n} trials, "
+        f"{sum(t.ros.success for t in trials)}/{n}; the two agree on {agree}/{n} trials, "
         f"and take the same number of actions and replans on "
-        f"{sum(t.loop_course == t.ros_course for t in trials)}/{n}",
+        f"{sum(t.loop_course == t.ros.course for t in trials)}/{n}",
         f"- median wall time: in-process {loop_wall or 0:.3f} s, ROS nodes {ros_wall or 0:.3f} s: "
         f"ratio {_ratio(ros_wall, loop_wall):.2f}x (goal ≤ 1.3x)",
         f"- median CPU time: in-process {loop_cpu or 0:.2f} s, ROS nodes (all processes) "
