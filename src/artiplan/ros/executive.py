@@ -4,7 +4,8 @@ It runs the robot loop of :mod:`artiplan.robot.loop` — the same monitor, dispa
 replanning as ``artiplan run`` — against the other nodes: its world is
 :class:`~artiplan.ros.remote.RemoteWorld` (a look is a frame captured by the world and
 read by the perception node, reach is the world's ``Reach``, each step is a
-``Manipulate`` goal) and its planner :class:`~artiplan.ros.remote.ServicePlanner` (the
+``Manipulate`` goal, a slide toward the arms a ``Slide`` goal) and its planner
+:class:`~artiplan.ros.remote.ServicePlanner` (the
 planner node's ``Plan``, given the problem the loop's knowledge base generates from the
 belief, with the steps the robot found it cannot do
 forbidden). Replanning is the executive's own job. Cancelling the goal is the designer's
@@ -94,7 +95,7 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self._reject = rejection(self, "the executive's inputs")
 
     def on_configure(self, state: Any) -> Any:
-        from artiplan_interfaces.action import ExecuteTask, Manipulate
+        from artiplan_interfaces.action import ExecuteTask, Manipulate, Slide
         from artiplan_interfaces.msg import ObjectState
         from artiplan_interfaces.msg import PlanStep as PlanStepMsg
         from artiplan_interfaces.srv import Capture, Plan, Reach
@@ -110,6 +111,7 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.planning = self.create_client(Plan, topic("plan"), callback_group=g)
         self.manipulate: Any = action_client(self, Manipulate, topic("manipulate"),
                                             callback_group=g)
+        self.sliding: Any = action_client(self, Slide, topic("slide"), callback_group=g)
         self.create_subscription(ObjectState, topic("object_state"),
                                  self._guarded(self.sensing.on_state, "object_state"), 50,
                                  callback_group=g)
@@ -140,18 +142,25 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         return TransitionCallbackReturn.SUCCESS
 
     def _warm_up(self) -> None:
-        """Build the task's knowledge base and its problem once: what the loop's first
-        look loads (the ontology, its rules and queries) is then loaded while the nodes
-        come up, not while the first task waits."""
+        """Build the task's knowledge base and its problem once, and the simulator of the
+        expected effects: what the loop's first look and first step load (the ontology,
+        its rules and queries, the PDDL parser and semantics) is then loaded while the
+        nodes come up, not while the first task waits."""
         import random
 
+        from artiplan.pddl.parser import parse_domain, parse_problem
         from artiplan.robot.knowledge import KnowledgeBase
         from artiplan.robot.tasks import lying_task
+        from artiplan.validate.semantics import Simulator
 
         s = self.settings
         grid = Grid(s.step)
         initial, goal = lying_task(self.obj, grid, random.Random(s.seed))
-        KnowledgeBase(self.obj, grid, Model.parse(s.model), goal, initial).problem_text()
+        kb = KnowledgeBase(self.obj, grid, Model.parse(s.model), goal, initial)
+        kb.problem_text()
+        made = kb.formulation
+        Simulator(parse_domain(made.domain_text(), "<warm-up>"),
+                  parse_problem(made.problem_text(kb.instance()), "<warm-up>"))
 
     def _guarded(self, handler: Callable[[Any], None], where: str) -> Callable[[Any], None]:
         def guarded(msg: Any) -> None:
