@@ -89,7 +89,13 @@ def perception_rows(
     poses: int, noise_scale: float, log: TextIO, samples: Sequence[ChainSample] = SAMPLES
 ) -> list[list[str]]:
     """Per object: the depth chain fit and the tags on the same ``poses`` configurations."""
-    from artiplan.perception.chain import ChainPrior, ChainStructure, EndChoice, perceive_chain
+    from artiplan.perception.chain import (
+        BAND_FLOOR,
+        ChainPrior,
+        ChainStructure,
+        EndChoice,
+        perceive_chain,
+    )
     from artiplan.physics.camera import Cameras
     from artiplan.physics.depth import DepthCamera, DepthNoise
     from artiplan.physics.scene import JointCharacter
@@ -113,7 +119,7 @@ def perception_rows(
             world.place(ChainPose(pose.base, pose.orientations))
             # What a person states: the configuration on the grid, which tells l1's end.
             stated = tuple(round(t / 90.0) * 90.0 for t in pose.orientations)
-            frame = depth.frame(world.data)
+            frame = depth.look(world.data, BAND_FLOOR * structure.thickness)
             fit = perceive_chain(
                 frame.depth, frame.intrinsics, frame.pose, structure, ChainPrior(None, stated)
             )

@@ -42,6 +42,9 @@ _ANGLES = np.radians(np.arange(0.0, 360.0, 2.0))
 _ALONG = np.stack([np.cos(_ANGLES), np.sin(_ANGLES)], axis=1)  # each angle's direction
 _ACROSS = np.stack([-_ALONG[:, 1], _ALONG[:, 0]], axis=1)
 _BEAM = 10
+#: The object's points start this fraction of the links' thickness above the table:
+#: the links' tops, hardly their sides.
+BAND_FLOOR = 0.75
 _PER_PARENT = 3
 
 
@@ -132,8 +135,7 @@ def perceive_chain(
     fit = fit_plane(table, np.random.default_rng(0))
     plane = fit.plane.facing(np.array([0.0, 0.0, 1.0]))
     height = plane.height(table)
-    # Above three quarters of the thickness: the links' tops, hardly their sides.
-    band = (height > 0.75 * structure.thickness) & (height < 2.0 * structure.thickness)
+    band = (height > BAND_FLOOR * structure.thickness) & (height < 2.0 * structure.thickness)
     # On the plane: the table frame's x and y, the plane's own tilt neglected (≪ 1°).
     xy = table[band][:, :2]
     return fit_chain(xy, structure, prior, min_confidence=min_confidence, table_rms=fit.rms)

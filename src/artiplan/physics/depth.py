@@ -32,6 +32,7 @@ import numpy as np
 
 from artiplan.errors import InputError
 from artiplan.perception.cloud import CameraPose, Intrinsics, image_points, incidence
+from artiplan.perception.temporal import frames_for, temporal_mean
 from artiplan.physics.camera import Cameras, RenderMode
 from artiplan.physics.scene import DEFAULT_CONFIG, SceneConfig
 
@@ -177,10 +178,33 @@ class DepthCamera:
         """The depth buffer as rendered (metres), no sensor model."""
         return self._cameras.render(data, DEPTH_CAMERA, arms=arms, mode=RenderMode.DEPTH)
 
-    def frame(self, data: Any, *, arms: bool = True) -> DepthFrame:
-        """One frame as the sensor reports it (noise drawn from the camera's generator)."""
-        depth = self.noise.apply(self.clean(data, arms=arms), self.sensor, self._rng)
-        return DepthFrame(depth, self.sensor.intrinsics, camera_pose(data))
+    def frame(self, data: Any, *, arms: bool = True, frames: int = 1) -> DepthFrame:
+        """One frame as the sensor reports it (noise drawn from the camera's generator),
+        or the temporal mean of ``frames`` of them (the scene is still while it looks)."""
+        clean = self.clean(data, arms=arms)
+        return self._averaged(data, [self._noisy(clean) for _ in range(frames)])
+
+    def look(self, data: Any, floor: float, *, arms: bool = True) -> DepthFrame:
+        """What the perception takes: as many frames averaged as put the table's noise
+        well below ``floor`` (metres above the table; :func:`artiplan.perception.temporal.
+        frames_for`), σ from the noise model at the range the first frame reads."""
+        clean = self.clean(data, arms=arms)
+        shots = [self._noisy(clean)]
+        frames = frames_for(self.sigma_at(float(np.nanmedian(shots[0]))), floor)
+        shots += [self._noisy(clean) for _ in range(frames - 1)]
+        return self._averaged(data, shots)
+
+    def _noisy(self, clean: np.ndarray) -> np.ndarray:
+        # The render of a still scene is the same every time: one render, a fresh noise
+        # draw per frame, as the sensor would give frame after frame.
+        return self.noise.apply(clean, self.sensor, self._rng)
+
+    def _averaged(self, data: Any, shots: list[np.ndarray]) -> DepthFrame:
+        return DepthFrame(temporal_mean(shots), self.sensor.intrinsics, camera_pose(data))
+
+    def sigma_at(self, z: float) -> float:
+        """The noise model's axial σ (metres) at range ``z`` metres, face on."""
+        return self.noise.scale * float(DepthNoise.axial_sigma(np.array(z), np.array(0.0)))
 
     def labels(self, data: Any, *, arms: bool = True) -> np.ndarray:
         """Per pixel the body id MuJoCo drew there (−1: nothing): the truth a measurement

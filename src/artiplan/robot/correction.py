@@ -9,6 +9,14 @@ before held) or its downstream joint (the links before it turning, the one after
 whichever leaves the smaller residuals and can be made: the lower-level control the paper
 leaves to roboticians. It is dispatched like a plan step (reach, self-contact and table
 checks on the estimate) but has no PDDL effect: the belief stays the goal's bin.
+
+The loop aims inside the tolerance (:meth:`Tolerance.aim`): a link measured 9.8° off a
+10° tolerance may truly be 10.1° off, since the perception errs by a few tenths, so it is
+corrected too while a correction can be made. A correction about a joint farther out
+moves links that were fine; it is made only when it leaves every residual smaller than
+the largest one now, and never to undo the correction just made (turning ``l5`` about
+``j5`` pushes ``l6`` and ``l7`` out; turning them back about ``j5`` pushes ``l5`` out
+again: the oscillation that loses its corrections).
 """
 
 from __future__ import annotations
@@ -31,6 +39,15 @@ class Tolerance:
     """Each link's orientation must be within ``degrees`` of its goal."""
 
     degrees: float = 10.0
+
+    def aim(self, margin: float) -> Tolerance:
+        """The tolerance the loop aims at: ``margin`` degrees inside this one (never below
+        zero), so that the perception's error does not decide the run at the edge."""
+        return Tolerance(max(self.degrees - margin, 0.0))
+
+    def worst(self, residuals: Sequence[float]) -> float:
+        """The largest absolute residual (degrees)."""
+        return max((abs(r) for r in residuals), default=0.0)
 
     def residuals(self, orientations: Sequence[float], goal: Configuration) -> tuple[float, ...]:
         """Signed residual of every link (measured − goal, degrees in (−180, 180])."""
@@ -67,35 +84,53 @@ def correction(
     available: Sequence[str],
     *,
     target: Sequence[float] | None = None,
+    far: bool = True,
+    last: Manipulation | None = None,
 ) -> Dispatch | None:
     """A correction of a link outside the tolerance, or ``None`` when every link is within
     it or none of the candidates can be made (no arm pair, or it would touch or leave the
     table). A link's residual is turned away about one of its own joints first: downstream
     (the link and those after it turn about its upstream joint, the link before held) or
     upstream (the link and those before it turn about its downstream joint, the link after
-    held); when neither can be made, about a joint farther out that moves it too (the
-    whole chain about ``j1``, say, which no hand holds). Each time the candidates go in
-    the order of the largest residual they leave, the smallest first. The residuals are
-    against ``goal``'s orientations, or ``target``'s when given (a shape goal's own,
-    :class:`~artiplan.robot.backend.ShapeGoal`)."""
+    held); when neither can be made and ``far`` is set, about a joint farther out that
+    moves it too (the whole chain about ``j1``, say, which no hand holds), if that leaves
+    every residual below the largest one now and does not undo ``last`` (the correction
+    just made). Each time the candidates go in the order of the largest residual they
+    leave, the smallest first. The residuals are against ``goal``'s orientations, or
+    ``target``'s when given (a shape goal's own, :class:`~artiplan.robot.backend.ShapeGoal`)."""
     residuals = (
         tolerance.residuals(estimate.orientations, goal) if target is None
         else tolerance.residuals_to(estimate.orientations, target)
     )
-    for near in (True, False):
-        for m, command in _candidates(residuals, tolerance, near)[:CORRECTION_TRIES]:
+    worst = tolerance.worst(residuals)
+    for near in (True, False) if far else (True,):
+        candidates = _candidates(residuals, tolerance, near)
+        if not near:
+            candidates = [
+                (m, command, left) for m, command, left in candidates
+                if left < worst and not _undoes(m, last)
+            ]
+        for m, command, _ in candidates[:CORRECTION_TRIES]:
             chosen = _checked(dispatcher, estimate, m, command, available)
             if chosen is not None:
                 return chosen
     return None
 
 
+def _undoes(m: Manipulation, last: Manipulation | None) -> bool:
+    """Whether ``m`` turns back what ``last`` turned (same joint and side, other way)."""
+    return (
+        last is not None and m.joint == last.joint and m.side is last.side
+        and m.direction != last.direction
+    )
+
+
 def _candidates(
     residuals: Sequence[float], tolerance: Tolerance, near: bool = True
-) -> list[tuple[Manipulation, float]]:
+) -> list[tuple[Manipulation, float, float]]:
     """The corrections of each link outside the tolerance about its own joints (``near``)
-    or about the joints beyond them, with their commands (degrees), best first (the
-    largest residual left, then the link's place in the chain)."""
+    or about the joints beyond them, with their commands and the largest residual each
+    leaves (degrees), best first (that residual, then the link's place in the chain)."""
     n = len(residuals)
     ranked: list[tuple[float, int, Manipulation, float]] = []
     for link, r in enumerate(residuals, start=1):
@@ -113,7 +148,7 @@ def _candidates(
             left = [abs(x - r) if i < joint else abs(x) for i, x in enumerate(residuals, 1)]
             ranked.append((max(left), link, m, command))
     ranked.sort(key=lambda c: (c[0], c[1]))
-    return [(m, command) for _, _, m, command in ranked]
+    return [(m, command, left) for left, _, m, command in ranked]
 
 
 def _checked(

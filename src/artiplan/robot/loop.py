@@ -29,7 +29,7 @@ from artiplan.model import Configuration, Grid
 from artiplan.plan import Plan
 from artiplan.robot.backend import Frame, RobotBackend, ShapeGoal
 from artiplan.robot.correction import Tolerance, correction
-from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal, RefusalKind
+from artiplan.robot.dispatch import Dispatch, Dispatcher, Manipulation, Refusal, RefusalKind
 from artiplan.robot.events import (
     ActionEvent,
     BlockedEvent,
@@ -92,7 +92,12 @@ class RobotLoop:
         self.blocked_on: Configuration | None = None  # the belief last blocked on
         self.blocked_why = BLOCKED  # and why
         self.tolerance = Tolerance(config.tolerance_deg)
+        # A shape goal is judged by its own threshold; a pose is aimed at inside the
+        # tolerance, so that the perception's error never decides it at the edge.
+        margin = 0.0 if self.shape is not None else config.aim_margin_deg
+        self.aim = self.tolerance.aim(margin)
         self.corrections = 0
+        self.last_correction: Manipulation | None = None  # the correction just made
         self.slides = 0
         self.slid_at = -1  # the action count when the object was last slid
         self.percept: Percept
@@ -231,6 +236,7 @@ class RobotLoop:
             self.blocked_on = kb.belief
             return self._replan(kb, reason, around=bool(new))
         event = self._act(kb, selection.chosen, selection.refusals)
+        self.last_correction = None
         if kb.deviations():  # the monitor, as a query over the ontology
             return self._replan(kb, event.mismatch())
         planned.pop(selection.chosen.index)
@@ -275,25 +281,31 @@ class RobotLoop:
         return planned
 
     def _correct(self, kb: KnowledgeBase) -> list[Rotation] | Ending:
-        """At the goal's bin but not within the tolerance: turn the first link outside it
-        by the measured residual; replan if that leaves the bin."""
+        """At the goal's bin but not within the aim: turn a link outside it by the measured
+        residual about one of its own joints; when none can be made, slide the object in
+        first, then try the joints farther out; replan if that leaves the bin."""
         if self.corrections >= self.config.max_corrections:
             limit = self.config.max_corrections
             return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal "
                           f"after {limit} corrections")
         target = None if self.shape is None else self.shape.target_degrees()
+        estimate = self.percept.estimate
         chosen = correction(
-            self.dispatcher, self.percept.estimate, kb.goal, self.tolerance, self.arms,
-            target=target,
+            self.dispatcher, estimate, kb.goal, self.aim, self.arms, target=target, far=False
         )
-        if chosen is None:
+        if chosen is None and self._may_slide(None):
             # Out of reach, most often: slide the object in and try again from there.
-            slid = self._slide(kb, []) if self._may_slide(None) else None
+            slid = self._slide(kb, [])
             if slid is not None:
                 return slid
+        if chosen is None:
+            chosen = correction(self.dispatcher, estimate, kb.goal, self.aim, self.arms,
+                                target=target, last=self.last_correction)
+        if chosen is None:
             return Ending(Stop.TOLERANCE, f"not within {self.tolerance.degrees:g}° of the goal, "
                           "and no correction can be made")
         self.corrections += 1
+        self.last_correction = chosen.manipulation
         self._act(kb, chosen, (), expected=kb.goal)
         return [] if kb.at_goal else self._replan(kb, "a correction left the goal's bin")
 
@@ -318,18 +330,21 @@ class RobotLoop:
                 planned = Ending(Stop.ACTION_LIMIT, f"action limit ({config.max_actions}) reached")
                 break
             planned = self._correct(kb) if kb.at_goal else self._step(kb, planned)
-        # At the goal, a replan that could not happen any more does not matter.
-        done = self._reached(kb, goal)
+        # At the goal, a replan that could not happen any more does not matter; nor, when
+        # no correction is left, being inside the tolerance but not inside the aim.
+        done = self._reached(kb, goal, aim=False)
         ending = planned if isinstance(planned, Ending) and not done else GOAL
         return self._result(kb, initial, goal, start, ending)
 
-    def _reached(self, kb: KnowledgeBase, goal: Configuration) -> bool:
+    def _reached(self, kb: KnowledgeBase, goal: Configuration, aim: bool = True) -> bool:
         """The goal as perceived: the shape seen within its threshold for a shape goal
         (the abstraction's bins then only guide the plan), else the belief at the goal
-        with every measured orientation within the tolerance."""
+        with every measured orientation within the aim (or, ``aim`` unset, the
+        tolerance)."""
         if self.shape is not None:
             return self.shape.shape_seen_reached()
-        return kb.at_goal and self.tolerance.met(self.percept.orientations, goal)
+        tolerance = self.aim if aim else self.tolerance
+        return kb.at_goal and tolerance.met(self.percept.orientations, goal)
 
     def _result(
         self,
@@ -341,7 +356,7 @@ class RobotLoop:
     ) -> RunResult:
         pose = self.backend.pose
         # Judged by angles, not bins: believed within the tolerance, and truly so.
-        believed = self._reached(kb, goal)
+        believed = self._reached(kb, goal, aim=False)
         success = believed and (
             self.shape.shape_truly_reached() if self.shape is not None
             else self.tolerance.met(pose.orientations, goal)
@@ -407,6 +422,7 @@ class RobotLoop:
             "max_replans": c.max_replans,
             "plan_around": c.plan_around,
             "tolerance_deg": c.tolerance_deg,
+            "aim_margin_deg": c.aim_margin_deg,
             "max_slides": c.max_slides,
         }
 

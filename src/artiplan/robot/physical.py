@@ -22,7 +22,7 @@ import numpy as np
 
 from artiplan.formulations import AngleFrame
 from artiplan.model import ArticulatedObject, Configuration
-from artiplan.perception.chain import ChainEstimate, ChainStructure, perceive_chain
+from artiplan.perception.chain import BAND_FLOOR, ChainEstimate, ChainStructure, perceive_chain
 from artiplan.physics.arm_model import Mount
 from artiplan.physics.arms import DEFAULT_ARM
 from artiplan.physics.camera import Cameras, ImageNoise, TagObservation
@@ -204,9 +204,9 @@ class PhysicalWorld:
     def _chain(self, camera: DepthCamera) -> ChainEstimate:
         """The chain in one depth frame; the belief (or, before the first look, the
         stated configuration) tells which end is ``l1``."""
-        shot = camera.frame(self.world.data)
         config = self.world.config
         structure = ChainStructure(self._obj.lengths, config.link_width, config.link_thickness)
+        shot = camera.look(self.world.data, BAND_FLOOR * structure.thickness)
         return perceive_chain(shot.depth, shot.intrinsics, shot.pose, structure,
                               self._track.prior())
 

@@ -41,6 +41,10 @@ class RunConfig:
     depth_noise: float = 1.0  # the depth sensor's noise model scaled (0: off)
     goal_line: tuple[Point, ...] = ()  # a rope's goal centreline (BackendSetup.goal_line)
     tolerance_deg: float = 10.0  # success: every link this close to its goal orientation
+    # The loop aims this far inside the tolerance: several times the perceptions' p95
+    # error (0.3–0.8°, docs/depth-perception.md), so a link measured inside the aim is
+    # truly inside the tolerance.
+    aim_margin_deg: float = 2.0
     max_corrections: int = 6  # correction primitives at the goal's bin before giving up
     max_slides: int = 5  # repositioning slides toward the arms (robot.reposition) per run
 
