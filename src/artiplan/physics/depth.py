@@ -98,30 +98,51 @@ class DepthNoise:
         depth: np.ndarray,
         sensor: DepthSensor,
         rng: np.random.Generator,
+        frames: int = 1,
     ) -> np.ndarray:
         """``depth`` (metres, height × width) as the sensor would report it: float32,
-        ``NaN`` where there is no return."""
+        ``NaN`` where there is no return; with ``frames`` > 1, that many frames of the
+        still scene (a fresh draw each), stacked."""
         clean = np.asarray(depth, dtype=np.float64)
         out_of_range = ~np.isfinite(clean) | (clean < sensor.min_range) | (clean > sensor.max_range)
         if self.scale == 0:
-            return np.asarray(np.where(out_of_range, np.nan, clean), dtype=np.float32)
+            ideal = np.asarray(np.where(out_of_range, np.nan, clean), dtype=np.float32)
+            return ideal if frames == 1 else np.stack([ideal] * frames)
+        # What depends on the scene only (the incidence, the depth steps), once.
         theta = incidence(image_points(clean, sensor.intrinsics))
-        theta = np.where(np.isfinite(theta), theta, 0.0)
+        scene = _Scene(clean, out_of_range, np.where(np.isfinite(theta), theta, 0.0),
+                       _depth_steps(clean, self.edge_step))
+        shots = [self._draw(scene, sensor, rng) for _ in range(frames)]
+        return shots[0] if frames == 1 else np.stack(shots)
+
+    def _draw(self, scene: _Scene, sensor: DepthSensor, rng: np.random.Generator) -> np.ndarray:
+        """One frame's noise drawn on ``scene``."""
+        clean = scene.clean
         h, w = clean.shape
         # Lateral: read the (clean) depth of a displaced pixel.
-        sigma_l = self.scale * self.lateral_sigma(theta)
+        sigma_l = self.scale * self.lateral_sigma(scene.theta)
         rows = np.arange(h)[:, None] + np.rint(rng.normal(0.0, 1.0, (h, w)) * sigma_l)
         cols = np.arange(w)[None, :] + np.rint(rng.normal(0.0, 1.0, (h, w)) * sigma_l)
         rows = np.clip(rows, 0, h - 1).astype(int)
         cols = np.clip(cols, 0, w - 1).astype(int)
-        shifted, theta = clean[rows, cols], theta[rows, cols]
+        shifted, theta = clean[rows, cols], scene.theta[rows, cols]
         sigma_z = self.scale * self.axial_sigma(shifted, theta)
         noisy = shifted + rng.normal(0.0, 1.0, (h, w)) * sigma_z
-        dropped = out_of_range[rows, cols] | (theta > np.radians(self.grazing_deg))
-        edges = _depth_steps(clean, self.edge_step)[rows, cols]
+        dropped = scene.out_of_range[rows, cols] | (theta > np.radians(self.grazing_deg))
+        edges = scene.edges[rows, cols]
         dropped |= edges & (rng.random((h, w)) < min(1.0, self.scale * self.edge_dropout))
         noisy = np.rint(noisy / sensor.depth_unit) * sensor.depth_unit
         return np.asarray(np.where(dropped, np.nan, noisy), dtype=np.float32)
+
+
+@dataclass(frozen=True, slots=True)
+class _Scene:
+    """A clean depth image and what the noise model reads of it, drawn on frame by frame."""
+
+    clean: np.ndarray
+    out_of_range: np.ndarray
+    theta: np.ndarray  # incidence (radians), 0 where unknown
+    edges: np.ndarray  # next to a depth step
 
 
 def _depth_steps(depth: np.ndarray, step: float) -> np.ndarray:
@@ -181,23 +202,22 @@ class DepthCamera:
     def frame(self, data: Any, *, arms: bool = True, frames: int = 1) -> DepthFrame:
         """One frame as the sensor reports it (noise drawn from the camera's generator),
         or the temporal mean of ``frames`` of them (the scene is still while it looks)."""
-        clean = self.clean(data, arms=arms)
-        return self._averaged(data, [self._noisy(clean) for _ in range(frames)])
+        # The render of a still scene is the same every time: one render, a fresh noise
+        # draw per frame, as the sensor would give frame after frame.
+        shots = self.noise.apply(self.clean(data, arms=arms), self.sensor, self._rng, frames)
+        return self._averaged(data, [shots] if frames == 1 else list(shots))
 
     def look(self, data: Any, floor: float, *, arms: bool = True) -> DepthFrame:
         """What the perception takes: as many frames averaged as put the table's noise
         well below ``floor`` (metres above the table; :func:`artiplan.perception.temporal.
         frames_for`), σ from the noise model at the range the first frame reads."""
         clean = self.clean(data, arms=arms)
-        shots = [self._noisy(clean)]
-        frames = frames_for(self.sigma_at(float(np.nanmedian(shots[0]))), floor)
-        shots += [self._noisy(clean) for _ in range(frames - 1)]
-        return self._averaged(data, shots)
-
-    def _noisy(self, clean: np.ndarray) -> np.ndarray:
-        # The render of a still scene is the same every time: one render, a fresh noise
-        # draw per frame, as the sensor would give frame after frame.
-        return self.noise.apply(clean, self.sensor, self._rng)
+        first = self.noise.apply(clean, self.sensor, self._rng)
+        frames = frames_for(self.sigma_at(float(np.nanmedian(first))), floor)
+        if frames == 1:
+            return self._averaged(data, [first])
+        more = self.noise.apply(clean, self.sensor, self._rng, frames - 1)
+        return self._averaged(data, [first, *more.reshape(-1, *first.shape)])
 
     def _averaged(self, data: Any, shots: list[np.ndarray]) -> DepthFrame:
         return DepthFrame(temporal_mean(shots), self.sensor.intrinsics, camera_pose(data))

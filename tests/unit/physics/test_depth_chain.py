@@ -8,7 +8,13 @@ import numpy as np
 import pytest
 
 from artiplan.model import ArticulatedObject
-from artiplan.perception.chain import ChainPrior, ChainStructure, LinkStatus, perceive_chain
+from artiplan.perception.chain import (
+    BAND_FLOOR,
+    ChainPrior,
+    ChainStructure,
+    LinkStatus,
+    perceive_chain,
+)
 from artiplan.physics.depth import DepthCamera, DepthNoise
 from artiplan.physics.scene import JointCharacter
 from artiplan.physics.world import ChainPose, PhysicsWorld
@@ -65,3 +71,23 @@ def test_a_chain_of_twenty_short_links_is_perceived() -> None:
     errors = _errors(fit.orientations, truth)
     assert len(errors) == 20
     assert float(np.median(errors)) < 2.0 and max(errors) < 6.0
+
+
+def test_at_four_times_the_noise_the_averaged_look_still_perceives_the_chain() -> None:
+    # σz 14 mm at 1.5 m: one frame's table fills the band the links' points come from.
+    obj = ArticulatedObject.uniform(3, 0.4)
+    pose = ChainPose((-0.4, -0.2), (30.0, 120.0, 35.0))
+    world = PhysicsWorld(obj, JointCharacter.STIFF)
+    world.place(pose)
+    structure = ChainStructure(obj.lengths)
+    camera = DepthCamera(world.model, DepthNoise(4.0), np.random.default_rng(4))
+    try:
+        assert camera.sigma_at(1.5) == pytest.approx(4 * 0.0035, abs=2e-4)
+        frame = camera.look(world.data, BAND_FLOOR * structure.thickness)
+    finally:
+        camera.close()
+    prior = ChainPrior(None, (0.0, 90.0, 0.0))
+    fit = perceive_chain(frame.depth, frame.intrinsics, frame.pose, structure, prior)
+    assert fit.table_rms < 0.006  # 14 frames: 14 mm / √14 ≈ 3.7 mm
+    errors = _errors(fit.orientations, pose.orientations)
+    assert len(errors) == 3 and max(errors) < 1.5

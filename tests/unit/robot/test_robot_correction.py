@@ -9,7 +9,7 @@ from artiplan.formulations import Model, formulation
 from artiplan.model import Configuration, Grid, Side
 from artiplan.robot.backend import Faults
 from artiplan.robot.correction import CORRECT, Tolerance, correction
-from artiplan.robot.dispatch import Dispatcher, Kind, WorkspaceReach
+from artiplan.robot.dispatch import Dispatcher, Kind, Manipulation, WorkspaceReach
 from artiplan.robot.loop import RunConfig, Stop, run_loop
 from artiplan.robot.scene import Pose, Workspace, preset
 
@@ -59,14 +59,40 @@ def test_the_correction_turns_the_side_that_leaves_the_smaller_residuals() -> No
     assert (m.joint, m.side, m.turned, m.held) == (3, Side.UPSTREAM, 2, 3)
     assert chosen.command_deg == pytest.approx(-15.0)
     assert str(chosen.step) == "(correct-angle l2 j3 -15.0)"
-    # One arm cannot hold and turn: then the whole chain turns about j1, the table
-    # holding it, which leaves l3 15° off (a later correction's) but l2 at its goal.
+    # One arm cannot hold and turn; turning the whole chain about j1 (the table holding
+    # it) would leave l3 15° off instead of l2: no better, so not made.
+    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ("left",)) is None
+    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ()) is None
+
+
+def test_a_correction_farther_out_must_lower_the_worst_residual_and_not_undo_the_last() -> None:
+    goal, dispatcher = _three_loose(Model.BASIC)
+    # l1 8°, l2 15°, l3 12° over; one arm: only the whole chain about j1 can turn.
+    estimate = Pose((-0.5, -0.2), (8.0, 105.0, 102.0))
     alone = correction(dispatcher, estimate, goal, Tolerance(10.0), ("left",))
     assert alone is not None
     m = alone.manipulation
     assert (m.joint, m.side, m.turned, m.held) == (1, Side.DOWNSTREAM, 1, None)
-    assert str(alone.step) == "(correct-angle l1 j1 -15.0)"
-    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ()) is None
+    # l3's residual turned away leaves 4° on l1 and 3° on l2 (l2's would leave 7° on l1).
+    assert str(alone.step) == "(correct-angle l1 j1 -12.0)"
+    # Just turned the other way about j1: turning back is the oscillation, not a fix.
+    last = Manipulation(1, Side.DOWNSTREAM, 1, 1, None)
+    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ("left",), last=last) is None
+    # Only a link's own joints (far unset): nothing for one arm.
+    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ("left",), far=False) is None
+
+
+def test_the_loop_aims_inside_the_tolerance() -> None:
+    goal, dispatcher = _three_loose(Model.CONDITIONAL)
+    aim = Tolerance(10.0).aim(2.0)
+    assert aim.degrees == pytest.approx(8.0) and Tolerance(1.0).aim(2.0).degrees == 0.0
+    # l3 9° short: within the tolerance, but a 0.3° perception error from its edge.
+    estimate = Pose((-0.5, -0.2), (1.0, 92.0, 81.0))
+    assert Tolerance(10.0).met(estimate.orientations, goal)
+    assert correction(dispatcher, estimate, goal, Tolerance(10.0), ("left", "right")) is None
+    chosen = correction(dispatcher, estimate, goal, aim, ("left", "right"))
+    assert chosen is not None and chosen.command_deg == pytest.approx(9.0)
+    assert chosen.manipulation.turned == 3
 
 
 @pytest.mark.slow
