@@ -303,6 +303,7 @@ class WorldNode(make_base()):  # type: ignore[misc]
         """One frame of the depth camera. A frame asked for draws its noise as the
         in-process loop's look would (the backend's camera); one unasked, from its own
         generator, so that it does not change a run."""
+        from artiplan.perception.chain import BAND_FLOOR
         from artiplan.physics.depth import DepthCamera, DepthFrame, DepthNoise, camera_pose
 
         backend: Any = self.backend
@@ -312,7 +313,10 @@ class WorldNode(make_base()):  # type: ignore[misc]
                 backend.world.model, DepthNoise(self.settings.depth_noise), self._idle_pixels)
         camera = self._depth_camera
         if not unasked:
-            return camera.frame(data)
+            # The driver's temporal filter: as many still frames averaged as the in-process
+            # look takes (physics.depth.DepthCamera.look), the same draws.
+            floor = BAND_FLOOR * backend.world.config.link_thickness
+            return camera.look(data, floor)
         noisy = camera.noise.apply(camera.clean(data), camera.sensor, self._idle_pixels)
         return DepthFrame(noisy, camera.sensor.intrinsics, camera_pose(data))
 
