@@ -112,3 +112,4 @@ def test_the_loop_corrects_until_every_link_is_within_the_tolerance() -> None:
             assert result.stop is not Stop.GOAL_REACHED
     assert corrected >= 1
     assert result.trace["config"]["tolerance_deg"] == 10.0
+    assert result.trace["config"]["aim_margin_deg"] == 2.0

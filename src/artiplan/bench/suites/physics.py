@@ -55,6 +55,8 @@ class PhysicsOptions:
                                       parse=name_list)
     tasks: int = option(100, "tasks per preset for reach", parse=values.count)
     trials: int = option(20, "runs per preset and model for loop", parse=values.count)
+    models: tuple[str, ...] = option(("conditional", "basic"), "loop: models",
+                                     parse=name_list)
     first_seed: int = option(1, "seed of the first loop run (seeds first … first + trials − 1)",
                              parse=values.count)
     poses: int = option(20, "random poses for perception", parse=values.count)
@@ -183,17 +185,29 @@ def _angle_error(a: float, b: float) -> float:
     return min(d, 360.0 - d)
 
 
-def _loop_rows(  # noqa: PLR0917  (one call, in run)
-    preset: Preset, trials: int, first: int, perception: str, depth_noise: float, log: TextIO
+def _models(names: tuple[str, ...]) -> list[Any]:
+    """The loop's models by name (``--models basic,conditional``)."""
+    from artiplan.errors import InputError
+    from artiplan.formulations import Model
+
+    known = {m.value: m for m in Model}
+    unknown = [n for n in names if n not in known]
+    if unknown or not names:
+        raise InputError(f"--models: {', '.join(unknown) or 'none'} (known: {', '.join(known)})")
+    return [known[n] for n in names]
+
+
+def _loop_rows(
+    preset: Preset, options: PhysicsOptions, depth_noise: float, log: TextIO
 ) -> list[list[str]]:
     from artiplan.engines import registry
-    from artiplan.formulations import Model
     from artiplan.robot.backend import Faults, PerceptionMode
     from artiplan.robot.events import ActionEvent, BlockedEvent, PerceiveEvent
     from artiplan.robot.loop import RunConfig, run_loop
 
+    trials, first, perception = options.trials, options.first_seed, options.perception
     rows = []
-    for model in (Model.CONDITIONAL, Model.BASIC):
+    for model in _models(options.models):
         successes, matches, actions, around = 0, 0, 0, 0
         errors: list[float] = []
         simulated: list[float] = []
@@ -283,8 +297,7 @@ def run(options: PhysicsOptions, log: TextIO) -> str:
         for chosen in presets:
             log.write(f"loop: {chosen.name}\n")
             for scale in options.depth_noise if options.perception == "depth" else (1.0,):
-                rows += _loop_rows(chosen, options.trials, options.first_seed,
-                                   options.perception, scale, log)
+                rows += _loop_rows(chosen, options, scale, log)
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         seeds = f"seeds {options.first_seed}–{options.first_seed + options.trials - 1}"
         out += [f"## Loop (σ 0, slip 0.05 as `artiplan run`, exact planner, {seeds})", ""]
