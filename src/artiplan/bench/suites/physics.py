@@ -259,6 +259,8 @@ def _table(header: list[str], rows: list[list[str]]) -> list[str]:
 def run(options: PhysicsOptions, log: TextIO) -> str:
     """Run the chosen parts; returns the Markdown report."""
     from artiplan.errors import InputError
+
+    _models(options.models)  # refused before anything runs
     from artiplan.physics.arms import ARM_MODELS
     from artiplan.robot.scene import preset
 
