@@ -69,10 +69,15 @@ class ChainStructure:
 class ChainPrior:
     """What the robot believed before looking: where ``j1`` was (``None``: unknown) and
     each link's orientation in degrees (``None``: unknown). Used to tell the ends of a
-    symmetric chain apart, never to fill in what is not seen."""
+    symmetric chain apart and as a start of the fit, never to fill in what is not seen.
+    ``also`` are other poses (``j1``, every orientation) the chain may be in: where the
+    last look saw it, when the belief is where a step should have left it (a step that
+    was blocked or slipped leaves it nearer the last look); each is a start of the fit
+    too, and the points decide."""
 
     base: Point | None
     orientations: tuple[float | None, ...]
+    also: tuple[tuple[Point, tuple[float, ...]], ...] = ()
 
 
 class LinkStatus(enum.Enum):
@@ -161,11 +166,7 @@ def fit_chain(
     for tip, line in grid.ends():
         starts = [_beam(grid, structure, tip), _walk(line, structure)]
         fits += [_refine(grid, tree, structure, p) for p in starts if p is not None]
-    if prior is not None and prior.base is not None:
-        known = [o for o in prior.orientations if o is not None]
-        if len(known) == len(structure.lengths):
-            guess = np.array([*prior.base, *np.radians(known)])
-            fits.append(_refine(grid, tree, structure, guess))
+    fits += [_refine(grid, tree, structure, guess) for guess in _guesses(prior, structure)]
     scored = sorted(((_cost(grid, tree, structure, p), i, p) for i, p in enumerate(fits)))
     best, end = scored[0][2], EndChoice.SHAPE
     rival = _reversal(best, structure)
@@ -185,6 +186,19 @@ def fit_chain(
             best = min((best, rival), key=lambda p: _prior_distance(p, prior))
     links = _links(grid, tree, structure, best, min_confidence)
     return ChainEstimate((float(best[0]), float(best[1])), links, end, len(xy), table_rms)
+
+
+def _guesses(prior: ChainPrior | None, structure: ChainStructure) -> list[np.ndarray]:
+    """The prior's poses known in full (``j1`` and every orientation) as fit parameters."""
+    if prior is None:
+        return []
+    poses = [(prior.base, prior.orientations), *prior.also]
+    return [
+        np.array([*base, *np.radians(np.asarray(thetas, dtype=float))])
+        for base, thetas in poses
+        if base is not None and len(thetas) == len(structure.lengths)
+        and all(t is not None for t in thetas)
+    ]
 
 
 def _walk(line: np.ndarray, structure: ChainStructure) -> np.ndarray | None:

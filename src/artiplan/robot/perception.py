@@ -95,6 +95,8 @@ class ChainTrack:
     orientations: list[float | None]
     base: Point
     stated: tuple[float, ...] | None = None
+    # Where the last look saw the chain, kept while the prior is an expected pose.
+    last_seen: tuple[Point, tuple[float, ...]] | None = None
 
     def seen(self, thetas: Sequence[float | None]) -> list[float | None]:
         """``thetas`` (``None``: not seen) unwrapped against the last orientations, which
@@ -104,12 +106,16 @@ class ChainTrack:
         for i, theta in enumerate(out):
             if theta is not None:
                 self.orientations[i] = theta
+        self.last_seen = None
         return out
 
     def expect(self, pose: Pose) -> None:
         """Where a step (or a slide) should have left the chain: the next look's prior (a
         turn of the upstream side swings ``j1`` far, and the pose before it would tell a
         symmetric chain's ends apart the wrong way round)."""
+        known = tuple(t for t in self.orientations if t is not None)
+        if len(known) == len(self.orientations):
+            self.last_seen = (self.base, known)
         self.base, self.orientations = pose.base, list(pose.orientations)
 
     def prior(self) -> ChainPrior:
@@ -117,7 +123,8 @@ class ChainTrack:
         then the last orientations and base."""
         if all(theta is None for theta in self.orientations) and self.stated is not None:
             return ChainPrior(None, self.stated)
-        return ChainPrior(self.base, tuple(self.orientations))
+        also = () if self.last_seen is None else (self.last_seen,)
+        return ChainPrior(self.base, tuple(self.orientations), also)
 
 
 def in_frame(frame: AngleFrame, orientations: Sequence[float | None]) -> tuple[float | None, ...]:

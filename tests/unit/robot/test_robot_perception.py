@@ -11,9 +11,10 @@ import pytest
 from artiplan.errors import InputError
 from artiplan.formulations import AngleFrame, Model, formulation
 from artiplan.model import Configuration, Grid
+from artiplan.perception.chain import ChainPrior
 from artiplan.robot.backend import BackendSetup
 from artiplan.robot.kinematic import SimulatedTags
-from artiplan.robot.perception import Look, Perception
+from artiplan.robot.perception import ChainTrack, Look, Perception
 from artiplan.robot.scene import Pose, angle_error, preset
 
 SIGMA = 3.0
@@ -110,3 +111,17 @@ def test_a_bend_spread_along_a_rope_is_binned_by_orientation() -> None:
     assert by_joint.configuration.degrees() == (0,) * 10
     assert by_link.configuration.degrees() == (0,) * 4 + (15,) * 6
     assert by_link.orientations == pytest.approx(pose.orientations)
+
+
+def test_the_depth_prior_after_a_step_is_the_expected_pose_and_the_last_look() -> None:
+    track = ChainTrack([None, None, None], (0.0, 0.0), stated=(0.0, 90.0, 0.0))
+    assert track.prior() == ChainPrior(None, (0.0, 90.0, 0.0))  # before the first look
+    track.seen([1.0, 91.0, 359.0])
+    track.base = (0.1, 0.2)
+    track.expect(Pose((0.1, 0.2), (1.0, 1.0, 269.0)))  # the step turned l2, l3 by −90°
+    prior = track.prior()
+    assert prior.base == (0.1, 0.2) and prior.orientations == (1.0, 1.0, 269.0)
+    # A blocked or slipped step leaves the chain nearer where the last look saw it.
+    assert prior.also == (((0.1, 0.2), (1.0, 91.0, 359.0)),)
+    track.seen([2.0, 2.0, 270.0])
+    assert track.prior().also == ()  # seen again: the look is the prior
