@@ -26,8 +26,8 @@ from artiplan.errors import InternalError
 from artiplan.formulations import Rotation, formulation
 from artiplan.instances import Instance
 from artiplan.model import Configuration, Grid
-from artiplan.plan import Plan
-from artiplan.robot.backend import Frame, RobotBackend, ShapeGoal
+from artiplan.plan import Plan, PlanStep
+from artiplan.robot.backend import Frame, Outcome, RobotBackend, ShapeGoal
 from artiplan.robot.correction import Tolerance, correction
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Manipulation, Refusal, RefusalKind
 from artiplan.robot.events import (
@@ -235,12 +235,30 @@ class RobotLoop:
                 return Ending(Stop.BLOCKED, reason)
             self.blocked_on = kb.belief
             return self._replan(kb, reason, around=bool(new))
+        before = kb.belief
         event = self._act(kb, selection.chosen, selection.refusals)
         self.last_correction = None
+        if event.execution.outcome is Outcome.BLOCKED and kb.belief == before:
+            jammed = self._jammed(kb, selection.chosen.step)
+            if jammed is not None:
+                return jammed
         if kb.deviations():  # the monitor, as a query over the ontology
             return self._replan(kb, event.mismatch())
         planned.pop(selection.chosen.index)
         return planned
+
+    def _jammed(self, kb: KnowledgeBase, step: PlanStep) -> list[Rotation] | Ending | None:
+        """The links jammed where the motion check (on the estimate) saw room, and the pose
+        holds: the step is refused in this pose, as the check would have refused it, and
+        the plan goes around it (``None``: nothing new to plan around). Without this the
+        planner sends the same step from the same pose until the replans run out."""
+        if not self.config.plan_around or len(self.arms) < 2:
+            return None
+        new = kb.exclude(self.formulation.same_manipulation(self.obj, step))
+        if not new:
+            return None
+        why = f"{step} jammed (links touched); {len(new)} steps excluded, planning around them"
+        return self._replan(kb, why, around=True)
 
     def _may_slide(self, refusals: tuple[Refusal, ...] | None) -> bool:
         """Whether to try the repositioning primitive: a step was out of reach or would
