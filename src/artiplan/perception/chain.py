@@ -42,6 +42,9 @@ _ANGLES = np.radians(np.arange(0.0, 360.0, 2.0))
 _ALONG = np.stack([np.cos(_ANGLES), np.sin(_ANGLES)], axis=1)  # each angle's direction
 _ACROSS = np.stack([-_ALONG[:, 1], _ALONG[:, 0]], axis=1)
 _BEAM = 10
+#: The object's points start this fraction of the links' thickness above the table:
+#: the links' tops, hardly their sides.
+BAND_FLOOR = 0.75
 _PER_PARENT = 3
 
 
@@ -66,10 +69,15 @@ class ChainStructure:
 class ChainPrior:
     """What the robot believed before looking: where ``j1`` was (``None``: unknown) and
     each link's orientation in degrees (``None``: unknown). Used to tell the ends of a
-    symmetric chain apart, never to fill in what is not seen."""
+    symmetric chain apart and as a start of the fit, never to fill in what is not seen.
+    ``also`` are other poses (``j1``, every orientation) the chain may be in: where the
+    last look saw it, when the belief is where a step should have left it (a step that
+    was blocked or slipped leaves it nearer the last look); each is a start of the fit
+    too, and the points decide."""
 
     base: Point | None
     orientations: tuple[float | None, ...]
+    also: tuple[tuple[Point, tuple[float, ...]], ...] = ()
 
 
 class LinkStatus(enum.Enum):
@@ -132,8 +140,7 @@ def perceive_chain(
     fit = fit_plane(table, np.random.default_rng(0))
     plane = fit.plane.facing(np.array([0.0, 0.0, 1.0]))
     height = plane.height(table)
-    # Above three quarters of the thickness: the links' tops, hardly their sides.
-    band = (height > 0.75 * structure.thickness) & (height < 2.0 * structure.thickness)
+    band = (height > BAND_FLOOR * structure.thickness) & (height < 2.0 * structure.thickness)
     # On the plane: the table frame's x and y, the plane's own tilt neglected (≪ 1°).
     xy = table[band][:, :2]
     return fit_chain(xy, structure, prior, min_confidence=min_confidence, table_rms=fit.rms)
@@ -159,11 +166,7 @@ def fit_chain(
     for tip, line in grid.ends():
         starts = [_beam(grid, structure, tip), _walk(line, structure)]
         fits += [_refine(grid, tree, structure, p) for p in starts if p is not None]
-    if prior is not None and prior.base is not None:
-        known = [o for o in prior.orientations if o is not None]
-        if len(known) == len(structure.lengths):
-            guess = np.array([*prior.base, *np.radians(known)])
-            fits.append(_refine(grid, tree, structure, guess))
+    fits += [_refine(grid, tree, structure, guess) for guess in _guesses(prior, structure)]
     scored = sorted(((_cost(grid, tree, structure, p), i, p) for i, p in enumerate(fits)))
     best, end = scored[0][2], EndChoice.SHAPE
     rival = _reversal(best, structure)
@@ -183,6 +186,19 @@ def fit_chain(
             best = min((best, rival), key=lambda p: _prior_distance(p, prior))
     links = _links(grid, tree, structure, best, min_confidence)
     return ChainEstimate((float(best[0]), float(best[1])), links, end, len(xy), table_rms)
+
+
+def _guesses(prior: ChainPrior | None, structure: ChainStructure) -> list[np.ndarray]:
+    """The prior's poses known in full (``j1`` and every orientation) as fit parameters."""
+    if prior is None:
+        return []
+    poses = [(prior.base, prior.orientations), *prior.also]
+    return [
+        np.array([*base, *np.radians(np.asarray(thetas, dtype=float))])
+        for base, thetas in poses
+        if base is not None and len(thetas) == len(structure.lengths)
+        and all(t is not None for t in thetas)
+    ]
 
 
 def _walk(line: np.ndarray, structure: ChainStructure) -> np.ndarray | None:
