@@ -13,6 +13,7 @@ chain into contact with itself (README, "Robot loop").
 from __future__ import annotations
 
 import enum
+import math
 from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 
@@ -125,8 +126,12 @@ def choose_arms(
     return options[0][1] if options else None
 
 
-def primitives(rotation: Manipulation, arms: ArmChoice, step_deg: int) -> list[Primitive]:
-    """The primitive sequence of one rotation: hold, grasp, rotate ±δ, release both."""
+def primitives(
+    rotation: Manipulation, arms: ArmChoice, step_deg: int, command: float | None = None
+) -> list[Primitive]:
+    """The primitive sequence of one rotation: hold, grasp, rotate ±δ (or by ``command``
+    degrees, a shape goal's merged sweep), release both."""
+    turn = float(rotation.direction * step_deg) if command is None else round(command, 2)
     sequence = []
     if rotation.held is not None and arms.hold is not None:
         sequence.append(Primitive(Kind.HOLD, arms.hold, rotation.held))
@@ -137,7 +142,7 @@ def primitives(rotation: Manipulation, arms: ArmChoice, step_deg: int) -> list[P
             arms.turn,
             rotation.turned,
             rotation.joint,
-            float(rotation.direction * step_deg),
+            turn,
         ),
         Primitive(Kind.RELEASE, arms.turn, rotation.turned),
     ]
@@ -202,7 +207,9 @@ class Refusal:
 @dataclass(frozen=True, slots=True)
 class Dispatch:
     """The rotation sent: its place in the queue, ground step, manipulation, arms, the
-    rotation commanded (degrees, from the estimate to the target) and the primitives."""
+    rotation commanded (degrees, from the estimate to the target) and the primitives;
+    ``merged`` are the further queue entries the same sweep performs (a shape goal's
+    steps of one joint, :data:`MAX_SWEEP_DEG`), as (index, ground step) in order."""
 
     index: int
     step: PlanStep
@@ -210,6 +217,22 @@ class Dispatch:
     arms: ArmChoice
     command_deg: float
     primitives: tuple[Primitive, ...]
+    merged: tuple[tuple[int, PlanStep], ...] = ()
+
+    @property
+    def steps(self) -> tuple[PlanStep, ...]:
+        """Every ground step this dispatch performs, in order."""
+        return (self.step, *(step for _, step in self.merged))
+
+    @property
+    def indices(self) -> tuple[int, ...]:
+        """The queue entries it performs."""
+        return (self.index, *(index for index, _ in self.merged))
+
+
+#: The longest sweep a shape goal's merged steps make at once (degrees): a larger turn is
+#: made in two sweeps, the cable seen again between them.
+MAX_SWEEP_DEG = 60.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -230,6 +253,13 @@ class Dispatcher:
     The first in plan order whose motion, swept on the robot's estimate, keeps the chain
     free of self-contact (and on the table, when its half-sizes ``table`` are given) and
     whose grasp points an arm pair reaches is sent.
+
+    With a shape goal's ``target`` (each link's goal orientation, absolute degrees,
+    :class:`~artiplan.robot.backend.ShapeGoal`), a rotation and the queue's further
+    rotations of the same joint, side and direction are one sweep aimed at the turned
+    link's target orientation (:meth:`toward_shape`): a flexible object's links are placed
+    one sweep each, not one δ at a time (each sweep disturbs the rest of a rope), and at
+    the shape's own orientation rather than the middle of its bin.
     """
 
     formulation: Formulation
@@ -237,6 +267,7 @@ class Dispatcher:
     grid: Grid
     reach: Reach
     table: Point | None = None
+    target: tuple[float, ...] | None = None
 
     def command(self, m: Manipulation, belief: Configuration, readings: Sequence[float]) -> float:
         """The rotation (degrees) that brings the value ``m`` changes (the turned link's
@@ -274,23 +305,72 @@ class Dispatcher:
                 continue
             m = Manipulation.of(self.formulation.physical_rotation(self.obj, step))
             command = self.command(m, belief, readings)
-            motion = _motion(self.obj, estimate, m, command)
-            contact = sweep_contact(self.obj, motion, command)
-            if contact is not None:
-                refusals.append(Refusal(step, RefusalKind.SELF_CONTACT, contact))
-                continue
-            if self.table is not None:
-                link = sweep_off_table(self.obj, motion, command, self.table)
-                if link is not None:
-                    refusals.append(Refusal(step, RefusalKind.OFF_TABLE, link=link))
+            options: list[tuple[float, tuple[tuple[int, PlanStep], ...]]] = [(command, ())]
+            if self.target is not None:
+                # The merged sweep first; one δ when it cannot be made.
+                options.insert(0, self.toward_shape(queue, index, belief, estimate, command))
+            refusal: Refusal | None = None
+            for turn, merged in dict(options).items():
+                refusal = self._refusal(step, m, estimate, turn)
+                arms = None if refusal else self.reach(m, estimate, available, turn)
+                if arms is None:
+                    refusal = refusal or Refusal(step, RefusalKind.NO_ARM_PAIR)
                     continue
-            arms = self.reach(m, estimate, available, command)
-            if arms is None:
-                refusals.append(Refusal(step, RefusalKind.NO_ARM_PAIR))
-                continue
-            sequence = tuple(primitives(m, arms, self.grid.step))
-            return Selection(Dispatch(index, step, m, arms, command, sequence), tuple(refusals))
+                sweep = None if self.target is None else turn  # else the nominal ±δ
+                sequence = tuple(primitives(m, arms, self.grid.step, sweep))
+                chosen = Dispatch(index, step, m, arms, turn, sequence, merged)
+                return Selection(chosen, tuple(refusals))
+            if refusal is not None:
+                refusals.append(refusal)
         return Selection(None, tuple(refusals))
+
+    def _refusal(self, step: PlanStep, m: Manipulation, estimate: Pose, command: float
+                 ) -> Refusal | None:
+        """Why the sweep of ``m`` by ``command`` on the estimate cannot go: self-contact
+        or leaving the table (``None``: neither)."""
+        motion = _motion(self.obj, estimate, m, command)
+        contact = sweep_contact(self.obj, motion, command)
+        if contact is not None:
+            return Refusal(step, RefusalKind.SELF_CONTACT, contact)
+        if self.table is not None:
+            link = sweep_off_table(self.obj, motion, command, self.table)
+            if link is not None:
+                return Refusal(step, RefusalKind.OFF_TABLE, link=link)
+        return None
+
+    def toward_shape(
+        self,
+        queue: Sequence[Rotation],
+        index: int,
+        belief: Configuration,
+        estimate: Pose,
+        command: float,
+    ) -> tuple[float, tuple[tuple[int, PlanStep], ...]]:
+        """The sweep of ``queue[index]`` aimed at its turned link's target orientation:
+        the turn (degrees) and the further queue entries (same joint, side and direction)
+        it performs. At most as far as those steps go (plus δ/2: the target lies anywhere
+        in its bin) and :data:`MAX_SWEEP_DEG`; the single step's ``command`` when the
+        target lies the other way."""
+        if self.target is None:
+            return command, ()
+        rotation = queue[index]
+        turned = rotation.turned - 1
+        residual = (self.target[turned] - estimate.orientations[turned] + 180.0) % 360.0 - 180.0
+        if residual * command <= 0:
+            return command, ()
+        same = [i for i in range(index + 1, len(queue)) if queue[i] == rotation]
+        delta = self.grid.step
+        limit = min((len(same) + 1) * delta + delta / 2, MAX_SWEEP_DEG)
+        turn = math.copysign(min(abs(residual), limit), residual)
+        count = max(1, min(len(same) + 1, round(abs(turn) / delta)))
+        merged: list[tuple[int, PlanStep]] = []
+        here = self.formulation.successor(self.obj, belief, self.formulation.encode_step(
+            self.obj, belief, rotation))
+        for i in same[: count - 1]:
+            step = self.formulation.encode_step(self.obj, here, rotation)
+            merged.append((i, step))
+            here = self.formulation.successor(self.obj, here, step)
+        return turn, tuple(merged)
 
 
 def _motion(

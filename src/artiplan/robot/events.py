@@ -132,6 +132,8 @@ class ActionEvent:
             "event": "action",
             "number": self.number,
             "step": str(self.dispatch.step),
+            **({"merged": [str(s) for s in self.dispatch.steps[1:]]} if self.dispatch.merged
+               else {}),
             "manipulation": str(self.dispatch.manipulation),
             "arms": {"turn": arms.turn, "hold": arms.hold},
             "refused_first": [r.to_dict() for r in self.refused_first],

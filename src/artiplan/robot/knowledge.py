@@ -177,12 +177,13 @@ class KnowledgeBase:
             self.scene.record_plan(instance.name, result.plan.steps)
         return instance, replace(result, log_path=None)
 
-    def expected(self, step: PlanStep) -> Configuration:
-        """The configuration ``step`` should produce from the belief (PDDL semantics),
-        recorded in the ontology as the manipulation's expected effect.
+    def expected(self, step: PlanStep, *more: PlanStep) -> Configuration:
+        """The configuration ``step`` (and then each of ``more``: one sweep doing several
+        steps) should produce from the belief (PDDL semantics), recorded in the ontology
+        as the manipulation's expected effect.
 
-        The validator's simulator applies the step to the belief's PDDL state (raising if
-        it is not applicable); for the exact variant this must agree with the physical
+        The validator's simulator applies the steps to the belief's PDDL state (raising if
+        one is not applicable); for the exact variant this must agree with the physical
         rotation.
         """
         belief = self.belief
@@ -197,9 +198,11 @@ class KnowledgeBase:
                 parse_domain(made.domain_text(), "<kb domain>"),
                 parse_problem(made.problem_text(instance), "<kb problem>"),
             )
-        atoms = self._simulator.successor(made.initial_atoms(instance), step)
+        atoms, physical = made.initial_atoms(instance), belief
+        for each in (step, *more):
+            atoms = self._simulator.successor(atoms, each)
+            physical = made.successor(self.obj, physical, each)
         expected = made.decode_state(self.obj, self.grid, atoms)
-        physical = made.successor(self.obj, belief, step)
         if self.variant is Variant.EXACT and expected != physical:
             raise InternalError(
                 f"{step}: PDDL effect {expected.degrees()} differs from the physical "

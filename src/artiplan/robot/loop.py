@@ -181,7 +181,7 @@ class RobotLoop:
     ) -> ActionEvent:
         """Execute one step (a correction has its ``expected`` state given), perceive, and
         compare with the expected state."""
-        expected = kb.expected(chosen.step) if expected is None else expected
+        expected = kb.expected(*chosen.steps) if expected is None else expected
         self.actions += 1
         execution = self.backend.execute(
             chosen.manipulation,
@@ -233,7 +233,8 @@ class RobotLoop:
         event = self._act(kb, selection.chosen, selection.refusals)
         if kb.deviations():  # the monitor, as a query over the ontology
             return self._replan(kb, event.mismatch())
-        planned.pop(selection.chosen.index)
+        for index in sorted(selection.chosen.indices, reverse=True):
+            planned.pop(index)
         return planned
 
     def _may_slide(self, refusals: tuple[Refusal, ...] | None) -> bool:
@@ -303,6 +304,8 @@ class RobotLoop:
         initial, goal = lying_task(self.obj, self.grid, self.rng)
         initial, goal = config.initial or initial, config.goal or goal
         self.backend.reset(initial, goal)
+        if self.shape is not None:  # the shape's own orientations, known once it is laid
+            self.dispatcher = replace(self.dispatcher, target=self.shape.target_degrees())
         start = self.backend.pose
         if config.record_frames:
             self.frames.append(self.backend.snapshot("initial configuration"))

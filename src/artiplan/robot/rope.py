@@ -60,11 +60,15 @@ from artiplan.robot.physical import OUTCOMES
 from artiplan.robot.scene import Point, Pose
 
 #: Where the turning hand takes the cable, as shares of the turning side from the pin,
-#: tried in order: at its free end (4 cm in) the whole side turns about the pin as one
-#: piece (measured: every link within 4° of a 30° turn); a hand part-way along drags
-#: the cable beyond it the other way (the links past a hand half-way along turned −31°),
-#: so half-way is only the fallback when the end's arc is out of reach.
-LEVER_SHARES = (1.0, 0.5)
+#: tried in order. First the shortest lever (0: the turned link's far end, at least
+#: :data:`TURN_REACH` from the pin): the shape is laid from the first end one link a
+#: sweep (the loop merges a joint's steps into one sweep aimed at the link's goal
+#: orientation), so the link between the two hands is placed as a rigid piece while the
+#: links already placed stay behind the pin; the rest of the cable is only towed, and
+#: is placed by the sweeps after. A hand at the free end (1.0) turns the whole side about
+#: the pin, but only roughly once it is long and bent (measured: a +15° turn of j2 swept
+#: from the end turned links 2-9 by 10-19°); half-way (0.5) is the last resort.
+LEVER_SHARES = (0.0, 1.0, 0.5)
 #: How far in from a free end the hand takes the cable (metres): the depth camera finds
 #: an end to a centimetre or two, and fingers past the end close on air.
 END_INSET = 0.04

@@ -2,10 +2,12 @@
 
 from __future__ import annotations
 
-from artiplan.formulations import Encoding, Model, Variant, formulation
+from artiplan.formulations import Encoding, Model, Rotation, Variant, formulation
 from artiplan.model import ArticulatedObject, Configuration, Grid, Side
 from artiplan.plan import PlanStep
 from artiplan.robot.dispatch import (
+    MAX_SWEEP_DEG,
+    Dispatch,
     Dispatcher,
     Kind,
     WorkspaceReach,
@@ -104,3 +106,42 @@ def test_a_reorder_neither_sends_a_step_refused_here_nor_walks_back_into_a_refus
     # ... unless the second leads into a pose where something was refused: nothing goes.
     elsewhere = made.successor(OBJ, belief, plan[1])
     assert chosen({**here, (plan[0], elsewhere): None}) is None
+
+
+def _shape_dispatch(target: tuple[float, ...], steps: int) -> Dispatch | None:
+    """The dispatch of a queue of ``steps`` turns of j1 by +15° on a straight chain, for
+    a shape goal whose link orientations are ``target``."""
+    made, grid = formulation(Model.CONDITIONAL), Grid(15)
+    reach = WorkspaceReach(OBJ, Workspace(half_width=2.0))
+    dispatcher = Dispatcher(made, OBJ, grid, reach, target=target)
+    belief = Configuration((0, 0, 0, 0), grid)
+    queue = [Rotation(1, Side.DOWNSTREAM, 1)] * steps + [Rotation(3, Side.DOWNSTREAM, 1)]
+    readings = belief_readings(made.frame, belief)
+    estimate = Pose.of(OBJ, belief)
+    return dispatcher.select(queue, belief, readings, estimate, ["left", "right"]).chosen
+
+
+def test_a_shape_goal_sweeps_a_joint_s_planned_steps_at_once_to_the_target() -> None:
+    chosen = _shape_dispatch((40.0, 40.0, 40.0, 40.0), 3)
+    assert chosen is not None
+    # One sweep to the shape's own 40°, doing the plan's three steps of j1 (not j3's).
+    assert chosen.command_deg == 40.0
+    assert chosen.indices == (0, 1, 2)
+    assert [s.args[-2:] for s in chosen.steps] == [("d0", "d15"), ("d15", "d30"), ("d30", "d45")]
+    rotate = next(p for p in chosen.primitives if p.kind is Kind.ROTATE)
+    assert rotate.degrees == 40.0
+
+
+def test_a_merged_sweep_goes_no_farther_than_its_steps_nor_the_longest_sweep() -> None:
+    short = _shape_dispatch((90.0, 90.0, 90.0, 90.0), 2)
+    assert short is not None
+    assert (short.command_deg, len(short.steps)) == (37.5, 2)  # 2 × 15° + δ/2
+    long = _shape_dispatch((170.0,) * 4, 11)
+    assert long is not None
+    assert (long.command_deg, len(long.steps)) == (MAX_SWEEP_DEG, 4)
+
+
+def test_a_target_the_other_way_leaves_the_single_step() -> None:
+    chosen = _shape_dispatch((-10.0,) * 4, 3)
+    assert chosen is not None
+    assert (chosen.command_deg, chosen.merged) == (15.0, ())

@@ -64,6 +64,16 @@ def test_expected_effects_are_recorded_and_compared_by_query() -> None:
         ("l3", "d0", "d90")]
 
 
+def test_one_sweep_of_several_steps_expects_their_effects_in_turn() -> None:
+    kb = KnowledgeBase(OBJ, GRID, Model.CONDITIONAL, Configuration((2, 2, 2), GRID),
+                       Configuration((0, 0, 0), GRID))
+    first = PlanStep("increase-angle", ("l1", "l0", "j1", "d0", "d90"))
+    second = PlanStep("increase-angle", ("l1", "l0", "j1", "d90", "d180"))
+    assert kb.expected(first, second).degrees() == (180, 180, 180)
+    kb.belief = Configuration((2, 2, 1), GRID)  # l3 did not follow the second step
+    assert [d.link for d in kb.deviations()] == ["l3"]
+
+
 def test_the_knowledge_node_api_perceive_query_history_problem() -> None:
     from artiplan.ontology import LinkReading, PerceptionInput, Source
 
