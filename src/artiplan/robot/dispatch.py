@@ -233,6 +233,9 @@ class Dispatch:
 #: The longest sweep a shape goal's merged steps make at once (degrees): a larger turn is
 #: made in two sweeps, the cable seen again between them.
 MAX_SWEEP_DEG = 60.0
+#: How far inside the bin it leads to a shape goal's sweep leaves a link (degrees): a
+#: link left on the bin's edge reads either side of it.
+BIN_MARGIN_DEG = 3.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -348,9 +351,10 @@ class Dispatcher:
     ) -> tuple[float, tuple[tuple[int, PlanStep], ...]]:
         """The sweep of ``queue[index]`` aimed at its turned link's target orientation:
         the turn (degrees) and the further queue entries (same joint, side and direction)
-        it performs. At most as far as those steps go (plus δ/2: the target lies anywhere
-        in its bin) and :data:`MAX_SWEEP_DEG`; the single step's ``command`` when the
-        target lies the other way."""
+        it performs. At most :data:`MAX_SWEEP_DEG` and those steps; and at least
+        :data:`BIN_MARGIN_DEG` inside the bin the steps lead to, whatever the target: a
+        turn that left the link in its bin would be asked for again and again. The single
+        step's ``command`` when the target lies the other way."""
         if self.target is None:
             return command, ()
         rotation = queue[index]
@@ -360,9 +364,11 @@ class Dispatcher:
             return command, ()
         same = [i for i in range(index + 1, len(queue)) if queue[i] == rotation]
         delta = self.grid.step
-        limit = min((len(same) + 1) * delta + delta / 2, MAX_SWEEP_DEG)
-        turn = math.copysign(min(abs(residual), limit), residual)
-        count = max(1, min(len(same) + 1, round(abs(turn) / delta)))
+        turn = min(abs(residual), MAX_SWEEP_DEG, (len(same) + 1) * delta)
+        count = max(1, min(len(same) + 1, round((turn - abs(command)) / delta) + 1))
+        centre = abs(command) + (count - 1) * delta  # the centre of the bin reached
+        low, high = centre - delta / 2 + BIN_MARGIN_DEG, centre + delta / 2 - BIN_MARGIN_DEG
+        turn = math.copysign(min(max(turn, low), high), command)
         merged: list[tuple[int, PlanStep]] = []
         here = self.formulation.successor(self.obj, belief, self.formulation.encode_step(
             self.obj, belief, rotation))
@@ -371,6 +377,26 @@ class Dispatcher:
             merged.append((i, step))
             here = self.formulation.successor(self.obj, here, step)
         return turn, tuple(merged)
+
+
+def from_first_end(rotations: Sequence[Rotation], links: int) -> list[Rotation]:
+    """``rotations`` as downstream turns only, from the first joint on, with the same net
+    turn of every link: a shape goal's plan laid from the first end (:class:`Dispatcher`).
+
+    Each rotation adds ±δ to the links it turns (a suffix downstream, a prefix upstream),
+    so a plan's effect is each link's net turn; joint ``j_i`` then turns by the net turn
+    of ``l_i`` less that of ``l_{i-1}``. An upstream turn would sweep the links already
+    laid; a downstream turn sweeps only what is still to lay."""
+    net = [0] * (links + 1)  # net[i]: the net turn of l_i, in steps
+    for r in rotations:
+        turned = range(r.joint, links + 1) if r.side is Side.DOWNSTREAM else range(1, r.joint)
+        for i in turned:
+            net[i] += r.direction
+    out: list[Rotation] = []
+    for joint in range(1, links + 1):
+        change = net[joint] - net[joint - 1]
+        out += [Rotation(joint, Side.DOWNSTREAM, 1 if change > 0 else -1)] * abs(change)
+    return out
 
 
 def _motion(

@@ -29,7 +29,7 @@ from artiplan.model import Configuration, Grid
 from artiplan.plan import Plan
 from artiplan.robot.backend import Frame, RobotBackend, ShapeGoal
 from artiplan.robot.correction import Tolerance, correction
-from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal, RefusalKind
+from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal, RefusalKind, from_first_end
 from artiplan.robot.events import (
     ActionEvent,
     BlockedEvent,
@@ -135,9 +135,13 @@ class RobotLoop:
         rotations = [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
         if self.shape is not None:
             # A shape is laid from the first end: a turn sweeps the cable past its joint,
-            # which keeps its shape only roughly (friction bows it), so the links still
-            # straight are the ones to sweep. The rotations commute (each adds ±δ to the
-            # links it turns), and the dispatcher checks each on the belief of its turn.
+            # which keeps its shape only roughly (friction bows it), so only what is still
+            # to lay is swept: the plan's net turn of every link, as downstream turns from
+            # the first joint on (the rotations commute; the dispatcher checks each on
+            # the belief of its turn).
+            # Once steps are refused here, the plan that goes round them is kept as it is.
+            if not kb.excluded:
+                return from_first_end(rotations, self.obj.joints)
             rotations.sort(key=lambda r: r.joint)
         return rotations
 

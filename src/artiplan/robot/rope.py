@@ -60,15 +60,19 @@ from artiplan.robot.physical import OUTCOMES
 from artiplan.robot.scene import Point, Pose
 
 #: Where the turning hand takes the cable, as shares of the turning side from the pin,
-#: tried in order. First the shortest lever (0: the turned link's far end, at least
-#: :data:`TURN_REACH` from the pin): the shape is laid from the first end one link a
-#: sweep (the loop merges a joint's steps into one sweep aimed at the link's goal
-#: orientation), so the link between the two hands is placed as a rigid piece while the
-#: links already placed stay behind the pin; the rest of the cable is only towed, and
-#: is placed by the sweeps after. A hand at the free end (1.0) turns the whole side about
-#: the pin, but only roughly once it is long and bent (measured: a +15° turn of j2 swept
-#: from the end turned links 2-9 by 10-19°); half-way (0.5) is the last resort.
+#: tried in order. First a short lever (0: :data:`LAYING_LEVER` from the pin): the shape
+#: is laid from the first end one link a sweep (the loop merges a joint's steps into one
+#: sweep aimed at the link's goal orientation), so the link between the two hands is
+#: placed as a rigid piece while the links already placed stay behind the pin; the rest
+#: of the cable is only towed, and is placed by the sweeps after. A hand at the free end
+#: (1.0) turns the whole side about the pin, but only roughly once it is long and bent
+#: (measured: a +15° turn of j2 swept from the end turned links 2-9 by 10-19°); half-way
+#: (0.5) is the last resort.
 LEVER_SHARES = (0.0, 1.0, 0.5)
+#: The short lever (metres): hands 12 or 20 cm apart mostly meet at the wrists in a
+#: sweep of 30-60° (measured on the straight cable, k = 10, turns of j2…j8), 25 cm apart
+#: one arm pair or both could make every one of them.
+LAYING_LEVER = 0.25
 #: How far in from a free end the hand takes the cable (metres): the depth camera finds
 #: an end to a centimetre or two, and fingers past the end close on air.
 END_INSET = 0.04
@@ -230,7 +234,7 @@ class RopeBackend:
         along = (m.joint - 1) * link  # the pin's arc length from the first end
         pivot = at_arc(along)[0]
         side = self.cable.length - along if m.side is Side.DOWNSTREAM else along
-        reach = max(TURN_REACH, link, side * share)
+        reach = max(TURN_REACH, link, side * share if share else LAYING_LEVER)
         if m.side is Side.DOWNSTREAM:
             at = min(along + reach, self.cable.length - END_INSET)
         else:

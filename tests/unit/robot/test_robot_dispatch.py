@@ -12,6 +12,7 @@ from artiplan.robot.dispatch import (
     Kind,
     WorkspaceReach,
     choose_arms,
+    from_first_end,
     manipulation_of,
     primitives,
 )
@@ -124,24 +125,41 @@ def _shape_dispatch(target: tuple[float, ...], steps: int) -> Dispatch | None:
 def test_a_shape_goal_sweeps_a_joint_s_planned_steps_at_once_to_the_target() -> None:
     chosen = _shape_dispatch((40.0, 40.0, 40.0, 40.0), 3)
     assert chosen is not None
-    # One sweep to the shape's own 40°, doing the plan's three steps of j1 (not j3's).
-    assert chosen.command_deg == 40.0
+    # One sweep to the shape's own 40° (3° inside the bin of 45°), doing the plan's
+    # three steps of j1 (not j3's).
+    assert chosen.command_deg == 40.5
     assert chosen.indices == (0, 1, 2)
     assert [s.args[-2:] for s in chosen.steps] == [("d0", "d15"), ("d15", "d30"), ("d30", "d45")]
     rotate = next(p for p in chosen.primitives if p.kind is Kind.ROTATE)
-    assert rotate.degrees == 40.0
+    assert rotate.degrees == 40.5
 
 
 def test_a_merged_sweep_goes_no_farther_than_its_steps_nor_the_longest_sweep() -> None:
     short = _shape_dispatch((90.0, 90.0, 90.0, 90.0), 2)
     assert short is not None
-    assert (short.command_deg, len(short.steps)) == (37.5, 2)  # 2 × 15° + δ/2
+    assert (short.command_deg, len(short.steps)) == (30.0, 2)  # its two steps
     long = _shape_dispatch((170.0,) * 4, 11)
     assert long is not None
     assert (long.command_deg, len(long.steps)) == (MAX_SWEEP_DEG, 4)
+
+
+def test_a_target_near_the_link_still_takes_it_into_the_next_bin() -> None:
+    chosen = _shape_dispatch((1.0,) * 4, 3)
+    assert chosen is not None
+    assert (chosen.command_deg, chosen.merged) == (10.5, ())  # 3° past the edge at 7.5°
 
 
 def test_a_target_the_other_way_leaves_the_single_step() -> None:
     chosen = _shape_dispatch((-10.0,) * 4, 3)
     assert chosen is not None
     assert (chosen.command_deg, chosen.merged) == (15.0, ())
+
+
+def test_a_shape_plan_is_laid_from_the_first_end_with_the_same_net_turns() -> None:
+    up, down = Side.UPSTREAM, Side.DOWNSTREAM
+    # j3 down twice (l3, l4 +2), then l1, l2 back by one upstream of j3 (net l1, l2 −1).
+    plan = [Rotation(3, down, 1), Rotation(3, down, 1), Rotation(3, up, -1)]
+    assert from_first_end(plan, 4) == [
+        Rotation(1, down, -1), Rotation(3, down, 1), Rotation(3, down, 1), Rotation(3, down, 1)
+    ]
+    assert from_first_end([Rotation(2, down, 1), Rotation(2, down, -1)], 4) == []
