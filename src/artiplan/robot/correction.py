@@ -55,6 +55,27 @@ class Tolerance:
         )
 
 
+def at_shape(
+    configuration: Configuration,
+    orientations: Sequence[float],
+    target: Sequence[float],
+    goal: Configuration,
+    tolerance: Tolerance,
+) -> Configuration:
+    """``configuration`` with every link whose measured orientation is within the
+    tolerance of a shape goal's own ``target`` believed at its ``goal`` bin: the shape is
+    the goal and the bins only guide the plan, so a link laid on its target but across
+    its bin's edge (the S's l3: 68° against the bin of 75°) is not turned again and
+    again by the few degrees a rope does not follow."""
+    values = tuple(
+        want if angle_error(theta, aim) <= tolerance.degrees else have
+        for theta, aim, have, want in zip(
+            orientations, target, configuration.orientations, goal.orientations, strict=True
+        )
+    )
+    return Configuration(values, configuration.grid)
+
+
 #: Corrections tried before giving up (each is a reach check: in physics, motion plans).
 CORRECTION_TRIES = 4
 

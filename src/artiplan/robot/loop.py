@@ -28,7 +28,7 @@ from artiplan.instances import Instance
 from artiplan.model import Configuration, Grid
 from artiplan.plan import Plan
 from artiplan.robot.backend import Frame, RobotBackend, ShapeGoal
-from artiplan.robot.correction import Tolerance, correction
+from artiplan.robot.correction import Tolerance, at_shape, correction
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Refusal, RefusalKind, from_first_end
 from artiplan.robot.events import (
     ActionEvent,
@@ -96,6 +96,7 @@ class RobotLoop:
         self.slides = 0
         self.slid_at = -1  # the action count when the object was last slid
         self.percept: Percept
+        self.goal: Configuration
         self._fallback: Planner | None = None
 
     def _note(self, event: Event) -> None:
@@ -174,7 +175,13 @@ class RobotLoop:
     # -- acting ---------------------------------------------------------------------
     def _perceive(self, fallback: Configuration | None) -> Percept:
         readings = None if fallback is None else belief_readings(self.formulation.frame, fallback)
-        return self.perception.observe(self.backend.look, readings)
+        percept = self.perception.observe(self.backend.look, readings)
+        target = self.dispatcher.target
+        if target is None:
+            return percept
+        believed = at_shape(percept.configuration, percept.orientations, target, self.goal,
+                            self.tolerance)
+        return replace(percept, configuration=believed)
 
     def _act(
         self,
@@ -307,6 +314,7 @@ class RobotLoop:
         config = self.config
         initial, goal = lying_task(self.obj, self.grid, self.rng)
         initial, goal = config.initial or initial, config.goal or goal
+        self.goal = goal
         self.backend.reset(initial, goal)
         if self.shape is not None:  # the shape's own orientations, known once it is laid
             self.dispatcher = replace(self.dispatcher, target=self.shape.target_degrees())
