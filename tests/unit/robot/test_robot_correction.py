@@ -8,7 +8,7 @@ from artiplan.engines import registry
 from artiplan.formulations import Model, formulation
 from artiplan.model import Configuration, Grid, Side
 from artiplan.robot.backend import Faults
-from artiplan.robot.correction import CORRECT, Tolerance, correction
+from artiplan.robot.correction import CORRECT, Tolerance, at_shape, correction
 from artiplan.robot.dispatch import Dispatcher, Kind, WorkspaceReach
 from artiplan.robot.loop import RunConfig, Stop, run_loop
 from artiplan.robot.scene import Pose, Workspace, preset
@@ -24,6 +24,16 @@ def test_the_tolerance_is_judged_on_every_link_s_measured_orientation() -> None:
     # Inside the goal's grid bin (±45°), but 38° off: not at the goal any more.
     assert not tolerance.met((3.0, 95.0, 52.0), goal)
     assert tolerance.residuals((359.0, 95.0, 52.0), goal) == pytest.approx((-1.0, 5.0, -38.0))
+
+
+def test_a_link_on_its_shape_target_is_believed_at_its_goal_bin_across_a_bin_edge() -> None:
+    grid = Grid(15)
+    goal = Configuration.from_degrees((0, 75, 165), grid)
+    seen = Configuration.from_degrees((0, 60, 150), grid)  # l2 at 66°, l3 at 150°
+    target = (0.0, 68.0, 158.0)
+    believed = at_shape(seen, (1.0, 66.0, 150.0), target, goal, Tolerance(5.0))
+    # l2 is 2° off its target (its bin 60°, the goal's 75°): at the goal; l3 is 8° off.
+    assert believed.degrees() == (0, 75, 150)
 
 
 def _three_loose(model: Model) -> tuple[Configuration, Dispatcher]:
