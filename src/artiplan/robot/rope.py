@@ -117,7 +117,8 @@ class RopeBackend:
         self._raw: list[np.ndarray] = []
         hook = self._capture if setup.record_frames else None
         self.executor = Executor(self.world, on_frame=hook)
-        self._spots: dict[tuple[Manipulation, str, str], PhysicsManipulation] = {}
+        # The motion reach found for a manipulation and arm pair, and its lever's share.
+        self._spots: dict[tuple[Manipulation, str, str], tuple[PhysicsManipulation, float]] = {}
         self.goal_line: list[Point] = []
         self._first: Point = (0.0, 0.0)
         self.last_centreline: Centreline | None = None
@@ -287,7 +288,7 @@ class RopeBackend:
         for share, (turn, hold) in itertools.product(LEVER_SHARES, list(pairs)):
             m = self._physical(manipulation, estimate, command_deg, (turn, hold), share)
             if not isinstance(plan_motion(self.world, m), ManipulationResult):
-                self._spots[(manipulation, turn, hold)] = m
+                self._spots[(manipulation, turn, hold)] = (m, share)
                 return ArmChoice(turn, hold)
         return None
 
@@ -304,9 +305,9 @@ class RopeBackend:
         turn, hold = primitive_arms(primitives)
         if hold is None:  # the dispatcher's table-held l1: the rope still needs a pin
             hold = next(a for a in ("left", "right") if a != turn)
-        m = self._spots.pop((manipulation, turn, hold), None) or self._physical(
-            manipulation, estimate, command_deg, (turn, hold)
-        )
+        m, share = self._spots.pop((manipulation, turn, hold), (None, LEVER_SHARES[0]))
+        if m is None:
+            m = self._physical(manipulation, estimate, command_deg, (turn, hold), share)
         slip_at = 0.5 if action_number in self._setup.faults.forced_slips else None
         wall, before = time.perf_counter(), self.world.state()
         result = self.executor.execute(m, PhysicsFaults(slip_at))
@@ -316,7 +317,7 @@ class RopeBackend:
             # cable is now seen.
             regrasps += 1
             self.last_centreline = self.centreline()
-            m = self._physical(manipulation, estimate, command_deg, (turn, hold))
+            m = self._physical(manipulation, estimate, command_deg, (turn, hold), share)
             result = self.executor.execute(m, PhysicsFaults(slip_at))
         # No settling wait: the retreat (2.4 s after the hands open) is the settling.
         wall = time.perf_counter() - wall
