@@ -97,6 +97,7 @@ class RobotLoop:
         self.slid_at = -1  # the action count when the object was last slid
         self.percept: Percept
         self.goal: Configuration
+        self.forgot_at: Configuration | None = None  # the belief refusals were last forgotten at
         self._fallback: Planner | None = None
 
     def _note(self, event: Event) -> None:
@@ -119,6 +120,12 @@ class RobotLoop:
         instance, result = kb.plan(self.planner, self.config.limits)
         if result.status is Status.UNSUPPORTED and kb.excluded:
             instance, result = kb.plan(self.fallback, self.config.limits)
+            if result.status is Status.TIMEOUT and self._may_forget(kb):
+                # A rope's 24 bins a link are too many for the built-in A* once steps are
+                # excluded (it timed out on the S at 30 cm): the run's planner plans as if
+                # nothing were refused, and the dispatcher sends what can go of it.
+                kb.excluded.clear()
+                instance, result = kb.plan(self.planner, self.config.limits)
         event = PlanEvent(
             result.planner, result.status, instance.name, kb.belief, result.wall_seconds
         )
@@ -145,6 +152,14 @@ class RobotLoop:
                 return from_first_end(rotations, self.obj.joints)
             rotations.sort(key=lambda r: r.joint)
         return rotations
+
+    def _may_forget(self, kb: KnowledgeBase) -> bool:
+        """Whether a shape goal's refused steps may be forgotten when planning around them
+        fails: once per belief, so that forgetting cannot go round for ever."""
+        if self.shape is None or kb.belief == self.forgot_at:
+            return False
+        self.forgot_at = kb.belief
+        return True
 
     def _validate(self, instance: Instance, plan: Plan) -> bool:
         from artiplan.pddl.parser import parse_domain, parse_problem
