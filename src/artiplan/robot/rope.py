@@ -7,10 +7,11 @@ abstraction's orientations (:mod:`artiplan.perception.centreline`); a centreline
 not found (a crossing, too little seen) is a look with every reading missing, which the
 loop's perception treats as stale tags. A rotation of joint ``j_i`` is: one hand pins the
 cable at the joint point (turning in place with the sweep when the side it holds is long
-enough to stay, or at the first end), the other takes the turning side at its free end
-(half-way along when that arc is out of reach, :data:`LEVER_SHARES`) and sweeps it
-through the arc; both release and the cable settles. The turning side is the downstream
-one, or an upstream one of at most :data:`UPSTREAM_LONGEST`. Both hands' points are read
+enough to stay, or at the first end), the other takes the turning side
+:data:`LAYING_LEVER` from the pin (else at its free end, else half-way along,
+:data:`LEVER_SHARES`) and sweeps it through the arc; both release and the cable
+settles. The turning side is the downstream one, or an upstream one of at most
+:data:`UPSTREAM_LONGEST`. Both hands' points are read
 off the last centreline seen; a missed grasp is tried again from a new look. The backend
 is a :class:`~artiplan.robot.backend.ShapeGoal`: the loop stops when the seen shape error
 is below the success threshold. Every action's execution details carry the shape error
