@@ -28,8 +28,15 @@ from artiplan.instances import Instance
 from artiplan.model import Configuration, Grid
 from artiplan.plan import Plan, PlanStep
 from artiplan.robot.backend import Frame, Outcome, RobotBackend, ShapeGoal
-from artiplan.robot.correction import Tolerance, correction
-from artiplan.robot.dispatch import Dispatch, Dispatcher, Manipulation, Refusal, RefusalKind
+from artiplan.robot.correction import Tolerance, at_shape, correction
+from artiplan.robot.dispatch import (
+    Dispatch,
+    Dispatcher,
+    Manipulation,
+    Refusal,
+    RefusalKind,
+    from_first_end,
+)
 from artiplan.robot.events import (
     ActionEvent,
     BlockedEvent,
@@ -101,6 +108,8 @@ class RobotLoop:
         self.slides = 0
         self.slid_at = -1  # the action count when the object was last slid
         self.percept: Percept
+        self.goal: Configuration
+        self.forgot_at: Configuration | None = None  # the belief refusals were last forgotten at
         self._fallback: Planner | None = None
 
     def _note(self, event: Event) -> None:
@@ -123,6 +132,12 @@ class RobotLoop:
         instance, result = kb.plan(self.planner, self.config.limits)
         if result.status is Status.UNSUPPORTED and kb.excluded:
             instance, result = kb.plan(self.fallback, self.config.limits)
+            if result.status is Status.TIMEOUT and self._may_forget(kb):
+                # A rope's 24 bins a link are too many for the built-in A* once steps are
+                # excluded (it timed out on the S at 30 cm): the run's planner plans as if
+                # nothing were refused, and the dispatcher sends what can go of it.
+                kb.excluded.clear()
+                instance, result = kb.plan(self.planner, self.config.limits)
         event = PlanEvent(
             result.planner, result.status, instance.name, kb.belief, result.wall_seconds
         )
@@ -140,11 +155,23 @@ class RobotLoop:
         rotations = [self.formulation.physical_rotation(self.obj, step) for step in result.plan]
         if self.shape is not None:
             # A shape is laid from the first end: a turn sweeps the cable past its joint,
-            # which keeps its shape only roughly (friction bows it), so the links still
-            # straight are the ones to sweep. The rotations commute (each adds ±δ to the
-            # links it turns), and the dispatcher checks each on the belief of its turn.
+            # which keeps its shape only roughly (friction bows it), so only what is still
+            # to lay is swept: the plan's net turn of every link, as downstream turns from
+            # the first joint on (the rotations commute; the dispatcher checks each on
+            # the belief of its turn).
+            # Once steps are refused here, the plan that goes round them is kept as it is.
+            if not kb.excluded:
+                return from_first_end(rotations, self.obj.joints)
             rotations.sort(key=lambda r: r.joint)
         return rotations
+
+    def _may_forget(self, kb: KnowledgeBase) -> bool:
+        """Whether a shape goal's refused steps may be forgotten when planning around them
+        fails: once per belief, so that forgetting cannot go round for ever."""
+        if self.shape is None or kb.belief == self.forgot_at:
+            return False
+        self.forgot_at = kb.belief
+        return True
 
     def _validate(self, instance: Instance, plan: Plan) -> bool:
         from artiplan.pddl.parser import parse_domain, parse_problem
@@ -175,7 +202,13 @@ class RobotLoop:
     # -- acting ---------------------------------------------------------------------
     def _perceive(self, fallback: Configuration | None) -> Percept:
         readings = None if fallback is None else belief_readings(self.formulation.frame, fallback)
-        return self.perception.observe(self.backend.look, readings)
+        percept = self.perception.observe(self.backend.look, readings)
+        target = self.dispatcher.target
+        if target is None:
+            return percept
+        believed = at_shape(percept.configuration, percept.orientations, target, self.goal,
+                            self.tolerance)
+        return replace(percept, configuration=believed)
 
     def _act(
         self,
@@ -186,7 +219,7 @@ class RobotLoop:
     ) -> ActionEvent:
         """Execute one step (a correction has its ``expected`` state given), perceive, and
         compare with the expected state."""
-        expected = kb.expected(chosen.step) if expected is None else expected
+        expected = kb.expected(*chosen.steps) if expected is None else expected
         self.actions += 1
         execution = self.backend.execute(
             chosen.manipulation,
@@ -244,7 +277,8 @@ class RobotLoop:
                 return jammed
         if kb.deviations():  # the monitor, as a query over the ontology
             return self._replan(kb, event.mismatch())
-        planned.pop(selection.chosen.index)
+        for index in sorted(selection.chosen.indices, reverse=True):
+            planned.pop(index)
         return planned
 
     def _jammed(self, kb: KnowledgeBase, step: PlanStep) -> list[Rotation] | Ending | None:
@@ -332,7 +366,10 @@ class RobotLoop:
         config = self.config
         initial, goal = lying_task(self.obj, self.grid, self.rng)
         initial, goal = config.initial or initial, config.goal or goal
+        self.goal = goal
         self.backend.reset(initial, goal)
+        if self.shape is not None:  # the shape's own orientations, known once it is laid
+            self.dispatcher = replace(self.dispatcher, target=self.shape.target_degrees())
         start = self.backend.pose
         if config.record_frames:
             self.frames.append(self.backend.snapshot("initial configuration"))

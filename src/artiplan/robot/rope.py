@@ -7,10 +7,11 @@ abstraction's orientations (:mod:`artiplan.perception.centreline`); a centreline
 not found (a crossing, too little seen) is a look with every reading missing, which the
 loop's perception treats as stale tags. A rotation of joint ``j_i`` is: one hand pins the
 cable at the joint point (turning in place with the sweep when the side it holds is long
-enough to stay, or at the first end), the other takes the turning side at its free end
-(half-way along when that arc is out of reach, :data:`LEVER_SHARES`) and sweeps it
-through the arc; both release and the cable settles. The turning side is the downstream
-one, or an upstream one of at most :data:`UPSTREAM_LONGEST`. Both hands' points are read
+enough to stay, or at the first end), the other takes the turning side
+:data:`LAYING_LEVER` from the pin (else at its free end, else half-way along,
+:data:`LEVER_SHARES`) and sweeps it through the arc; both release and the cable
+settles. The turning side is the downstream one, or an upstream one of at most
+:data:`UPSTREAM_LONGEST`. Both hands' points are read
 off the last centreline seen; a missed grasp is tried again from a new look. The backend
 is a :class:`~artiplan.robot.backend.ShapeGoal`: the loop stops when the seen shape error
 is below the success threshold. Every action's execution details carry the shape error
@@ -60,11 +61,19 @@ from artiplan.robot.physical import OUTCOMES
 from artiplan.robot.scene import Point, Pose
 
 #: Where the turning hand takes the cable, as shares of the turning side from the pin,
-#: tried in order: at its free end (4 cm in) the whole side turns about the pin as one
-#: piece (measured: every link within 4° of a 30° turn); a hand part-way along drags
-#: the cable beyond it the other way (the links past a hand half-way along turned −31°),
-#: so half-way is only the fallback when the end's arc is out of reach.
-LEVER_SHARES = (1.0, 0.5)
+#: tried in order. First a short lever (0: :data:`LAYING_LEVER` from the pin): the shape
+#: is laid from the first end one link a sweep (the loop merges a joint's steps into one
+#: sweep aimed at the link's goal orientation), so the link between the two hands is
+#: placed as a rigid piece while the links already placed stay behind the pin; the rest
+#: of the cable is only towed, and is placed by the sweeps after. A hand at the free end
+#: (1.0) turns the whole side about the pin, but only roughly once it is long and bent
+#: (measured: a +15° turn of j2 swept from the end turned links 2-9 by 10-19°); half-way
+#: (0.5) is the last resort.
+LEVER_SHARES = (0.0, 1.0, 0.5)
+#: The short lever (metres): hands 12 or 20 cm apart mostly meet at the wrists in a
+#: sweep of 30-60° (measured on the straight cable, k = 10, turns of j2…j8), 25 cm apart
+#: one arm pair or both could make every one of them.
+LAYING_LEVER = 0.25
 #: How far in from a free end the hand takes the cable (metres): the depth camera finds
 #: an end to a centimetre or two, and fingers past the end close on air.
 END_INSET = 0.04
@@ -109,7 +118,8 @@ class RopeBackend:
         self._raw: list[np.ndarray] = []
         hook = self._capture if setup.record_frames else None
         self.executor = Executor(self.world, on_frame=hook)
-        self._spots: dict[tuple[Manipulation, str, str], PhysicsManipulation] = {}
+        # The motion reach found for a manipulation and arm pair, and its lever's share.
+        self._spots: dict[tuple[Manipulation, str, str], tuple[PhysicsManipulation, float]] = {}
         self.goal_line: list[Point] = []
         self._first: Point = (0.0, 0.0)
         self.last_centreline: Centreline | None = None
@@ -226,7 +236,7 @@ class RopeBackend:
         along = (m.joint - 1) * link  # the pin's arc length from the first end
         pivot = at_arc(along)[0]
         side = self.cable.length - along if m.side is Side.DOWNSTREAM else along
-        reach = max(TURN_REACH, link, side * share)
+        reach = max(TURN_REACH, link, side * share if share else LAYING_LEVER)
         if m.side is Side.DOWNSTREAM:
             at = min(along + reach, self.cable.length - END_INSET)
         else:
@@ -279,7 +289,7 @@ class RopeBackend:
         for share, (turn, hold) in itertools.product(LEVER_SHARES, list(pairs)):
             m = self._physical(manipulation, estimate, command_deg, (turn, hold), share)
             if not isinstance(plan_motion(self.world, m), ManipulationResult):
-                self._spots[(manipulation, turn, hold)] = m
+                self._spots[(manipulation, turn, hold)] = (m, share)
                 return ArmChoice(turn, hold)
         return None
 
@@ -296,9 +306,9 @@ class RopeBackend:
         turn, hold = primitive_arms(primitives)
         if hold is None:  # the dispatcher's table-held l1: the rope still needs a pin
             hold = next(a for a in ("left", "right") if a != turn)
-        m = self._spots.pop((manipulation, turn, hold), None) or self._physical(
-            manipulation, estimate, command_deg, (turn, hold)
-        )
+        m, share = self._spots.pop((manipulation, turn, hold), (None, LEVER_SHARES[0]))
+        if m is None:
+            m = self._physical(manipulation, estimate, command_deg, (turn, hold), share)
         slip_at = 0.5 if action_number in self._setup.faults.forced_slips else None
         wall, before = time.perf_counter(), self.world.state()
         result = self.executor.execute(m, PhysicsFaults(slip_at))
@@ -308,7 +318,7 @@ class RopeBackend:
             # cable is now seen.
             regrasps += 1
             self.last_centreline = self.centreline()
-            m = self._physical(manipulation, estimate, command_deg, (turn, hold))
+            m = self._physical(manipulation, estimate, command_deg, (turn, hold), share)
             result = self.executor.execute(m, PhysicsFaults(slip_at))
         # No settling wait: the retreat (2.4 s after the hands open) is the settling.
         wall = time.perf_counter() - wall
