@@ -26,11 +26,19 @@ _Arg = tuple[bool, int | str]
 
 @dataclass(slots=True)
 class _Step:
-    """Match one body atom; then check the filters whose variables are now all bound."""
+    """Match one body atom; then check the filters whose variables are now all bound.
+
+    ``key`` are the argument positions already fixed when the step runs (constants and
+    variables bound by earlier steps): the candidates are looked up by all of them at once
+    in an index of that pattern, so a join never scans facts that differ in a bound
+    argument. ``free`` are the (position, variable) pairs the step binds.
+    """
 
     predicate: str
     args: tuple[_Arg, ...]
     filters: tuple[tuple[str, tuple[_Arg, ...]], ...] = ()
+    key: tuple[int, ...] = ()
+    free: tuple[tuple[int, int], ...] = ()
 
 
 @dataclass(slots=True)
@@ -73,7 +81,6 @@ def _plan(rule: Rule, trigger: int) -> list[_Step]:
     """Join order when body atom ``trigger`` is the new fact: most-bound atom first."""
     bound = _vars_of(rule.body[trigger][1])
     remaining = [i for i in range(len(rule.body)) if i != trigger]
-    pending = list(rule.filters)
     order = [trigger]
     while remaining:
         best = max(
@@ -87,14 +94,21 @@ def _plan(rule: Rule, trigger: int) -> list[_Step]:
         remaining.remove(best)
         order.append(best)
         bound |= _vars_of(rule.body[best][1])
+    return _steps(rule, order, set())
+
+
+def _steps(rule: Rule, order: list[int], bound: set[int]) -> list[_Step]:
+    """The steps joining ``rule``'s body atoms in ``order``, ``bound`` fixed beforehand."""
     steps: list[_Step] = []
-    bound = set()
+    pending = list(rule.filters)
     for i in order:
         pred, args = rule.body[i]
+        key = tuple(p for p, (is_var, v) in enumerate(args) if not is_var or int(v) in bound)
+        free = tuple((p, int(v)) for p, (is_var, v) in enumerate(args) if p not in key)
         bound |= _vars_of(args)
         ready = tuple(f for f in pending if _vars_of(f[1]) <= bound)
         pending = [f for f in pending if f not in ready]
-        steps.append(_Step(pred, args, ready))
+        steps.append(_Step(pred, args, ready, key, free))
     if pending:  # variables never bound by an atom: cannot happen (types bind them all)
         steps[-1].filters = steps[-1].filters + tuple(pending)
     return steps
@@ -191,7 +205,10 @@ class _Explorer:
         self.init = set(task.init)
         self.reached: set[Fact] = set(self.init)
         self.queue: deque[Fact] = deque(sorted(self.init))
-        self.index: dict[tuple[str, int, str], list[Fact]] = {}
+        # Per predicate, the argument positions some join step looks facts up by; per
+        # (predicate, positions), the processed facts by their values there.
+        self.patterns: dict[str, set[tuple[int, ...]]] = {}
+        self.index: dict[tuple[str, tuple[int, ...]], dict[tuple[str, ...], list[Fact]]] = {}
         self.by_pred: dict[str, list[Fact]] = {}
         self.action_bindings: list[list[tuple[str, ...]]] = [[] for _ in task.actions]
         self.axiom_bindings: list[list[tuple[str, ...]]] = [[] for _ in task.axioms]
@@ -213,6 +230,17 @@ class _Explorer:
         for rule in rules:
             for i, (pred, _) in enumerate(rule.body):
                 self.triggers.setdefault(pred, []).append((rule, i))
+            for plan in rule.plans:
+                for step in plan[1:]:
+                    self.register(step)
+
+    def register(self, step: _Step) -> None:
+        """Index facts of the step's predicate by its key positions from now on."""
+        if step.key and step.key not in self.patterns.setdefault(step.predicate, set()):
+            self.patterns[step.predicate].add(step.key)
+            table = self.index.setdefault((step.predicate, step.key), {})
+            for fact in self.by_pred.get(step.predicate, ()):
+                table.setdefault(tuple(fact[p + 1] for p in step.key), []).append(fact)
 
     def add(self, fact: Fact) -> None:
         if fact not in self.reached:
@@ -225,26 +253,20 @@ class _Explorer:
             yield None
             return
         step = steps[depth]
-        required: list[tuple[int, str]] = []
-        free: list[tuple[int, int]] = []
-        for pos, (is_var, v) in enumerate(step.args):
-            if not is_var:
-                required.append((pos, str(v)))
-            elif binding[int(v)] is not None:
-                required.append((pos, str(binding[int(v)])))
-            else:
-                free.append((pos, int(v)))
-        if required:
-            pos0, val0 = required[0]
-            candidates = self.index.get((step.predicate, pos0 + 1, val0), [])
+        if step.key:
+            args = step.args
+            values = tuple(
+                str(binding[int(args[p][1])]) if args[p][0] else str(args[p][1])
+                for p in step.key
+            )
+            candidates = self.index[(step.predicate, step.key)].get(values, [])
         else:
             candidates = self.by_pred.get(step.predicate, [])
+        free = step.free
         for fact in candidates:
             self.work += 1
             if not self.work & 0xFFF:
                 self.check()
-            if any(fact[p + 1] != val for p, val in required):
-                continue
             assigned: list[int] = []
             ok = True
             for pos, var in free:
@@ -296,8 +318,10 @@ class _Explorer:
             fact = self.queue.popleft()
             # The fact counts as processed before the join, so a rule using it twice works.
             self.by_pred.setdefault(fact[0], []).append(fact)
-            for pos, value in enumerate(fact[1:], start=1):
-                self.index.setdefault((fact[0], pos, value), []).append(fact)
+            for key in self.patterns.get(fact[0], ()):
+                self.index[(fact[0], key)].setdefault(
+                    tuple(fact[p + 1] for p in key), []
+                ).append(fact)
             for rule, trigger in self.triggers.get(fact[0], ()):
                 self.trigger(rule, trigger, fact)
         return Reachability(
