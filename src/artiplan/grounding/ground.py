@@ -33,6 +33,7 @@ from artiplan.grounding.reachability import (
     effect_key_variables,
     explore,
 )
+from artiplan.grounding.relevance import prune_derived
 from artiplan.grounding.task import CondEffect, EffectGroup, Operator, Task
 from artiplan.pddl.syntax import Atom, Domain, Problem, Term, Variable
 from artiplan.usage import current_memory_mb
@@ -323,7 +324,7 @@ def ground(domain: Domain, problem: Problem, deadline: float | None = None,
     started = time.perf_counter()
     normal, _compiled = _with_goal_action(normalize(domain, problem))
     normalized = time.perf_counter()
-    reach = explore(normal, build_rules(normal), deadline, clock, memory_mb)
+    reach = prune_derived(normal, explore(normal, build_rules(normal), deadline, clock, memory_mb))
     explored = time.perf_counter()
     builder = _Builder(normal, reach, deadline, clock, memory_mb)
     axioms = builder.axioms()

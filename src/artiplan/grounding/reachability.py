@@ -179,14 +179,54 @@ class GroundingTimeout(Exception):
     """The fixpoint passed its deadline (the caller reports a TIMEOUT status)."""
 
 
+Derive = Callable[[int, tuple[str, ...]], list[tuple[str, ...]]]
+
+
 @dataclass(slots=True)
 class Reachability:
-    """Result of the fixpoint: reached facts and the bindings of every rule."""
+    """Result of the fixpoint: reached facts and the bindings of every rule.
+
+    The axioms in ``lazy`` (those whose head no condition reads positively, so that they
+    cannot make anything else reachable) are left out of the fixpoint: ``derive(axiom,
+    head arguments)`` enumerates, over the reached facts, the bindings deriving one head,
+    for the heads an operator reads (:mod:`artiplan.grounding.relevance`).
+    """
 
     facts: set[Fact]
     action_bindings: list[list[tuple[str, ...]]]
     effect_bindings: dict[tuple[int, int], dict[tuple[str, ...], list[tuple[str, ...]]]]
     axiom_bindings: list[list[tuple[str, ...]]] = field(default_factory=list)
+    lazy: frozenset[int] = frozenset()
+    derive: Derive | None = None
+
+
+def lazy_axioms(task: NormalTask) -> frozenset[int]:
+    """Axioms whose head predicate occurs in no positive condition atom."""
+    positive = {a.predicate for act in task.actions for a in act.precondition.atoms}
+    positive |= {a.predicate for act in task.actions for e in act.effects
+                 for a in e.condition.atoms}
+    positive |= {a.predicate for ax in task.axioms for a in ax.condition.atoms}
+    positive |= {a.predicate for conj in task.goal for a in conj.atoms}
+    return frozenset(i for i, ax in enumerate(task.axioms) if ax.predicate not in positive)
+
+
+def query_plan(rule: Rule, bound: int) -> list[_Step]:
+    """Join order for the whole body when variables ``0 .. bound-1`` are given."""
+    known = set(range(bound))
+    remaining = list(range(len(rule.body)))
+    order: list[int] = []
+    while remaining:
+        best = max(
+            remaining,
+            key=lambda i: (
+                sum(1 for is_var, v in rule.body[i][1] if not is_var or int(v) in known),
+                -len(_vars_of(rule.body[i][1]) - known),
+            ),
+        )
+        remaining.remove(best)
+        order.append(best)
+        known |= _vars_of(rule.body[best][1])
+    return _steps(rule, order, set(range(bound)))
 
 
 def _check(kind: str, values: list[str], facts: set[Fact]) -> bool:
@@ -202,6 +242,13 @@ class _Explorer:
 
     def __init__(self, task: NormalTask, rules: list[Rule]) -> None:
         self.task = task
+        self.lazy = lazy_axioms(task)
+        self.queries: dict[int, tuple[Rule, list[_Step]]] = {}
+        for rule in rules:
+            if rule.kind == "axiom" and rule.action in self.lazy:
+                arity = len(task.axioms[rule.action].parameters)
+                self.queries[rule.action] = (rule, query_plan(rule, arity))
+        rules = [r for r in rules if not (r.kind == "axiom" and r.action in self.lazy)]
         self.init = set(task.init)
         self.reached: set[Fact] = set(self.init)
         self.queue: deque[Fact] = deque(sorted(self.init))
@@ -233,6 +280,17 @@ class _Explorer:
             for plan in rule.plans:
                 for step in plan[1:]:
                     self.register(step)
+        for _, plan in self.queries.values():
+            for step in plan:
+                self.register(step)
+
+    def derive(self, axiom: int, head: tuple[str, ...]) -> list[tuple[str, ...]]:
+        """The bindings of lazy axiom ``axiom`` deriving the head with arguments ``head``."""
+        rule, steps = self.queries[axiom]
+        binding: list[str | None] = [*head, *([None] * (len(rule.variables) - len(head)))]
+        if not steps:
+            return [tuple(head)] if self.passes(rule.filters, binding) else []
+        return [tuple(str(b) for b in binding) for _ in self.join(steps, 0, binding)]
 
     def register(self, step: _Step) -> None:
         """Index facts of the step's predicate by its key positions from now on."""
@@ -308,7 +366,8 @@ class _Explorer:
         self.memory_mb = memory_mb
         for rule in rules:
             # A rule without body atoms (no parameters, no positive precondition) fires once.
-            if not rule.body and self.passes(rule.filters, []):
+            lazy = rule.kind == "axiom" and rule.action in self.lazy
+            if not rule.body and not lazy and self.passes(rule.filters, []):
                 self.fire(rule, ())
         processed = 0
         while self.queue:
@@ -325,7 +384,8 @@ class _Explorer:
             for rule, trigger in self.triggers.get(fact[0], ()):
                 self.trigger(rule, trigger, fact)
         return Reachability(
-            self.reached, self.action_bindings, self.effect_bindings, self.axiom_bindings
+            self.reached, self.action_bindings, self.effect_bindings, self.axiom_bindings,
+            self.lazy, self.derive,
         )
 
     def trigger(self, rule: Rule, trigger: int, fact: Fact) -> None:
