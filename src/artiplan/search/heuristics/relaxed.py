@@ -172,15 +172,16 @@ class RelaxedGraph:
         while keys:
             v = keys[0]
             bucket = buckets[v]
+            pop, append = bucket.pop, bucket.append
+            step = (v << shift) - 1 if additive else -1
             while bucket:
-                node = bucket.pop()
+                node = pop()
                 if value[node] < v:
                     continue  # reached more cheaply since: settled from that bucket
                 if is_goal[node]:
                     goal_left -= 1
                     if not goal_left:
                         return
-                step = (v << shift) - 1 if additive else -1
                 for j in trigger[node]:
                     x = packed[j] + step
                     packed[j] = x
@@ -193,7 +194,7 @@ class RelaxedGraph:
                             value[target] = c
                             support[target] = j
                             if c == v:
-                                bucket.append(target)
+                                append(target)
                             elif c in buckets:
                                 buckets[c].append(target)
                             else:
