@@ -73,11 +73,14 @@ class RelaxedGraph:
         # The low bits of an action's packed exploration counter (see _settle): as few as
         # its precondition count needs, so that the counters stay one-digit integers.
         self.count_bits = max(self.precount, default=0).bit_length() + 1
+        # An action adding nothing (a delete-only conditional effect: airport has 4 297 of
+        # 19 104) can neither lower a value nor support a fact: it is never triggered.
         self.trigger: list[list[int]] = [[] for _ in range(self.nnodes)]
         for j, p in enumerate(pre):
-            for node in p:
-                self.trigger[node].append(j)
-        self.free = [j for j, p in enumerate(pre) if not p]
+            if eff[j]:
+                for node in p:
+                    self.trigger[node].append(j)
+        self.free = [j for j, p in enumerate(pre) if not p and eff[j]]
         self.goal = list(bits(task.goal))
         self.goal_set = set(self.goal)
         self.is_goal = [False] * self.nnodes
