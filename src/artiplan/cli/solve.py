@@ -113,13 +113,20 @@ def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) ->
         # the interpreter's start, the imports and the parse above are spent already.
         left = max(limits.cpu_seconds - time.process_time(), 0.001)
         limits = dataclasses.replace(limits, cpu_seconds=left)
+    wall_started = time.perf_counter()
     try:
         with cpu_guard(limits.cpu_seconds):
             result: PlanResult = planner.solve(domain, problem, limits)
             return result
     except CpuLimitReached:
+        # The planner's own counters are lost with its frame; the process's are the report.
+        from artiplan.usage import peak_memory_mb
+
         return PlanResult(Status.TIMEOUT, planner.name,
-                          message="time limit reached (CPU backstop)")
+                          message="time limit reached (CPU backstop)",
+                          cpu_seconds=time.process_time(),
+                          wall_seconds=time.perf_counter() - wall_started,
+                          peak_memory_mb=peak_memory_mb())
 
 
 def _planner_options(args: argparse.Namespace) -> dict[str, Any]:
