@@ -79,9 +79,14 @@ def _vars_of(args: Sequence[_Arg]) -> set[int]:
 
 def _plan(rule: Rule, trigger: int) -> list[_Step]:
     """Join order when body atom ``trigger`` is the new fact: most-bound atom first."""
-    bound = _vars_of(rule.body[trigger][1])
-    remaining = [i for i in range(len(rule.body)) if i != trigger]
-    order = [trigger]
+    rest = [i for i in range(len(rule.body)) if i != trigger]
+    order = [trigger, *_greedy_order(rule, rest, _vars_of(rule.body[trigger][1]))]
+    return _steps(rule, order, set())
+
+
+def _greedy_order(rule: Rule, remaining: list[int], bound: set[int]) -> list[int]:
+    """Body atoms ``remaining`` in join order, ``bound`` known before: most-bound first."""
+    remaining, bound, order = list(remaining), set(bound), []
     while remaining:
         best = max(
             remaining,
@@ -94,7 +99,7 @@ def _plan(rule: Rule, trigger: int) -> list[_Step]:
         remaining.remove(best)
         order.append(best)
         bound |= _vars_of(rule.body[best][1])
-    return _steps(rule, order, set())
+    return order
 
 
 def _steps(rule: Rule, order: list[int], bound: set[int]) -> list[_Step]:
@@ -212,20 +217,7 @@ def lazy_axioms(task: NormalTask) -> frozenset[int]:
 
 def query_plan(rule: Rule, bound: int) -> list[_Step]:
     """Join order for the whole body when variables ``0 .. bound-1`` are given."""
-    known = set(range(bound))
-    remaining = list(range(len(rule.body)))
-    order: list[int] = []
-    while remaining:
-        best = max(
-            remaining,
-            key=lambda i: (
-                sum(1 for is_var, v in rule.body[i][1] if not is_var or int(v) in known),
-                -len(_vars_of(rule.body[i][1]) - known),
-            ),
-        )
-        remaining.remove(best)
-        order.append(best)
-        known |= _vars_of(rule.body[best][1])
+    order = _greedy_order(rule, list(range(len(rule.body))), set(range(bound)))
     return _steps(rule, order, set(range(bound)))
 
 
