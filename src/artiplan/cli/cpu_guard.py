@@ -54,3 +54,19 @@ def cpu_guard(seconds: float | None, grace: float = 1.0) -> Iterator[None]:
         # freeing a huge task alone can take that long: ignore it while the command
         # reports (the hard limit still ends the process).
         signal.signal(signal.SIGXCPU, signal.SIG_IGN if fired else previous)
+
+
+#: CPU seconds an in-process planner stops before a sandbox's soft ``RLIMIT_CPU``: ending on
+#: its own clock, it reports its counters; the kernel's ``SIGXCPU`` at the same second (the
+#: bench sets both to the cutoff) would win most races and leave only the backstop's report.
+SANDBOX_MARGIN = 0.5
+
+
+def planner_budget(seconds: float) -> float:
+    """``seconds`` of CPU, cut to end ``SANDBOX_MARGIN`` before a soft ``RLIMIT_CPU`` that
+    comes sooner (the limit counts this process's CPU from its start)."""
+    soft, _hard = resource.getrlimit(resource.RLIMIT_CPU)
+    if soft == resource.RLIM_INFINITY:
+        return seconds
+    before_sandbox = soft - time.process_time() - SANDBOX_MARGIN
+    return max(min(seconds, before_sandbox), 0.001)

@@ -102,7 +102,7 @@ def _progress(engine: str, counters: Mapping[str, float | int]) -> None:
 def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) -> PlanResult:
     """``planner.solve``; the built-in planner (in this process) under the CPU backstop
     of :mod:`artiplan.cli.cpu_guard` (a timeout if it fires)."""
-    from artiplan.cli.cpu_guard import CpuLimitReached, cpu_guard
+    from artiplan.cli.cpu_guard import CpuLimitReached, cpu_guard, planner_budget
     from artiplan.engines.builtin import BuiltinPlanner  # loaded already when it is one
 
     if not isinstance(planner, BuiltinPlanner):
@@ -111,7 +111,7 @@ def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) ->
     if limits.cpu_seconds is not None:
         # The limit is this process's, as RLIMIT_CPU counts it for an external planner:
         # the interpreter's start, the imports and the parse above are spent already.
-        left = max(limits.cpu_seconds - time.process_time(), 0.001)
+        left = planner_budget(max(limits.cpu_seconds - time.process_time(), 0.001))
         limits = dataclasses.replace(limits, cpu_seconds=left)
     wall_started = time.perf_counter()
     try:

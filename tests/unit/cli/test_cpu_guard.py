@@ -4,10 +4,11 @@ from __future__ import annotations
 
 import resource
 import signal
+import time
 
 import pytest
 
-from artiplan.cli.cpu_guard import CpuLimitReached, cpu_guard
+from artiplan.cli.cpu_guard import SANDBOX_MARGIN, CpuLimitReached, cpu_guard, planner_budget
 
 
 def test_busy_loop_past_the_budget_is_stopped_and_limits_restored() -> None:
@@ -37,3 +38,18 @@ def test_a_block_ending_in_time_restores_everything() -> None:
         assert resource.getrlimit(resource.RLIMIT_CPU)[0] != before_limit[0]
     assert resource.getrlimit(resource.RLIMIT_CPU) == before_limit
     assert signal.getsignal(signal.SIGXCPU) == before_handler
+
+
+def test_the_planner_budget_ends_before_a_sandbox_soft_limit() -> None:
+    before = resource.getrlimit(resource.RLIMIT_CPU)
+    soft = int(time.process_time()) + 50
+    hard = before[1]
+    if hard != resource.RLIM_INFINITY and hard < soft:
+        pytest.skip("the hard RLIMIT_CPU is below the soft limit this test sets")
+    try:
+        resource.setrlimit(resource.RLIMIT_CPU, (soft, hard))
+        budget = planner_budget(1000.0)
+        assert 0 < budget <= soft - time.process_time() - SANDBOX_MARGIN + 0.01
+        assert planner_budget(1.0) == 1.0  # a sooner budget of its own is kept
+    finally:
+        resource.setrlimit(resource.RLIMIT_CPU, before)
