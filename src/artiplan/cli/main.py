@@ -13,6 +13,7 @@ import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Sequence
 from typing import NoReturn
 
@@ -72,6 +73,12 @@ def _terminate(signum: int, frame: object) -> None:
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; returns the process exit code (see the README's table)."""
     given = list(sys.argv[1:] if argv is None else argv)
+    # Where the command's CPU time starts: at the process's start when the command is the
+    # process (the interpreter's start and imports count, as RLIMIT_CPU counts them for an
+    # external planner), at this call when a Python program calls it (its own CPU is not
+    # the command's: a test worker or notebook that has used a minute would otherwise
+    # leave a one-minute --timeout nothing).
+    cpu_started = 0.0 if argv is None else time.process_time()
     # Formula passes walk trees recursively, a few frames per level: lists may nest
     # MAX_DEPTH deep, which needs more than Python's default of 1000 frames.
     sys.setrecursionlimit(max(sys.getrecursionlimit(), RECURSION_LIMIT))
@@ -82,6 +89,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help(sys.stderr)
         return 2
+    args.cpu_started = cpu_started
     if threading.current_thread() is not threading.main_thread():
         return _run(args)  # only the main thread may set signal handlers
     previous = signal.signal(signal.SIGTERM, _terminate)

@@ -99,9 +99,11 @@ def _progress(engine: str, counters: Mapping[str, float | int]) -> None:
     print(f"artiplan: {engine}: {text}", file=sys.stderr, flush=True)
 
 
-def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) -> PlanResult:
+def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits,
+                   cpu_started: float) -> PlanResult:
     """``planner.solve``; the built-in planner (in this process) under the CPU backstop
-    of :mod:`artiplan.cli.cpu_guard` (a timeout if it fires)."""
+    of :mod:`artiplan.cli.cpu_guard` (a timeout if it fires). ``cpu_started``: the process
+    CPU time at which the command began (:func:`artiplan.cli.main.main`)."""
     from artiplan.cli.cpu_guard import CpuLimitReached, cpu_guard, planner_budget
     from artiplan.engines.builtin import BuiltinPlanner  # loaded already when it is one
 
@@ -109,9 +111,10 @@ def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) ->
         outcome: PlanResult = planner.solve(domain, problem, limits)
         return outcome
     if limits.cpu_seconds is not None:
-        # The limit is this process's, as RLIMIT_CPU counts it for an external planner:
+        # The limit is the command's, as RLIMIT_CPU counts it for an external planner:
         # the interpreter's start, the imports and the parse above are spent already.
-        left = planner_budget(max(limits.cpu_seconds - time.process_time(), 0.001))
+        spent = time.process_time() - cpu_started
+        left = planner_budget(max(limits.cpu_seconds - spent, 0.001))
         limits = dataclasses.replace(limits, cpu_seconds=left)
     wall_started = time.perf_counter()
     try:
@@ -124,7 +127,7 @@ def _solve_guarded(planner: Any, domain: Path, problem: Path, limits: Limits) ->
 
         return PlanResult(Status.TIMEOUT, planner.name,
                           message="time limit reached (CPU backstop)",
-                          cpu_seconds=time.process_time(),
+                          cpu_seconds=time.process_time() - cpu_started,
                           wall_seconds=time.perf_counter() - wall_started,
                           peak_memory_mb=peak_memory_mb())
 
@@ -211,7 +214,7 @@ def _solve(args: argparse.Namespace, domain: Path, problem: Path) -> int:
     with tempfile.TemporaryDirectory(prefix="artiplan-solve-input-") as tmp:
         files = [_readable_again(path, text, Path(tmp) / name) for path, text, name in
                  zip((domain, problem), texts, ("domain.pddl", "problem.pddl"), strict=True)]
-        result = _solve_guarded(planner, files[0], files[1], limits)
+        result = _solve_guarded(planner, files[0], files[1], limits, args.cpu_started)
     if result.status is Status.ERROR:
         raise InternalError(f"planner {result.planner} failed: {result.message}")
     plan_text = ""

@@ -99,3 +99,18 @@ def test_timeout_while_grounding(tmp_path: Path, capsys: pytest.CaptureFixture[s
     argv = ["solve", str(directory / "domain.pddl"), str(directory / "problem.pddl")]
     assert main([*argv, "--timeout", "0.01", "--quiet"]) == 4
     assert "while grounding" in capsys.readouterr().err
+
+
+def test_the_timeout_counts_the_commands_cpu_not_its_callers(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    # A Python program that has used more CPU than the limit before it calls the command
+    # (a test worker, a notebook) still gives the command its whole budget.
+    import time
+
+    busy_until = time.process_time() + 1.2
+    while time.process_time() < busy_until:
+        pass
+    domain, problem = _files(tmp_path)
+    assert main(["solve", domain, problem, "--timeout", "1", "--quiet"]) == 0, \
+        capsys.readouterr().err
