@@ -71,35 +71,29 @@ def on_files(files: Any, config: Any) -> Any:
 _ROLE = re.compile(r":(?:class|meth|func|data|mod|attr|exc|obj|const):(<code[^>]*>)~?")
 
 
-#: The docstrings cite the manual as it was, one file: ``README, "Joint limits"``,
-#: ``README *Limits*``, ``README ``## Solving````. Each such citation becomes a link to
-#: the page the section moved to (the README's table "Where the manual's sections went").
-_CITATION = re.compile(r'README,?\s+(?:"([^"<]+)"|<em>([^<]+)</em>|<code>## ([^<]+)</code>)')
-_MOVED = re.compile(r"^\| ([^|]+?) \| \[[^]]*\]\(docs/([^)]+)\.md\)", re.M)
-#: Short names the docstrings use for a section.
-_ALIASES = {"Limits": "Limits and bad values", "Planners": "Planners"}
-
-
-def moved_sections(readme: str) -> dict[str, str]:
-    """Section name → the page (``explanation/joint-limits``) it now is, from the README."""
-    return {name: page for name, page in _MOVED.findall(readme)}
+#: The docstrings cite the manual's pages by their path in the repository
+#: (``docs/explanation/joint-limits.md``), which reads as a path in the source and in
+#: ``help()``; on the site each becomes a link to that page.
+_CITATION = re.compile(r"\bdocs/([\w/.-]+?)\.md\b")
 
 
 def on_page_content(html: str, page: Any, config: Any, files: Any) -> str:
     """Drop the Sphinx roles that the docstrings' cross-references print as text, and make
-    their citations of the manual's sections links to the pages."""
+    their citations of the manual's pages links (a page that does not exist fails the
+    build, as a broken link does)."""
+    from mkdocs.exceptions import PluginError
     from mkdocs.utils import get_relative_url
 
-    del files
     html = _ROLE.sub(r"\1", html)
-    moved = moved_sections(Path(config["docs_dir"], "..", "README.md").read_text("utf-8"))
+    if not page.file.src_uri.startswith("reference/api/"):
+        return html
 
     def link(match: re.Match[str]) -> str:
-        name = next(g for g in match.groups() if g is not None)
-        target = moved.get(_ALIASES.get(name, name))
+        target = files.get_file_from_path(f"{match.group(1)}.md")
         if target is None:
-            return match.group(0)
-        href = get_relative_url(f"{target}/", page.url)
-        return f'<a href="{href}">{name}</a>'
+            raise PluginError(f"{page.file.src_uri}: a docstring cites {match.group(0)}, "
+                              "which is not a page of the site")
+        href = get_relative_url(target.url, page.url)
+        return f'<a href="{href}">{match.group(0)}</a>'
 
     return _CITATION.sub(link, html)

@@ -1,7 +1,7 @@
 """Reading input, and writing output so that a failure never leaves partial files behind.
 
 Every file artiplan writes for the user goes through :func:`write_output`,
-:func:`output_path` or :func:`staged_directory` (README, *Output files*): regular files are
+:func:`output_path` or :func:`staged_directory` (docs/reference/output-files.md): regular files are
 replaced atomically with the user's umask, a symlink's target is written instead of the
 link, devices, FIFOs and ``-`` (standard output) are written directly, never replaced.
 """
@@ -70,7 +70,7 @@ STDOUT = "-"
 
 
 class _Kind(enum.Enum):
-    """What an output path is, which decides how it is written (README, *Output files*)."""
+    """What an output path is, which decides how it is written (docs/reference/output-files.md)."""
 
     NEW = "new"  # nothing there yet: created atomically
     REGULAR = "regular"  # a regular file: replaced atomically

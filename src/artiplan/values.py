@@ -3,7 +3,7 @@
 Each reader takes the text and returns the value, or raises ``ValueError`` whose message
 states the allowed range and what was given (``must be …, got 'nan'``). The CLI turns them
 into ``argparse`` types (:mod:`artiplan.cli.values`), bench suites use them as their
-options' ``parse`` hooks (:mod:`artiplan.bench.options`); README, *Limits and bad values*.
+options' ``parse`` hooks (:mod:`artiplan.bench.options`); docs/explanation/limits.md.
 """
 
 from __future__ import annotations

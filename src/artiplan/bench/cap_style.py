@@ -1,5 +1,5 @@
 """CAP-style chains for ``bench exact``: the exact solver against admissible A* on the CAP
-group's kind of model (README, "Exact optimal solver").
+group's kind of model (docs/explanation/exactness.md).
 
 The domain is the one of ``tests/fixtures/pddl/cap-simplified`` (a test checks they are
 the same text): ``increase_angle`` / ``decrease_angle ?child_link ?a1 ?a2`` turn a link one

@@ -71,7 +71,7 @@ def optimum_key(key: RunKey) -> RunKey:
 
 def instance_name(key: RunKey) -> str:
     """Directory name of a run's instance under ``DIR/instances``, named as ``artiplan
-    generate`` names it (README, *Generating instances*)."""
+    generate`` names it (docs/how-to/generate.md)."""
     from artiplan.formulations import Model, Variant
     from artiplan.instances import instance_name as generated_name
 
@@ -89,8 +89,8 @@ def check_sizes(keys: Iterable[RunKey]) -> None:
 
 
 def prepare_instances(keys: Iterable[RunKey], directory: Path) -> dict[str, tuple[str, str]]:
-    """Generate each distinct instance with the seeded generator (README, *Generating
-    instances*) and write it; name → (domain, problem) text."""
+    """Generate each distinct instance with the seeded generator (docs/how-to/generate.md) and write
+    it; name → (domain, problem) text."""
     from artiplan.formulations import Model, Variant
     from artiplan.instances import generate_instance
 

@@ -1,8 +1,8 @@
 """How the benchmarks measure: a planner run as a whole process, a function as medians.
 
-Every planner run is timed one way, as a whole process under the engines' sandbox (README,
-*Planners*, "How a run is done"): an external planner is its own process already, and a
-planner that is Python code in this interpreter (``builtin``, ``exact``) runs as the
+Every planner run is timed one way, as a whole process under the engines' sandbox
+(docs/reference/planners.md, "How a run is done"): an external planner is its own process already,
+and a planner that is Python code in this interpreter (``builtin``, ``exact``) runs as the
 ``artiplan solve`` a user runs (:mod:`artiplan.bench.solve_process`). So a comparison with
 an external planner charges both sides start-up, imports and parsing. Functions (the DP,
 the validator, the parser) are timed in this process by :func:`median_times`; the reports

@@ -2,8 +2,8 @@
 
 A suite declares each option as a dataclass field made with :func:`option` (help text, an
 optional short flag, a parser for the text, choices); ``artiplan.cli.bench`` builds the
-``argparse`` sub-command from those fields, so that a new suite needs no CLI code (README,
-*How to extend*). Parsers raise ``ValueError`` with a message for bad text.
+``argparse`` sub-command from those fields, so that a new suite needs no CLI code
+(docs/how-to/extend.md). Parsers raise ``ValueError`` with a message for bad text.
 """
 
 from __future__ import annotations
@@ -96,8 +96,8 @@ def name_list(text: str) -> tuple[str, ...]:
 
 @dataclass(frozen=True, slots=True)
 class CommandPlannerOptions:
-    """Named command planners, usable in ``--planners`` like registry names (README,
-    *Reproducing the paper*): ``--planner-cmd probe='probe -d {domain} …'``."""
+    """Named command planners, usable in ``--planners`` like registry names
+    (docs/how-to/reproduce-paper.md): ``--planner-cmd probe='probe -d {domain} …'``."""
 
     planner_cmd: tuple[str, ...] = option(
         (), "NAME='TEMPLATE': a command planner called NAME (repeatable)", repeat=True,

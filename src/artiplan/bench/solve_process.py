@@ -27,7 +27,7 @@ if TYPE_CHECKING:
 #: planner's limit fires first: that is what lets the anytime search return its best plan.
 SLACK = 2.0
 #: ``artiplan solve`` prints no JSON for bad input or an unsupported requirement (exit 2,
-#: README, *Solving*); for a generated task that can only be the latter.
+#: docs/reference/solving.md); for a generated task that can only be the latter.
 _SILENT_EXITS = {2: Status.UNSUPPORTED}
 
 

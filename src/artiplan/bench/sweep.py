@@ -2,7 +2,7 @@
 
 Runs go through the runner into ``results.csv`` (one record per run, fsynced at once),
 skipping what the journal already holds; ``bench paper``, ``cap`` and ``teriyaki`` are
-sweeps (README, *Reproducing the paper*).
+sweeps (docs/how-to/reproduce-paper.md).
 """
 
 from __future__ import annotations

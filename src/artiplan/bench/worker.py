@@ -1,7 +1,7 @@
 """Perform one :class:`~artiplan.bench.spec.Task`: plan, re-validate, return its record.
 
 The record is built here, in the worker, so that the parent only journals it. The plan is
-checked again with artiplan's validator (README, *Validating plans*), or with the real VAL
+checked again with artiplan's validator (docs/how-to/validate.md), or with the real VAL
 when the task says so (its final value becomes the record's ``cost`` column), independently
 of the planner's own check. The planner is timed as a whole process
 (:mod:`artiplan.bench.measure`).

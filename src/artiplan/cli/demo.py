@@ -16,7 +16,7 @@ from typing import Any
 #: The demo task: seven 20 cm links with stiff joints, 90° steps, the conditional model;
 #: seed 28 draws a 7-step task, and the slip is injected on the 2nd action.
 PRESET, STEP, SEED, NOISE_DEG, SLIP_ON_ACTION = "seven-stiff", 90, 28, 2.0, 2
-#: With ``--physics`` (README "Physics"): seed 4 draws a 4-step task the two UR10s reach;
+#: With ``--physics`` (docs/explanation/physics.md): seed 4 draws a 4-step task the two UR10s reach;
 #: the camera's own error replaces the simulated σ.
 PHYSICS_SEED = 4
 

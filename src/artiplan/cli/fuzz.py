@@ -1,5 +1,5 @@
 """``artiplan fuzz``: mutate a seed corpus, run the real ``validate`` and ``solve`` on every
-case, report the failures (README, *Fuzzing*).
+case, report the failures (docs/how-to/fuzz.md).
 
 Exit codes: 0 no case failed, 1 some case failed (listed on stdout, and with their files
 under ``-o DIR/failures/``), 2 bad input.

@@ -43,7 +43,8 @@ def add_parser(subparsers: Any) -> None:
     parser.add_argument("--joints", metavar="N", help="number of joints (= links), at least 1")
     parser.add_argument("--step", metavar="DEG", help="angle step δ in degrees; divides 360")
     parser.add_argument("--seed", metavar="S", help="random seed (default 1)")
-    parser.add_argument("--variant", metavar="V", help="paper or exact (default exact; see README)")
+    parser.add_argument("--variant", metavar="V",
+                        help="paper or exact (default exact; docs/explanation/models.md)")
     parser.add_argument("--suite", metavar="NAME", help="paper or cap: a whole grid of tasks")
     parser.add_argument(
         "--from", dest="source", metavar="INSTANCE.json", help="write the PDDL of this instance"
@@ -51,7 +52,7 @@ def add_parser(subparsers: Any) -> None:
     generate_limits.add_arguments(parser)
     parser.add_argument("-o", "--output", metavar="DIR", required=True, help="output directory")
     parser.add_argument("--force", action="store_true",
-                        help="make a task beyond the size limit (README, Limits)")
+                        help="make a task beyond the size limit (docs/explanation/limits.md)")
     parser.set_defaults(func=run)
 
 

@@ -1,4 +1,4 @@
-"""``artiplan generate``'s joint limits and ropes (README, "Joint limits", "Ropes"):
+"""``artiplan generate``'s joint limits and ropes (docs/explanation/joint-limits.md, "Ropes"):
 ``--limits PRESET [--encoding NAME]`` for a model or ``--from``, and
 ``rope --links N --step DEG --shape NAME``."""
 

@@ -71,7 +71,7 @@ def _terminate(signum: int, frame: object) -> None:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the CLI; returns the process exit code (see the README's table)."""
+    """Run the CLI; returns the process exit code (docs/reference/exit-codes.md)."""
     given = list(sys.argv[1:] if argv is None else argv)
     # Where the command's CPU time starts: at the process's start when the command is the
     # process (the interpreter's start and imports count, as RLIMIT_CPU counts them for an
@@ -113,7 +113,7 @@ def _run(args: argparse.Namespace) -> int:
         print("artiplan: terminated", file=sys.stderr)
         return 143
     except MemoryError:
-        # Exit 5 is the memory limit's code everywhere (README, Solving); nothing was
+        # Exit 5 is the memory limit's code everywhere (docs/reference/solving.md); nothing was
         # written, as every output is staged or atomic.
         print("artiplan: error: out of memory (--memory or the machine's limit)",
               file=sys.stderr)

@@ -107,7 +107,7 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
         help="lay the object's work at X,Y on the table, metres (default: where both arms reach)",
     )
     parser.add_argument("--force", action="store_true",
-                        help="run an object beyond the size limit (README, Limits)")
+                        help="run an object beyond the size limit (docs/explanation/limits.md)")
 
 
 def number(text: str, option: str, *, whole: bool = False, lo: float = 0.0) -> float:

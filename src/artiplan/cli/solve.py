@@ -28,7 +28,7 @@ from artiplan.cli.choices import RegistryChoices
 from artiplan.cli.values import MEGABYTES, SECONDS
 from artiplan.engines.protocol import Limits, PlanResult, Status
 
-#: Status -> exit code (documented in the README's ``## Solving``); ERROR is an internal
+#: Status -> exit code (documented in docs/reference/solving.md); ERROR is an internal
 #: error, 70.
 EXIT_CODES = {
     Status.SOLVED: 0,
@@ -90,7 +90,8 @@ def add_parser(subparsers: Any) -> None:
         help="where the command planner (or NAME) writes its plan(s) (repeatable)")
     parser.add_argument("--fd-search", help="Fast Downward search string (planner 'fd')")
     parser.add_argument("--force", action="store_true",
-                        help="generate an instance's PDDL beyond the size limit (README, Limits)")
+                        help="generate an instance's PDDL beyond the size limit "
+                             "(docs/explanation/limits.md)")
     parser.set_defaults(func=run)
 
 

@@ -1,5 +1,5 @@
 """Checked numbers for the CLI: :mod:`artiplan.values` readers as ``argparse`` types or as
-one-line :class:`~artiplan.errors.InputError` checks (README, *Limits and bad values*)."""
+one-line :class:`~artiplan.errors.InputError` checks (docs/explanation/limits.md)."""
 
 from __future__ import annotations
 

@@ -117,7 +117,7 @@ _ASSIGNMENT = re.compile(r"([a-z][a-z0-9_.-]*)=(.*)\Z", re.DOTALL)
 @dataclass(frozen=True, slots=True)
 class NamedCommand:
     """A command planner under its own name (``--planner-cmd probe='probe -d {domain} …'``),
-    usable wherever a registry name is (README, *Reproducing the paper*)."""
+    usable wherever a registry name is (docs/how-to/reproduce-paper.md)."""
 
     name: str
     template: str

@@ -58,8 +58,8 @@ def _load(domain: Path, problem: Path) -> tuple[Domain, Problem]:
     instance = load_task(json[0])
     if isinstance(instance, SpatialInstance):
         raise NotArticulatedError(
-            "a 3D task: rotations in space do not commute (README, \"Multi-dimensional "
-            "joints (3D)\", says how its optima are found)", file=str(json[0]))
+            "a 3D task: rotations in space do not commute (docs/explanation/spatial.md says "
+            "how its optima are found)", file=str(json[0]))
     # Through the PDDL, not the instance's fields: whatever the instance adds to its task
     # is then seen by the recogniser, which refuses what is outside the class.
     domain_text, problem_text = task_texts(instance)

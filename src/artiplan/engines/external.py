@@ -6,7 +6,7 @@ where it writes plans (:meth:`~ExternalPlanner.plan_files`) and which one is the
 (:meth:`~ExternalPlanner.chosen_plan`), and its exit-code table
 (:meth:`~ExternalPlanner.exit_status`). The base owns the rest: refusing when unusable, the
 scratch directory and the log, the limits, the process and its signals, and parsing and
-validating the plan (README ``## Planners``, "How a run is done").
+validating the plan (docs/reference/planners.md, "How a run is done").
 """
 
 from __future__ import annotations

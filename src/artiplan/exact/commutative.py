@@ -1,6 +1,6 @@
 """Recognising a commutative task on the ground task, whatever its PDDL looks like.
 
-The test (README, "Exact optimal solver"), on the ground task and its exactly-one groups:
+The test (docs/explanation/exactness.md), on the ground task and its exactly-one groups:
 
 1. no derived facts; the goal is a conjunction of positive facts;
 2. every fact an operator changes is a value of a multi-valued variable, and an operator's

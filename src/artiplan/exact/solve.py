@@ -1,6 +1,6 @@
 """The exact solver's entry points: optimal plans of a recognised chain or commutative task.
 
-Two routes (README, "Exact optimal solver"). The *chain* route reads the paper's operator
+Two routes (docs/explanation/exactness.md). The *chain* route reads the paper's operator
 pattern on the lifted PDDL and runs the DP of :mod:`artiplan.exact.moves` without
 grounding: it is the fast path for the paper's models (grounding a conditional chain is
 quadratic in its length). Every other task, and every task with a metric, takes the

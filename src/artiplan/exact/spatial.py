@@ -1,4 +1,4 @@
-"""Optimal plans of 3D chains (README, "Multi-dimensional joints (3D)"), the benchmark's
+"""Optimal plans of 3D chains (docs/explanation/spatial.md), the benchmark's
 reference lengths.
 
 The planar min-plus programme does not carry over: rotations in space do not commute, so

@@ -1,9 +1,9 @@
-"""The paper's PDDL formulations as objects (README, "Formulations").
+"""The paper's PDDL formulations as objects (docs/explanation/models.md).
 
 :data:`FORMULATIONS` maps each :class:`Model` to its :class:`Formulation` (basic, conditional),
 made in a :class:`Variant` (paper, exact); :data:`SPATIAL_FORMULATIONS` maps each
 :class:`Model` to its :class:`SpatialFormulation` (basic3d, conditional3d: chains in
-space, README "Multi-dimensional joints (3D)"). A formulation builds the domain and problem
+space, docs/explanation/spatial.md). A formulation builds the domain and problem
 trees, and says what states and steps mean: :meth:`~Formulation.decode_state`,
 :meth:`~Formulation.physical_rotation`, :meth:`~Formulation.encode_step`, and the
 :class:`AngleFrame` of its values (the robot's reading frame). The functions below ask the

@@ -1,6 +1,6 @@
 """The basic formulation (paper, Fig. 3): ``(angle-joint a j_i)`` is the relative joint angle.
 
-The gripper rule (README, "The basic model's gripper rule"): a step on ``j_i`` holds
+The gripper rule (docs/explanation/models.md): a step on ``j_i`` holds
 ``l_{i−1}`` (nothing for ``j1``: the table holds ``l0``) and turns ``l_i … l_n``, whichever
 link ``?link1`` names. Under that rule every operator is exact, so both variants have the
 paper's operators and differ only in their header comment.

@@ -5,7 +5,7 @@ A step ``(turn j_i ?q ?r1 ?r2)`` holds ``l_{i−1}`` and turns ``l_i … l_n`` b
 turn ``?q`` about an axis of the held link's frame. In that frame the joint's rotation is
 left-multiplied, ``r2 = Q·r1`` (a ``compose`` fact), and no other joint's rotation changes:
 the downstream links ride along rigidly. As in the planar basic model, only the downstream
-side turns (README, "The basic model's gripper rule").
+side turns (docs/explanation/models.md).
 """
 
 from __future__ import annotations

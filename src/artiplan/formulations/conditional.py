@@ -6,7 +6,7 @@ orientation of ``l_i``; ``?link1`` turns about ``?joint`` while ``?link2`` is he
 operator moves exactly the links that physically move: the ``forall`` loses
 ``(not (= ?js ?joint))``, the direct effect on ``?joint`` goes, the problem lists the self
 facts ``(affected j_i l_i j_i)``, and ``(not (= ?link1 l0))`` stops the table turning
-(README, "Formulations"). ``decrease-angle`` mirrors ``increase-angle`` with
+(docs/explanation/models.md). ``decrease-angle`` mirrors ``increase-angle`` with
 ``(angle-before ?a2 ?a1)`` and ``?a4 ?a3``, as the paper says in words.
 """
 
@@ -149,8 +149,8 @@ class ConditionalFormulation(Formulation):
         return Side.UPSTREAM
 
     def moves(self, joints: int) -> tuple[Move, ...]:
-        """Downstream turns shift suffixes; upstream turns shift prefixes (README, "Why
-        optimal plan lengths agree")."""
+        """Downstream turns shift suffixes; upstream turns shift prefixes
+        (docs/explanation/models.md, "Why optimal plan lengths agree")."""
         n = joints
         downstream = [Move(i, n, i, i - 1, i) for i in range(1, n + 1)]
         if self.exact:  # turning l_{i-1} about j_i moves l_1 … l_{i-1}

@@ -5,7 +5,7 @@ A step ``(turn ?link1 ?link2 ?joint ?q)`` holds ``?link2`` and turns ``?link1``'
 ``?joint`` by the quarter turn ``?q`` about an axis of the table frame, the frame this
 model's state is written in; a ``forall``/``when`` effect left-multiplies the orientation
 of every link that ``(affected ?l ?link1 ?joint)`` lists by Q through the ``compose`` table.
-The ``affected`` facts are the exact pattern of the planar model (README, "Formulations"):
+The ``affected`` facts are the exact pattern of the planar model (docs/explanation/models.md):
 turning ``l_i`` about ``j_i`` moves ``l_i … l_n``, turning ``l_{i−1}`` moves ``l_1 … l_{i−1}``;
 ``l0`` never turns.
 """
@@ -101,8 +101,7 @@ class Conditional3DFormulation(SpatialFormulation):
                          atom("orientation", "?r1", "?l"),
                          atom("compose", "?q", "?r1", "?r2")))
         # One forall over (?l ?r1 ?r2), not a forall nested in a forall: LAPKT's grounder
-        # instantiates no action at all from the nested form (README, "Multi-dimensional
-        # joints (3D)").
+        # instantiates no action at all from the nested form (docs/explanation/spatial.md).
         variables = (TypedName("?l", "link"), TypedName("?r1", "rotation"),
                      TypedName("?r2", "rotation"))
         effect = ForAllEffect(variables, When(condition, moved))

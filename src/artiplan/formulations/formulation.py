@@ -1,4 +1,4 @@
-"""One object per PDDL model of the articulated object (README, "Formulations").
+"""One object per PDDL model of the articulated object (docs/explanation/models.md).
 
 A :class:`Formulation` builds its domain and problems as :mod:`artiplan.pddl.syntax` trees,
 printed by :mod:`artiplan.pddl.writer`, and owns what its states and steps mean physically:
@@ -182,7 +182,7 @@ class Formulation(abc.ABC):
 
     def extra_static_count(self, joints: int) -> int:
         """How many facts :meth:`extra_static_atoms` gives for ``joints`` joints (at most),
-        counted without making them: the size guard's estimate (README, *Limits*)."""
+        counted without making them: the size guard's estimate (docs/explanation/limits.md)."""
         del joints
         return 0
 
@@ -384,7 +384,7 @@ class Formulation(abc.ABC):
     def same_manipulation(self, obj: ArticulatedObject, step: PlanStep) -> tuple[PlanStep, ...]:
         """``step`` and every other ground action the robot performs as the same rotation:
         in the basic model both bindings of a joint's links turn its downstream side, so
-        forbidding a manipulation forbids both (README "Robot loop", planning around)."""
+        forbidding a manipulation forbids both (docs/tutorials/robot-loop.md, planning around)."""
         rotation = self.physical_rotation(obj, step)
         link1, link2, *rest = step.args
         twin = PlanStep(step.action, (link2, link1, *rest))

@@ -1,6 +1,6 @@
 """What a joint's value means in a formulation: relative to the upstream link, or absolute.
 
-The same choice fixes what the robot's tag sensor reports (README, "Robot loop"): a
+The same choice fixes what the robot's tag sensor reports (docs/tutorials/robot-loop.md): a
 relative formulation reads each tag in the frame of its upstream neighbour's tag, an
 absolute one reads every tag in the table frame (paper, section 4).
 """

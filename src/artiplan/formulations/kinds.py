@@ -18,8 +18,8 @@ from artiplan.model.limits import BendLimits
 class Model(enum.Enum):
     """The PDDL models: the paper's two planar formulations (relative joint angles or
     absolute link orientations) and their 3D counterparts (relative joint rotations or
-    absolute link orientations in the cube group, at δ = 90°; README, "Multi-dimensional
-    joints (3D)"). :meth:`planar` and :meth:`spatial_models` split them."""
+    absolute link orientations in the cube group, at δ = 90°; docs/explanation/spatial.md).
+    :meth:`planar` and :meth:`spatial_models` split them."""
 
     BASIC = "basic"
     CONDITIONAL = "conditional"

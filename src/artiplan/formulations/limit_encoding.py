@@ -3,7 +3,7 @@
 A formulation made with limits holds one encoding (:mod:`artiplan.formulations.limits`
 names them); the base class asks it for its types, predicates, action parameters,
 preconditions and effects, and for the facts of each problem, so an encoding is one module
-and a model needs no code of its own to support limits (README, "Joint limits").
+and a model needs no code of its own to support limits (docs/explanation/joint-limits.md).
 """
 
 from __future__ import annotations
@@ -73,7 +73,7 @@ class LimitEncoding(abc.ABC):
     @abc.abstractmethod
     def fact_count(self, limits: BendLimits) -> int:
         """How many facts, objects and fluents the encoding adds for ``limits`` (at most),
-        counted without making them: the size guard's estimate (README, *Limits*)."""
+        counted without making them: the size guard's estimate (docs/explanation/limits.md)."""
 
     def state(self, configuration: Configuration) -> frozenset[GroundAtom]:
         """Fluents beyond ``angle-joint`` that describe ``configuration``."""

@@ -1,4 +1,4 @@
-"""Joint limits in PDDL without numbers: the encodings by name (README, "Joint limits").
+"""Joint limits in PDDL without numbers: the encodings by name (docs/explanation/joint-limits.md).
 
 A formulation made with limits holds one :class:`LimitEncoding` of its angle frame; the base
 class adds what it asks for. An encoding is one module plus one line in

@@ -13,7 +13,7 @@ encoding, ``increase-angle`` asks it of ``?link1`` and ``decrease-angle`` of ``?
 The goal is ``l1``'s orientation and every bend: the same states as the orientations of all
 links, but a goal that heuristics read per joint. The orientations of ``l2 … ln`` make
 each bend fix look far from the goal, since it turns a whole side of the chain; the bends
-do not (README, "Ropes", for the measured difference).
+do not (docs/explanation/ropes.md, for the measured difference).
 """
 
 from __future__ import annotations

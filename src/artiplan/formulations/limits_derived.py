@@ -3,8 +3,8 @@ and each link's absolute orientation is a derived predicate, so no effect cascad
 
 The ``affected`` cascade gives each ground turn one conditional effect per downstream
 joint and angle, of order j*² · 360/δ in all, which is what stops FD's translator on ropes
-(README, "Ropes"). Here the state is ``l1``'s orientation ``(placement a)`` and the bend of
-every joint, ``(bend b j_i)`` as in the ``bends`` encoding (``j1`` keeps ``b0``); a turn
+(docs/explanation/ropes.md). Here the state is ``l1``'s orientation ``(placement a)`` and the bend
+of every joint, ``(bend b j_i)`` as in the ``bends`` encoding (``j1`` keeps ``b0``); a turn
 about ``j_i`` changes the bend at ``j_i`` by one step (``bend-step``, within the limit) and,
 if it moves ``l1`` (a turn of ``l1`` about ``j1`` or of ``l_{i−1}`` about ``j_i``, listed by
 ``moves-first``), the placement by ±δ. ``(angle-joint a j_i)``, the absolute orientation of
@@ -128,7 +128,7 @@ class DerivedAngles(BendFluents):
 @dataclass(frozen=True, slots=True)
 class DerivedAnglesBendGoal(DerivedAngles):
     """:class:`DerivedAngles` with the goal of ``bends``: ``l1``'s orientation and every bend
-    (the same states, but a goal heuristics read per joint; README, "Ropes")."""
+    (the same states, but a goal heuristics read per joint; docs/explanation/ropes.md)."""
 
     name = "derived-bends"
 

@@ -1,7 +1,7 @@
 """Joint limits of the basic model (relative frame): a static range on each joint's angle.
 
 ``(angle-joint a j_i)`` *is* the bend of ``j_i``, so ``(within-limit ?joint ?a2)`` — the
-angles each joint may take — is the whole encoding (README, "Joint limits").
+angles each joint may take — is the whole encoding (docs/explanation/joint-limits.md).
 """
 
 from __future__ import annotations

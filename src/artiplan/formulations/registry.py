@@ -1,7 +1,7 @@
 """The formulations by model name: ``artiplan generate``'s model choices derive from here.
 
 A new formulation is one module defining a :class:`Formulation` subclass plus one line in
-:data:`FORMULATIONS` (README, "How to extend").
+:data:`FORMULATIONS` (docs/how-to/extend.md).
 """
 
 from __future__ import annotations

@@ -1,9 +1,9 @@
 """The sibling of :class:`~artiplan.formulations.formulation.Formulation` for chains in space.
 
-A :class:`SpatialFormulation` writes a 3D model's domain and problems (README,
-"Multi-dimensional joints (3D)") and says what its states and steps mean, as the planar base
-does, but its state is a :class:`~artiplan.model.spatial.SpatialConfiguration` (cube-group
-orientations, δ = 90° only) and a step is a :class:`~artiplan.model.spatial.SpatialTurn`.
+A :class:`SpatialFormulation` writes a 3D model's domain and problems (docs/explanation/spatial.md)
+and says what its states and steps mean, as the planar base does, but its state is a
+:class:`~artiplan.model.spatial.SpatialConfiguration` (cube-group orientations, δ = 90° only) and a
+step is a :class:`~artiplan.model.spatial.SpatialTurn`.
 
 Shared here: the types ``link joint rotation quarter-turn``, the 24 orientations and 6
 quarter turns as objects, the static product table ``(compose ?q ?r1 ?r2)`` (r2 = Q·r1, the
@@ -133,7 +133,7 @@ class SpatialFormulation(abc.ABC):
 
     def extra_static_count(self, joints: int) -> int:
         """How many facts :meth:`extra_static_atoms` gives for ``joints`` joints (at most),
-        counted without making them: the size guard's estimate (README, *Limits*)."""
+        counted without making them: the size guard's estimate (docs/explanation/limits.md)."""
         del joints
         return 0
 

@@ -1,4 +1,4 @@
-"""The small terms every planar formulation shares (README, "Formulations"): ground atoms,
+"""The small terms every planar formulation shares (docs/explanation/models.md): ground atoms,
 schema atoms and declarations, link and joint names, and what a ground step means physically
 (:class:`Rotation`) and as a shift of the state vector (:class:`Move`)."""
 

@@ -1,6 +1,6 @@
 """The fuzz suite's seed corpus: real tasks and plans that the mutations start from.
 
-Three sources (README, *Fuzzing*): tasks generated here (both planar models and both
+Three sources (docs/how-to/fuzz.md): tasks generated here (both planar models and both
 variants, a 3D model, each with its exact plan and its ``instance.json``), directories laid
 out like ``tests/fixtures/pddl`` (``NAME/domain.pddl``, problems ``NAME/*.pddl``, plans
 ``NAME/<problem>*.plan``), and the authors' TERIYAKI data set (``domains/domain_m_0.pddl``,

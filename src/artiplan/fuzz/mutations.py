@@ -28,7 +28,7 @@ Files = dict[str, Content]
 
 
 class Kind(enum.Enum):
-    """What a mutation does (README, *Fuzzing*)."""
+    """What a mutation does (docs/how-to/fuzz.md)."""
 
     TOKEN_REPLACE = "token-replace"
     TOKEN_DELETE = "token-delete"

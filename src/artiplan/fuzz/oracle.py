@@ -1,10 +1,10 @@
 """Run one fuzz case as the real ``artiplan`` command and judge what it did.
 
-A case fails (README, *Fuzzing*) on: a traceback, exit 70, an exit code the README does not
-document for the command, a signal; a run longer than its timeout + 20 s; an exit 2 whose
-message is empty or longer than 3 lines; a ``solve`` exit 0 whose plan does not validate
-(with ``artiplan validate``) or differs from what it printed; output left behind by a
-failure (the ``-o`` file, or a temporary file beside it).
+A case fails (docs/how-to/fuzz.md) on: a traceback, exit 70, an exit code
+docs/reference/exit-codes.md does not document for the command, a signal; a run longer than its
+timeout + 20 s; an exit 2 whose message is empty or longer than 3 lines; a ``solve`` exit 0 whose
+plan does not validate (with ``artiplan validate``) or differs from what it printed; output left
+behind by a failure (the ``-o`` file, or a temporary file beside it).
 """
 
 from __future__ import annotations
@@ -23,7 +23,7 @@ from artiplan.fuzz.corpus import Seed, SeedKind
 from artiplan.fuzz.mutations import Files, Special, mutate
 from artiplan.fuzz.strategies import Case, Command
 
-#: Exit codes each command documents (README, *Limits and bad values*).
+#: Exit codes each command documents (docs/explanation/limits.md).
 DOCUMENTED = {Command.VALIDATE: frozenset({0, 1, 2, 5}),
               Command.SOLVE: frozenset({0, 2, 3, 4, 5, 6})}
 #: Seconds past its own timeout after which a run is a hang.

@@ -1,4 +1,4 @@
-"""A fuzz run: draw the cases, run them in parallel, report the failures (README, *Fuzzing*).
+"""A fuzz run: draw the cases, run them in parallel, report the failures (docs/how-to/fuzz.md).
 
 Each case is whole processes of the real ``artiplan`` (:mod:`artiplan.fuzz.oracle`), so the
 workers are threads that wait on them. A failing case's files, command line and stderr are

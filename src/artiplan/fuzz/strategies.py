@@ -1,4 +1,4 @@
-"""The fuzz cases, drawn by ``hypothesis`` from one seeded strategy (README, *Fuzzing*).
+"""The fuzz cases, drawn by ``hypothesis`` from one seeded strategy (docs/how-to/fuzz.md).
 
 A :class:`Case` is a corpus seed, one to three :class:`~artiplan.fuzz.mutations.Mutation`
 of its files, the command that reads them (``validate`` or ``solve``) and, for ``solve``,

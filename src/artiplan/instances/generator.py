@@ -8,7 +8,7 @@ that no generated task is trivial when the grid has more than one orientation.
 Absolute orientations are sampled for both models, so a seed gives the same physical task
 in the basic and in the conditional formulation.
 
-With joint limits (README, "Joint limits") the same distribution is conditioned on the
+With joint limits (docs/explanation/joint-limits.md) the same distribution is conditioned on the
 limits link by link: ``l1`` is drawn as above (``j1`` is free), and each further link is
 drawn from N(180°, 90°) again until its bend with the previous link is within the limit
 (rejection sampling, so each link follows the discretised normal restricted to the

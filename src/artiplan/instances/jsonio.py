@@ -11,7 +11,7 @@ Layout (version 1)::
 ``orientations`` (absolute, l1…ln) is authoritative; ``joint_angles`` (relative) is there
 for people, and must agree with it when present.
 
-Version 2 adds the optional joint limits (README, "Joint limits")::
+Version 2 adds the optional joint limits (docs/explanation/joint-limits.md)::
 
     "limits": {"preset": "wooden", "degrees": [null, 90, 90, …], "encoding": "bends"}
 

@@ -1,4 +1,4 @@
-"""Ropes: long chains with the ``rope`` joint limits and a goal shape (README, "Ropes").
+"""Ropes: long chains with the ``rope`` joint limits and a goal shape (docs/explanation/ropes.md).
 
 A rope of N links bends at most one grid step per joint (preset ``rope``, ±δ). Goal shapes
 are built from bends of one step, so each stays within that limit by construction, and

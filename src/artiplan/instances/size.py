@@ -1,5 +1,5 @@
 """The size guard: estimate a generated task before making it, refuse what would exhaust
-the machine (README, *Limits and bad values*).
+the machine (docs/explanation/limits.md).
 
 ``generate conditional --joints 100000`` would write 10¹⁰ ``affected`` facts (they grow as
 j*²); the estimate comes from the formulation (:meth:`Formulation.problem_size`) without
@@ -38,7 +38,7 @@ def _amount(count: float, unit: str) -> str:
 def task_size(model: Model, variant: Variant, joints: int, step: int,
               bends: BendLimits | None = None) -> int:
     """The estimated atoms and objects of a generated problem (see the module docstring),
-    with the facts that state the joint limits ``bends`` (README, "Joint limits")."""
+    with the facts that state the joint limits ``bends`` (docs/explanation/joint-limits.md)."""
     made = formulation(model, variant, limited=bends is not None,
                        encoding=bends.encoding if bends is not None else None)
     return made.problem_size(joints, max(1, 360 // max(1, step)), bends)

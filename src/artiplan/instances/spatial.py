@@ -1,4 +1,4 @@
-"""3D tasks (README, "Multi-dimensional joints (3D)"): the frozen :class:`SpatialInstance`,
+"""3D tasks (docs/explanation/spatial.md): the frozen :class:`SpatialInstance`,
 its seeded generator, and its versioned JSON file.
 
 Every link's absolute orientation is drawn uniformly from the 24 of the cube group, for the

@@ -1,4 +1,4 @@
-"""Joint limits: how far each joint may bend from straight (README, "Joint limits").
+"""Joint limits: how far each joint may bend from straight (docs/explanation/joint-limits.md).
 
 The bend of ``j_i`` is its relative angle θ(l_i) − θ(l_{i−1}), read as a signed number of
 grid steps in (−g/2, g/2]. A limit ``L_i`` keeps it in [−L_i, +L_i]; ``None`` leaves the

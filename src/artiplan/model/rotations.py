@@ -5,7 +5,7 @@ An orientation is an exact integer matrix with one ±1 per row and column and de
 upstream joint to its free end), z the normal of the link's top face (where its tag is),
 y completing a right-handed frame. In the search core an orientation is its index in
 :data:`CUBE_GROUP` (identity first); :data:`PRODUCT`, :data:`INVERSE` and :data:`TURNS`
-make every group operation a table look-up (README, "Multi-dimensional joints (3D)").
+make every group operation a table look-up (docs/explanation/spatial.md).
 """
 
 from __future__ import annotations

@@ -7,8 +7,7 @@ the ``basic3d`` model's state). The two are exact inverses.
 
 A manipulation (:class:`SpatialTurn`) holds one link at a joint and turns the other side by
 a quarter turn about an axis of the held link's frame or of the table's (:class:`AxisFrame`;
-each model names its turns in the frame its state is written in: README, "Multi-dimensional
-joints (3D)").
+each model names its turns in the frame its state is written in: docs/explanation/spatial.md).
 """
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """The ontology's names: the TBox namespace, the scene's individuals and the perception
-sources (README "Layout", ``artiplan.ontology``; docs/ontology.md)."""
+sources (docs/explanation/layout.md, ``artiplan.ontology``; docs/ontology.md)."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Forbidding ground actions in a task (README "Robot loop", reach-aware replanning).
+"""Forbidding ground actions in a task (docs/tutorials/robot-loop.md, reach-aware replanning).
 
 The robot loop learns that some ground manipulations cannot be done where the object lies
 (no arm pair reaches their grasp points, or the motion would bring the chain into contact
@@ -91,7 +91,7 @@ def exclude_in_states(
     domain: Domain, problem: Problem, scoped: Collection[ScopedAction]
 ) -> tuple[Domain, Problem]:
     """``domain`` and ``problem`` with each ground action forbidden only in the state it
-    was refused in (README "Robot loop"). The k-th refusal of action NAME is a static fact
+    was refused in (docs/tutorials/robot-loop.md). The k-th refusal of action NAME is a static fact
     ``(excluded-NAME-k c1 … ck)`` of the problem and a ``:derived`` rule
     ``(refused-NAME ?p1 … ?pk) ← (and (excluded-NAME-k ?p1 … ?pk) f1 … fm)`` over the
     fluents ``f1 … fm`` of its state; the action gains ``(not (refused-NAME ?p1 … ?pk))``.

@@ -6,7 +6,7 @@ first non-ASCII character. :func:`ascii_renaming` gives every such name an ASCII
 task is written with the aliases (:meth:`Renaming.rename`), and the planner's plan is read
 back with the original names (:meth:`Renaming.restore`). The text is handled token by
 token as :mod:`artiplan.pddl.sexpr` reads it (lower case, ``;`` comments cut), so no
-syntax is needed beyond what the reader already checks (README, *Planners*).
+syntax is needed beyond what the reader already checks (docs/reference/planners.md).
 """
 
 from __future__ import annotations

@@ -9,7 +9,7 @@ Lists nest at most :func:`depth_limit` deep (:data:`MAX_DEPTH` in the ``artiplan
 command). The reader itself is iterative, but every later pass (formula reading,
 normalization, grounding, the validator, the writer) walks formula trees recursively; the
 bound keeps them within the recursion limit, so that a deeply nested file is one
-``file:line`` error instead of a crash (README, *Validating plans*).
+``file:line`` error instead of a crash (docs/how-to/validate.md).
 """
 
 from __future__ import annotations

@@ -17,7 +17,7 @@ from artiplan.physics.panda import PANDA, load_panda
 from artiplan.physics.ur10 import UR10, load_ur10
 
 #: Every arm model, by name: a loader returning the model's spec, and its description.
-#: The first is the default (README "Physics": why the UR10).
+#: The first is the default (docs/explanation/physics.md: why the UR10).
 ARM_MODELS: dict[str, tuple[Callable[[], Any], ArmModel]] = {
     "ur10": (load_ur10, UR10),
     "panda": (load_panda, PANDA),

@@ -1,4 +1,4 @@
-"""A real rope: a MuJoCo cable on the table, grasped by the two arms (README "Ropes";
+"""A real rope: a MuJoCo cable on the table, grasped by the two arms (docs/explanation/ropes.md;
 docs/rope.md).
 
 The cable is MuJoCo's ``<composite type="cable">`` with the ``mujoco.elasticity.cable``

@@ -1,8 +1,8 @@
 """What one manipulation is, and how it ended: the physics layer's typed vocabulary.
 
-A manipulation turns one side of a joint by ±δ while the other side is held (README
-"Robot loop", "Dispatcher"); :class:`~artiplan.physics.control.Executor` runs it as the
-six :class:`Primitive` motions and reports a :class:`ManipulationResult`.
+A manipulation turns one side of a joint by ±δ while the other side is held
+(docs/tutorials/robot-loop.md, "Dispatcher"); :class:`~artiplan.physics.control.Executor` runs it as
+the six :class:`Primitive` motions and reports a :class:`ManipulationResult`.
 """
 
 from __future__ import annotations

@@ -46,7 +46,7 @@ PANDA = ArmModel(
     finger_open=FINGER_OPEN,
     tips_below_tcp=TIPS_BELOW_TCP,
     # Side by side at the robot's edge of the table, facing it (+y): the layout with the
-    # largest shared reach of those measured (README "Physics", reach study).
+    # largest shared reach of those measured (docs/explanation/physics.md, reach study).
     layout=(
         Mount("left", -0.45, -0.62, 0.0, yaw_deg=90.0),
         Mount("right", 0.45, -0.62, 0.0, yaw_deg=90.0),

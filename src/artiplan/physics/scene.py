@@ -2,7 +2,7 @@
 arms, lights and cameras.
 
 The table top is the plane z = 0 of the table frame, which is also the frame of the hidden
-link ``l0`` (README "Formulations"). Link ``l1`` lies free on the table (a free joint:
+link ``l0`` (docs/explanation/models.md). Link ``l1`` lies free on the table (a free joint:
 it slides and turns with friction); each further link hangs on a hinge about the table
 normal at its joint ``j_i``. Joint damping and friction loss give the ``stiff`` and
 ``loose`` objects their character: a stiff joint's static friction exceeds the table's drag

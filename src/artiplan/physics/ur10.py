@@ -5,7 +5,7 @@ The arm is ``ur_description/urdf/ur10_robot.urdf`` of PyPI's
 gripper is the Franka Hand of :mod:`artiplan.physics.panda`, attached at the UR10's
 ``tool0`` flange (no adapter plate is modelled). Why this pair: with the tool pointing
 down at table height a Panda reaches ~0.78 m and a Baxter arm ~0.8 m, too little for the
-1.4 m seven-link object; the UR10 reaches ~1.3 m (README "Physics", reach study).
+1.4 m seven-link object; the UR10 reaches ~1.3 m (docs/explanation/physics.md, reach study).
 
 The UR10's visual meshes are Collada (``.dae``), which MuJoCo cannot read; its
 collision meshes are STL and are what is drawn. They are the published collision shapes,
@@ -58,7 +58,7 @@ UR10 = ArmModel(
     # On either side of the table, facing each other across it, on posts just beyond its
     # long edges with the bases 0.2 m above the top: side by side the forearms collide
     # whenever both hands work close together, and 0.2 m up gives the most reach at table
-    # height (README "Physics", reach study).
+    # height (docs/explanation/physics.md, reach study).
     layout=(
         Mount("left", 0.0, -0.85, 0.2, yaw_deg=90.0),
         Mount("right", 0.0, 0.85, 0.2, yaw_deg=-90.0),
@@ -66,7 +66,7 @@ UR10 = ArmModel(
     work_centre=(0.0, 0.0),
     # Up over its own edge, the arm hides only the table's outer 5 cm from the overhead
     # camera; at home (0.35 m in, 0.45 m up) it hides a patch 0.45 m wide reaching 0.18 m
-    # onto the table, where a tag can go unseen (README "Physics", perception).
+    # onto the table, where a tag can go unseen (docs/explanation/physics.md, perception).
     clear_view=(0.25, 0.8),
 )
 

@@ -20,7 +20,7 @@ VIDEO_PIXELS = (640, 480)
 FPS = 5  # frames are 0.4 simulated seconds apart: the video plays at twice real time
 _BAND = 48  # caption band height for up to two lines, pixels
 _LINES = 3  # caption lines at most; the band grows to hold them
-#: OpenCV's fonts are ASCII: the notation the captions borrow from the README, spelled out.
+#: OpenCV's fonts are ASCII: the notation the captions borrow from the docs, spelled out.
 _ASCII = {"δ": "d", "−": "-", "≠": "!=", "°": " deg", "▶": ">>", "—": "-", "→": "->", "θ": "th"}
 
 

@@ -1,6 +1,6 @@
 """The execution as a video: camera pictures a backend rendered → ``execution.mp4``.
 
-The physics backend (README "Physics") renders captioned frames from its front camera;
+The physics backend (docs/explanation/physics.md) renders captioned frames from its front camera;
 this writes them with ``imageio-ffmpeg`` (extra ``physics``), and the last one, the final
 state, as ``final.png``. A frame that stands alone — a snapshot between actions: the
 initial state, a replan, the end — is held for two seconds so that its caption can be read.
@@ -32,8 +32,8 @@ def execution_mp4(frames: Sequence[Frame], video: Path, final: Path) -> None:
         after = shown[k + 1][0] if k + 1 < len(shown) else None
         alone = caption not in (before, after)
         pictures += [picture] * (round(HOLD_SECONDS * FPS) if alone else 1)
-    # By the output-file rules (README, Output files): no half-written video is left, and a
-    # symlink or device is written, not replaced.
+    # By the output-file rules (docs/reference/output-files.md): no half-written video is left, and
+    # a symlink or device is written, not replaced.
     with output_path(video) as tmp:
         write_video(pictures, tmp)
     with output_path(final) as tmp:

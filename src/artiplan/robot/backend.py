@@ -1,4 +1,4 @@
-"""The robot backend interface: the world the loop acts in (README, "Robot backends").
+"""The robot backend interface: the world the loop acts in (docs/tutorials/robot-loop.md).
 
 A backend owns the true state of the object (reset to a configuration), the tag sensor
 (one look: a reading per link, or not detected), which arm pair can reach a
@@ -41,7 +41,7 @@ class Outcome(enum.Enum):
 
 class PerceptionMode(enum.Enum):
     """How a camera backend perceives the object: its links' tags in a colour image, or
-    the chain fitted to a depth image (no tags needed; README "Physics")."""
+    the chain fitted to a depth image (no tags needed; docs/explanation/physics.md)."""
 
     TAGS = "tags"
     DEPTH = "depth"

@@ -1,4 +1,4 @@
-"""Success by measured angles, and the correction primitive (README "Robot loop").
+"""Success by measured angles, and the correction primitive (docs/tutorials/robot-loop.md).
 
 The planner sees the grid: a link a few degrees short of its goal, inside the goal's bin,
 is at the goal for it. The loop judges the goal by the measured orientations instead:

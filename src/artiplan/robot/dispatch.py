@@ -2,12 +2,12 @@
 
 For a step on joint ``j_i`` the robot (1) grasps and holds the link that must keep still,
 (2) grasps the link to rotate, (3) rotates it by ±δ about ``j_i``, (4) releases both. Which
-link turns is the formulation's physical rotation (README, "Formulations"): basic — hold
+link turns is the formulation's physical rotation (docs/explanation/models.md): basic — hold
 ``l_{i−1}``, turn the downstream side from ``l_i``; conditional — ``?link1`` turns,
 ``?link2`` is held. Nothing is held when the held link would be ``l0``: the table keeps it
 still. Arms are chosen by reach on the grasp points (link midpoints) of the robot's current
 estimate; :class:`Dispatcher` also refuses motions that, on that estimate, would bring the
-chain into contact with itself (README, "Robot loop").
+chain into contact with itself (docs/tutorials/robot-loop.md).
 """
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """What the robot loop records: one dataclass per event, serialised once for ``trace.json``
-(README, "Robot loop": the trace's keys)."""
+(docs/tutorials/robot-loop.md: the trace's keys)."""
 
 from __future__ import annotations
 

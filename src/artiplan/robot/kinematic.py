@@ -1,4 +1,4 @@
-"""The kinematic backend: the world simulated in this project (README, "Robot backends").
+"""The kinematic backend: the world simulated in this project (docs/tutorials/robot-loop.md).
 
 Links are rigid segments that snap to the commanded rotation with the faults of
 :mod:`artiplan.robot.execute`; each arm reaches a band of the table

@@ -10,8 +10,8 @@ the monitor's comparison of belief and expectation is a query (:meth:`deviations
 
 The knowledge base also records the ground manipulations the robot found it cannot do
 where the object lies (:meth:`KnowledgeBase.exclude`); every later problem forbids them
-(:func:`artiplan.pddl.exclusion.exclude`), so the planner plans around them (README
-"Robot loop", reach-aware replanning).
+(:func:`artiplan.pddl.exclusion.exclude`), so the planner plans around them
+(docs/tutorials/robot-loop.md, reach-aware replanning).
 """
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Laying the object for a task, as a person who knows the task would (README "Physics").
+"""Laying the object for a task, as a person who knows the task would (docs/explanation/physics.md).
 
 The grasp points of an optimal plan of the task (the exact solver's, on the true initial
 configuration) are centred on the arms' shared workspace, and the object is then moved the

@@ -1,4 +1,4 @@
-"""The physics backend: the robot loop's world in MuJoCo (README, "Physics").
+"""The physics backend: the robot loop's world in MuJoCo (docs/explanation/physics.md).
 
 A thin adapter over :mod:`artiplan.physics`: the object is a MuJoCo body chain, two
 published arms (:data:`artiplan.physics.arms.ARM_MODELS`) reach by their kinematics (IK),

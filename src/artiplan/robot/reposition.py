@@ -1,7 +1,7 @@
 """The repositioning primitive: the whole object slid back toward the arms' shared workspace.
 
 When no remaining rotation can go because an arm pair does not reach its grasp points or
-the object would leave the table, the loop first tries a *slide* (README "Robot loop"):
+the object would leave the table, the loop first tries a *slide* (docs/tutorials/robot-loop.md):
 two arms take two links, the wider apart the better (the links between them then keep
 their angles, the ends trail by little), and move together in a straight line that brings
 the chain's centre toward the point of the table both arms reach best. The knowledge base

@@ -1,5 +1,5 @@
 """The robot loop's size guard: a run is refused, with an estimate, before it starts when
-the object is far beyond what the simulated table holds (README, *Limits and bad values*).
+the object is far beyond what the simulated table holds (docs/explanation/limits.md).
 
 Each 5° motion sub-step checks every pair of non-adjacent links for contact, every planning
 call regenerates the task's PDDL, and every sub-step is a GIF frame; measured here, a

@@ -4,7 +4,7 @@ The second list orders states by their novelty first: a state is novel if it mak
 fact no earlier state with the same heuristic value had (width 1 of best-first width
 search). Alternating the two lists escapes the wide plateaus of the projection sum on the
 conditional model while keeping the plan quality of plain greedy search (measured: see the
-README's ``## Solving``). The first list is weighted A*'s g + WEIGHT·h rather than greedy
+docs/reference/solving.md). The first list is weighted A*'s g + WEIGHT·h rather than greedy
 h alone (measured better plans, same speed). Ties are broken by lower g, then first in
 first out; the goal is tested when a state is generated, and states are never reopened.
 
@@ -41,7 +41,7 @@ def weighted_entry(state: int, g: int, h: int, order: int) -> Entry:
 
     The initial state (g = 0) is keyed by h alone. It is expanded first, from the novelty
     list, so its copy here only costs the alternation one turn when popped, usually second;
-    the measured figures in the README were taken with this order, so it is kept.
+    the measured figures in docs/reference/solving.md were taken with this order, so it is kept.
     """
     return (g + WEIGHT * h if g else h, g, order, state, g, h)
 

@@ -1,6 +1,6 @@
 """Operator costs as a search sees them: Fast Downward's cost types and plan cost.
 
-A ground task's operators carry their real costs (README, "Solving": under a total-cost
+A ground task's operators carry their real costs (docs/reference/solving.md: under a total-cost
 metric an action costs its increases, else 1). Guidance often works better on adjusted
 costs (Richter & Westphal's LAMA): ``ONE`` ignores the costs (plan length), ``PLUSONE``
 adds 1 to every operator so that zero-cost actions are not free for the heuristic, which

@@ -32,7 +32,8 @@ GUIDANCE = CostType.PLUSONE
 WEIGHTS = (5.0, 3.0, 2.0, 1.0)
 #: The improvement phase gets as long as the first search took, clamped to these seconds.
 #: The floor is for small tasks: 0.02 s left IPC elevators 1.34x FD's cost, 0.1 s gives
-#: 0.95x, for a median CPU ratio of 1.15 instead of 1.03 (README, "Classical benchmarks").
+#: 0.95x, for a median CPU ratio of 1.15 instead of 1.03 (docs/reference/solving.md, "Classical
+#: benchmarks").
 IMPROVEMENT = (1.0, 0.1, 1.0)
 
 
@@ -80,7 +81,7 @@ def improvement_window(started: float, limits: SearchLimits,
     ``started`` (a :func:`time.perf_counter` reading), clamped to [``low``, ``high``] seconds
     (``share``) and to what the limits leave; None when nothing is left.
 
-    The window is wall-clock time, as the measured shares were (README, "Solving"): under
+    The window is wall-clock time, as the measured shares were (docs/reference/solving.md): under
     load a window in CPU seconds would be several times longer. A wall window never uses
     more CPU seconds than its length, so it stays within a CPU limit too.
     """

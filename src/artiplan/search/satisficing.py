@@ -1,7 +1,7 @@
 """The default satisficing search: a first plan, a short cost-bounded improvement, action
 elimination — on one of two pipelines, chosen by the task.
 
-The rule (README, "Solving"): when every goal literal is a value of an SAS+ variable (the
+The rule (docs/reference/solving.md): when every goal literal is a value of an SAS+ variable (the
 exactly-one groups the projections need) and the projection sum at the initial state is at
 least h_FF's, the projection guides (:func:`articulated`); otherwise the task gets the
 general pipeline of :mod:`artiplan.search.general` (lazy greedy search with h_FF and

@@ -1,4 +1,4 @@
-"""Plan validation with VAL's semantics for sequential plans (README ``## Validating plans``).
+"""Plan validation with VAL's semantics for sequential plans (docs/how-to/validate.md).
 
 ``validate`` runs the plan in a :class:`~artiplan.validate.semantics.Simulator` and reports
 the first step that fails (with the ground false conditions and what holds instead) or the

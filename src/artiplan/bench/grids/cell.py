@@ -1,7 +1,7 @@
 """What a grid of ``artiplan bench extensions`` is: its instances (cells) and what to run.
 
 A grid is one module in this package returning :class:`GridCell` objects, plus one entry in
-:data:`artiplan.bench.grids.GRIDS` (README, *How to extend*). A cell carries its PDDL (and
+:data:`artiplan.bench.grids.GRIDS` (docs/how-to/extend.md). A cell carries its PDDL (and
 its instance file, for ``artiplan draw``), so the suite needs no knowledge of its model.
 """
 

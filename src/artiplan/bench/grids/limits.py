@@ -1,4 +1,4 @@
-"""The joint-limits grid (README, "Joint limits"): both planar models, presets wooden and
+"""The joint-limits grid (docs/explanation/joint-limits.md): both planar models, presets wooden and
 stiff-cable, j* 5..20, δ 90..30° (stiff-cable's ±30° allows a bend only at δ ≤ 30°), with
 A* (admissible ``pmax``) as the optimal reference where it finishes. The conditional model
 is written in both of its limit encodings; the ``variant`` column names the encoding (all
@@ -42,7 +42,7 @@ def cells(size: GridSize) -> list[GridCell]:
 
 GRID = ExtensionGrid(
     title="Joint limits",
-    notes=("Instances: the generator's limited sampling (README, *Joint limits*), "
+    notes=("Instances: the generator's limited sampling (docs/explanation/joint-limits.md), "
            "`artiplan generate MODEL --limits PRESET`. Optimum: `builtin --search astar` "
            "(admissible `pmax`), where it finished within its cutoff; `exact` refuses limited "
            "tasks."),

@@ -1,5 +1,5 @@
-"""The rope grid (README, "Ropes"): the conditional model with rope limits (±δ), every goal
-shape, at the scale targets 50 links × 30° and 100 links × 45°, in the four limit encodings
+"""The rope grid (docs/explanation/ropes.md): the conditional model with rope limits (±δ), every
+goal shape, at the scale targets 50 links × 30° and 100 links × 45°, in the four limit encodings
 of the conditional model (the ``variant`` column names the encoding)."""
 
 from __future__ import annotations

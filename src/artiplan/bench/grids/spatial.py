@@ -1,4 +1,4 @@
-"""The 3D grid (README, "Multi-dimensional joints (3D)"): both 3D models at δ = 90°, j* 2..8,
+"""The 3D grid (docs/explanation/spatial.md): both 3D models at δ = 90°, j* 2..8,
 with the optimum computed in this process where a method exists (per-joint distances for
 ``basic3d``, breadth-first search for ``conditional3d`` up to 4 joints:
 :mod:`artiplan.exact.spatial`). The experiment is named per j* (``3d-j04``) so that the

@@ -1,5 +1,5 @@
 """``artiplan bench cap``: the 3..14 links × {2,…,36} orientations grid (the ``cap`` suite of
-the README's *Generating instances*).
+docs/how-to/generate.md).
 
 Same pipeline as ``bench paper`` (optima, journaled runs, resume, parallel/Dask); the report
 is one table per model and planner: rows j*, columns the number of orientations g.

@@ -1,5 +1,5 @@
 """``artiplan bench extensions``: the grids of the extensions beyond the paper (joint
-limits, ropes, 3D chains) in one sweep (README, "`artiplan bench extensions`").
+limits, ropes, 3D chains) in one sweep (docs/explanation/ropes.md).
 
 Each grid (:mod:`artiplan.bench.grids`) gives its instances and planners. Phase 1 runs each
 grid's optimal reference once per instance (``DIR/optima.csv``; a grid may compute optima

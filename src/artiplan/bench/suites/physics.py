@@ -1,4 +1,4 @@
-"""``artiplan bench physics``: the physics backend's measured figures (README "Physics").
+"""``artiplan bench physics``: the physics backend's measured figures (docs/explanation/physics.md).
 
 Three parts, each a table:
 

@@ -89,7 +89,7 @@ class RelaxedGraph:
 
     def _add_axioms(self, task: Task, pre: list[list[int]], eff: list[list[int]],
                     cost: list[int], owner: list[int]) -> None:
-        """Each axiom and negated axiom is a free relaxed action (README, "Solving")."""
+        """Each axiom and negated axiom is a free relaxed action (docs/reference/solving.md)."""
         self.negated: list[tuple[int, int]] = []  # (a fact's bit, its negation's node)
         if task.axioms is None:
             return
