@@ -37,6 +37,13 @@ def test_trials_plot_both_models(tmp_path: Path, capsys: pytest.CaptureFixture[s
     assert "planner exact" in capsys.readouterr().out
 
 
+def test_trials_of_the_model_named(tmp_path: Path) -> None:
+    out = tmp_path / "trials"
+    assert main(["run", "--trials", "2", "--noise", "0", "--model", "basic", "-o", str(out)]) == 0
+    rows = (out / "robustness.csv").read_text().splitlines()
+    assert [r.split(",")[0] for r in rows[1:]] == ["basic"]
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [

@@ -2,8 +2,9 @@
 
 One run writes ``trace.json``, ``execution.gif`` and ``final.png`` into the output
 directory (all or nothing) and prints a one-line summary. With ``--trials N`` both models
-run N seeded tasks per noise level of ``--noise a,b,…``, and ``robustness.png`` (with
-``robustness.csv``) plots success rate and final error against σ.
+(or the one ``--model`` names) run N seeded tasks per noise level of ``--noise a,b,…``,
+and ``robustness.png`` (with ``robustness.csv``) plots success rate and final error
+against σ.
 """
 
 from __future__ import annotations
@@ -52,7 +53,8 @@ def add_run_options(parser: argparse.ArgumentParser) -> None:
     from artiplan.formulations import Model
 
     models = " or ".join(m.value for m in Model.planar())
-    parser.add_argument("--model", default="conditional", help=models)
+    parser.add_argument("--model", help=f"{models} (default conditional; with --trials, both "
+                        "unless one is named)")
     parser.add_argument(
         "--noise",
         metavar="SIGMA",
@@ -153,7 +155,7 @@ def config(args: argparse.Namespace, noise: float, forced_slips: tuple[int, ...]
         chosen = chosen.with_joints(int(number(args.joints, "--joints", whole=True, lo=1)))
     rope = chosen.kind is JointKind.FLEXIBLE
     step = checked(values.angle_step, args.step or ("15" if rope else "90"), "--step")
-    model = Model.parse(args.model)
+    model = Model.parse(args.model or "conditional")
     check_run_size(chosen.joints, chosen.link_length, force=args.force)
     # Every planning call regenerates the task's PDDL.
     check_task_size(model, Variant.EXACT, chosen.joints, step, force=args.force)
@@ -299,6 +301,7 @@ def summary(result: Any) -> str:
 def _trials(args: argparse.Namespace) -> int:
     from artiplan.engines import registry
     from artiplan.fileio import staged_directory
+    from artiplan.formulations import Model
     from artiplan.render.robustness import robustness_png
     from artiplan.robot.trials import NoiseAxis, run_trials
 
@@ -312,7 +315,8 @@ def _trials(args: argparse.Namespace) -> int:
         axis, noises = NoiseAxis.DEPTH_SCALE, scales
     name = args.planner or next((p for p in TRIAL_PLANNERS if p in registry.PLANNERS), "builtin")
     planner = registry.create(name)
-    rows = run_trials(base, planner, noises, trials, axis=axis)
+    models = Model.planar() if args.model is None else (Model.parse(args.model),)
+    rows = run_trials(base, planner, noises, trials, models=models, axis=axis)
     with staged_directory(args.output) as stage:
         lines = [",".join(rows[0].to_dict())]
         lines += [",".join(str(v) for v in row.to_dict().values()) for row in rows]
