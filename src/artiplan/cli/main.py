@@ -94,9 +94,24 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _run(args)  # only the main thread may set signal handlers
     previous = signal.signal(signal.SIGTERM, _terminate)
     try:
-        return _run(args)
+        code = _run(args)
     finally:
         signal.signal(signal.SIGTERM, previous)
+    if argv is None and getattr(args, "end_without_teardown", False):
+        _end_process(code)
+    return code
+
+
+def _end_process(code: int) -> NoReturn:
+    """End a ROS command's process once its work is done and its nodes, middleware and
+    children are shut down: the middleware's own destructors at interpreter exit can
+    crash (SIGSEGV: ``ros up`` ended -11 after a clean SIGTERM in one of several CI runs;
+    ros2/rmw_fastrtps#761, whose workaround this is), which would turn a clean stop's
+    exit 0 into a crash. Only when the command is the process (``main()`` from the
+    console script), never when a Python program calls :func:`main`."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    os._exit(code)
 
 
 def _run(args: argparse.Namespace) -> int:

@@ -43,13 +43,13 @@ def add_parser(subparsers: Any) -> None:
                     help="wall-clock seconds a node waits for another before it gives up "
                          "(default 120)")
     up.add_argument("--bag", metavar="DIR", help="record every topic to a rosbag2 directory")
-    up.set_defaults(func=run_up)
+    up.set_defaults(func=run_up, end_without_teardown=True)
     run = commands.add_parser("run", help="send ExecuteTask, show progress, print the result")
     run.add_argument("--goal", metavar="DEG,…", help="goal orientations (default: the task's)")
     run.add_argument("--model", default="", help="basic or conditional (default: the nodes')")
     run.add_argument("--planner", default="", help="registered planner (default: the nodes')")
     run.add_argument("--wait", default="60", metavar="S", help="seconds to wait for the nodes")
-    run.set_defaults(func=run_task)
+    run.set_defaults(func=run_task, end_without_teardown=True)
     graph = commands.add_parser("graph", help="print the table of every topic, service and "
                                               "action; draw the node graph")
     graph.add_argument("-o", "--output", metavar="PNG", help="write the node graph picture")
@@ -60,7 +60,7 @@ def add_parser(subparsers: Any) -> None:
     node.add_argument("--bag", metavar="DIR", help="the recorder's directory")
     node.add_argument("ros_args", nargs=argparse.REMAINDER,
                       help="--ros-args and ROS arguments (ros up passes the parameters)")
-    node.set_defaults(func=run_node)
+    node.set_defaults(func=run_node, end_without_teardown=True)
 
 
 def _settings(args: argparse.Namespace) -> Any:
