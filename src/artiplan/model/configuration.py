@@ -15,6 +15,11 @@ from artiplan.errors import InputError
 from artiplan.model.chain import ArticulatedObject, Grid, Side
 
 
+def angle_difference(a: float, b: float) -> float:
+    """``a − b`` in degrees, wrapped to [−180, 180): the signed turn from ``b`` to ``a``."""
+    return (a - b + 180.0) % 360.0 - 180.0
+
+
 def absolute_to_relative(orientations: Sequence[int], size: int) -> tuple[int, ...]:
     """Joint angles (grid indices) from absolute link orientations (grid indices)."""
     previous = 0

@@ -31,6 +31,7 @@ from scipy.sparse.csgraph import connected_components, shortest_path
 from scipy.spatial import cKDTree
 
 from artiplan.errors import InputError
+from artiplan.model import angle_difference
 
 Point = tuple[float, float]
 
@@ -319,7 +320,7 @@ def abstraction(points: Sequence[Point], links: int) -> Abstraction:
         axis = _principal_axis(dense[span][inner[span]], chord)
         theta = math.degrees(math.atan2(axis[1], axis[0]))
         if headings:
-            theta = headings[-1] + (theta - headings[-1] + 180.0) % 360.0 - 180.0
+            theta = headings[-1] + angle_difference(theta, headings[-1])
         headings.append(theta)
     return Abstraction(joints[0], tuple(headings))
 

@@ -33,6 +33,7 @@ import numpy as np
 from scipy.spatial import cKDTree
 
 from artiplan.errors import InputError
+from artiplan.model import angle_difference
 from artiplan.perception.cloud import CameraPose, Intrinsics, back_project, fit_plane
 from artiplan.perception.grid import ObjectGrid
 
@@ -476,7 +477,7 @@ def _prior_distance(params: np.ndarray, prior: ChainPrior) -> float:
         total += float(np.hypot(params[0] - prior.base[0], params[1] - prior.base[1])) * 10.0
     for theta, belief in zip(np.degrees(params[2:]), prior.orientations, strict=True):
         if belief is not None:
-            total += abs((theta - belief + 180.0) % 360.0 - 180.0) / 180.0
+            total += abs(angle_difference(theta, belief)) / 180.0
     return total
 
 

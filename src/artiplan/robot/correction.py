@@ -24,7 +24,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from artiplan.model import Configuration, Side
+from artiplan.model import Configuration, Side, angle_difference
 from artiplan.plan import PlanStep
 from artiplan.robot.dispatch import Dispatch, Dispatcher, Manipulation, Primitive, primitives
 from artiplan.robot.geometry import sweep_contact, sweep_off_table
@@ -50,9 +50,9 @@ class Tolerance:
         return max((abs(r) for r in residuals), default=0.0)
 
     def residuals(self, orientations: Sequence[float], goal: Configuration) -> tuple[float, ...]:
-        """Signed residual of every link (measured − goal, degrees in (−180, 180])."""
+        """Signed residual of every link (measured − goal, degrees in [−180, 180))."""
         return tuple(
-            (theta - target + 180.0) % 360.0 - 180.0
+            angle_difference(theta, target)
             for theta, target in zip(orientations, goal.degrees(), strict=True)
         )
 
@@ -67,7 +67,7 @@ class Tolerance:
                      ) -> tuple[float, ...]:
         """Signed residual of every link against ``target`` orientations (degrees)."""
         return tuple(
-            (theta - goal + 180.0) % 360.0 - 180.0
+            angle_difference(theta, goal)
             for theta, goal in zip(orientations, target, strict=True)
         )
 

@@ -18,7 +18,7 @@ from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass
 
 from artiplan.formulations import Formulation, Rotation, TaskSpec, physical_rotation
-from artiplan.model import ArticulatedObject, Configuration, Grid, Side
+from artiplan.model import ArticulatedObject, Configuration, Grid, Side, angle_difference
 from artiplan.plan import PlanStep
 from artiplan.robot.geometry import Contact, sweep_contact, sweep_off_table
 from artiplan.robot.scene import Point, Pose, Workspace
@@ -277,7 +277,7 @@ class Dispatcher:
         orientation, or the joint angle) from its reading to the belief's next value."""
         k = self.formulation.frame.controlled(m.joint, m.side)
         target = self.formulation.frame.degrees(belief)[k] + m.direction * self.grid.step
-        return (target - readings[k] + 180.0) % 360.0 - 180.0
+        return angle_difference(target, readings[k])
 
     def select(  # noqa: PLR0917 - the loop's positional call
         self,
@@ -359,7 +359,7 @@ class Dispatcher:
             return command, ()
         rotation = queue[index]
         turned = rotation.turned - 1
-        residual = (self.target[turned] - estimate.orientations[turned] + 180.0) % 360.0 - 180.0
+        residual = angle_difference(self.target[turned], estimate.orientations[turned])
         if residual * command <= 0:
             return command, ()
         same = [i for i in range(index + 1, len(queue)) if queue[i] == rotation]

@@ -25,7 +25,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from artiplan.formulations import AngleFrame
-from artiplan.model import Configuration, Grid
+from artiplan.model import Configuration, Grid, angle_difference
 from artiplan.perception.chain import ChainPrior
 from artiplan.robot.backend import TagLook, TagSighting
 from artiplan.robot.scene import Point, Pose
@@ -76,7 +76,7 @@ def unwrapped(theta: float, previous: float | None) -> float:
     looks and successive readings stay continuous."""
     if previous is None:
         return theta
-    return previous + (theta - previous + 180.0) % 360.0 - 180.0
+    return previous + angle_difference(theta, previous)
 
 
 def base_from_first(centre: Point, orientation_deg: float, length: float) -> Point:

@@ -14,7 +14,7 @@ from typing import Any
 
 from artiplan.errors import ArtiplanError
 from artiplan.formulations import Rotation
-from artiplan.model import ArticulatedObject, Side
+from artiplan.model import ArticulatedObject, Side, angle_difference
 from artiplan.plan import PlanStep
 from artiplan.robot.backend import Outcome, TagLook
 from artiplan.robot.dispatch import Manipulation
@@ -67,7 +67,7 @@ def object_state(msg_type: Any, obj: ArticulatedObject, base: Point,
             link.x, link.y = float(centre[0]), float(centre[1])
         msg.links.append(link)
         if theta is not None and previous is not None:
-            angles.append(float((theta - previous + 180.0) % 360.0 - 180.0))
+            angles.append(float(angle_difference(theta, previous)))
         else:
             angles.append(0.0)
         previous = theta
