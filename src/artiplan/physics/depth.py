@@ -103,21 +103,26 @@ class DepthNoise:
         """``depth`` (metres, height × width) as the sensor would report it: float32,
         ``NaN`` where there is no return; with ``frames`` > 1, that many frames of the
         still scene (a fresh draw each), stacked."""
+        scene = self.scene(depth, sensor)
+        shots = [self.draw(scene, sensor, rng) for _ in range(frames)]
+        return shots[0] if frames == 1 else np.stack(shots)
+
+    def scene(self, depth: np.ndarray, sensor: DepthSensor) -> _Scene:
+        """What the noise model reads of a clean depth image (its range, and without
+        noise off the incidence and the depth steps), to draw frame after frame on."""
         clean = np.asarray(depth, dtype=np.float64)
         out_of_range = ~np.isfinite(clean) | (clean < sensor.min_range) | (clean > sensor.max_range)
         if self.scale == 0:
-            ideal = np.asarray(np.where(out_of_range, np.nan, clean), dtype=np.float32)
-            return ideal if frames == 1 else np.stack([ideal] * frames)
-        # What depends on the scene only (the incidence, the depth steps), once.
+            return _Scene(clean, out_of_range, None, None)
         theta = incidence(image_points(clean, sensor.intrinsics))
-        scene = _Scene(clean, out_of_range, np.where(np.isfinite(theta), theta, 0.0),
-                       _depth_steps(clean, self.edge_step))
-        shots = [self._draw(scene, sensor, rng) for _ in range(frames)]
-        return shots[0] if frames == 1 else np.stack(shots)
+        return _Scene(clean, out_of_range, np.where(np.isfinite(theta), theta, 0.0),
+                      _depth_steps(clean, self.edge_step))
 
-    def _draw(self, scene: _Scene, sensor: DepthSensor, rng: np.random.Generator) -> np.ndarray:
-        """One frame's noise drawn on ``scene``."""
+    def draw(self, scene: _Scene, sensor: DepthSensor, rng: np.random.Generator) -> np.ndarray:
+        """One frame as the sensor reports ``scene``: float32, ``NaN`` where no return."""
         clean = scene.clean
+        if scene.theta is None or scene.edges is None:  # noise off
+            return np.asarray(np.where(scene.out_of_range, np.nan, clean), dtype=np.float32)
         h, w = clean.shape
         # Lateral: read the (clean) depth of a displaced pixel.
         sigma_l = self.scale * self.lateral_sigma(scene.theta)
@@ -141,8 +146,8 @@ class _Scene:
 
     clean: np.ndarray
     out_of_range: np.ndarray
-    theta: np.ndarray  # incidence (radians), 0 where unknown
-    edges: np.ndarray  # next to a depth step
+    theta: np.ndarray | None  # incidence (radians), 0 where unknown; None: noise off
+    edges: np.ndarray | None  # next to a depth step; None: noise off
 
 
 def _depth_steps(depth: np.ndarray, step: float) -> np.ndarray:
@@ -211,13 +216,11 @@ class DepthCamera:
         """What the perception takes: as many frames averaged as put the table's noise
         well below ``floor`` (metres above the table; :func:`artiplan.perception.temporal.
         frames_for`), σ from the noise model at the range the first frame reads."""
-        clean = self.clean(data, arms=arms)
-        first = self.noise.apply(clean, self.sensor, self._rng)
+        scene = self.noise.scene(self.clean(data, arms=arms), self.sensor)
+        first = self.noise.draw(scene, self.sensor, self._rng)
         frames = frames_for(self.sigma_at(float(np.nanmedian(first))), floor)
-        if frames == 1:
-            return self._averaged(data, [first])
-        more = self.noise.apply(clean, self.sensor, self._rng, frames - 1)
-        return self._averaged(data, [first, *more.reshape(-1, *first.shape)])
+        more = [self.noise.draw(scene, self.sensor, self._rng) for _ in range(frames - 1)]
+        return self._averaged(data, [first, *more])
 
     def _averaged(self, data: Any, shots: list[np.ndarray]) -> DepthFrame:
         return DepthFrame(temporal_mean(shots), self.sensor.intrinsics, camera_pose(data))
