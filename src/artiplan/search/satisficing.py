@@ -13,30 +13,25 @@ and the projection degenerates to goal count.
 :func:`articulated`:
 
 1. :mod:`artiplan.search.alternation` (g + 3·h alternating with novelty) finds a first plan;
-2. weighted A* (w = 2) bounded by that plan's cost looks for a cheaper one, for at most
-   twice the time the first search took (between 0.1 s and 1 s, within the limits);
-3. action elimination drops redundant steps.
-Measured on the conditional model (29 instances, 3..20 joints): mean length 1.09 × the
-optimum with the improvement phase, 1.13 without it.
+2. action elimination drops redundant steps;
+3. plan neighbourhood graph search (:mod:`artiplan.search.neighbourhood`, depth 2, a budget
+   of generated states) finds the cheapest plan among the states near it.
+Measured on the paper's grid (both variants, 52 instances): mean length 1.095 × the optimum
+after step 2, 1.03 after step 3 (docs/reference/solving.md, "Plan improvement").
 """
 
 from __future__ import annotations
 
-import time
 from dataclasses import replace
 
 from artiplan.grounding.task import Task
-from artiplan.search import alternation, anytime, astar, general
+from artiplan.search import alternation, anytime, general, neighbourhood
 from artiplan.search.common import Progress, SearchLimits, SearchResult, SearchStatus
-from artiplan.search.costs import is_unit_cost, plan_cost
+from artiplan.search.costs import is_unit_cost
 from artiplan.search.heuristics import Heuristic
 from artiplan.search.heuristics.ff import HFF
 from artiplan.search.heuristics.projection import ProjectionSum
 from artiplan.search.postprocess import eliminate_actions
-
-IMPROVEMENT_WEIGHT = 2.0
-#: Twice the first search's time, between 0.1 s and 1 s (measured on the conditional model).
-IMPROVEMENT = (2.0, 0.1, 1.0)
 
 
 def projection_guides(task: Task, heuristic: Heuristic, ff: HFF | None = None) -> bool:
@@ -75,24 +70,14 @@ def anytime_search(
 def articulated(
     task: Task, heuristic: Heuristic, limits: SearchLimits, progress: Progress
 ) -> SearchResult:
-    """A first plan from the alternation search, improved for a moment; the status is the
-    first search's."""
-    started = time.perf_counter()
+    """A first plan from the alternation search, shortened by action elimination and
+    improved by neighbourhood search; the status is the first search's."""
     first = alternation.search(task, heuristic, limits, progress)
     if first.status is not SearchStatus.SOLVED or first.plan is None:
         return first
     best = eliminate_actions(task, first.plan, seconds=0.5)
-    expansions, evaluations = first.expansions, first.evaluations
-    window = general.improvement_window(started, limits, IMPROVEMENT)
-    if best and window is not None:
-        better = astar.weighted_search(
-            task, heuristic, window, progress, weight=IMPROVEMENT_WEIGHT, bound=plan_cost(best)
-        )
-        expansions += better.expansions
-        evaluations += better.evaluations
-        if better.plan is not None and plan_cost(better.plan) < plan_cost(best):
-            best = eliminate_actions(task, better.plan, seconds=0.5)
+    best, generated = neighbourhood.improve(task, best, limits=limits)
     return replace(
-        first, plan=best, expansions=expansions, evaluations=evaluations,
-        stats={"first_plan_length": len(first.plan)},
+        first, plan=best, generated=first.generated + generated,
+        stats={"first_plan_length": len(first.plan), "improvement_generated": generated},
     )
