@@ -47,21 +47,21 @@ class PlanNeighbourhood:
         self._generator = SuccessorGenerator(task)
         self._edges: dict[int, list[tuple[Operator, int]]] = {}
         self._budget = None if limits is None else Budget(limits, progress, "pngs")
+        self._out_of_time = False
 
     @property
     def exhausted(self) -> bool:
         """True once the budget (states or the limits) stopped the graph from growing."""
-        return self.generated >= self.max_generated or (
-            self._budget is not None and self._budget.check() is not None)
+        return self.generated >= self.max_generated or self._out_of_time
 
     def _successors(self, state: int) -> list[tuple[Operator, int]] | None:
         edges = self._edges.get(state)
         if edges is not None:
             return edges
-        if self.generated >= self.max_generated:
+        if self.exhausted:
             return None
         if self._budget is not None and self._budget.exceeded() is not None:
-            self.generated = self.max_generated  # out of time: grow no further
+            self._out_of_time = True
             return None
         edges = [(op, op.apply(state)) for op in self._generator.applicable(state)]
         self.generated += len(edges)

@@ -68,3 +68,9 @@ def test_the_graph_grows_only_by_new_states() -> None:
     graph.grow(first, 1)
     assert once > 0 and graph.generated == once
     assert graph.cheapest_plan() is not None
+
+
+def test_a_spent_time_limit_stops_it_before_it_generates_anything() -> None:
+    task, _ = _instance(Model.CONDITIONAL, 8, 90, 1)
+    first = _first_plan(task)
+    assert neighbourhood.improve(task, first, limits=SearchLimits(0.0)) == (first, 0)
