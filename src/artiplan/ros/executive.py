@@ -45,7 +45,7 @@ from artiplan.ros.node import (
     settings_of,
     spin,
 )
-from artiplan.ros.remote import Aborted, RemoteWorld, Sensing, ServicePlanner
+from artiplan.ros.remote import Aborted, RemoteWorld, Sensing, ServicePlanner, table_of
 from artiplan.ros.settings import Settings, topic
 
 #: How the loop's endings are told in the result.
@@ -143,9 +143,10 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
 
     def _warm_up(self) -> None:
         """Build the task's knowledge base and its problem once, and the simulator of the
-        expected effects: what the loop's first look and first step load (the ontology,
-        its rules and queries, the PDDL parser and semantics) is then loaded while the
-        nodes come up, not while the first task waits."""
+        expected effects, and the physics scene the table's edges come from: what the
+        loop's first look and first step load (the ontology, its rules and queries, the
+        PDDL parser and semantics, MuJoCo and OpenCV) is then loaded while the nodes come
+        up, not while the first task waits."""
         import random
 
         from artiplan.pddl.parser import parse_domain, parse_problem
@@ -154,6 +155,7 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         from artiplan.validate.semantics import Simulator
 
         s = self.settings
+        table_of(s.backend == "physics")
         grid = Grid(s.step)
         initial, goal = lying_task(self.obj, grid, random.Random(s.seed))
         kb = KnowledgeBase(self.obj, grid, Model.parse(s.model), goal, initial)

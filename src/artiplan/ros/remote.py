@@ -44,6 +44,16 @@ def nanoseconds(stamp: Any) -> int:
     return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
 
 
+def table_of(physics: bool) -> Point | None:
+    """The world's table half-sizes (``None``: the kinematic world has no edges). Asked
+    once while the executive comes up: it imports the physics scene (MuJoCo, OpenCV)."""
+    if not physics:
+        return None
+    from artiplan.physics.scene import DEFAULT_CONFIG
+
+    return DEFAULT_CONFIG.table_half_size
+
+
 class Sensing:
     """What the executive hears: the latest object state and the world's truth."""
 
@@ -88,14 +98,8 @@ class RemoteWorld:
         self.timeout = node.settings.timeout
         self._orientations: list[float | None] = [None] * obj.joints
         self._base: Point = obj.base
-        physics = node.settings.backend == "physics"
-        if physics:
-            from artiplan.physics.scene import DEFAULT_CONFIG
-
-            self._table: Point | None = DEFAULT_CONFIG.table_half_size
-        else:
-            self._table = None
-        self.physics = physics
+        self.physics = node.settings.backend == "physics"
+        self._table: Point | None = table_of(self.physics)
 
     @property
     def obj(self) -> ArticulatedObject:
