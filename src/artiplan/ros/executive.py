@@ -17,6 +17,7 @@ A node that does not answer within the timeout ends the task with ``node lost``.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import threading
 from collections.abc import Callable
@@ -80,6 +81,43 @@ def task_goal(settings: Settings, goal: Any) -> tuple[Configuration | None, Mode
     return Configuration.from_relative([int(a) // grid.step for a in angles], grid), model, planner
 
 
+class Link:
+    """The executive's side of the task's traffic (the world's services and actions, the
+    planner, the states heard): a hidden node of its own (``_executive_link``) spun by a
+    single-threaded executor on its own thread. The lifecycle node's multi-threaded
+    executor, which the task's long callback needs, woke two threads per message: each
+    answer took about 25 ms longer to reach the loop on the shared machine."""
+
+    def __init__(self, owner: Any) -> None:
+        import rclpy
+        from rclpy.executors import SingleThreadedExecutor
+        from rclpy.parameter import Parameter
+
+        # No clock of its own to keep: /clock would wake it five times a second.
+        self.node = rclpy.create_node(
+            "_executive_link", namespace="/artiplan", context=owner.context,
+            parameter_overrides=[Parameter("use_sim_time", value=False)])
+        self.executor = SingleThreadedExecutor(context=owner.context)
+        self.executor.add_node(self.node)
+        self.thread = threading.Thread(target=self._spin, name="executive-link", daemon=True)
+
+    def start(self) -> None:
+        """Spin the node (its entities made first: none joins a spinning wait set)."""
+        self.thread.start()
+
+    def _spin(self) -> None:
+        from rclpy.executors import ExternalShutdownException
+
+        with contextlib.suppress(ExternalShutdownException):  # the process is stopping
+            self.executor.spin()
+
+    def close(self) -> None:
+        """Stop spinning and destroy the node."""
+        self.executor.shutdown(timeout_sec=1.0)
+        self.thread.join(2.0)
+        self.node.destroy_node()
+
+
 class ExecutiveNode(make_base()):  # type: ignore[misc]
     """The executive as a lifecycle node (module docstring)."""
 
@@ -106,21 +144,21 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
         self.Capture, self.Reach, self.PlanSrv = Capture, Reach, Plan
         self.ExecuteTask = ExecuteTask
         g = callback_group()
-        self.capture = self.create_client(Capture, topic("world/capture"), callback_group=g)
-        self.reach = self.create_client(Reach, topic("world/reach"), callback_group=g)
-        self.planning = self.create_client(Plan, topic("plan"), callback_group=g)
-        self.manipulate: Any = action_client(self, Manipulate, topic("manipulate"),
-                                            callback_group=g)
-        self.sliding: Any = action_client(self, Slide, topic("slide"), callback_group=g)
-        self.create_subscription(ObjectState, topic("object_state"),
-                                 self._guarded(self.sensing.on_state, "object_state"), 50,
-                                 callback_group=g)
         from rclpy.qos import DurabilityPolicy, QoSProfile
 
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.create_subscription(ObjectState, topic("world/truth"),
-                                 self._guarded(self.sensing.on_truth, "world/truth"), latched,
-                                 callback_group=g)
+        link = self.link = Link(self)
+        self.capture: Any = link.node.create_client(Capture, topic("world/capture"))
+        self.reach: Any = link.node.create_client(Reach, topic("world/reach"))
+        self.planning: Any = link.node.create_client(Plan, topic("plan"))
+        self.manipulate: Any = action_client(link.node, Manipulate, topic("manipulate"))
+        self.sliding: Any = action_client(link.node, Slide, topic("slide"))
+        link.node.create_subscription(ObjectState, topic("object_state"),
+                                      self._guarded(self.sensing.on_state, "object_state"), 50)
+        link.node.create_subscription(ObjectState, topic("world/truth"),
+                                      self._guarded(self.sensing.on_truth, "world/truth"),
+                                      latched)
+        link.start()
         # Latched: a perception node that restarts mid-task hears the last one.
         self.expected_pub = self.create_publisher(ObjectState, topic("expected_state"), latched)
 
@@ -140,6 +178,13 @@ class ExecutiveNode(make_base()):  # type: ignore[misc]
                                    cancel_callback=cancel)
         self._warm_up()
         return TransitionCallbackReturn.SUCCESS
+
+    def destroy_node(self) -> None:
+        """Destroy the link's node with this one."""
+        link = getattr(self, "link", None)
+        if link is not None:
+            link.close()
+        super().destroy_node()
 
     def _warm_up(self) -> None:
         """Build the task's knowledge base and its problem once, and the simulator of the

@@ -13,10 +13,12 @@ domain of their own, discovery on localhost only.
 
 Both paths are timed warm: the nodes load their code (planner, ontology, renderer, tag
 detector) while they come up, so the in-process loop first runs one untimed trial in the
-bench's process. Besides wall time, each path's CPU seconds over the task are reported
-(the in-process loop's process; every node process of ``ros up``, the launcher included,
-the bench's client not): on a machine shared with other work the wall time of each path
-follows the share of the cores it gets, the CPU time does not.
+bench's process, and each trial's new physics backend renders one frame before it is
+timed, as the world node does when configured (the renderer's GL context and textures).
+Besides wall time, each path's CPU seconds over the task are reported (the in-process
+loop's process; every node process of ``ros up``, the launcher included, the bench's
+client not): on a machine shared with other work the wall time of each path follows the
+share of the cores it gets, the CPU time does not.
 """
 
 from __future__ import annotations
@@ -85,6 +87,11 @@ def _in_process(options: RosOptions, seed: int) -> tuple[bool, float, float, tup
     settings = Settings(preset=options.preset, backend=options.backend,
                         planner=options.planner, seed=seed)
     loop = RobotLoop(settings.run_config(), create(options.planner))
+    cameras = getattr(loop.backend, "cameras", None)
+    if cameras is not None:
+        # As the world node does while it comes up: the renderer's GL context and the
+        # model's textures are made by a first frame, not by the task's first look.
+        cameras.render(loop.backend.world.data, "overhead")  # type: ignore[attr-defined]
     start, cpu = time.perf_counter(), time.process_time()
     result = loop.run()
     wall, cpu = time.perf_counter() - start, time.process_time() - cpu
