@@ -1,9 +1,11 @@
 """``artiplan bench ros``: the same trials through the ROS 2 nodes and through the
 in-process loop, in one run.
 
-For each seed, the in-process loop (:func:`artiplan.robot.loop.run_loop`) runs the task,
-then ``artiplan ros up`` brings the five nodes up for the same seed and a client sends
-``ExecuteTask``; the nodes' bring-up is not timed, the task is (goal sent → result). The
+For each seed, the in-process loop (:func:`artiplan.robot.loop.run_loop`) runs the task
+(in a process of its own), then ``artiplan ros up`` brings the five nodes up for the same
+seed and a client sends ``ExecuteTask``; the nodes' bring-up is not timed, the task is
+(goal sent → result). Both paths' processes run with the same string hash seed
+(:data:`HASH_SEED`): a trial's course depends on it, in process as through the nodes. The
 report gives the success rates side by side (they should agree: the nodes run the same
 loop on the same random numbers), the median wall times and their ratio, and two message
 latencies measured on the same bring-up after the task: a frame asked of the world until
@@ -12,8 +14,8 @@ round trip (goal sent → result) of one rotation of the last link. The nodes us
 domain of their own, discovery on localhost only.
 
 Both paths are timed warm: the nodes load their code (planner, ontology, renderer, tag
-detector) while they come up, so the in-process loop first runs one untimed trial in the
-bench's process, and each trial's new physics backend renders one frame before it is
+detector) while they come up, so the in-process loop's process first runs one untimed
+trial, and each trial's new physics backend renders one frame before it is
 timed, as the world node does when configured (the renderer's GL context and textures).
 Besides wall time, each path's CPU seconds over the task are reported (the in-process
 loop's process; every node process of ``ros up``, the launcher included, the bench's
@@ -23,6 +25,7 @@ share of the cores it gets, the CPU time does not.
 
 from __future__ import annotations
 
+import json
 import os
 import signal
 import subprocess
@@ -99,6 +102,52 @@ def _in_process(options: RosOptions, seed: int) -> tuple[bool, float, float, tup
     if close is not None:
         close()
     return result.success, wall, cpu, (result.actions, result.replans)
+
+
+#: The string hash seed of both paths' processes: the loop's course depends on it (the
+#: order of equally good choices follows the iteration order of sets of names), so the
+#: same trial is the same seed and the same hash seed.
+HASH_SEED = "0"
+
+
+class _InProcess:
+    """The in-process loop in a process of its own with :data:`HASH_SEED`, warmed by one
+    untimed trial (the nodes load their code while they come up), asked seed by seed."""
+
+    def __init__(self, options: RosOptions, env: dict[str, str]) -> None:
+        serve = (f"from artiplan.bench.suites.ros import serve; serve({options.backend!r}, "
+                 f"{options.preset!r}, {options.planner!r})")
+        command = [sys.executable, "-c", serve]
+        self.process = subprocess.Popen(command, stdin=subprocess.PIPE, stdout=subprocess.PIPE,
+                                        text=True, env=env)
+
+    def trial(self, seed: int) -> tuple[bool, float, float, tuple[int, int]]:
+        """One timed in-process run of ``seed`` (see :func:`_in_process`)."""
+        assert self.process.stdin is not None and self.process.stdout is not None
+        self.process.stdin.write(f"{seed}\n")
+        self.process.stdin.flush()
+        line = self.process.stdout.readline()
+        if not line:
+            raise RuntimeError(f"seed {seed}: the in-process loop's process ended")
+        success, wall, cpu, actions, replans = json.loads(line)
+        return bool(success), float(wall), float(cpu), (int(actions), int(replans))
+
+    def close(self) -> None:
+        """End the process (its input closed)."""
+        assert self.process.stdin is not None
+        self.process.stdin.close()
+        self.process.wait(60)
+
+
+def serve(backend: str, preset: str, planner: str) -> None:
+    """The in-process loop's process: one untimed trial, then a timed one for every seed
+    read, each answered as a JSON line."""
+    options = RosOptions(backend=backend, preset=preset, planner=planner)
+    _in_process(options, 1)
+    for line in sys.stdin:
+        success, wall, cpu, (actions, replans) = _in_process(options, int(line))
+        sys.stdout.write(json.dumps([success, wall, cpu, actions, replans]) + "\n")
+        sys.stdout.flush()
 
 
 def _tree(pid: int) -> list[int]:
@@ -257,10 +306,11 @@ def _manipulate_round_trip(node: Any, state: Any, manipulate: Any) -> float | No
     return time.perf_counter() - start
 
 
-def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO) -> Trial:
+def _trial(options: RosOptions, seed: int, env: dict[str, str], log: TextIO,
+           loop: _InProcess) -> Trial:
     import rclpy
 
-    loop_success, loop_wall, loop_cpu, loop_course = _in_process(options, seed)
+    loop_success, loop_wall, loop_cpu, loop_course = loop.trial(seed)
     up = _Up(options, seed, env)
     try:
         if not up.ready.wait(300):
@@ -295,11 +345,14 @@ def run(options: RosOptions, log: TextIO) -> str:
     check_environment()
     # A domain of our own: other ROS graphs on this machine neither see nor disturb ours.
     env = {**os.environ, "ROS_AUTOMATIC_DISCOVERY_RANGE": "LOCALHOST",
-           "ROS_DOMAIN_ID": os.environ.get("ROS_DOMAIN_ID", str(1 + os.getpid() % 100))}
-    os.environ.update(env)
-    # Untimed: what the nodes load while they come up, loaded in this process too.
-    _in_process(options, 1)
-    trials = [_trial(options, seed, env, log) for seed in range(1, options.seeds + 1)]
+           "ROS_DOMAIN_ID": os.environ.get("ROS_DOMAIN_ID", str(1 + os.getpid() % 100)),
+           "PYTHONHASHSEED": HASH_SEED}
+    os.environ.update({k: v for k, v in env.items() if k != "PYTHONHASHSEED"})
+    loop = _InProcess(options, env)
+    try:
+        trials = [_trial(options, seed, env, log, loop) for seed in range(1, options.seeds + 1)]
+    finally:
+        loop.close()
     report = _report(options, trials)
     if options.output is not None:
         atomic_write_text(options.output, report)
