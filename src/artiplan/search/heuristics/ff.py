@@ -13,7 +13,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from artiplan.grounding.task import Task
-from artiplan.search.heuristics.relaxed import INF, RelaxedGraph
+from artiplan.search.heuristics.relaxed import INF, RelaxedGraph, Values
 
 
 class HFF:
@@ -44,7 +44,7 @@ class HFF:
         costs = self._op_costs
         return sum(costs[o] for o in chosen)
 
-    def _relaxed_plan(self, state: int, support: list[int]) -> set[int]:
+    def _relaxed_plan(self, state: int, support: Values) -> set[int]:
         """The operators of the relaxed plan: supporters followed back from the goal."""
         graph, fact_bits, nfacts = self.graph, self._fact_bits, self._nfacts
         owner, pre = graph.owner, graph.pre
@@ -56,7 +56,7 @@ class HFF:
             if node in seen:
                 continue
             seen.add(node)
-            j = support[node]
+            j = int(support[node])
             if j < 0:
                 continue
             if owner[j] >= 0:

@@ -14,12 +14,19 @@ from __future__ import annotations
 import heapq
 from collections.abc import Sequence
 
+import numpy as np
+import numpy.typing as npt
+
 from artiplan.grounding.task import CondEffect, EffectGroup, Operator, Task, bits
 from artiplan.search.heuristics.base import NoPreferredOperators
 from artiplan.search.heuristics.negation import negations
+from artiplan.search.heuristics.relaxed_arrays import MIN_EDGES, ArrayExploration, applies, edges
 
 #: The value of an unreached node (integer arithmetic throughout: costs are integers).
 INF = 1 << 62
+
+#: An exploration's node costs or supporters: a list (the loop) or an array (numpy).
+Values = list[int] | npt.NDArray[np.int64]
 
 
 class RelaxedGraph:
@@ -28,9 +35,11 @@ class RelaxedGraph:
     Node ``i < len(task.facts)`` is fact ``i``; the nodes above are the effect groups.
     """
 
-    def __init__(self, task: Task) -> None:
+    def __init__(self, task: Task, arrays: bool | None = None) -> None:
+        """``arrays``: explore in numpy (True, where :func:`.relaxed_arrays.applies`), with
+        the loop (False), or chosen by size (None)."""
         self.task = task
-        nfacts = len(task.facts)
+        self.nfacts = nfacts = len(task.facts)
         self.operators: Sequence[Operator] = task.operators
         # Relaxed action j: preconditions (fact or pseudo-fact nodes), effects, cost, owner.
         pre: list[list[int]] = []
@@ -86,6 +95,9 @@ class RelaxedGraph:
         self.is_goal = [False] * self.nnodes
         for g in self.goal:
             self.is_goal[g] = True
+        self._arrays: ArrayExploration | None = None
+        self._arrays_wanted = arrays
+        self._decided = False  # whether explore has chosen between the loop and the arrays
 
     def _add_axioms(self, task: Task, pre: list[list[int]], eff: list[list[int]],
                     cost: list[int], owner: list[int]) -> None:
@@ -114,7 +126,21 @@ class RelaxedGraph:
             cost.append(0)
             owner.append(-1)
 
-    def explore(self, state: int, additive: bool) -> tuple[list[int], list[int]]:
+    def explore(self, state: int, additive: bool) -> tuple[Values, Values]:
+        """Node costs and best supporters: :meth:`explore_loop`'s, computed bucket-wise in
+        numpy on large tasks where that is exact (:mod:`.relaxed_arrays`)."""
+        if not self._decided:
+            self._decided = True
+            wanted = self._arrays_wanted
+            if wanted is None:
+                wanted = edges(self) >= MIN_EDGES
+            if wanted and applies(self):
+                self._arrays = ArrayExploration(self, INF)
+        if self._arrays is None:
+            return self.explore_loop(state, additive)
+        return self._arrays.explore(state, additive)
+
+    def explore_loop(self, state: int, additive: bool) -> tuple[list[int], list[int]]:
         """Generalised Dijkstra: node costs and each node's best supporter (action index).
 
         An action's cost is its own plus the sum (``additive``, h_add) or the maximum
@@ -219,7 +245,7 @@ class HMax(NoPreferredOperators):
 
     def __call__(self, state: int) -> int | None:
         value, _ = self.graph.explore(state, additive=False)
-        h = max((value[g] for g in self.graph.goal), default=0)
+        h = int(max((value[g] for g in self.graph.goal), default=0))
         return None if h >= INF else h
 
 
@@ -235,5 +261,5 @@ class HAdd(NoPreferredOperators):
 
     def __call__(self, state: int) -> int | None:
         value, _ = self.graph.explore(state, additive=True)
-        h = sum(value[g] for g in self.graph.goal)
+        h = int(sum(value[g] for g in self.graph.goal))
         return None if h >= INF else h
