@@ -28,8 +28,6 @@ class HFF:
         self.graph = RelaxedGraph(task)
         self._pre_masks = [op.pre for op in task.operators]
         self._op_costs = [op.cost for op in task.operators]
-        self._nfacts = len(task.facts)
-        self._fact_bits = [1 << i for i in range(self._nfacts)]
         self._last: tuple[int, tuple[int, ...]] = (-1, ())
 
     def __call__(self, state: int) -> int | None:
@@ -38,31 +36,34 @@ class HFF:
         if any(value[g] >= INF for g in graph.goal):
             self._last = (state, ())
             return None
-        chosen = self._relaxed_plan(state, support)
+        chosen = self._relaxed_plan(support)
         pre = self._pre_masks
         self._last = (state, tuple(o for o in chosen if state & pre[o] == pre[o]))
         costs = self._op_costs
         return sum(costs[o] for o in chosen)
 
-    def _relaxed_plan(self, state: int, support: Values) -> set[int]:
-        """The operators of the relaxed plan: supporters followed back from the goal."""
-        graph, fact_bits, nfacts = self.graph, self._fact_bits, self._nfacts
+    def _relaxed_plan(self, support: Values) -> set[int]:
+        """The operators of the relaxed plan: supporters followed back from the goal.
+
+        Of the nodes a relaxed plan reaches, exactly those not true in the state have a
+        supporter (a true fact or negation has none, an effect group node always has
+        one), so the supporters alone say where to stop.
+        """
+        graph = self.graph
         owner, pre = graph.owner, graph.pre
+        up = support if isinstance(support, list) else support.tolist()
         chosen: set[int] = set()
         seen: set[int] = set()
-        stack = [g for g in graph.goal if not state & fact_bits[g]]
+        stack = [g for g in graph.goal if up[g] >= 0]
         while stack:
             node = stack.pop()
             if node in seen:
                 continue
             seen.add(node)
-            j = int(support[node])
-            if j < 0:
-                continue
+            j = up[node]
             if owner[j] >= 0:
                 chosen.add(owner[j])
-            # Group nodes (>= nfacts) are never true in a state: follow them to their owner.
-            stack.extend(p for p in pre[j] if p >= nfacts or not state & fact_bits[p])
+            stack.extend(p for p in pre[j] if up[p] >= 0)
         return chosen
 
     def preferred(self, state: int) -> Sequence[int]:

@@ -68,15 +68,12 @@ def _csr(rows: Sequence[Sequence[int]]) -> tuple[Ints, Ints]:
     return ptr, flat
 
 
-def _gather(ptr: Ints, rows: Ints) -> tuple[Ints, Ints]:
-    """The positions of the CSR entries of ``rows``, row after row, and each one's row
-    index in ``rows``."""
+def _gather(ptr: Ints, rows: Ints) -> Ints:
+    """The positions of the CSR entries of ``rows``, row after row."""
     starts = ptr[rows]
     lengths = ptr[rows + 1] - starts
-    total = int(lengths.sum())
-    owner = np.repeat(np.arange(len(rows), dtype=np.int64), lengths)
     offsets = np.cumsum(lengths) - lengths
-    return starts[owner] + np.arange(total, dtype=np.int64) - offsets[owner], owner
+    return np.repeat(starts - offsets, lengths) + np.arange(int(lengths.sum()), dtype=np.int64)
 
 
 class ArrayExploration:
@@ -91,9 +88,12 @@ class ArrayExploration:
         # Each effect edge's place in its action's effect list: the loop pushes in that order.
         self.eff_index = np.arange(len(self.eff_node), dtype=np.int64) - np.repeat(
             self.eff_ptr[:-1], np.diff(self.eff_ptr))
-        self.max_eff = int(np.diff(self.eff_ptr).max(initial=0)) + 1
+        self.eff_count = np.diff(self.eff_ptr)
+        self.max_eff = int(self.eff_count.max(initial=0)) + 1
         self.cost = np.array(graph.cost, dtype=np.int64)
         self.precount = np.array(graph.precount, dtype=np.int64)
+        self.count_bits = int(self.precount.max(initial=0)).bit_length() + 1
+        self.count_mask = (1 << self.count_bits) - 1
         self.free = list(graph.free)
         self.free_eff = [list(graph.eff[j]) for j in graph.free]
         self.neg_fact = np.array([b.bit_length() - 1 for b, _ in graph.negated], dtype=np.int64)
@@ -134,8 +134,7 @@ class _Run:
         self.support = np.full(n, -1, dtype=np.int64)
         self.pushkey = np.zeros(n, dtype=np.int64)
         self.open = np.ones(n, dtype=bool)  # not settled yet
-        self.count = arrays.precount.copy()
-        self.total = np.zeros(len(arrays.precount), dtype=np.int64)
+        self.packed = arrays.precount.copy()
         self.last = np.full(len(arrays.precount), -1, dtype=np.int64)
         self.best = np.full(n, _NONE, dtype=np.int64)
         self.pushes = 0  # the keys of the start's pushes; the buckets' come after them
@@ -181,14 +180,13 @@ class _Run:
         """Follow the trigger edges of the nodes of bucket ``v`` (in pop order) and relax
         the effects of the actions they enable; the number of edges followed."""
         a = self.a
-        ptr = a.trig_ptr
-        acts = np.concatenate([a.trig_act[ptr[n]:ptr[n + 1]] for n in nodes.tolist()])
+        acts = a.trig_act[_gather(a.trig_ptr, nodes)]
         if not len(acts):
             return 0
-        np.subtract.at(self.count, acts, 1)
-        if self.additive:
-            np.add.at(self.total, acts, v)
-        at = np.flatnonzero(self.count[acts] == 0)
+        # As the loop's packed counters: the settled preconditions' cost sum above the
+        # count of unsettled ones (one scatter per bucket instead of two).
+        np.add.at(self.packed, acts, (v << a.count_bits) - 1 if self.additive else -1)
+        at = np.flatnonzero((self.packed[acts] & a.count_mask) == 0)
         if not len(at):
             return len(acts)
         # An action is enabled at the last of its edges in this bucket.
@@ -197,7 +195,7 @@ class _Run:
         keep = self.last[enabled] == at
         enabled, at = enabled[keep], at[keep]
         self.last[enabled] = -1
-        c = a.cost[enabled] + (self.total[enabled] if self.additive else v)
+        c = a.cost[enabled] + (self.packed[enabled] >> a.count_bits if self.additive else v)
         self._relax(enabled, c, done + at, len(acts) + done)
         return len(acts)
 
@@ -205,12 +203,14 @@ class _Run:
         """Lower the effects of the enabled actions (in enabling order) to their costs: per
         node the cheapest, the earliest enabled among equals, as the loop's strict test."""
         a, value = self.a, self.value
-        where, owner = _gather(a.eff_ptr, enabled)
-        targets, cost = a.eff_node[where], c[owner]
-        better = cost < value[targets]
-        if not better.any():
+        where = _gather(a.eff_ptr, enabled)
+        owner = np.repeat(np.arange(len(enabled), dtype=np.int64), a.eff_count[enabled])
+        # Most effects are reached already: drop them before anything else is gathered.
+        keep = np.flatnonzero(c[owner] < value[a.eff_node[where]])
+        if not len(keep):
             return
-        where, owner, targets, cost = where[better], owner[better], targets[better], cost[better]
+        where, owner = where[keep], owner[keep]
+        targets, cost = a.eff_node[where], c[owner]
         # (cost, enabling rank, effect index) as one integer, smallest first per node.
         push = rank[owner] * a.max_eff + a.eff_index[where]
         span = ranks * a.max_eff
