@@ -73,7 +73,8 @@ def _gather(ptr: Ints, rows: Ints) -> Ints:
     starts = ptr[rows]
     lengths = ptr[rows + 1] - starts
     offsets = np.cumsum(lengths) - lengths
-    return np.repeat(starts - offsets, lengths) + np.arange(int(lengths.sum()), dtype=np.int64)
+    first: Ints = np.repeat(starts - offsets, lengths)
+    return first + np.arange(int(lengths.sum()), dtype=np.int64)
 
 
 class ArrayExploration:
