@@ -44,7 +44,7 @@ class RelaxedGraph(Protocol):
 
 #: Precondition edges from which the bucket-wise exploration beats the loop (measured on
 #: IPC tasks, docs/landmarks.md "Speed of the search").
-MIN_EDGES = 20_000
+MIN_EDGES = 8000
 #: Above every key of :meth:`_Run._relax`.
 _NONE = np.iinfo(np.int64).max
 
