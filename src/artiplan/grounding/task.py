@@ -17,8 +17,18 @@ from __future__ import annotations
 
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from artiplan.grounding.axioms import AxiomEvaluator
+
+if TYPE_CHECKING:
+    from artiplan.grounding.applicable import ApplicableArrays
+
+#: Operators from which :class:`SuccessorGenerator` tests applicability with arrays: its
+#: index loop wins below (IPC tasks, docs/landmarks.md "Speed of the search").
+MIN_ARRAY_OPERATORS = 5000
+#: How much cheaper an operator's array test is than the loop's (see SuccessorGenerator).
+ARRAY_SPEEDUP = 8
 
 
 @dataclass(frozen=True, slots=True)
@@ -176,7 +186,9 @@ def bits(mask: int) -> Iterator[int]:
 class SuccessorGenerator:
     """Applicable operators of a state, found through one indexed precondition fact each."""
 
-    def __init__(self, task: Task) -> None:
+    def __init__(self, task: Task, arrays: bool | None = None) -> None:
+        """``arrays``: test applicability with arrays (True), with the index loop (False),
+        or as the initial state suggests (None)."""
         counts: dict[int, int] = {}
         for op in task.operators:
             for i in bits(op.pre):
@@ -193,6 +205,20 @@ class SuccessorGenerator:
         self._by_fact = {k: tuple(v) for k, v in by_fact.items()}
         self._mask = sum(1 << k for k in self._by_fact)
         self._always = tuple(always)
+        self._arrays: ApplicableArrays[Operator] | None = None
+        # The loop tests every operator indexed by a true fact (about 0.12 µs each), the
+        # arrays every operator (about 12 ns each): the initial state says which is less.
+        candidates = sum(len(ops) for k, ops in self._by_fact.items() if task.init >> k & 1)
+        if arrays is None:
+            arrays = len(task.operators) >= MIN_ARRAY_OPERATORS and (
+                candidates * ARRAY_SPEEDUP >= len(task.operators))
+        if arrays:
+            # The same operators in the same order, tested all at once; imported here, as
+            # numpy costs 0.16 s of start-up that small tasks would pay for nothing.
+            from artiplan.grounding.applicable import ApplicableArrays
+
+            ordered = [*always, *(op for k in sorted(by_fact) for op in by_fact[k])]
+            self._arrays = ApplicableArrays(ordered, len(task.facts), len(always))
 
     def applicable_through(self, state: int, facts: int) -> Iterator[Operator]:
         """Applicable operators indexed by a true fact in ``facts``, lazily, lowest fact first."""
@@ -207,6 +233,8 @@ class SuccessorGenerator:
 
     def applicable(self, state: int) -> list[Operator]:
         """Every operator applicable in ``state``, in a fixed order."""
+        if self._arrays is not None:
+            return self._arrays.applicable(state)
         result = [op for op in self._always if not state & op.neg]
         hits = state & self._mask
         by_fact = self._by_fact

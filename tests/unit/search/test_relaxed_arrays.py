@@ -16,8 +16,7 @@ import pytest
 from artiplan.grounding.task import SuccessorGenerator, Task
 from artiplan.search.costs import CostType, adapt_costs
 from artiplan.search.heuristics.ff import HFF
-from artiplan.search.heuristics.relaxed import INF, RelaxedGraph
-from artiplan.search.heuristics.relaxed_arrays import applies
+from artiplan.search.heuristics.relaxed import INF, RelaxedGraph, applies
 from search_tasks import fixture_task
 
 TASKS = ["ipc-elevators", "ipc-transport", "ipc-sokoban", "ipc-childsnack", "depot-typed",

@@ -11,9 +11,13 @@ operators (FF's helpful actions), which lazy search tries first.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from artiplan.grounding.task import Task
-from artiplan.search.heuristics.relaxed import INF, RelaxedGraph, Values
+from artiplan.search.heuristics.relaxed import INF, RelaxedGraph
+
+if TYPE_CHECKING:
+    from artiplan.search.heuristics.relaxed import Values
 
 
 class HFF:

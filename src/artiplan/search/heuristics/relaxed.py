@@ -13,20 +13,40 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Sequence
-
-import numpy as np
-import numpy.typing as npt
+from typing import TYPE_CHECKING
 
 from artiplan.grounding.task import CondEffect, EffectGroup, Operator, Task, bits
 from artiplan.search.heuristics.base import NoPreferredOperators
 from artiplan.search.heuristics.negation import negations
-from artiplan.search.heuristics.relaxed_arrays import MIN_EDGES, ArrayExploration, applies, edges
+
+if TYPE_CHECKING:
+    from typing import TypeAlias
+
+    import numpy as np
+    import numpy.typing as npt
+
+    from artiplan.search.heuristics.relaxed_arrays import ArrayExploration
+
+    #: An exploration's node costs or supporters: a list (the loop) or an array (numpy).
+    Values: TypeAlias = list[int] | npt.NDArray[np.int64]
 
 #: The value of an unreached node (integer arithmetic throughout: costs are integers).
 INF = 1 << 62
+#: Precondition edges from which the bucket-wise numpy exploration beats the loop
+#: (measured on IPC tasks, docs/landmarks.md "Speed of the search").
+MIN_EDGES = 8000
 
-#: An exploration's node costs or supporters: a list (the loop) or an array (numpy).
-Values = list[int] | npt.NDArray[np.int64]
+
+def applies(graph: RelaxedGraph) -> bool:
+    """Whether the bucket-wise exploration (:mod:`.relaxed_arrays`) gives the loop's result
+    on ``graph``: no action with a precondition and an effect is free (a free one would
+    push into its own bucket)."""
+    return all(graph.cost[j] > 0 for j, p in enumerate(graph.pre) if p and graph.eff[j])
+
+
+def edges(graph: RelaxedGraph) -> int:
+    """The number of precondition edges the exploration follows."""
+    return sum(len(t) for t in graph.trigger)
 
 
 class RelaxedGraph:
@@ -135,6 +155,12 @@ class RelaxedGraph:
             if wanted is None:
                 wanted = edges(self) >= MIN_EDGES
             if wanted and applies(self):
+                # Imported here: numpy costs 0.16 s of start-up, a third of a whole
+                # `artiplan solve` of a small articulated task that never needs it.
+                from artiplan.search.heuristics.relaxed_arrays import (
+                    ArrayExploration,
+                )
+
                 self._arrays = ArrayExploration(self, INF)
         if self._arrays is None:
             return self.explore_loop(state, additive)

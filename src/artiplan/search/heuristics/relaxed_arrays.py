@@ -10,11 +10,11 @@ order, that reaches its final cost, and the loop's order is recomputed here — 
 popped last in, first out, so its nodes are taken in reverse order of the pushes that put
 them there (``pushkey``), and an action is enabled at its last precondition's trigger
 edge. That holds only while no action enabled in a bucket can push into the same bucket,
-i.e. every relaxed action with preconditions costs more than 0 (:func:`applies`); tasks
+i.e. every relaxed action with preconditions costs more than 0 (``relaxed.applies``); tasks
 with free effect groups, conditional effects or axioms keep the loop.
 
 Per bucket it costs a dozen numpy calls (tens of µs), so it wins only on tasks with many
-edges: ``RelaxedGraph`` picks it by size (:data:`MIN_EDGES`).
+edges: ``RelaxedGraph`` picks it by size (``relaxed.MIN_EDGES``).
 """
 
 from __future__ import annotations
@@ -42,22 +42,8 @@ class RelaxedGraph(Protocol):
     negated: list[tuple[int, int]]
     goal_set: set[int]
 
-#: Precondition edges from which the bucket-wise exploration beats the loop (measured on
-#: IPC tasks, docs/landmarks.md "Speed of the search").
-MIN_EDGES = 8000
 #: Above every key of :meth:`_Run._relax`.
 _NONE = np.iinfo(np.int64).max
-
-
-def applies(graph: RelaxedGraph) -> bool:
-    """Whether the bucket-wise exploration gives the loop's result on ``graph``: no action
-    with a precondition and an effect is free (a free one would push into its own bucket)."""
-    return all(graph.cost[j] > 0 for j, p in enumerate(graph.pre) if p and graph.eff[j])
-
-
-def edges(graph: RelaxedGraph) -> int:
-    """The number of precondition edges the exploration follows."""
-    return sum(len(t) for t in graph.trigger)
 
 
 def _csr(rows: Sequence[Sequence[int]]) -> tuple[Ints, Ints]:
