@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import heapq
+import random
 from pathlib import Path
 
 from artiplan.grounding.ground import ground
@@ -61,3 +62,18 @@ def cheapest_cost(task: Task) -> int:
                 heapq.heappush(heap, (g + op.cost, order, child))
                 order += 1
     raise AssertionError("no plan")
+
+
+def sample_states(task: Task, seed: int, walk: int = 8, random_sets: int = 6) -> list[int]:
+    """A random walk's states from the initial state, then random sets of facts (states no
+    walk reaches), for tests that compare two implementations state by state."""
+    generator, rng, state, found = SuccessorGenerator(task), random.Random(seed), task.init, []
+    for _ in range(walk):
+        found.append(state)
+        ops = generator.applicable(state)
+        if not ops:
+            break
+        state = rng.choice(ops).apply(state)
+    for _ in range(random_sets):
+        found.append(rng.getrandbits(len(task.facts)) & rng.getrandbits(len(task.facts)))
+    return found

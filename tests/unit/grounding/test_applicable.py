@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import random
-
 import pytest
 
 from artiplan.grounding.task import SuccessorGenerator
-from search_tasks import fixture_task
+from search_tasks import fixture_task, sample_states
 
 
 @pytest.mark.parametrize("name", ["ipc-transport", "ipc-childsnack", "workshop-adl",
@@ -15,15 +13,8 @@ from search_tasks import fixture_task
 def test_the_arrays_give_the_loops_operators_in_its_order(name: str) -> None:
     task = fixture_task(name)
     loop, arrays = SuccessorGenerator(task, arrays=False), SuccessorGenerator(task, arrays=True)
-    rng, state, tested = random.Random(3), task.init, 0
-    states = []
-    for _ in range(10):
-        states.append(state)
-        ops = loop.applicable(state)
-        if not ops:
-            break
-        state = rng.choice(ops).apply(state)
-    states += [rng.getrandbits(len(task.facts)) for _ in range(10)]  # unreachable ones too
+    tested = 0
+    states = sample_states(task, seed=3, walk=10, random_sets=10)
     for state in states:
         expected = loop.applicable(state)
         assert [id(op) for op in arrays.applicable(state)] == [id(op) for op in expected]

@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-import random
-
 import pytest
 
-from artiplan.grounding.task import SuccessorGenerator, Task, bits
+from artiplan.grounding.task import bits
 from artiplan.search.heuristics.relaxed import INF, HAdd, HMax, RelaxedGraph
-from search_tasks import fixture_task
+from search_tasks import fixture_task, sample_states
 
 
 def fixpoint(graph: RelaxedGraph, state: int, additive: bool) -> list[int]:
@@ -34,24 +32,12 @@ def fixpoint(graph: RelaxedGraph, state: int, additive: bool) -> list[int]:
     return value
 
 
-def walk(task: Task, steps: int, seed: int) -> list[int]:
-    """States along a random walk from the initial state."""
-    generator, rng, state, states = SuccessorGenerator(task), random.Random(seed), task.init, []
-    for _ in range(steps):
-        states.append(state)
-        ops = generator.applicable(state)
-        if not ops:
-            break
-        state = rng.choice(ops).apply(state)
-    return states
-
-
 @pytest.mark.parametrize("name", ["lights-adl", "courier-costs", "circuit-derived", "workshop-adl"])
 def test_the_exploration_gives_the_fixpoints_values(name: str) -> None:
     task = fixture_task(name)
     hadd, hmax = HAdd(task), HMax(task)
     graph = hadd.graph
-    for state in walk(task, 12, seed=len(name)):
+    for state in sample_states(task, seed=len(name), walk=12, random_sets=0):
         for h, additive in ((hadd, True), (hmax, False)):
             goal = [fixpoint(graph, state, additive)[g] for g in graph.goal]
             expected = None if any(v >= INF for v in goal) else (

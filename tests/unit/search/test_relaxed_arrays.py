@@ -9,32 +9,15 @@ helpful actions are the same too.
 
 from __future__ import annotations
 
-import random
-
 import pytest
 
-from artiplan.grounding.task import SuccessorGenerator, Task
 from artiplan.search.costs import CostType, adapt_costs
 from artiplan.search.heuristics.ff import HFF
 from artiplan.search.heuristics.relaxed import INF, RelaxedGraph, applies
-from search_tasks import fixture_task
+from search_tasks import fixture_task, sample_states
 
 TASKS = ["ipc-elevators", "ipc-transport", "ipc-sokoban", "ipc-childsnack", "depot-typed",
          "pigeons"]
-
-
-def states(task: Task, seed: int) -> list[int]:
-    """A random walk's states, then random subsets of the facts."""
-    generator, rng, state, found = SuccessorGenerator(task), random.Random(seed), task.init, []
-    for _ in range(8):
-        found.append(state)
-        ops = generator.applicable(state)
-        if not ops:
-            break
-        state = rng.choice(ops).apply(state)
-    for _ in range(6):
-        found.append(rng.getrandbits(len(task.facts)) & rng.getrandbits(len(task.facts)))
-    return found
 
 
 def settled_equal(loop: RelaxedGraph, arrays: RelaxedGraph, state: int, additive: bool) -> None:
@@ -56,7 +39,7 @@ def test_the_numpy_exploration_is_the_loops(name: str, cost_type: CostType) -> N
     task = adapt_costs(fixture_task(name), cost_type)
     loop, arrays = RelaxedGraph(task, arrays=False), RelaxedGraph(task, arrays=True)
     assert applies(arrays)
-    for state in states(task, seed=len(name)):
+    for state in sample_states(task, seed=len(name)):
         for additive in (True, False):
             settled_equal(loop, arrays, state, additive)
 
@@ -67,7 +50,7 @@ def test_hff_and_its_helpful_actions_are_the_same(name: str) -> None:
     loop, arrays = HFF(task), HFF(task)
     loop.graph, arrays.graph = RelaxedGraph(task, arrays=False), RelaxedGraph(task, arrays=True)
     helpful = 0
-    for state in states(task, seed=7):
+    for state in sample_states(task, seed=7):
         assert loop(state) == arrays(state)
         assert loop.preferred(state) == arrays.preferred(state)
         helpful += len(loop.preferred(state))
