@@ -35,6 +35,8 @@ INF = 1 << 62
 #: Precondition edges from which the bucket-wise numpy exploration beats the loop
 #: (measured on IPC tasks, docs/landmarks.md "Speed of the search").
 MIN_EDGES = 8000
+#: Explorations made with the loop before a choice by size (see RelaxedGraph._decide).
+WARM_UP = 32
 
 
 def applies(graph: RelaxedGraph) -> bool:
@@ -118,6 +120,7 @@ class RelaxedGraph:
         self._arrays: ArrayExploration | None = None
         self._arrays_wanted = arrays
         self._decided = False  # whether explore has chosen between the loop and the arrays
+        self._explorations = 0
 
     def _add_axioms(self, task: Task, pre: list[list[int]], eff: list[list[int]],
                     cost: list[int], owner: list[int]) -> None:
@@ -148,23 +151,29 @@ class RelaxedGraph:
 
     def explore(self, state: int, additive: bool) -> tuple[Values, Values]:
         """Node costs and best supporters: :meth:`explore_loop`'s, computed bucket-wise in
-        numpy on large tasks where that is exact (:mod:`.relaxed_arrays`)."""
+        numpy on large tasks where that is exact (:mod:`.relaxed_arrays`), from the
+        :data:`WARM_UP`-th exploration on when chosen by size."""
         if not self._decided:
-            self._decided = True
-            wanted = self._arrays_wanted
-            if wanted is None:
-                wanted = edges(self) >= MIN_EDGES
-            if wanted and applies(self):
-                # Imported here: numpy costs 0.16 s of start-up, a third of a whole
-                # `artiplan solve` of a small articulated task that never needs it.
-                from artiplan.search.heuristics.relaxed_arrays import (
-                    ArrayExploration,
-                )
-
-                self._arrays = ArrayExploration(self, INF)
+            self._decide()
         if self._arrays is None:
             return self.explore_loop(state, additive)
         return self._arrays.explore(state, additive)
+
+    def _decide(self) -> None:
+        """Choose between the loop and the arrays (once; by size after a warm-up)."""
+        wanted = self._arrays_wanted
+        if wanted is None:
+            # A few explorations (the default's rule at the initial state, an articulated
+            # task's few h_FF calls) never repay numpy's 0.16 s import: wait for a search.
+            self._explorations += 1
+            if self._explorations < WARM_UP:
+                return
+            wanted = edges(self) >= MIN_EDGES
+        self._decided = True
+        if wanted and applies(self):
+            from artiplan.search.heuristics.relaxed_arrays import ArrayExploration
+
+            self._arrays = ArrayExploration(self, INF)
 
     def explore_loop(self, state: int, additive: bool) -> tuple[list[int], list[int]]:
         """Generalised Dijkstra: node costs and each node's best supporter (action index).
