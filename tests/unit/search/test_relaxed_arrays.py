@@ -9,6 +9,8 @@ helpful actions are the same too.
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import pytest
 
 from artiplan.search.costs import CostType, adapt_costs
@@ -64,3 +66,14 @@ def test_a_free_conditional_effect_keeps_the_loop() -> None:
     assert not applies(graph)
     value, _ = graph.explore(graph.task.init, additive=True)
     assert isinstance(value, list)
+
+
+def test_huge_costs_take_the_sorted_tie_break() -> None:
+    # Costs near 2^50 leave no room for the (cost, order) key in one int64: the same
+    # results must come from the sort by the pair.
+    task = fixture_task("ipc-elevators")
+    huge = tuple(replace(op, cost=(1 << 50) + op.cost) for op in task.operators)
+    task = replace(task, operators=huge)
+    loop, arrays = RelaxedGraph(task, arrays=False), RelaxedGraph(task, arrays=True)
+    for state in sample_states(task, seed=5):
+        settled_equal(loop, arrays, state, additive=True)

@@ -4,7 +4,7 @@
 in a Python loop over precondition edges (about 0.1 µs each in CPython). This does the
 same generalised Dijkstra a bucket at a time: every node of the cheapest bucket is settled
 together, its trigger edges are gathered from CSR arrays, the actions they enable are
-found with one scatter and their effects are relaxed with one sort. The results are the
+found with one scatter and their effects are lowered with one ``np.minimum.at``. The results are the
 loop's, supporters included: each node's supporter is the first action, in the loop's
 order, that reaches its final cost, and the loop's order is recomputed here — a bucket is
 popped last in, first out, so its nodes are taken in reverse order of the pushes that put
@@ -41,6 +41,7 @@ class RelaxedGraph(Protocol):
     free: list[int]
     negated: list[tuple[int, int]]
     goal_set: set[int]
+
 
 #: Above every key of :meth:`_Run._relax`.
 _NONE = np.iinfo(np.int64).max
@@ -201,13 +202,15 @@ class _Run:
         # (cost, enabling rank, effect index) as one integer, smallest first per node.
         push = rank[owner] * a.max_eff + a.eff_index[where]
         span = ranks * a.max_eff
-        if int(cost.max()) >= _NONE // span:
-            raise OverflowError("relaxed costs too large for the array exploration")
-        key = cost * span + push
-        best = self.best
-        np.minimum.at(best, targets, key)
-        win = best[targets] == key
-        best[targets] = _NONE
+        if int(cost.max()) < _NONE // span:
+            key = cost * span + push
+            best = self.best
+            np.minimum.at(best, targets, key)
+            win = best[targets] == key
+            best[targets] = _NONE
+        else:  # costs too large for one integer key: sort by the pair instead
+            order = np.lexsort((push, cost))
+            win = order[np.unique(targets[order], return_index=True)[1]]
         targets, cost, owner, push = targets[win], cost[win], owner[win], push[win]
         value[targets] = cost
         self.support[targets] = enabled[owner]
