@@ -35,7 +35,10 @@ INF = 1 << 62
 #: Precondition edges from which the bucket-wise numpy exploration beats the loop
 #: (measured on IPC tasks, docs/landmarks.md "Speed of the search").
 MIN_EDGES = 8000
-#: Explorations made with the loop before a choice by size (see RelaxedGraph._decide).
+#: Precondition edges per cost bucket below which the loop wins anyway (visitall p50: 9 800
+#: edges in 51 buckets, the loop 1.3 × as fast; barman p06: 1 021 per bucket, even).
+MIN_EDGES_PER_BUCKET = 800
+#: Explorations made with the loop before a choice by size (see RelaxedGraph.explore).
 WARM_UP = 32
 
 
@@ -153,24 +156,34 @@ class RelaxedGraph:
         """Node costs and best supporters: :meth:`explore_loop`'s, computed bucket-wise in
         numpy on large tasks where that is exact (:mod:`.relaxed_arrays`), from the
         :data:`WARM_UP`-th exploration on when chosen by size."""
+        if not self._decided and self._arrays_wanted is not None:
+            self._choose(self._arrays_wanted)
+        if self._arrays is not None:
+            return self._arrays.explore(state, additive)
+        found = self.explore_loop(state, additive)
         if not self._decided:
-            self._decide()
-        if self._arrays is None:
-            return self.explore_loop(state, additive)
-        return self._arrays.explore(state, additive)
-
-    def _decide(self) -> None:
-        """Choose between the loop and the arrays (once; by size after a warm-up)."""
-        wanted = self._arrays_wanted
-        if wanted is None:
             # A few explorations (the default's rule at the initial state, an articulated
             # task's few h_FF calls) never repay numpy's 0.16 s import: wait for a search.
             self._explorations += 1
-            if self._explorations < WARM_UP:
-                return
-            wanted = edges(self) >= MIN_EDGES
+            if self._explorations >= WARM_UP:
+                self._choose(self._worth_arrays(found[0]))
+        return found
+
+    def _worth_arrays(self, value: list[int]) -> bool:
+        """Whether the bucket-wise exploration is likely faster, judged on one exploration's
+        costs: many edges, and many per cost bucket (each bucket costs a dozen numpy calls)."""
+        goal = [value[g] for g in self.goal]
+        top = max(goal, default=0)
+        if top >= INF:
+            return False
+        buckets = len({v for v in value if v <= top})
+        many = edges(self)
+        return many >= MIN_EDGES and many >= MIN_EDGES_PER_BUCKET * buckets
+
+    def _choose(self, arrays: bool) -> None:
+        """Settle the choice between the loop and the arrays."""
         self._decided = True
-        if wanted and applies(self):
+        if arrays and applies(self):
             from artiplan.search.heuristics.relaxed_arrays import ArrayExploration
 
             self._arrays = ArrayExploration(self, INF)
