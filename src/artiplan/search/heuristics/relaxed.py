@@ -13,13 +13,45 @@ from __future__ import annotations
 
 import heapq
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from artiplan.grounding.task import CondEffect, EffectGroup, Operator, Task, bits
 from artiplan.search.heuristics.base import NoPreferredOperators
 from artiplan.search.heuristics.negation import negations
 
+if TYPE_CHECKING:
+    from typing import TypeAlias
+
+    import numpy as np
+    import numpy.typing as npt
+
+    from artiplan.search.heuristics.relaxed_arrays import ArrayExploration
+
+    #: An exploration's node costs or supporters: a list (the loop) or an array (numpy).
+    Values: TypeAlias = list[int] | npt.NDArray[np.int64]
+
 #: The value of an unreached node (integer arithmetic throughout: costs are integers).
 INF = 1 << 62
+#: Precondition edges from which the bucket-wise numpy exploration beats the loop
+#: (measured on IPC tasks, docs/landmarks.md "Speed of the search").
+MIN_EDGES = 8000
+#: Precondition edges per cost bucket below which the loop wins anyway (visitall p50: 9 800
+#: edges in 51 buckets, the loop 1.3 × as fast; barman p06: 1 021 per bucket, even).
+MIN_EDGES_PER_BUCKET = 800
+#: Explorations made with the loop before a choice by size (see RelaxedGraph.explore).
+WARM_UP = 32
+
+
+def applies(graph: RelaxedGraph) -> bool:
+    """Whether the bucket-wise exploration (:mod:`.relaxed_arrays`) gives the loop's result
+    on ``graph``: no action with a precondition and an effect is free (a free one would
+    push into its own bucket)."""
+    return all(graph.cost[j] > 0 for j, p in enumerate(graph.pre) if p and graph.eff[j])
+
+
+def edges(graph: RelaxedGraph) -> int:
+    """The number of precondition edges the exploration follows."""
+    return sum(len(t) for t in graph.trigger)
 
 
 class RelaxedGraph:
@@ -28,9 +60,11 @@ class RelaxedGraph:
     Node ``i < len(task.facts)`` is fact ``i``; the nodes above are the effect groups.
     """
 
-    def __init__(self, task: Task) -> None:
+    def __init__(self, task: Task, arrays: bool | None = None) -> None:
+        """``arrays``: explore in numpy (True, where :func:`.relaxed_arrays.applies`), with
+        the loop (False), or chosen by size (None)."""
         self.task = task
-        nfacts = len(task.facts)
+        self.nfacts = nfacts = len(task.facts)
         self.operators: Sequence[Operator] = task.operators
         # Relaxed action j: preconditions (fact or pseudo-fact nodes), effects, cost, owner.
         pre: list[list[int]] = []
@@ -86,6 +120,10 @@ class RelaxedGraph:
         self.is_goal = [False] * self.nnodes
         for g in self.goal:
             self.is_goal[g] = True
+        self._arrays: ArrayExploration | None = None
+        self._arrays_wanted = arrays
+        self._decided = False  # whether explore has chosen between the loop and the arrays
+        self._explorations = 0
 
     def _add_axioms(self, task: Task, pre: list[list[int]], eff: list[list[int]],
                     cost: list[int], owner: list[int]) -> None:
@@ -114,7 +152,43 @@ class RelaxedGraph:
             cost.append(0)
             owner.append(-1)
 
-    def explore(self, state: int, additive: bool) -> tuple[list[int], list[int]]:
+    def explore(self, state: int, additive: bool) -> tuple[Values, Values]:
+        """Node costs and best supporters: :meth:`explore_loop`'s, computed bucket-wise in
+        numpy on large tasks where that is exact (:mod:`.relaxed_arrays`), from the
+        :data:`WARM_UP`-th exploration on when chosen by size."""
+        if not self._decided and self._arrays_wanted is not None:
+            self._choose(self._arrays_wanted)
+        if self._arrays is not None:
+            return self._arrays.explore(state, additive)
+        found = self.explore_loop(state, additive)
+        if not self._decided:
+            # A few explorations (the default's rule at the initial state, an articulated
+            # task's few h_FF calls) never repay numpy's 0.16 s import: wait for a search.
+            self._explorations += 1
+            if self._explorations >= WARM_UP:
+                self._choose(self._worth_arrays(found[0]))
+        return found
+
+    def _worth_arrays(self, value: list[int]) -> bool:
+        """Whether the bucket-wise exploration is likely faster, judged on one exploration's
+        costs: many edges, and many per cost bucket (each bucket costs a dozen numpy calls)."""
+        goal = [value[g] for g in self.goal]
+        top = max(goal, default=0)
+        if top >= INF:
+            return False
+        buckets = len({v for v in value if v <= top})
+        many = edges(self)
+        return many >= MIN_EDGES and many >= MIN_EDGES_PER_BUCKET * buckets
+
+    def _choose(self, arrays: bool) -> None:
+        """Settle the choice between the loop and the arrays."""
+        self._decided = True
+        if arrays and applies(self):
+            from artiplan.search.heuristics.relaxed_arrays import ArrayExploration
+
+            self._arrays = ArrayExploration(self, INF)
+
+    def explore_loop(self, state: int, additive: bool) -> tuple[list[int], list[int]]:
         """Generalised Dijkstra: node costs and each node's best supporter (action index).
 
         An action's cost is its own plus the sum (``additive``, h_add) or the maximum
@@ -219,7 +293,7 @@ class HMax(NoPreferredOperators):
 
     def __call__(self, state: int) -> int | None:
         value, _ = self.graph.explore(state, additive=False)
-        h = max((value[g] for g in self.graph.goal), default=0)
+        h = int(max((value[g] for g in self.graph.goal), default=0))
         return None if h >= INF else h
 
 
@@ -235,5 +309,5 @@ class HAdd(NoPreferredOperators):
 
     def __call__(self, state: int) -> int | None:
         value, _ = self.graph.explore(state, additive=True)
-        h = sum(value[g] for g in self.graph.goal)
+        h = int(sum(value[g] for g in self.graph.goal))
         return None if h >= INF else h
