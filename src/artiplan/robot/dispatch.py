@@ -379,24 +379,44 @@ class Dispatcher:
         return turn, tuple(merged)
 
 
-def from_first_end(rotations: Sequence[Rotation], links: int) -> list[Rotation]:
-    """``rotations`` as downstream turns only, from the first joint on, with the same net
-    turn of every link: a shape goal's plan laid from the first end (:class:`Dispatcher`).
+def from_first_end(
+    rotations: Sequence[Rotation], links: int, *, first_upstream: bool = False
+) -> list[Rotation]:
+    """``rotations`` as downstream turns, from the first joint on, with the same net turn
+    of every link: a shape goal's plan laid from the first end (:class:`Dispatcher`).
 
     Each rotation adds ±δ to the links it turns (a suffix downstream, a prefix upstream),
     so a plan's effect is each link's net turn; joint ``j_i`` then turns by the net turn
     of ``l_i`` less that of ``l_{i-1}``. An upstream turn would sweep the links already
-    laid; a downstream turn sweeps only what is still to lay."""
+    laid; a downstream turn sweeps only what is still to lay. With ``first_upstream`` (a
+    model that turns upstream sides) the net turn of ``l1`` is an upstream turn of ``j2``,
+    which turns ``l1`` alone, and ``j2`` turns downstream by the net turn of ``l2``,
+    unless that takes more steps: a turn of ``j1`` sweeps the whole object about its first
+    end, and putting ``l1`` back after a sweep of ``j2`` swung it would take two such
+    sweeps (``j1``, then ``j2`` back)."""
     net = [0] * (links + 1)  # net[i]: the net turn of l_i, in steps
     for r in rotations:
         turned = range(r.joint, links + 1) if r.side is Side.DOWNSTREAM else range(1, r.joint)
         for i in turned:
             net[i] += r.direction
     out: list[Rotation] = []
+    upstream_first = (
+        first_upstream and links > 1 and abs(net[2]) <= abs(net[2] - net[1]) and net[1] != 0
+    )
+    if upstream_first:
+        out += _turns(2, Side.UPSTREAM, net[1])
     for joint in range(1, links + 1):
-        change = net[joint] - net[joint - 1]
-        out += [Rotation(joint, Side.DOWNSTREAM, 1 if change > 0 else -1)] * abs(change)
+        if upstream_first and joint <= 2:
+            change = net[joint] if joint == 2 else 0
+        else:
+            change = net[joint] - net[joint - 1]
+        out += _turns(joint, Side.DOWNSTREAM, change)
     return out
+
+
+def _turns(joint: int, side: Side, steps: int) -> list[Rotation]:
+    """``|steps|`` rotations of ``joint``'s ``side``, in the direction of ``steps``."""
+    return [Rotation(joint, side, 1 if steps > 0 else -1)] * abs(steps)
 
 
 def _motion(

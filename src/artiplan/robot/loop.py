@@ -25,7 +25,7 @@ from artiplan.engines.protocol import Planner, Status
 from artiplan.errors import InternalError
 from artiplan.formulations import Rotation, formulation
 from artiplan.instances import Instance
-from artiplan.model import Configuration, Grid
+from artiplan.model import Configuration, Grid, Side
 from artiplan.plan import Plan, PlanStep
 from artiplan.robot.backend import Frame, Outcome, RobotBackend, ShapeGoal
 from artiplan.robot.correction import Tolerance, at_shape, correction
@@ -161,7 +161,8 @@ class RobotLoop:
             # the belief of its turn).
             # Once steps are refused here, the plan that goes round them is kept as it is.
             if not kb.excluded:
-                return from_first_end(rotations, self.obj.joints)
+                upstream = Side.UPSTREAM in self.formulation.sides
+                return from_first_end(rotations, self.obj.joints, first_upstream=upstream)
             rotations.sort(key=lambda r: r.joint)
         return rotations
 

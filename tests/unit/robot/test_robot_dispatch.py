@@ -163,3 +163,22 @@ def test_a_shape_plan_is_laid_from_the_first_end_with_the_same_net_turns() -> No
         Rotation(1, down, -1), Rotation(3, down, 1), Rotation(3, down, 1), Rotation(3, down, 1)
     ]
     assert from_first_end([Rotation(2, down, 1), Rotation(2, down, -1)], 4) == []
+
+
+def test_the_first_link_is_put_back_about_j2_not_by_sweeping_the_whole_object() -> None:
+    up, down = Side.UPSTREAM, Side.DOWNSTREAM
+    # l1 swung one step by a sweep of j2; the plan turns it back with j1 and j2 again.
+    plan = [Rotation(1, down, -1), Rotation(2, down, 1), Rotation(4, down, 1)]
+    assert from_first_end(plan, 4) == plan  # downstream only: two sweeps of the object
+    assert from_first_end(plan, 4, first_upstream=True) == [
+        Rotation(2, up, -1), Rotation(4, down, 1)
+    ]
+    # l1 turned against l2 (net turns 1, -1): about j2 on its own, then l2… back.
+    against = [Rotation(1, down, 1), Rotation(2, down, -1), Rotation(2, down, -1)]
+    assert from_first_end(against, 4, first_upstream=True) == [
+        Rotation(2, up, 1), Rotation(2, down, -1)
+    ]
+    # l1 and l2 turned together (net 2, 2, 1, 1): j1 is the fewer steps.
+    both = [Rotation(1, down, 1), Rotation(1, down, 1), Rotation(3, down, -1)]
+    assert from_first_end(both, 4, first_upstream=True) == both
+    assert from_first_end([Rotation(1, down, 1)], 1, first_upstream=True) == [Rotation(1, down, 1)]
