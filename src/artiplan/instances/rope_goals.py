@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from artiplan.errors import InputError
+from artiplan.model import angle_difference
 
 Point = tuple[float, float]
 
@@ -191,3 +192,32 @@ def shape_error(rope: Sequence[Point], goal: Sequence[Point]) -> ShapeError:
     each from its first end)."""
     distances = np.linalg.norm(feature_points(rope) - feature_points(goal), axis=1)
     return ShapeError(float(np.linalg.norm(distances)), float(np.mean(distances)))
+
+
+#: How many links ahead a steered link aims (:func:`steered`): one link would turn it by
+#: the whole sideways error of its first joint at once, and by a centimetre of the depth
+#: camera's error (~6°, beyond the 5° a link is laid to); two halve both.
+STEER_LOOKAHEAD = 2
+#: The most a link's target is steered off the goal's own orientation (degrees): a bin.
+STEER_LIMIT_DEG = 15.0
+
+
+def steered(
+    orientations: Sequence[float], rope: Sequence[Point], goal: Sequence[Point]
+) -> tuple[float, ...]:
+    """The goal's link ``orientations`` (degrees, ``k`` links), each turned toward where
+    the goal is from where the link's first joint lies on ``rope``: the shape is judged by
+    positions (:func:`shape_error`), and a link laid at the goal's orientation from a joint
+    already off the goal keeps the rest of the rope off by as much. Link ``l_i`` aims
+    from its first joint on the rope at the goal's joint :data:`STEER_LOOKAHEAD` links on,
+    the turn against the goal's own chord there at most :data:`STEER_LIMIT_DEG`."""
+    k = len(orientations)
+    seen, wanted = feature_points(rope, k + 1), feature_points(goal, k + 1)
+    out = []
+    for i, theta in enumerate(orientations):
+        ahead = wanted[min(i + STEER_LOOKAHEAD, k)]
+        aim, chord = ahead - seen[i], ahead - wanted[i]
+        turn = angle_difference(math.degrees(math.atan2(aim[1], aim[0])),
+                                math.degrees(math.atan2(chord[1], chord[0])))
+        out.append(theta + max(-STEER_LIMIT_DEG, min(STEER_LIMIT_DEG, turn)))
+    return tuple(out)

@@ -304,7 +304,8 @@ class ShapeGoal(Protocol):
         ...
 
     def target_degrees(self) -> tuple[float, ...]:
-        """Each link's goal orientation (absolute degrees, continuous)."""
+        """Each link's orientation to lay it at (absolute degrees, continuous): the
+        shape's own, steered from where the last look saw the object."""
         ...
 
 

@@ -56,7 +56,9 @@ from artiplan.robot.run import GOAL, Ending, RunConfig, RunResult, Stop, backend
 from artiplan.robot.scene import Pose, final_error
 from artiplan.robot.tasks import lying_task
 
-__all__ = ["RobotLoop", "RunConfig", "RunResult", "Stop", "backend_setup", "run_loop"]
+__all__ = [
+    "RobotLoop", "RunConfig", "RunResult", "Stop", "around_planner", "backend_setup", "run_loop"
+]
 
 BLOCKED = "blocked: no remaining rotation can be executed"
 
@@ -120,11 +122,9 @@ class RobotLoop:
     @property
     def fallback(self) -> Planner:
         """The planner of tasks with excluded steps when the run's planner refuses them (the
-        exact solver reads only the chain pattern): the built-in planner's optimal A*."""
+        exact solver reads only the chain pattern): :func:`around_planner`."""
         if self._fallback is None:
-            from artiplan.engines.registry import create
-
-            self._fallback = create("builtin", search="astar")
+            self._fallback = around_planner(shape=self.shape is not None)
         return self._fallback
 
     # -- planning -------------------------------------------------------------------
@@ -133,9 +133,8 @@ class RobotLoop:
         if result.status is Status.UNSUPPORTED and kb.excluded:
             instance, result = kb.plan(self.fallback, self.config.limits)
             if result.status is Status.TIMEOUT and self._may_forget(kb):
-                # A rope's 24 bins a link are too many for the built-in A* once steps are
-                # excluded (it timed out on the S at 30 cm): the run's planner plans as if
-                # nothing were refused, and the dispatcher sends what can go of it.
+                # Should even the shape goal's fallback run out of time, the run's planner
+                # plans as if nothing were refused, and the dispatcher sends what can go.
                 kb.excluded.clear()
                 instance, result = kb.plan(self.planner, self.config.limits)
         event = PlanEvent(
@@ -204,9 +203,11 @@ class RobotLoop:
     def _perceive(self, fallback: Configuration | None) -> Percept:
         readings = None if fallback is None else belief_readings(self.formulation.frame, fallback)
         percept = self.perception.observe(self.backend.look, readings)
-        target = self.dispatcher.target
-        if target is None:
+        if self.shape is None:
             return percept
+        # The shape's targets, steered from where this look saw the object.
+        target = self.shape.target_degrees()
+        self.dispatcher = replace(self.dispatcher, target=target)
         believed = at_shape(percept.configuration, percept.orientations, target, self.goal,
                             self.tolerance)
         return replace(percept, configuration=believed)
@@ -369,8 +370,6 @@ class RobotLoop:
         initial, goal = config.initial or initial, config.goal or goal
         self.goal = goal
         self.backend.reset(initial, goal)
-        if self.shape is not None:  # the shape's own orientations, known once it is laid
-            self.dispatcher = replace(self.dispatcher, target=self.shape.target_degrees())
         start = self.backend.pose
         if config.record_frames:
             self.frames.append(self.backend.snapshot("initial configuration"))
@@ -481,6 +480,18 @@ class RobotLoop:
             "aim_margin_deg": c.aim_margin_deg,
             "max_slides": c.max_slides,
         }
+
+
+def around_planner(*, shape: bool) -> Planner:
+    """The planner of a task with excluded steps: the built-in optimal A*, or, for a shape
+    goal, the built-in satisficing search. A rope's 24 bins a link are too many for A*
+    once steps are excluded (it timed out at 60 CPU-s on the S with one joint's sweep
+    refused, where the satisficing search planned round it in 2-6 s): a shape goal's
+    plan is redone after nearly every action anyway, so its length matters less than
+    having one."""
+    from artiplan.engines.registry import create
+
+    return create("builtin", search="default" if shape else "astar")
 
 
 def run_loop(config: RunConfig, planner: Planner) -> RunResult:

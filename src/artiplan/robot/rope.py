@@ -31,7 +31,7 @@ import cv2
 import numpy as np
 
 from artiplan.formulations import AngleFrame
-from artiplan.instances.rope_goals import SUCCESS_M, ShapeError, placed, shape_error
+from artiplan.instances.rope_goals import SUCCESS_M, ShapeError, placed, shape_error, steered
 from artiplan.model import ArticulatedObject, Configuration, Side
 from artiplan.perception.centreline import (
     Centreline,
@@ -123,6 +123,7 @@ class RopeBackend:
         self.goal_line: list[Point] = []
         self._first: Point = (0.0, 0.0)
         self.last_centreline: Centreline | None = None
+        self._goal_orientations: tuple[float, ...] | None = None
 
     # -- the state --------------------------------------------------------------------
     @property
@@ -163,8 +164,15 @@ class RopeBackend:
         return self.error().success
 
     def target_degrees(self) -> tuple[float, ...]:
-        """The goal centreline's own link orientations (not their bins)."""
-        return abstraction(self.goal_line, self._obj.joints).orientations
+        """Each link's orientation to lay it at: the goal centreline's own (not its bin),
+        steered toward the goal's place from where the last look saw the link's first
+        joint (:func:`~artiplan.instances.rope_goals.steered`)."""
+        if self._goal_orientations is None:
+            self._goal_orientations = abstraction(self.goal_line, self._obj.joints).orientations
+        line = self.last_centreline
+        if line is None or line.status is not CentrelineStatus.FOUND:
+            return self._goal_orientations
+        return steered(self._goal_orientations, line.points, self.goal_line)
 
     def judge(self) -> Mapping[str, object]:
         """The shape error at the end of a run, for the trace's summary."""
@@ -183,6 +191,7 @@ class RopeBackend:
         work = self.world.arm.work_centre
         base = (work[0] - float(centre[0]), work[1] - float(centre[1]))
         self.goal_line = placed(goal_rel, base)
+        self._goal_orientations, self.last_centreline = None, None
         self.world.place(placed(start, base))
         self.world.step(200)
         self._first = base

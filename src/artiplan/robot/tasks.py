@@ -60,8 +60,11 @@ def rope_limits() -> dict[str, Any]:
     cable, so the loop replans often; the goal is the shape
     (:class:`~artiplan.robot.backend.ShapeGoal`), and at the goal's bins the corrections
     turn each link still more than 5° off the goal centreline's own orientation (the bins
-    alone leave up to δ/2 a link: ~5 cm of shape error at k = 10)."""
-    return {"max_replans": 40, "max_actions": 60, "tolerance_deg": 5.0, "max_corrections": 12}
+    alone leave up to δ/2 a link: ~5 cm of shape error at k = 10). As many replans as
+    actions: a sweep's drag leaves some link of the cable in another bin than planned
+    after nearly every action (40 replans ended the U at 47 actions, still laying it), so
+    a replan an action is the loop at work, and the actions are the budget."""
+    return {"max_replans": 60, "max_actions": 60, "tolerance_deg": 5.0, "max_corrections": 12}
 
 
 def rope_task(

@@ -11,6 +11,7 @@ import pytest
 
 from artiplan.errors import InputError
 from artiplan.instances.rope_goals import (
+    STEER_LIMIT_DEG,
     SUCCESS_M,
     GoalShape,
     clear_of_itself,
@@ -19,6 +20,7 @@ from artiplan.instances.rope_goals import (
     random_goal,
     read_goal,
     shape_error,
+    steered,
 )
 from artiplan.perception.centreline import polyline_length
 
@@ -102,3 +104,22 @@ def test_bad_goal_files_are_one_line_errors_naming_the_file(
 def test_an_unknown_shape_names_the_known_ones() -> None:
     with pytest.raises(InputError, match="known: u, s, l"):
         GoalShape.parse("zigzag")
+
+
+def test_a_link_is_steered_back_toward_the_goal_from_where_its_joint_lies() -> None:
+    goal = goal_centreline(GoalShape.parse("u"), 1.0)
+    own = (0.0, 0.0, 4.0, 36.0, 72.0, 108.0, 144.0, 176.0, 180.0, 180.0)
+    # On its goal: the goal's own orientations.
+    assert steered(own, goal, goal) == pytest.approx(own, abs=1e-6)
+    # The rope 2 cm to the right of the goal (−y): every link aims back to the left, the
+    # turn about atan(2 / 20) where the goal runs straight along +x (l1: its joint and the
+    # one two links on both on the first straight arm).
+    right = [(x, y - 0.02) for x, y in goal]
+    turned = steered(own, right, goal)
+    assert turned[0] - own[0] == pytest.approx(math.degrees(math.atan2(0.02, 0.2)), abs=0.3)
+    assert all(t > o for t, o in zip(turned[:3], own[:3], strict=True))
+    # Far off: at most a bin.
+    far = [(x, y - 0.5) for x, y in goal]
+    assert max(abs(t - o) for t, o in zip(steered(own, far, goal), own, strict=True)) == (
+        pytest.approx(STEER_LIMIT_DEG)
+    )

@@ -231,3 +231,31 @@ def test_a_refused_step_is_planned_again_once_the_pose_has_changed() -> None:
     assert second.plan is not None and len(second.plan.steps) == 2
     assert second.plan.steps[0].args[2] != refused.args[2]
     assert second.plan.steps[1] in twins
+
+
+def test_a_shape_goal_plans_around_refused_steps_with_the_satisficing_search() -> None:
+    """The S at k = 10 from the straight rope, its sweeps of j2 refused: optimal A*
+    runs out of its time there; the shape goal's fallback plans round them."""
+    from artiplan.formulations import Rotation, formulation
+    from artiplan.instances.rope_goals import GoalShape, goal_centreline
+    from artiplan.model import Side
+    from artiplan.robot.knowledge import KnowledgeBase
+    from artiplan.robot.loop import around_planner
+    from artiplan.robot.tasks import rope_task
+
+    grid, model = Grid(15), Model.CONDITIONAL
+    obj = preset("rope").with_joints(10).object()
+    start, goal = rope_task(goal_centreline(GoalShape.parse("s"), 1.0, 1), 10, grid)
+    kb = KnowledgeBase(obj, grid, model, goal, start)
+    made = formulation(model)
+    refused = [made.encode_step(obj, start, Rotation(2, Side.DOWNSTREAM, d)) for d in (1, -1)]
+    assert kb.exclude(twin for step in refused for twin in made.same_manipulation(obj, step))
+    assert around_planner(shape=False).name == "builtin-astar"
+    _, result = kb.plan(around_planner(shape=True), Limits(cpu_seconds=40.0))
+    assert result.status.value == "solved" and result.plan is not None, result.message
+    assert not {step for step, _ in kb.excluded} & {result.plan.steps[0]}
+    # The plan is applicable (the planner validates it) and ends at the goal.
+    state = start
+    for step in result.plan:
+        state = made.successor(obj, state, step)
+    assert state == goal
