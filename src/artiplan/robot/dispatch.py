@@ -414,6 +414,24 @@ def from_first_end(
     return out
 
 
+def meets_refused(
+    made: Formulation,
+    obj: ArticulatedObject,
+    belief: Configuration,
+    rotations: Sequence[Rotation],
+    excluded: Collection[tuple[PlanStep, Configuration]],
+) -> bool:
+    """Whether ``rotations``, made in order from ``belief``, make a step where it was
+    refused (``excluded``: the ground steps with the belief each was refused in)."""
+    state = belief
+    for rotation in rotations:
+        step = made.encode_step(obj, state, rotation)
+        if (step, state) in excluded:
+            return True
+        state = made.successor(obj, state, step)
+    return False
+
+
 def _turns(joint: int, side: Side, steps: int) -> list[Rotation]:
     """``|steps|`` rotations of ``joint``'s ``side``, in the direction of ``steps``."""
     return [Rotation(joint, side, 1 if steps > 0 else -1)] * abs(steps)

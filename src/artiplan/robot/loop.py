@@ -36,6 +36,7 @@ from artiplan.robot.dispatch import (
     Refusal,
     RefusalKind,
     from_first_end,
+    meets_refused,
 )
 from artiplan.robot.events import (
     ActionEvent,
@@ -158,10 +159,14 @@ class RobotLoop:
             # to lay is swept: the plan's net turn of every link, as downstream turns from
             # the first joint on (the rotations commute; the dispatcher checks each on
             # the belief of its turn).
-            # Once steps are refused here, the plan that goes round them is kept as it is.
-            if not kb.excluded:
-                upstream = Side.UPSTREAM in self.formulation.sides
-                return from_first_end(rotations, self.obj.joints, first_upstream=upstream)
+            # With l1 turned about j2 where the model can, else about j1; the plan that
+            # goes round refused steps is kept as it is only where both would meet one
+            # of them again.
+            for upstream in sorted({Side.UPSTREAM in self.formulation.sides, False},
+                                   reverse=True):
+                laid = from_first_end(rotations, self.obj.joints, first_upstream=upstream)
+                if not meets_refused(self.formulation, self.obj, kb.belief, laid, kb.excluded):
+                    return laid
             rotations.sort(key=lambda r: r.joint)
         return rotations
 

@@ -14,10 +14,11 @@ from artiplan.robot.dispatch import (
     choose_arms,
     from_first_end,
     manipulation_of,
+    meets_refused,
     primitives,
 )
 from artiplan.robot.perception import belief_readings
-from artiplan.robot.scene import Pose, Workspace
+from artiplan.robot.scene import Pose, Workspace, preset
 
 OBJ = ArticulatedObject.uniform(4, 0.2)
 GRID = Grid(90)
@@ -182,3 +183,19 @@ def test_the_first_link_is_put_back_about_j2_not_by_sweeping_the_whole_object() 
     both = [Rotation(1, down, 1), Rotation(1, down, 1), Rotation(3, down, -1)]
     assert from_first_end(both, 4, first_upstream=True) == both
     assert from_first_end([Rotation(1, down, 1)], 1, first_upstream=True) == [Rotation(1, down, 1)]
+
+
+def test_a_plan_laid_from_the_first_end_is_checked_against_the_refused_steps() -> None:
+    made = formulation(Model.CONDITIONAL)
+    obj = preset("rope").with_joints(4).object()
+    grid = Grid(15)
+    start = Configuration((0,) * 4, grid)
+    down = Side.DOWNSTREAM
+    laid = [Rotation(2, down, 1), Rotation(3, down, 1)]
+    after_first = made.successor(obj, start, made.encode_step(obj, start, laid[0]))
+    second = made.encode_step(obj, after_first, laid[1])
+    assert not meets_refused(made, obj, start, laid, {})
+    # The second step, refused where the first leads: met.
+    assert meets_refused(made, obj, start, laid, {(second, after_first): None})
+    # The same step refused elsewhere: not met.
+    assert not meets_refused(made, obj, start, laid, {(second, start): None})
