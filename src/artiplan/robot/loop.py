@@ -25,7 +25,7 @@ from artiplan.engines.protocol import Planner, Status
 from artiplan.errors import InternalError
 from artiplan.formulations import Rotation, formulation
 from artiplan.instances import Instance
-from artiplan.model import Configuration, Grid
+from artiplan.model import Configuration, Grid, Side
 from artiplan.plan import Plan, PlanStep
 from artiplan.robot.backend import Frame, Outcome, RobotBackend, ShapeGoal
 from artiplan.robot.correction import Tolerance, at_shape, correction
@@ -36,6 +36,7 @@ from artiplan.robot.dispatch import (
     Refusal,
     RefusalKind,
     from_first_end,
+    meets_refused,
 )
 from artiplan.robot.events import (
     ActionEvent,
@@ -56,7 +57,9 @@ from artiplan.robot.run import GOAL, Ending, RunConfig, RunResult, Stop, backend
 from artiplan.robot.scene import Pose, final_error
 from artiplan.robot.tasks import lying_task
 
-__all__ = ["RobotLoop", "RunConfig", "RunResult", "Stop", "backend_setup", "run_loop"]
+__all__ = [
+    "RobotLoop", "RunConfig", "RunResult", "Stop", "around_planner", "backend_setup", "run_loop"
+]
 
 BLOCKED = "blocked: no remaining rotation can be executed"
 
@@ -120,11 +123,9 @@ class RobotLoop:
     @property
     def fallback(self) -> Planner:
         """The planner of tasks with excluded steps when the run's planner refuses them (the
-        exact solver reads only the chain pattern): the built-in planner's optimal A*."""
+        exact solver reads only the chain pattern): :func:`around_planner`."""
         if self._fallback is None:
-            from artiplan.engines.registry import create
-
-            self._fallback = create("builtin", search="astar")
+            self._fallback = around_planner(shape=self.shape is not None)
         return self._fallback
 
     # -- planning -------------------------------------------------------------------
@@ -133,9 +134,8 @@ class RobotLoop:
         if result.status is Status.UNSUPPORTED and kb.excluded:
             instance, result = kb.plan(self.fallback, self.config.limits)
             if result.status is Status.TIMEOUT and self._may_forget(kb):
-                # A rope's 24 bins a link are too many for the built-in A* once steps are
-                # excluded (it timed out on the S at 30 cm): the run's planner plans as if
-                # nothing were refused, and the dispatcher sends what can go of it.
+                # Should even the shape goal's fallback run out of time, the run's planner
+                # plans as if nothing were refused, and the dispatcher sends what can go.
                 kb.excluded.clear()
                 instance, result = kb.plan(self.planner, self.config.limits)
         event = PlanEvent(
@@ -159,9 +159,14 @@ class RobotLoop:
             # to lay is swept: the plan's net turn of every link, as downstream turns from
             # the first joint on (the rotations commute; the dispatcher checks each on
             # the belief of its turn).
-            # Once steps are refused here, the plan that goes round them is kept as it is.
-            if not kb.excluded:
-                return from_first_end(rotations, self.obj.joints)
+            # With l1 turned about j2 where the model can, else about j1; the plan that
+            # goes round refused steps is kept as it is only where both would meet one
+            # of them again.
+            for upstream in sorted({Side.UPSTREAM in self.formulation.sides, False},
+                                   reverse=True):
+                laid = from_first_end(rotations, self.obj.joints, first_upstream=upstream)
+                if not meets_refused(self.formulation, self.obj, kb.belief, laid, kb.excluded):
+                    return laid
             rotations.sort(key=lambda r: r.joint)
         return rotations
 
@@ -203,9 +208,11 @@ class RobotLoop:
     def _perceive(self, fallback: Configuration | None) -> Percept:
         readings = None if fallback is None else belief_readings(self.formulation.frame, fallback)
         percept = self.perception.observe(self.backend.look, readings)
-        target = self.dispatcher.target
-        if target is None:
+        if self.shape is None:
             return percept
+        # The shape's targets, steered from where this look saw the object.
+        target = self.shape.target_degrees()
+        self.dispatcher = replace(self.dispatcher, target=target)
         believed = at_shape(percept.configuration, percept.orientations, target, self.goal,
                             self.tolerance)
         return replace(percept, configuration=believed)
@@ -368,8 +375,6 @@ class RobotLoop:
         initial, goal = config.initial or initial, config.goal or goal
         self.goal = goal
         self.backend.reset(initial, goal)
-        if self.shape is not None:  # the shape's own orientations, known once it is laid
-            self.dispatcher = replace(self.dispatcher, target=self.shape.target_degrees())
         start = self.backend.pose
         if config.record_frames:
             self.frames.append(self.backend.snapshot("initial configuration"))
@@ -480,6 +485,18 @@ class RobotLoop:
             "aim_margin_deg": c.aim_margin_deg,
             "max_slides": c.max_slides,
         }
+
+
+def around_planner(*, shape: bool) -> Planner:
+    """The planner of a task with excluded steps: the built-in optimal A*, or, for a shape
+    goal, the built-in satisficing search. A rope's 24 bins a link are too many for A*
+    once steps are excluded (it timed out at 60 CPU-s on the S with one joint's sweep
+    refused, where the satisficing search planned round it in 2-6 s): a shape goal's
+    plan is redone after nearly every action anyway, so its length matters less than
+    having one."""
+    from artiplan.engines.registry import create
+
+    return create("builtin", search="default" if shape else "astar")
 
 
 def run_loop(config: RunConfig, planner: Planner) -> RunResult:
