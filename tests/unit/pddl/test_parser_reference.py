@@ -87,6 +87,9 @@ PDDL_REJECTS_DOMAIN = {
     # A cost fluent other than total-cost, (distance ?from ?to): pddl wants
     # :numeric-fluents for it; :action-costs allows it (FD and VAL agree).
     "courier-costs": PDDLValidationError,
+    # IPC 2008's cost fluents, (travel-slow ?f1 ?f2) and (road-length ?l1 ?l2): the same.
+    "ipc-elevators": PDDLValidationError,
+    "ipc-transport": PDDLValidationError,
 }
 
 
