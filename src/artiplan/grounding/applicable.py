@@ -40,12 +40,20 @@ def _facts(mask: int) -> list[int]:
     return found
 
 
-def _csr(rows: Sequence[list[int]]) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.int64]]:
-    """Row starts (one per row) and the concatenated rows."""
-    lengths = np.array([len(r) for r in rows], dtype=np.int64)
-    starts = np.cumsum(lengths) - lengths
-    flat = np.fromiter((f for r in rows for f in r), dtype=np.int64, count=int(lengths.sum()))
-    return starts, flat
+def csr(rows: Sequence[Sequence[int]]) -> tuple[npt.NDArray[np.int64], npt.NDArray[np.int64]]:
+    """Row pointers (one more than the rows: row ``i`` is ``flat[ptr[i]:ptr[i + 1]]``) and
+    the concatenated rows."""
+    ptr = np.zeros(len(rows) + 1, dtype=np.int64)
+    ptr[1:] = np.cumsum([len(r) for r in rows])
+    flat = np.fromiter((x for r in rows for x in r), dtype=np.int64, count=int(ptr[-1]))
+    return ptr, flat
+
+
+def fact_values(state: int, nfacts: int) -> npt.NDArray[np.bool_]:
+    """The state's ``nfacts`` facts as booleans (numpy unpacks a big integer far faster than
+    popping its bits)."""
+    raw = np.frombuffer(state.to_bytes((nfacts + 7) // 8, "little"), dtype=np.uint8)
+    return np.unpackbits(raw, bitorder="little")[:nfacts].astype(bool)
 
 
 class ApplicableArrays(Generic[Op]):
@@ -54,17 +62,19 @@ class ApplicableArrays(Generic[Op]):
     def __init__(self, ops: Sequence[Op], nfacts: int, always: int) -> None:
         self.ops = list(ops)
         self.nfacts = nfacts
-        self._nbytes = (nfacts + 7) // 8
         self.always = always
-        self.pre_starts, self.pre_facts = _csr([_facts(op.pre) for op in self.ops[always:]])
+        # reduceat takes each row's start; no row is empty (the first ``always`` have no
+        # preconditions and are left out, only operators with negated facts are listed).
+        pre_ptr, self.pre_facts = csr([_facts(op.pre) for op in self.ops[always:]])
+        self.pre_starts = pre_ptr[:-1]
         negated = [i for i, op in enumerate(self.ops) if op.neg]
         self.negated = np.array(negated, dtype=np.int64)
-        self.neg_starts, self.neg_facts = _csr([_facts(self.ops[i].neg) for i in negated])
+        neg_ptr, self.neg_facts = csr([_facts(self.ops[i].neg) for i in negated])
+        self.neg_starts = neg_ptr[:-1]
 
     def applicable(self, state: int) -> list[Op]:
         """The operators applicable in ``state``, in the order given."""
-        raw = np.frombuffer(state.to_bytes(self._nbytes, "little"), dtype=np.uint8)
-        true = np.unpackbits(raw, bitorder="little")[: self.nfacts].astype(bool)
+        true = fact_values(state, self.nfacts)
         ok = np.ones(len(self.ops), dtype=bool)
         if len(self.pre_facts):
             ok[self.always:] = np.logical_and.reduceat(true[self.pre_facts], self.pre_starts)

@@ -19,11 +19,12 @@ edges: ``RelaxedGraph`` picks it by size (``relaxed.MIN_EDGES``).
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Protocol
 
 import numpy as np
 import numpy.typing as npt
+
+from artiplan.grounding.applicable import csr, fact_values
 
 Ints = npt.NDArray[np.int64]
 
@@ -47,14 +48,6 @@ class RelaxedGraph(Protocol):
 _NONE = np.iinfo(np.int64).max
 
 
-def _csr(rows: Sequence[Sequence[int]]) -> tuple[Ints, Ints]:
-    """Row pointers and the concatenated rows."""
-    ptr = np.zeros(len(rows) + 1, dtype=np.int64)
-    ptr[1:] = np.cumsum([len(r) for r in rows])
-    flat = np.fromiter((x for r in rows for x in r), dtype=np.int64, count=int(ptr[-1]))
-    return ptr, flat
-
-
 def _gather(ptr: Ints, rows: Ints) -> Ints:
     """The positions of the CSR entries of ``rows``, row after row."""
     starts = ptr[rows]
@@ -71,8 +64,8 @@ class ArrayExploration:
         self.inf = inf
         self.nnodes = graph.nnodes
         self.nfacts = graph.nfacts
-        self.trig_ptr, self.trig_act = _csr(graph.trigger)
-        self.eff_ptr, self.eff_node = _csr(graph.eff)
+        self.trig_ptr, self.trig_act = csr(graph.trigger)
+        self.eff_ptr, self.eff_node = csr(graph.eff)
         # Each effect edge's place in its action's effect list: the loop pushes in that order.
         self.eff_index = np.arange(len(self.eff_node), dtype=np.int64) - np.repeat(
             self.eff_ptr[:-1], np.diff(self.eff_ptr))
@@ -89,19 +82,12 @@ class ArrayExploration:
         self.goal = np.array(sorted(graph.goal_set), dtype=np.int64)
         self.is_goal = np.zeros(self.nnodes, dtype=bool)
         self.is_goal[self.goal] = True
-        self._nbytes = (self.nfacts + 7) // 8
-
-    def _true(self, state: int) -> npt.NDArray[np.bool_]:
-        """The state's facts as booleans (numpy unpacks a big integer far faster than
-        popping its bits)."""
-        raw = np.frombuffer(state.to_bytes(self._nbytes, "little"), dtype=np.uint8)
-        return np.unpackbits(raw, bitorder="little")[: self.nfacts].astype(bool)
 
     def explore(self, state: int, additive: bool) -> tuple[Ints, Ints]:
         """Node costs and best supporters, as ``RelaxedGraph.explore`` gives them for every
         node a relaxed plan can reach (the settled ones)."""
         run = _Run(self, additive)
-        run.start(self._true(state))
+        run.start(fact_values(state, self.nfacts))
         if len(self.goal):
             run.settle()
         return run.value, run.support
